@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+#include "cli/args.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace auvplan::cli {
+namespace {
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+}  // namespace
+
+std::string Args::get(const std::string& name, const std::string& fallback) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? fallback : it->second;
+}
+
+std::int64_t Args::get_int(const std::string& name, std::int64_t fallback, std::int64_t min,
+                           std::int64_t max) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return fallback;
+  std::int64_t value = 0;
+  const auto& s = it->second;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) {
+    throw UsageError(fmt::format("--{}: expected an integer, got '{}'", name, s));
+  }
+  if (value < min || value > max) {
+    throw UsageError(fmt::format("--{}: expected an integer in [{}, {}], got {}", name, min, max, value));
+  }
+  return value;
+}
+
+std::uint64_t Args::get_u64(const std::string& name, std::uint64_t fallback) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return fallback;
+  std::uint64_t value = 0;
+  const auto& s = it->second;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) {
+    throw UsageError(fmt::format("--{}: expected a non-negative integer, got '{}'", name, s));
+  }
+  return value;
+}
+
+double Args::get_double(const std::string& name, double fallback) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return fallback;
+  double value = 0;
+  const auto& s = it->second;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) {
+    throw UsageError(fmt::format("--{}: expected a number, got '{}'", name, s));
+  }
+  return value;
+}
+
+std::vector<std::string> Args::get_list(const std::string& name,
+                                        const std::vector<std::string>& fallback,
+                                        const std::vector<std::string>& allowed) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return fallback;
+  std::vector<std::string> items;
+  std::stringstream in(it->second);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty()) throw UsageError(fmt::format("--{}: empty item in '{}'", name, it->second));
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), item) == allowed.end()) {
+      throw UsageError(
+          fmt::format("--{}: unknown value '{}' (expected one of: {})", name, item, join(allowed)));
+    }
+    if (std::find(items.begin(), items.end(), item) == items.end()) items.push_back(item);
+  }
+  if (items.empty()) throw UsageError(fmt::format("--{}: expected a comma-separated list", name));
+  return items;
+}
+
+CommandSpec::CommandSpec(std::string name, std::string usage, std::string description,
+                         std::vector<OptionSpec> options)
+    : name_(std::move(name)),
+      usage_(std::move(usage)),
+      description_(std::move(description)),
+      options_(std::move(options)) {}
+
+const OptionSpec* CommandSpec::find_long(const std::string& name) const {
+  for (const auto& o : options_)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+const OptionSpec* CommandSpec::find_short(char c) const {
+  for (const auto& o : options_)
+    if (o.short_name != 0 && o.short_name == c) return &o;
+  return nullptr;
+}
+
+Args CommandSpec::parse(std::span<const std::string> args, std::size_t min_positionals,
+                        std::size_t max_positionals) const {
+  Args out;
+  const std::string hint = fmt::format(" (run 'auvplan {} --help' for the options)", name_);
+  bool only_positionals = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& word = args[i];
+    if (only_positionals || word == "-" || word.empty() || word[0] != '-') {
+      out.positionals_.push_back(word);
+      continue;
+    }
+    if (word == "--") {
+      only_positionals = true;
+      continue;
+    }
+    if (word == "--help" || word == "-h") {
+      out.help_ = true;
+      continue;
+    }
+    const OptionSpec* spec = nullptr;
+    std::optional<std::string> inline_value;
+    std::string shown = word;
+    if (word.rfind("--", 0) == 0) {
+      std::string name = word.substr(2);
+      if (auto eq = name.find('='); eq != std::string::npos) {
+        inline_value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+        shown = "--" + name;
+      }
+      spec = find_long(name);
+    } else if (word.size() == 2) {
+      spec = find_short(word[1]);
+    }
+    if (spec == nullptr) throw UsageError(fmt::format("unknown option '{}'{}", shown, hint));
+    if (spec->value_name.empty()) {
+      if (inline_value) throw UsageError(fmt::format("option '--{}' takes no value{}", spec->name, hint));
+      out.values_[spec->name] = "";
+      continue;
+    }
+    if (!inline_value) {
+      if (i + 1 >= args.size()) {
+        throw UsageError(fmt::format("option '{}' needs a value ({}){}", shown, spec->value_name, hint));
+      }
+      inline_value = args[++i];
+    }
+    out.values_[spec->name] = *inline_value;
+  }
+  if (out.help_) return out;
+  if (out.positionals_.size() < min_positionals) {
+    throw UsageError(fmt::format("missing argument; usage: {}{}", usage_, hint));
+  }
+  if (out.positionals_.size() > max_positionals) {
+    throw UsageError(fmt::format("unexpected argument '{}'; usage: {}{}",
+                                 out.positionals_[max_positionals], usage_, hint));
+  }
+  return out;
+}
+
+std::string CommandSpec::help() const {
+  std::string out = fmt::format("usage: {}\n\n{}\n", usage_, description_);
+  if (!options_.empty()) out += "\noptions:\n";
+  std::vector<std::string> heads;
+  std::size_t width = 0;
+  for (const auto& o : options_) {
+    std::string head = o.short_name ? fmt::format("  -{}, --{}", o.short_name, o.name)
+                                    : fmt::format("      --{}", o.name);
+    if (!o.value_name.empty()) head += " " + o.value_name;
+    width = std::max(width, head.size());
+    heads.push_back(std::move(head));
+  }
+  for (std::size_t i = 0; i < options_.size(); ++i) {
+    out += fmt::format("{:<{}}  {}\n", heads[i], width, options_[i].help);
+  }
+  out += fmt::format("{:<{}}  {}\n", "  -h, --help", width, "show this help");
+  return out;
+}
+
+}  // namespace auvplan::cli

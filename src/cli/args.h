@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace auvplan::cli {
+
+/// One option of a subcommand: `--name VALUE` (or `--name=VALUE`, `-s VALUE`), or a flag `--name`.
+struct OptionSpec {
+  std::string name;        // long name without dashes: "threads"
+  char short_name = 0;     // 'o' for -o, 0 for none
+  std::string value_name;  // "N", "DIR"; empty for a flag
+  std::string help;        // one line, with the default where there is one
+};
+
+/// Parsed command line of one subcommand. Getters throw UsageError naming the option and the value.
+class Args {
+ public:
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
+  bool flag(const std::string& name) const { return has(name); }
+  std::string get(const std::string& name, const std::string& fallback) const;
+  std::int64_t get_int(const std::string& name, std::int64_t fallback, std::int64_t min,
+                       std::int64_t max) const;
+  std::uint64_t get_u64(const std::string& name, std::uint64_t fallback) const;
+  double get_double(const std::string& name, double fallback) const;
+  /// Comma-separated list ("sphere,rastrigin"); every item must be in `allowed` (empty = any).
+  std::vector<std::string> get_list(const std::string& name, const std::vector<std::string>& fallback,
+                                    const std::vector<std::string>& allowed = {}) const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  bool help_requested() const { return help_; }
+
+ private:
+  friend class CommandSpec;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positionals_;
+  bool help_ = false;
+};
+
+/// A subcommand's interface: usage line, description and options, used both to parse and to print
+/// `auvplan COMMAND --help`.
+class CommandSpec {
+ public:
+  CommandSpec(std::string name, std::string usage, std::string description,
+              std::vector<OptionSpec> options);
+
+  /// Parses `args` (the words after the command name). Throws UsageError for an unknown option, a
+  /// missing value or a stray word when `max_positionals` is exceeded.
+  Args parse(std::span<const std::string> args, std::size_t min_positionals,
+             std::size_t max_positionals) const;
+  std::string help() const;
+  const std::string& name() const { return name_; }
+
+ private:
+  const OptionSpec* find_long(const std::string& name) const;
+  const OptionSpec* find_short(char c) const;
+
+  std::string name_, usage_, description_;
+  std::vector<OptionSpec> options_;
+};
+
+}  // namespace auvplan::cli

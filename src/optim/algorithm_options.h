@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <cstdint>
+
+namespace auvplan::optim {
+
+// Options of every optimizer, with the paper's values (Liu et al. 2015, section 5.1) as defaults.
+// Each struct's validate() throws std::invalid_argument with "<algo>.<field> must be …, got …".
+
+/// Scaling of AMFA's random step α(t)·s·ε_i (eq. 3; see docs/algorithms.md for measurements).
+enum class AmfaStep {
+  kLiteral,        // s = r_ij, ε_i,d uniform in [-0.5, 0.5]: eq. (3) read literally
+  kPerCoordinate,  // s_d = |x_i,d - x_j,d| per dimension
+  kRootD,          // s = r_ij / sqrt(D)
+  kFixed,          // s = 1 (the basic FA step, i.e. AMFA without the distance-scaled step)
+};
+
+/// Sign of the attraction term.
+enum class AttractionSign {
+  kTowards,  // β·(x_j - x_i): move towards the brighter firefly (eq. 1, and what the text means)
+  kLiteral,  // β·(x_i - x_j): eq. (3) as printed, which pushes away
+};
+
+/// Distance used in β = β0·exp(-γ r²).
+enum class DistanceMetric {
+  kRaw,         // Euclidean distance on raw coordinates (the paper's definition)
+  kNormalized,  // Euclidean distance with each coordinate divided by its range, divided by sqrt(D)
+};
+
+/// What the brightest firefly does (it has nobody to follow).
+enum class BrightestMove {
+  kRandomWalk,  // α(t)·(mean distance to the swarm)·ε, accepted under AFS like any other move
+  kStay,        // does not move
+};
+
+struct FaOptions {
+  double beta0 = 1.0;  // maximum attraction β0, > 0
+  double gamma = 1.0;  // absorption coefficient γ, >= 0
+  double alpha = 1.0;  // random step α, >= 0; the step is α·(rand − 0.5) per dimension (eq. 1)
+  DistanceMetric distance = DistanceMetric::kRaw;
+  void validate() const;
+};
+
+struct AmfaOptions {
+  double beta0 = 1.0;        // maximum attraction β0, > 0
+  double gamma_begin = 1.0;  // γ_b of eq. (4), >= 0
+  double gamma_end = 2.0;    // γ_e of eq. (4), >= 0
+  double alpha_begin = 2.0;  // α_b of eq. (4), >= 0
+  double alpha_end = 0.8;    // α_e of eq. (4), >= 0
+  AmfaStep step = AmfaStep::kPerCoordinate;
+  AttractionSign attraction = AttractionSign::kTowards;
+  DistanceMetric distance = DistanceMetric::kRaw;
+  bool autonomous_flight = true;  // AFS: keep a move only if it improves the firefly's cost
+  BrightestMove brightest = BrightestMove::kRandomWalk;
+  void validate() const;
+};
+
+struct PsoOptions {
+  double inertia = 0.729;            // ω, in [0, 1]
+  double cognitive = 1.494;          // c1, >= 0
+  double social = 1.494;             // c2, >= 0
+  double max_velocity_fraction = 1.0;  // Vmax as a fraction of the upper bound's magnitude, > 0
+  void validate() const;
+};
+
+struct GaOptions {
+  int bits_per_variable = 20;     // binary encoding resolution, in [2, 52]
+  double crossover_rate = 0.6;    // pc, single-point crossover, in [0, 1]
+  double mutation_rate = 0.0;     // pm per bit; 0 means 1/n with n the problem dimension
+  bool elitism = true;            // keep the best individual (the paper does not say; see docs)
+  void validate() const;
+};
+
+/// Everything an optimizer needs besides the problem and the budget.
+struct AlgorithmOptions {
+  int population = 40;  // fireflies / particles / individuals, >= 2
+  AmfaOptions amfa;
+  FaOptions fa;
+  PsoOptions pso;
+  GaOptions ga;
+  void validate() const;
+};
+
+}  // namespace auvplan::optim

@@ -1,0 +1,2 @@
+# Placeholder until the module lands.
+add_library(auvplan_report INTERFACE)

@@ -1,0 +1,5 @@
+foreach(module core optim terrain planning scenario render report cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()
