@@ -1,0 +1,8 @@
+# eq. (6): the weights sum to 1
+region: {lon_min_deg: 111, lon_max_deg: 113, lat_min_deg: 15.5, lat_max_deg: 17.5}
+bathymetry: {source: etopo5}
+start: {lon_deg: 111.1, lat_deg: 17.07, depth_m: 300}
+goal: {lon_deg: 112.5, lat_deg: 16.69, depth_m: 300}
+cost:
+  length_weight: 0.7
+  danger_weight: 0.5
