@@ -15,17 +15,27 @@ enum class ValueSign {
   kDepth,      // positive down: sea floor is positive
 };
 
-/// Any raster GDAL reads: netCDF (GEBCO, ETOPO), GeoTIFF, ESRI ASCII grid, …
+/// What the reader does with nodes that hold the raster's nodata value (or NaN) in the region cut.
+enum class NodataPolicy {
+  kReject,  // InputError naming the file, the count and the first such node (default)
+  kFill,    // fill each hole from its valid neighbours (repeated 4-neighbour averaging)
+};
+
+/// Any raster GDAL reads: netCDF (GEBCO, ETOPO), GeoTIFF, ESRI ASCII grid, …, in geographic
+/// longitude/latitude coordinates (a projected raster is rejected).
 struct GridFileSource {
-  std::filesystem::path path;   // absolute, or resolved against the scenario's folder by the loader
-  std::string variable;         // netCDF/HDF subdataset variable ("ROSE", "elevation"); empty = the file
+  std::filesystem::path path{}; // absolute, or resolved against the scenario's folder by the loader
+  std::string variable{};       // netCDF/HDF subdataset variable ("ROSE", "elevation"); empty = the file
   ValueSign sign = ValueSign::kElevation;
+  NodataPolicy nodata = NodataPolicy::kReject;  // how holes in the region cut are handled
 };
 
 /// ETOPO5 (NOAA NGDC 1988, 5 arc-minute) as Debian's ferret-datasets ships it.
 struct Etopo5Source {};
 
 /// A seamount, ridge or canyon of the synthetic generator, in fractions of the region (0..1).
+/// The profile across a feature is h·2^(−(d/w)²): half its height at distance w = width·diagonal
+/// from the centre (seamount) or from the segment (ridge, canyon), measured in true metres.
 struct SyntheticFeature {
   enum class Kind { kSeamount, kRidge, kCanyon };
   Kind kind = Kind::kSeamount;
@@ -35,14 +45,24 @@ struct SyntheticFeature {
   double width = 0.1;          // Gaussian half-width as a fraction of the box diagonal
 };
 
-/// A seeded synthetic seabed: base depth, smooth noise and optional features.
+/// Stable lowercase id of a feature kind ("seamount", "ridge", "canyon").
+const char* to_string(SyntheticFeature::Kind kind);
+
+/// A seeded synthetic seabed: base depth, smooth noise and optional features. The same source and
+/// region give the same grid on every machine (noise and seamounts come from core/rng.h).
+/// See terrain/synthetic.h for the model.
 struct SyntheticSource {
   std::uint64_t seed = 1;
   double base_depth_m = 1500.0;    // mean seabed depth, metres, > 0
   double roughness_m = 100.0;      // amplitude of the smooth noise, metres, >= 0
   int random_seamounts = 0;        // extra seamounts placed from the seed
-  std::vector<SyntheticFeature> features;
+  std::vector<SyntheticFeature> features{};  // explicit seamounts, ridges and canyons
   int resolution = 129;            // grid nodes along each side, >= 2
+                                   // (the generator adds one node of margin beyond each edge)
+
+  /// Throws std::invalid_argument naming the field, the rule and the value
+  /// ("synthetic.base_depth_m must be > 0, got -3").
+  void validate() const;
 };
 
 using BathymetrySource = std::variant<Etopo5Source, GridFileSource, SyntheticSource>;

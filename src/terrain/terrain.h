@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "core/geo.h"
@@ -14,17 +15,27 @@ struct ElevationGrid {
   int nx = 0, ny = 0;          // nodes along x (east) and y (north), each >= 2
   double x0 = 0.0, y0 = 0.0;   // planning-frame position of node (0, 0), the south-west corner
   double dx = 1.0, dy = 1.0;   // node spacing, planning-frame units, > 0
-  std::vector<double> z;       // seabed elevation at node (i, j) = z[j * nx + i], metres, up positive
+  std::vector<double> z{};     // seabed elevation at node (i, j) = z[j * nx + i], metres, up positive
 
   double at(int i, int j) const { return z[static_cast<std::size_t>(j) * nx + i]; }
   double x_max() const { return x0 + dx * (nx - 1); }
   double y_max() const { return y0 + dy * (ny - 1); }
 };
 
+/// An axis-aligned rectangle of the planning frame, x east, y north (planning-frame units).
+struct Rect {
+  double x_min = 0.0, x_max = 0.0;
+  double y_min = 0.0, y_max = 0.0;
+};
+
 /// The one seabed model every stage uses: the planner's obstacle test, the final path check and the
 /// renderer all sample it through elevation(), so a figure cannot show a path through rock.
-/// The surface is C1-smooth (see the implementation for the interpolant) and clamped at the grid's
-/// edges. Immutable and thread-safe after construction.
+///
+/// Interpolant: tensor-product Catmull–Rom bicubic (cubic convolution, Keys 1981, a = −1/2) of the
+/// grid. It passes through every node, is C1 across cell borders, and reproduces planes (hence
+/// constants) exactly: the ring of ghost nodes it needs beyond the grid is extrapolated linearly.
+/// Outside the grid, (x, y) is clamped to the grid's edge, so the surface continues flat there
+/// (the gradient's component across that edge is 0). Immutable and thread-safe after construction.
 class Terrain {
  public:
   /// Takes ownership of a grid; `frame` maps it to geography. Throws std::invalid_argument for a
@@ -36,16 +47,40 @@ class Terrain {
 
   /// Seabed elevation (z, metres, up positive; depth = -z) at planning-frame (x, y).
   double elevation(double x, double y) const;
-  /// Unit normal of the seabed at (x, y) in the planning frame, pointing up out of the rock.
+  /// Unit normal of the seabed at (x, y) in the planning frame, pointing up out of the rock:
+  /// (−∂z/∂x, −∂z/∂y, 1) normalised, with the derivatives of elevation() (z metres per
+  /// planning-frame unit, so the compression of x and y tilts it as the planner sees it).
   Eigen::Vector3d normal(double x, double y) const;
+  /// (∂z/∂x, ∂z/∂y) of elevation() at (x, y): metres per planning-frame unit.
+  Eigen::Vector2d gradient(double x, double y) const;
+  /// Elevation and gradient in one evaluation (what normal() and gradient() use).
+  double elevation_and_gradient(double x, double y, Eigen::Vector2d* gradient) const;
 
+  /// Deepest and shoalest seabed of the interpolated surface, metres: extremes over every node and
+  /// a 5 × 5 sample of every cell (Catmull–Rom can overshoot the nodes slightly between them).
   double min_elevation() const { return min_z_; }  // deepest seabed, metres (most negative)
   double max_elevation() const { return max_z_; }  // shoalest seabed, metres
 
+  /// The grid's extent in the planning frame (where data exist; the surface is flat beyond).
+  Rect grid_extent() const { return {grid_.x0, grid_.x_max(), grid_.y0, grid_.y_max()}; }
+  /// The frame's region box in the planning frame (the grid extends a margin beyond it).
+  Rect region() const;
+
  private:
+  // Power-basis coefficients of one cell: z(t, s) = Σ c[4q + p] t^p s^q, t and s in [0, 1].
+  using CellCoefficients = std::array<double, 16>;
+
   LocalFrame frame_;
   ElevationGrid grid_;
+  std::vector<CellCoefficients> cells_;  // (nx − 1) × (ny − 1), row-major from the south
+  double inv_dx_ = 1.0, inv_dy_ = 1.0;
+  double u_max_ = 1.0, v_max_ = 1.0;     // nx − 1 and ny − 1, the clamp limits in node units
   double min_z_ = 0.0, max_z_ = 0.0;
 };
+
+/// The surface sampled by elevation() on an nx × ny regular grid spanning `rect` (corner nodes on
+/// its corners), so a renderer draws exactly the seabed the planner sees, only finer (e.g. 512²).
+/// Throws std::invalid_argument if nx or ny < 2 or the rectangle is empty or not finite.
+ElevationGrid resample(const Terrain& terrain, const Rect& rect, int nx, int ny);
 
 }  // namespace auvplan::terrain

@@ -1,0 +1,433 @@
+// SPDX-License-Identifier: MIT
+// Region cuts of GDAL rasters. Everything GDAL touches stays in this file.
+#include <cpl_conv.h>
+#include <cpl_error.h>
+#include <cpl_string.h>
+#include <gdal_priv.h>
+#include <ogr_spatialref.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "terrain/geo_grid.h"
+
+#ifndef AUVPLAN_ETOPO5_FILE
+#error "AUVPLAN_ETOPO5_FILE must be defined by the build (CMake cache variable of the same name)"
+#endif
+
+namespace auvplan::terrain {
+namespace {
+
+struct DatasetCloser {
+  void operator()(GDALDataset* ds) const { GDALClose(GDALDataset::ToHandle(ds)); }
+};
+using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
+
+// Silences GDAL's stderr printing for the scope (per thread) so its message can be put into ours.
+class QuietGdalErrors {
+ public:
+  QuietGdalErrors() {
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    CPLErrorReset();
+  }
+  ~QuietGdalErrors() { CPLPopErrorHandler(); }
+  QuietGdalErrors(const QuietGdalErrors&) = delete;
+  QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
+
+  static std::string last_message() {
+    const char* msg = CPLGetLastErrorMsg();
+    return (msg != nullptr && *msg != '\0') ? std::string(msg) : std::string("GDAL gave no reason");
+  }
+};
+
+void register_gdal_once() {
+  static std::once_flag once;
+  std::call_once(once, [] { GDALAllRegister(); });
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw InputError(where + ": error: " + what);
+}
+
+DatasetPtr open_raster(const std::string& name) {
+  QuietGdalErrors quiet;
+  return DatasetPtr(GDALDataset::FromHandle(
+      GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
+}
+
+// Names after the last ':' of the subdatasets' GDAL names: NETCDF:"f.nc":elevation -> elevation.
+std::vector<std::pair<std::string, std::string>> subdatasets(GDALDataset& ds) {
+  std::vector<std::pair<std::string, std::string>> out;  // (variable, GDAL name)
+  char** md = ds.GetMetadata("SUBDATASETS");
+  for (int k = 0; md != nullptr && md[k] != nullptr; ++k) {
+    const std::string entry = md[k];
+    const auto eq = entry.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = entry.substr(0, eq);
+    if (key.size() < 5 || key.compare(key.size() - 5, 5, "_NAME") != 0) continue;
+    const std::string name = entry.substr(eq + 1);
+    const auto colon = name.rfind(':');
+    std::string var = colon == std::string::npos ? name : name.substr(colon + 1);
+    if (!var.empty() && var.front() == '"' && var.back() == '"' && var.size() >= 2) {
+      var = var.substr(1, var.size() - 2);
+    }
+    out.emplace_back(var, name);
+  }
+  return out;
+}
+
+std::string band_variable(GDALDataset& ds) {
+  if (ds.GetRasterCount() < 1) return {};
+  const char* v = ds.GetRasterBand(1)->GetMetadataItem("NETCDF_VARNAME");
+  return v != nullptr ? std::string(v) : std::string();
+}
+
+bool looks_like_gdal_name(const std::string& s) {
+  // /vsizip/…, NETCDF:"…":VAR, HDF5:…: names GDAL understands that are not plain files.
+  if (s.rfind("/vsi", 0) == 0) return true;
+  const auto colon = s.find(':');
+  if (colon == std::string::npos || colon < 2) return false;
+  return std::all_of(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(colon),
+                     [](char c) { return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'); });
+}
+
+struct Opened {
+  DatasetPtr ds;
+  std::string gdal_name;
+};
+
+Opened open_source(const GridFileSource& source, const std::string& where) {
+  register_gdal_once();
+  const std::string path = source.path.string();
+  if (path.empty()) fail("<bathymetry>", "no bathymetry file given");
+  if (!looks_like_gdal_name(path)) {
+    std::error_code ec;
+    if (!std::filesystem::exists(source.path, ec)) fail(where, "bathymetry file not found");
+    if (std::filesystem::is_directory(source.path, ec)) {
+      fail(where, "expected a bathymetry file, got a directory");
+    }
+  }
+  Opened o{open_raster(path), path};
+  if (!o.ds) fail(where, "cannot read as a raster: " + QuietGdalErrors::last_message());
+
+  const auto subs = subdatasets(*o.ds);
+  if (source.variable.empty()) {
+    if (o.ds->GetRasterCount() >= 1) return o;
+    std::string list;
+    for (const auto& [var, name] : subs) list += (list.empty() ? "" : ", ") + var;
+    fail(where, subs.empty() ? "the file holds no raster"
+                             : "the file holds several variables; name one (variables: " + list +
+                                   ")");
+  }
+  for (const auto& [var, name] : subs) {
+    if (var == source.variable) {
+      Opened sub{open_raster(name), name};
+      if (!sub.ds || sub.ds->GetRasterCount() < 1) {
+        fail(where, "cannot read variable '" + var + "': " + QuietGdalErrors::last_message());
+      }
+      return sub;
+    }
+  }
+  // A file with a single 2-D variable has no subdatasets: GDAL opens that variable directly.
+  const std::string direct = band_variable(*o.ds);
+  if (subs.empty() && direct == source.variable) {
+    o.gdal_name = "NETCDF:\"" + path + "\":" + direct;
+    return o;
+  }
+  std::string list;
+  for (const auto& [var, name] : subs) list += (list.empty() ? "" : ", ") + var;
+  if (list.empty()) list = direct;
+  fail(where, "no variable '" + source.variable + "' in the file (variables: " +
+                  (list.empty() ? std::string("none; leave the variable empty") : list) + ")");
+}
+
+// One axis of the raster in geographic order (east or north): value position of geographic index
+// e is first + e·step, step > 0; raster index = reversed ? n − 1 − e : e.
+struct Axis {
+  int n = 0;
+  double first = 0.0;
+  double step = 0.0;
+  bool reversed = false;
+  double lo() const { return first - 0.5 * step; }               // pixel-corner coverage
+  double hi() const { return first + (n - 0.5) * step; }
+  int raster_index(int e) const { return reversed ? n - 1 - e : e; }
+};
+
+Axis make_axis(int n, double origin, double pixel) {
+  // GDAL's geotransform gives pixel corners for every format: it has already moved netCDF's node
+  // coordinates, an ASCII grid's xllcenter and a GeoTIFF's PixelIsPoint half a pixel outward.
+  if (pixel > 0.0) return {n, origin + 0.5 * pixel, pixel, false};
+  return {n, origin + (n - 0.5) * pixel, -pixel, true};
+}
+
+std::string fmt_deg(double v) { return fmt::format("{:.6g}", v); }
+
+bool is_nodata(double v, bool has_nodata, double nodata) {
+  if (!std::isfinite(v)) return true;
+  if (!has_nodata) return false;
+  if (v == nodata) return true;
+  // A float32 raster's nodata is often given as a double (−1e34 against a stored −9.9999998e33).
+  return std::fabs(nodata) <= FLT_MAX && static_cast<float>(v) == static_cast<float>(nodata);
+}
+
+int fill_holes(GeoGrid& g, std::vector<char>& hole) {
+  int filled = 0;
+  std::vector<double> next = g.z;
+  std::vector<char> next_hole = hole;
+  while (true) {
+    bool any_hole = false, progress = false;
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t k = static_cast<std::size_t>(j) * g.nx + i;
+        if (!hole[k]) continue;
+        any_hole = true;
+        double sum = 0.0;
+        int count = 0;
+        const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
+        for (int d = 0; d < 4; ++d) {
+          const int a = i + di[d], b = j + dj[d];
+          if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
+          const std::size_t kn = static_cast<std::size_t>(b) * g.nx + a;
+          if (hole[kn]) continue;
+          sum += g.z[kn];
+          ++count;
+        }
+        if (count > 0) {
+          next[k] = sum / count;
+          next_hole[k] = 0;
+          ++filled;
+          progress = true;
+        }
+      }
+    }
+    if (!any_hole || !progress) break;
+    g.z = next;
+    hole = next_hole;
+  }
+  return filled;
+}
+
+}  // namespace
+
+std::filesystem::path etopo5_path() { return AUVPLAN_ETOPO5_FILE; }
+
+GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* info) {
+  const GeoBox& r = region;
+  if (!std::isfinite(r.lon_min_deg) || !std::isfinite(r.lon_max_deg) ||
+      !std::isfinite(r.lat_min_deg) || !std::isfinite(r.lat_max_deg) ||
+      !(r.lon_min_deg < r.lon_max_deg) || !(r.lat_min_deg < r.lat_max_deg) ||
+      r.lon_max_deg - r.lon_min_deg > 360.0 || r.lat_min_deg < -90.0 || r.lat_max_deg > 90.0) {
+    throw std::invalid_argument(fmt::format(
+        "region must have lon_min < lon_max (at most 360° apart) and -90 <= lat_min < lat_max <= "
+        "90, got lon {} to {}, lat {} to {}",
+        r.lon_min_deg, r.lon_max_deg, r.lat_min_deg, r.lat_max_deg));
+  }
+  const std::string where = source.path.string();
+  Opened o = open_source(source, where);
+  GDALDataset& ds = *o.ds;
+
+  double gt[6];
+  if (ds.GetGeoTransform(gt) != CE_None) fail(where, "the raster has no georeferencing");
+  if (gt[2] != 0.0 || gt[4] != 0.0) fail(where, "rotated rasters are not supported");
+  if (const OGRSpatialReference* srs = ds.GetSpatialRef(); srs != nullptr && !srs->IsEmpty() &&
+                                                           !srs->IsGeographic()) {
+    const char* name = srs->GetName();
+    fail(where, std::string("expected geographic longitude/latitude coordinates, got '") +
+                    (name != nullptr ? name : "a projected CRS") +
+                    "' (reproject it, e.g. gdalwarp -t_srs EPSG:4326)");
+  }
+  const int width = ds.GetRasterXSize(), height = ds.GetRasterYSize();
+  const Axis lon = make_axis(width, gt[0], gt[1]);
+  const Axis lat = make_axis(height, gt[3], gt[5]);
+  if (width < 2 || height < 2) {
+    fail(where, fmt::format("the raster has {} x {} pixels, needs at least 2 x 2", width, height));
+  }
+  if (lat.lo() < -90.0 - lat.step || lat.hi() > 90.0 + lat.step || lon.lo() < -360.0 - lon.step ||
+      lon.hi() > 720.0 + lon.step) {
+    fail(where, "coordinates are not longitude/latitude degrees (extent lon " + fmt_deg(lon.lo()) +
+                    " to " + fmt_deg(lon.hi()) + ", lat " + fmt_deg(lat.lo()) + " to " +
+                    fmt_deg(lat.hi()) + ")");
+  }
+
+  // A raster is global in longitude when its columns span 360° (period n), or 360° plus one
+  // duplicated seam column (node-registered −180…180 inclusive: period n − 1).
+  int period = 0;
+  if (std::fabs(width * lon.step - 360.0) < 0.5 * lon.step) {
+    period = width;
+  } else if (std::fabs((width - 1) * lon.step - 360.0) < 0.5 * lon.step) {
+    period = width - 1;
+  }
+  constexpr double kTol = 1e-9;  // degrees; a region may touch the coverage's edge
+  const std::string coverage = "lon " + fmt_deg(lon.lo()) + " to " + fmt_deg(lon.hi()) + ", lat " +
+                               fmt_deg(lat.lo()) + " to " + fmt_deg(lat.hi());
+  const std::string asked = "region lon " + fmt_deg(r.lon_min_deg) + " to " +
+                            fmt_deg(r.lon_max_deg) + ", lat " + fmt_deg(r.lat_min_deg) + " to " +
+                            fmt_deg(r.lat_max_deg);
+  double shift = 0.0;  // added to the request's longitudes to reach the raster's convention
+  if (period > 0) {
+    shift = 360.0 * std::ceil((lon.lo() - r.lon_min_deg - kTol) / 360.0);
+  } else {
+    bool found = false;
+    for (double s : {0.0, -360.0, 360.0, -720.0, 720.0}) {
+      if (r.lon_min_deg + s >= lon.lo() - kTol && r.lon_max_deg + s <= lon.hi() + kTol) {
+        shift = s;
+        found = true;
+        break;
+      }
+    }
+    if (!found) fail(where, asked + " is outside the raster's coverage (" + coverage + ")");
+  }
+  if (r.lat_min_deg < lat.lo() - kTol || r.lat_max_deg > lat.hi() + kTol) {
+    fail(where, asked + " is outside the raster's coverage (" + coverage + ")");
+  }
+
+  // Geographic index ranges with one node of margin beyond the region (clamped where the raster
+  // ends; a global raster wraps instead).
+  const double fa = (r.lon_min_deg + shift - lon.first) / lon.step;
+  const double fb = (r.lon_max_deg + shift - lon.first) / lon.step;
+  int e_lo = static_cast<int>(std::floor(fa + kTol)) - 1;
+  int e_hi = static_cast<int>(std::ceil(fb - kTol)) + 1;
+  if (period == 0) {
+    e_lo = std::max(e_lo, 0);
+    e_hi = std::min(e_hi, width - 1);
+  }
+  const double ga = (r.lat_min_deg - lat.first) / lat.step;
+  const double gb = (r.lat_max_deg - lat.first) / lat.step;
+  const int q_lo = std::max(static_cast<int>(std::floor(ga + kTol)) - 1, 0);
+  const int q_hi = std::min(static_cast<int>(std::ceil(gb - kTol)) + 1, height - 1);
+
+  GeoGrid g;
+  g.nx = e_hi - e_lo + 1;
+  g.ny = q_hi - q_lo + 1;
+  g.lon0_deg = lon.first + e_lo * lon.step - shift;
+  g.lat0_deg = lat.first + q_lo * lat.step;
+  g.dlon_deg = lon.step;
+  g.dlat_deg = lat.step;
+  g.z.assign(static_cast<std::size_t>(g.nx) * g.ny, 0.0);
+
+  // Raster columns of the cut, in geographic order, read as runs of adjacent columns.
+  std::vector<int> cols(static_cast<std::size_t>(g.nx));
+  for (int i = 0; i < g.nx; ++i) {
+    int e = e_lo + i;
+    if (period > 0) e = ((e % period) + period) % period;
+    cols[static_cast<std::size_t>(i)] = lon.raster_index(e);
+  }
+  const int row_a = std::min(lat.raster_index(q_lo), lat.raster_index(q_hi));
+  const int rows = g.ny;
+  GDALRasterBand* band = ds.GetRasterBand(1);
+  int has_nodata = 0;
+  const double nodata = band->GetNoDataValue(&has_nodata);
+  std::vector<double> buf;
+  bool wrapped = false;
+  for (int start = 0; start < g.nx;) {
+    int end = start + 1;
+    const int dir = lon.reversed ? -1 : 1;
+    while (end < g.nx && cols[end] == cols[end - 1] + dir) ++end;
+    if (start > 0) wrapped = true;
+    const int col_a = std::min(cols[start], cols[end - 1]);
+    const int ncols = end - start;
+    buf.assign(static_cast<std::size_t>(ncols) * rows, 0.0);
+    QuietGdalErrors quiet;
+    if (band->RasterIO(GF_Read, col_a, row_a, ncols, rows, buf.data(), ncols, rows, GDT_Float64, 0,
+                       0, nullptr) != CE_None) {
+      fail(where, "cannot read the raster: " + QuietGdalErrors::last_message());
+    }
+    for (int i = start; i < end; ++i) {
+      const int bc = cols[i] - col_a;
+      for (int j = 0; j < g.ny; ++j) {
+        const int br = lat.raster_index(q_lo + j) - row_a;
+        g.z[static_cast<std::size_t>(j) * g.nx + i] =
+            buf[static_cast<std::size_t>(br) * ncols + bc];
+      }
+    }
+    start = end;
+  }
+
+  std::vector<char> hole(g.z.size(), 0);
+  int holes = 0;
+  std::size_t first_hole = 0;
+  for (std::size_t k = 0; k < g.z.size(); ++k) {
+    if (is_nodata(g.z[k], has_nodata != 0, nodata)) {
+      if (holes == 0) first_hole = k;
+      hole[k] = 1;
+      ++holes;
+    } else if (source.sign == ValueSign::kDepth) {
+      g.z[k] = -g.z[k];
+    }
+  }
+  int filled = 0;
+  if (holes > 0) {
+    const int hi = static_cast<int>(first_hole % static_cast<std::size_t>(g.nx));
+    const int hj = static_cast<int>(first_hole / static_cast<std::size_t>(g.nx));
+    const std::string what = fmt::format(
+        "no data at {} of {} nodes of the region cut ({} x {} nodes around the region{}), first at "
+        "lon {}, lat {}",
+        holes, g.z.size(), g.nx, g.ny,
+        has_nodata != 0 ? fmt::format(", nodata value {:g}", nodata) : std::string(),
+        fmt_deg(g.lon_deg(hi)), fmt_deg(g.lat_deg(hj)));
+    if (source.nodata == NodataPolicy::kReject) {
+      fail(where, what + "; choose another region, or set the nodata policy to fill");
+    }
+    if (holes == static_cast<int>(g.z.size())) fail(where, what + ": nothing to fill from");
+    filled = fill_holes(g, hole);
+  }
+
+  if (info != nullptr) {
+    info->gdal_name = o.gdal_name;
+    info->description = where + (source.variable.empty() ? "" : ", variable " + source.variable);
+    info->raster_nx = width;
+    info->raster_ny = height;
+    info->first_column = cols.front();
+    info->first_row = lat.raster_index(q_hi);
+    info->south_up = !lat.reversed;
+    info->wrapped = wrapped;
+    info->filled_nodes = filled;
+  }
+  return g;
+}
+
+GeoGrid read_etopo5(const GeoBox& region, GridInfo* info, const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    fail(path.string(),
+         "ETOPO5 not found: install Debian's ferret-datasets package (sudo apt-get install "
+         "ferret-datasets; scripts/setup.sh installs it)");
+  }
+  GeoGrid g = read_grid({.path = path, .variable = "ROSE", .sign = ValueSign::kElevation}, region,
+                        info);
+  if (info != nullptr) info->description = "ETOPO5 (NOAA NGDC 1988), " + info->description;
+  return g;
+}
+
+std::string format_esri_ascii(const GeoGrid& g) {
+  std::string out;
+  out += fmt::format("ncols        {}\nnrows        {}\n", g.nx, g.ny);
+  out += fmt::format("xllcorner    {:.17g}\nyllcorner    {:.17g}\n", g.lon0_deg - 0.5 * g.dlon_deg,
+                     g.lat0_deg - 0.5 * g.dlat_deg);
+  if (g.dlon_deg == g.dlat_deg) {
+    out += fmt::format("cellsize     {:.17g}\n", g.dlon_deg);
+  } else {
+    out += fmt::format("dx           {:.17g}\ndy           {:.17g}\n", g.dlon_deg, g.dlat_deg);
+  }
+  out += "NODATA_value -99999\n";
+  for (int j = g.ny - 1; j >= 0; --j) {
+    for (int i = 0; i < g.nx; ++i) out += fmt::format("{}{:.9g}", i == 0 ? "" : " ", g.at(i, j));
+    out += '\n';
+  }
+  return out;
+}
+
+std::string geographic_prj() {
+  return "GEOGCS[\"GCS_WGS_1984\",DATUM[\"D_WGS_1984\",SPHEROID[\"WGS_1984\",6378137.0,"
+         "298.257223563]],PRIMEM[\"Greenwich\",0.0],UNIT[\"Degree\",0.0174532925199433]]\n";
+}
+
+}  // namespace auvplan::terrain

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// The reader on the real ETOPO5 file from Debian's ferret-datasets (installed by scripts/setup.sh;
+// these tests do not skip when it is missing: they fail with the install hint).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "core/error.h"
+#include "terrain/geo_grid.h"
+#include "terrain/load_terrain.h"
+#include "terrain_fixture.h"
+
+namespace auvplan::terrain {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string input_error(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
+TEST(Etopo5, ShippedFixtureIsWhatTheReaderCutsFromTheDebianFileNow) {
+  GridInfo info;
+  const GeoGrid now = read_etopo5(testing::kFixtureRegion, &info);
+  const GeoGrid fixture = read_grid({.path = testing::data_dir() / "paracel_etopo5_cut.asc"},
+                                    testing::kFixtureRegion);
+  ASSERT_EQ(now.nx, fixture.nx);
+  ASSERT_EQ(now.ny, fixture.ny);
+  EXPECT_EQ(now.nx, 40);  // 37 × 25 nodes of the region, a node of margin, the 0.0833341° drift
+  EXPECT_EQ(now.ny, 27);
+  EXPECT_NEAR(now.lon0_deg, fixture.lon0_deg, 1e-9);
+  EXPECT_NEAR(now.lat0_deg, fixture.lat0_deg, 1e-9);
+  EXPECT_NEAR(now.dlon_deg, fixture.dlon_deg, 1e-12);
+  EXPECT_NEAR(now.dlat_deg, fixture.dlat_deg, 1e-12);
+  EXPECT_EQ(now.z, fixture.z);
+  EXPECT_EQ(info.raster_nx, 4320);
+  EXPECT_EQ(info.raster_ny, 2161);
+  EXPECT_EQ(info.first_column, 1324);
+  EXPECT_FALSE(info.south_up);  // GDAL presents the bottom-up netCDF north-up
+  EXPECT_THAT(info.description, HasSubstr("ETOPO5 (NOAA NGDC 1988), "));
+  EXPECT_THAT(info.gdal_name, HasSubstr(":ROSE"));
+}
+
+TEST(Etopo5, UsesTheFilesOwnLongitudesNotANominalTwelfth) {
+  const GeoGrid g = read_etopo5(testing::kFixtureRegion);
+  EXPECT_NEAR(g.dlon_deg, 359.92 / 4319.0, 1e-12);  // ETOPO05_X runs 0 … 359.92 in 4320 steps
+  EXPECT_NEAR(g.lon0_deg, 1324 * 359.92 / 4319.0, 1e-9);
+  EXPECT_NEAR(g.dlat_deg, 1.0 / 12.0, 1e-12);
+  EXPECT_NEAR(g.lat0_deg, 15.5 - 1.0 / 12.0, 1e-9);
+}
+
+TEST(Etopo5, ParacelSeabedAsThePaperDescribesIt) {
+  const Terrain t = load_terrain(Etopo5Source{}, GeoBox{111.0, 113.0, 15.5, 17.5}, 111.12);
+  // The Paracel reef platforms rise above 300 m (the paper's obstacles); the basin is ~3 km deep.
+  EXPECT_GT(t.max_elevation(), -300.0);
+  EXPECT_LT(t.min_elevation(), -2500.0);
+  // The grid's nodes are the file's: the surface passes through them in the planning frame.
+  const GeoGrid g = read_etopo5(GeoBox{111.0, 113.0, 15.5, 17.5});
+  const LocalFrame& frame = t.frame();
+  for (int j = 0; j < g.ny; j += 5) {
+    for (int i = 0; i < g.nx; i += 5) {
+      const LocalPoint p = frame.local_from_geo({g.lon_deg(i), g.lat_deg(j), 0.0});
+      ASSERT_NEAR(t.elevation(p.x, p.y), g.at(i, j), 1e-6) << g.lon_deg(i) << ", " << g.lat_deg(j);
+    }
+  }
+}
+
+TEST(Etopo5, WesternHemisphereBoxEqualsTheSameBoxIn0To360) {
+  const GeoGrid west = read_etopo5(GeoBox{-70.0, -60.0, 30.0, 40.0});
+  const GeoGrid east = read_etopo5(GeoBox{290.0, 300.0, 30.0, 40.0});
+  EXPECT_EQ(west.nx, east.nx);
+  EXPECT_EQ(west.z, east.z);
+  EXPECT_NEAR(west.lon0_deg + 360.0, east.lon0_deg, 1e-9);
+  const Terrain tw = load_terrain(Etopo5Source{}, GeoBox{-70.0, -60.0, 30.0, 40.0}, 1.0);
+  const Terrain te = load_terrain(Etopo5Source{}, GeoBox{290.0, 300.0, 30.0, 40.0}, 1.0);
+  EXPECT_NEAR(tw.elevation(12345.0, -6789.0), te.elevation(12345.0, -6789.0), 1e-6);
+}
+
+TEST(Etopo5, BoxAcrossTheGreenwichSeamJoinsBothEnds) {
+  GridInfo info;
+  const GeoGrid seam = read_etopo5(GeoBox{-1.0, 1.0, 5.0, 6.0}, &info);  // Gulf of Guinea
+  EXPECT_TRUE(info.wrapped);
+  const GeoGrid west = read_etopo5(GeoBox{359.0, 359.9, 5.0, 6.0});
+  const GeoGrid east = read_etopo5(GeoBox{0.0, 1.0, 5.0, 6.0});
+  ASSERT_EQ(seam.ny, west.ny);
+  // The western nodes are the raster's last columns, the eastern ones its first.
+  const int w = static_cast<int>(std::lround((seam.lon0_deg + 360.0 - west.lon0_deg) / west.dlon_deg));
+  ASSERT_GE(w, 0);
+  EXPECT_NEAR(seam.lon0_deg + 360.0, west.lon_deg(w), 1e-9);
+  for (int j = 0; j < seam.ny; ++j) EXPECT_EQ(seam.at(0, j), west.at(w, j));
+  const int e0 = static_cast<int>(std::lround(-seam.lon0_deg / seam.dlon_deg)) + 1;  // first ≥ 0
+  for (int j = 0; j < seam.ny; ++j) {
+    EXPECT_EQ(seam.at(e0, j), east.at(static_cast<int>(std::lround(
+                                          (seam.lon_deg(e0) - east.lon0_deg) / east.dlon_deg)),
+                                      j));
+  }
+}
+
+TEST(Etopo5, VariableByNameOrImplicit) {
+  const GeoBox box{111.0, 113.0, 15.5, 17.5};
+  const GeoGrid named = read_grid({.path = etopo5_path(), .variable = "ROSE"}, box);
+  const GeoGrid implicit = read_grid({.path = etopo5_path()}, box);
+  EXPECT_EQ(named.z, implicit.z);
+  const GeoGrid depth =
+      read_grid({.path = etopo5_path(), .variable = "ROSE", .sign = ValueSign::kDepth}, box);
+  ASSERT_EQ(depth.z.size(), named.z.size());
+  for (std::size_t k = 0; k < depth.z.size(); ++k) EXPECT_EQ(depth.z[k], -named.z[k]);
+}
+
+TEST(Etopo5, ErrorsVerbatim) {
+  const std::string path = etopo5_path().string();
+  EXPECT_EQ(input_error([] {
+              read_grid({.path = etopo5_path(), .variable = "DEPTH"}, GeoBox{111, 113, 15.5, 17.5});
+            }),
+            path + ": error: no variable 'DEPTH' in the file (variables: ROSE)");
+  EXPECT_EQ(input_error([] {
+              read_etopo5(GeoBox{111, 113, 15.5, 17.5}, nullptr, "/nonexistent/etopo5.cdf");
+            }),
+            "/nonexistent/etopo5.cdf: error: ETOPO5 not found: install Debian's ferret-datasets "
+            "package (sudo apt-get install ferret-datasets; scripts/setup.sh installs it)");
+  EXPECT_THROW(read_etopo5(GeoBox{111, 113, 15.5, 95.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace auvplan::terrain
