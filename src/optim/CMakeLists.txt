@@ -1,2 +1,4 @@
-# Placeholder until the module lands.
-add_library(auvplan_optim INTERFACE)
+auvplan_module(optim
+  SOURCES algorithm_options.cpp benchmark_functions.cpp evaluator.cpp experiment.cpp firefly.cpp ga.cpp
+          optimizer.cpp pso.cpp
+  DEPS auvplan_core)

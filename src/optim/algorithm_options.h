@@ -34,11 +34,25 @@ enum class BrightestMove {
   kStay,        // does not move
 };
 
+/// When a firefly's new position is evaluated (the paper does not say; see docs/algorithms.md).
+enum class FireflyEvaluation {
+  kEachMove,   // every move towards one brighter firefly is a candidate, evaluated on its own
+  kEachSweep,  // the moves towards all brighter fireflies are chained, then evaluated once
+               // (Yang's reference code; m evaluations per generation)
+};
+
+/// Fitness transform that turns costs into roulette-wheel weights (roulette needs "bigger is better").
+enum class GaFitness {
+  kWindowing,  // w_i = f_worst - f_i over the current population (scale-free; worst gets 0)
+  kInverse,    // w_i = 1 / (1 + f_i - f_best)
+};
+
 struct FaOptions {
   double beta0 = 1.0;  // maximum attraction β0, > 0
   double gamma = 1.0;  // absorption coefficient γ, >= 0
   double alpha = 1.0;  // random step α, >= 0; the step is α·(rand − 0.5) per dimension (eq. 1)
   DistanceMetric distance = DistanceMetric::kRaw;
+  FireflyEvaluation evaluation = FireflyEvaluation::kEachMove;  // when a move is evaluated
   void validate() const;
 };
 
@@ -53,6 +67,7 @@ struct AmfaOptions {
   DistanceMetric distance = DistanceMetric::kRaw;
   bool autonomous_flight = true;  // AFS: keep a move only if it improves the firefly's cost
   BrightestMove brightest = BrightestMove::kRandomWalk;
+  FireflyEvaluation evaluation = FireflyEvaluation::kEachMove;  // when a move is evaluated
   void validate() const;
 };
 
@@ -60,7 +75,9 @@ struct PsoOptions {
   double inertia = 0.729;            // ω, in [0, 1]
   double cognitive = 1.494;          // c1, >= 0
   double social = 1.494;             // c2, >= 0
-  double max_velocity_fraction = 1.0;  // Vmax as a fraction of the upper bound's magnitude, > 0
+  // Vmax per dimension as a fraction of max(|lower|, |upper|) (= the paper's Vmax = Xmax on its
+  // symmetric ranges; the max keeps Vmax > 0 for a range like depth [-3000, 0]), > 0
+  double max_velocity_fraction = 1.0;
   void validate() const;
 };
 
@@ -69,6 +86,7 @@ struct GaOptions {
   double crossover_rate = 0.6;    // pc, single-point crossover, in [0, 1]
   double mutation_rate = 0.0;     // pm per bit; 0 means 1/n with n the problem dimension
   bool elitism = true;            // keep the best individual (the paper does not say; see docs)
+  GaFitness fitness = GaFitness::kWindowing;  // cost → roulette weight (see docs/algorithms.md)
   void validate() const;
 };
 

@@ -34,6 +34,9 @@ class Evaluator {
   std::uint64_t budget() const { return budget_; }
   std::uint64_t remaining() const { return budget_ - used_; }
   const Problem& problem() const { return problem_; }
+  /// Whether evaluate() applies the problem's improve() hook (enabled and the problem has one), i.e.
+  /// whether it may change the point it is given. GA uses it to know when to re-encode.
+  bool improves() const { return use_improve_; }
   std::size_t dimension() const { return problem_.bounds().dimension(); }
 
   double best_value() const { return best_value_; }

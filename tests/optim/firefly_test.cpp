@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+// AMFA-specific behaviour: the brightest firefly's move, AFS, and the step variants.
+#include "optim/firefly.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/rng.h"
+#include "optim/benchmark_functions.h"
+
+namespace auvplan::optim {
+namespace {
+
+// Every point costs the same: with AFS no move is ever accepted, nobody is brighter than anybody,
+// and every firefly does the "nobody to follow" move from its initial position, generation after
+// generation, in index order.
+class Flat : public Problem {
+ public:
+  explicit Flat(std::size_t dim) : bounds_(Bounds::uniform(dim, 0.0, 100.0)) {}
+  std::string name() const override { return "flat"; }
+  const Bounds& bounds() const override { return bounds_; }
+  double evaluate(std::span<const double> x) const override {
+    points_.emplace_back(x.begin(), x.end());
+    return 1.0;
+  }
+  mutable std::vector<std::vector<double>> points_;
+
+ private:
+  Bounds bounds_;
+};
+
+// Checks that candidate c is a random walk from x[i] with per-coordinate half-width
+// alpha/2 · mean_{k≠i} |x_i,d − x_k,d| (the default per-coordinate step).
+bool is_walk_of(const std::vector<double>& c, const std::vector<std::vector<double>>& x, std::size_t i,
+                double alpha) {
+  bool moved = false;
+  for (std::size_t d = 0; d < c.size(); ++d) {
+    double scale = 0.0;
+    for (std::size_t k = 0; k < x.size(); ++k) scale += k == i ? 0.0 : std::fabs(x[i][d] - x[k][d]);
+    scale /= static_cast<double>(x.size() - 1);
+    if (std::fabs(c[d] - x[i][d]) > 0.5 * alpha * scale + 1e-12) return false;
+    moved = moved || c[d] != x[i][d];
+  }
+  return moved;
+}
+
+AmfaOptions small_alpha() {
+  AmfaOptions o;
+  o.alpha_begin = 0.1;
+  o.alpha_end = 0.1;
+  return o;
+}
+
+TEST(Amfa, BrightestRandomWalkIsScaledByTheMeanDistanceToTheSwarm) {
+  constexpr std::size_t m = 4, dim = 3;
+  Flat p(dim);
+  Rng rng(3);
+  AmfaOptimizer(small_alpha(), m).minimize(p, RunSettings{.max_evaluations = m + 5 * m}, rng);
+  const std::vector<std::vector<double>> init(p.points_.begin(), p.points_.begin() + m);
+  for (std::size_t k = m; k < p.points_.size(); ++k) {
+    EXPECT_TRUE(is_walk_of(p.points_[k], init, (k - m) % m, 0.1)) << "evaluation " << k;
+  }
+}
+
+TEST(Amfa, BrightestStaysWhenAskedAndOthersStillMove) {
+  constexpr std::size_t m = 4, dim = 3;
+  Flat p(dim);
+  Rng rng(3);
+  AmfaOptions o = small_alpha();
+  o.brightest = BrightestMove::kStay;
+  AmfaOptimizer(o, m).minimize(p, RunSettings{.max_evaluations = m + 5 * (m - 1)}, rng);
+  const std::vector<std::vector<double>> init(p.points_.begin(), p.points_.begin() + m);
+  for (std::size_t k = m; k < p.points_.size(); ++k) {
+    const std::size_t i = 1 + (k - m) % (m - 1);  // firefly 0 (the brightest) never moves
+    EXPECT_TRUE(is_walk_of(p.points_[k], init, i, 0.1)) << "evaluation " << k;
+  }
+}
+
+TEST(Amfa, WithoutAfsRejectedMovesAreKept) {
+  // Same flat problem without AFS: every walk is kept, so fireflies drift away from their initial
+  // points and later candidates leave the one-step neighbourhood.
+  constexpr std::size_t m = 4, dim = 3;
+  Flat p(dim);
+  Rng rng(3);
+  AmfaOptions o = small_alpha();
+  o.autonomous_flight = false;
+  AmfaOptimizer(o, m).minimize(p, RunSettings{.max_evaluations = m + 200 * m}, rng);
+  const std::vector<std::vector<double>> init(p.points_.begin(), p.points_.begin() + m);
+  std::size_t outside = 0;
+  for (std::size_t k = m; k < p.points_.size(); ++k) {
+    outside += is_walk_of(p.points_[k], init, (k - m) % m, 0.1) ? 0 : 1;
+  }
+  EXPECT_GT(outside, 100u);
+}
+
+TEST(Amfa, EvaluationModesDiffer) {
+  // The two evaluation modes are different algorithms (budget and determinism of both are in the
+  // contract suite).
+  const auto f = BenchmarkFunction::paper(TestFunction::kSphere, RangeSet::kSmall, 5, false, 1);
+  AmfaOptions sweep;
+  sweep.evaluation = FireflyEvaluation::kEachSweep;
+  Rng a(1), b(1);
+  const auto ra = AmfaOptimizer(AmfaOptions{}, 10).minimize(f, RunSettings{.max_evaluations = 2000}, a);
+  const auto rb = AmfaOptimizer(sweep, 10).minimize(f, RunSettings{.max_evaluations = 2000}, b);
+  EXPECT_NE(ra.best_value, rb.best_value);
+}
+
+TEST(Amfa, DefaultReadingGoesFarBeyondTheLiteralOneIn30D) {
+  // DESIGN item 2, measured: eq. (3) read literally (step α·r_ij·ε) barely leaves the initial
+  // population in 30-D (best stays ~170); the per-coordinate reading gets to ~4e-2.
+  const auto f = BenchmarkFunction::paper(TestFunction::kSphere, RangeSet::kSmall, 30, false, 1);
+  AmfaOptions literal;
+  literal.step = AmfaStep::kLiteral;
+  Rng a(11), b(11);
+  const auto def = AmfaOptimizer(AmfaOptions{}, 40).minimize(f, RunSettings{.max_evaluations = 20000}, a);
+  const auto lit = AmfaOptimizer(literal, 40).minimize(f, RunSettings{.max_evaluations = 20000}, b);
+  EXPECT_LT(def.best_value, 1.0);
+  EXPECT_GT(lit.best_value, 50.0);
+}
+
+}  // namespace
+}  // namespace auvplan::optim
