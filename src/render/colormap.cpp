@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: MIT
+#include "render/colormap.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "render/resources.h"
+
+namespace auvplan::render {
+namespace {
+
+constexpr std::array<std::string_view, 10> kEmbedded = {
+    "deep", "topo", "viridis", "cividis", "batlow", "thermal", "haline", "ice", "okabe_ito", "tab10"};
+
+bool is_categorical(std::string_view id) { return id == "okabe_ito" || id == "tab10"; }
+
+// sRGB <-> CIELAB (D65), for building the diverging map.
+double srgb_to_linear(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+double linear_to_srgb(double c) {
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+constexpr double kWhiteX = 0.95047, kWhiteY = 1.0, kWhiteZ = 1.08883;
+double lab_f(double t) { return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0; }
+double lab_finv(double t) {
+  return t * t * t > 216.0 / 24389.0 ? t * t * t : (116.0 * t - 16.0) * 27.0 / 24389.0;
+}
+std::array<double, 3> to_lab(Color c) {
+  const double r = srgb_to_linear(c.r), g = srgb_to_linear(c.g), b = srgb_to_linear(c.b);
+  const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / kWhiteX;
+  const double y = (0.2126 * r + 0.7152 * g + 0.0722 * b) / kWhiteY;
+  const double z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / kWhiteZ;
+  return {116.0 * lab_f(y) - 16.0, 500.0 * (lab_f(x) - lab_f(y)), 200.0 * (lab_f(y) - lab_f(z))};
+}
+Color from_lab(const std::array<double, 3>& lab) {
+  const double fy = (lab[0] + 16.0) / 116.0;
+  const double x = kWhiteX * lab_finv(fy + lab[1] / 500.0);
+  const double y = kWhiteY * lab_finv(fy);
+  const double z = kWhiteZ * lab_finv(fy - lab[2] / 200.0);
+  const double r = 3.2406 * x - 1.5372 * y - 0.4986 * z;
+  const double g = -0.9689 * x + 1.8758 * y + 0.0415 * z;
+  const double b = 0.0557 * x - 0.2040 * y + 1.0570 * z;
+  auto enc = [](double v) { return static_cast<float>(std::clamp(linear_to_srgb(std::clamp(v, 0.0, 1.0)), 0.0, 1.0)); };
+  return {enc(r), enc(g), enc(b), 1.0f};
+}
+
+// Blue (59, 76, 192) – light grey (221, 221, 221) – red (180, 4, 38): the end and middle colours
+// of Moreland's "cool to warm" map, joined by straight lines in CIELAB (not his Msh path).
+std::vector<Color> build_diverging() {
+  const std::array<std::array<double, 3>, 3> anchors = {
+      to_lab(Color::rgb8(59, 76, 192)), to_lab(Color::rgb8(221, 221, 221)),
+      to_lab(Color::rgb8(180, 4, 38))};
+  std::vector<Color> out;
+  constexpr int kN = 256;
+  for (int i = 0; i < kN; ++i) {
+    const double t = static_cast<double>(i) / (kN - 1) * 2.0;
+    const int seg = t < 1.0 ? 0 : 1;
+    const double u = t - seg;
+    std::array<double, 3> lab{};
+    for (int k = 0; k < 3; ++k) lab[k] = anchors[seg][k] + u * (anchors[seg + 1][k] - anchors[seg][k]);
+    out.push_back(from_lab(lab));
+  }
+  return out;
+}
+
+Colormap load_base(std::string_view id) {
+  if (id == "diverging") return Colormap("diverging", build_diverging());
+  for (std::string_view known : kEmbedded) {
+    if (known == id) {
+      const std::string path = fmt::format("data/colormaps/{}.csv", id);
+      const std::string_view text = detail::embedded_resource(path);
+      if (text.empty()) throw std::logic_error("colormap " + path + " is not embedded");
+      return Colormap(std::string(id), parse_colormap_csv(text, path),
+                      is_categorical(id) ? Colormap::Kind::kCategorical
+                                         : Colormap::Kind::kContinuous);
+    }
+  }
+  std::string known_list;
+  for (const std::string& n : Colormap::names()) known_list += (known_list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument(
+      fmt::format("unknown colormap '{}' (expected one of: {}; '_r' reverses)", id, known_list));
+}
+
+}  // namespace
+
+Colormap::Colormap(std::string name, std::vector<Color> entries, Kind kind)
+    : name_(std::move(name)), entries_(std::move(entries)), kind_(kind) {
+  const std::size_t min_entries = kind == Kind::kContinuous ? 2 : 1;
+  if (entries_.size() < min_entries) {
+    throw std::invalid_argument(fmt::format("colormap '{}' needs at least {} entries, got {}",
+                                            name_, min_entries, entries_.size()));
+  }
+}
+
+const Colormap& Colormap::named(std::string_view id) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<Colormap>, std::less<>> cache;
+  std::lock_guard lock(mutex);
+  if (auto it = cache.find(id); it != cache.end()) return *it->second;
+  std::unique_ptr<Colormap> map;
+  if (id.size() > 2 && id.substr(id.size() - 2) == "_r") {
+    map = std::make_unique<Colormap>(load_base(id.substr(0, id.size() - 2)).reversed());
+  } else {
+    map = std::make_unique<Colormap>(load_base(id));
+  }
+  const Colormap& ref = *map;
+  cache.emplace(std::string(id), std::move(map));
+  return ref;
+}
+
+std::vector<std::string> Colormap::names() {
+  std::vector<std::string> out(kEmbedded.begin(), kEmbedded.end());
+  out.emplace_back("diverging");
+  return out;
+}
+
+Color Colormap::at(double t) const {
+  if (!(t > 0.0)) return entries_.front();  // also NaN
+  if (t >= 1.0) return entries_.back();
+  if (kind_ == Kind::kCategorical) {
+    return entries_[std::min(entries_.size() - 1,
+                             static_cast<std::size_t>(t * static_cast<double>(entries_.size())))];
+  }
+  const double pos = t * static_cast<double>(entries_.size() - 1);
+  const auto i = static_cast<std::size_t>(pos);
+  const float u = static_cast<float>(pos - static_cast<double>(i));
+  const Color& a = entries_[i];
+  const Color& b = entries_[std::min(i + 1, entries_.size() - 1)];
+  return {a.r + u * (b.r - a.r), a.g + u * (b.g - a.g), a.b + u * (b.b - a.b),
+          a.a + u * (b.a - a.a)};
+}
+
+Color Colormap::map(double value, double lo, double hi) const {
+  if (lo == hi) return at(0.5);
+  return at((value - lo) / (hi - lo));
+}
+
+Color Colormap::map_hinged(double value, double lo, double hinge, double hi) const {
+  // Row index N/2 − 1 is the top of the low side, N/2 the bottom of the high side.
+  const double half = 0.5 * static_cast<double>(entries_.size() - 1);
+  const double n1 = static_cast<double>(entries_.size() - 1);
+  const double low_top = (std::floor(half)) / n1;
+  const double high_bottom = (std::floor(half) + 1.0) / n1;
+  if (value < hinge) {
+    const double u = hinge > lo ? std::clamp((value - lo) / (hinge - lo), 0.0, 1.0) : 1.0;
+    return at(u * low_top);
+  }
+  const double u = hi > hinge ? std::clamp((value - hinge) / (hi - hinge), 0.0, 1.0) : 0.0;
+  return at(high_bottom + u * (1.0 - high_bottom));
+}
+
+Colormap Colormap::reversed() const {
+  return Colormap(name_ + "_r", std::vector<Color>(entries_.rbegin(), entries_.rend()), kind_);
+}
+
+std::vector<Color> parse_colormap_csv(std::string_view text, std::string_view label) {
+  std::vector<Color> out;
+  std::size_t line_no = 0;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty()) continue;
+    if (line_no == 1) {
+      if (line != "r,g,b") {
+        throw std::invalid_argument(fmt::format("{}:1: expected header 'r,g,b', got '{}'", label, line));
+      }
+      continue;
+    }
+    std::array<float, 3> v{};
+    std::string_view rest = line;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t comma = rest.find(',');
+      const std::string_view field = rest.substr(0, comma);
+      double d = 0;
+      const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), d);
+      if (ec != std::errc() || ptr != field.data() + field.size() || !(d >= 0.0 && d <= 1.0) ||
+          (k < 2) == (comma == std::string_view::npos)) {
+        throw std::invalid_argument(
+            fmt::format("{}:{}: expected three numbers in [0, 1], got '{}'", label, line_no, line));
+      }
+      v[k] = static_cast<float>(d);
+      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    }
+    out.push_back({v[0], v[1], v[2], 1.0f});
+  }
+  return out;
+}
+
+}  // namespace auvplan::render
