@@ -8,8 +8,9 @@ struct CostOptions {
   double length_weight = 0.5;   // ω1, in [0, 1]; ω1 + ω2 = 1
   double danger_weight = 0.5;   // ω2, in [0, 1]
   /// C of eq. (8), cost per route or evaluating point inside an obstacle, planning-frame metres.
-  /// 0 means "automatic": a few times the start-goal distance plus the box diagonal, so any single
-  /// collision costs more than any detour inside the region.
+  /// 0 means "automatic": C = 1.01·(ω1/ω2)·(n+1)·D with D the diagonal of the search box (PathProblem
+  /// docs), so ω2·C exceeds ω1 times the longest possible path and one collision always costs more than
+  /// any detour inside the region.
   double collision_cost = 0.0;
   int samples_per_segment = 10;  // m of eq. (8): evaluating points per path segment, >= 1
   void validate() const;

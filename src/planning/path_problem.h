@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+// The AUV path problem of Liu et al. 2015, section 4: encoding (eq. 5), cost (eqs. 6–8), and the
+// excluding (eq. 9) and contracting (eq. 10) operators, as an optim::Problem.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/geo.h"
+#include "optim/problem.h"
+#include "planning/path_options.h"
+#include "terrain/terrain.h"
+
+namespace auvplan::planning {
+
+/// The obstacle test of DESIGN item 11 in the planning frame (x east, y north, z up, metres; x and y
+/// divided by the horizontal compression). A point is inside an obstacle when it is above the sea
+/// surface (z > 0), deeper than the vehicle's max depth (when one is set), or closer to the seabed than
+/// the required clearance (z < seabed + clearance, which includes "below the seabed").
+/// Holds a reference to the terrain, which must outlive it. Immutable and thread-safe.
+class Obstacles {
+ public:
+  Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits);
+
+  /// Whether (x, y, z) is inside an obstacle. Inline because the cost calls it ~400 times per
+  /// evaluation; the seabed lookup is skipped when z is above the shoalest seabed plus clearance.
+  bool inside(double x, double y, double z) const {
+    if (z > 0.0 || z < z_floor_) return true;
+    if (z >= z_always_clear_) return false;
+    return z < terrain_->elevation(x, y) + clearance_;
+  }
+  bool inside(const LocalPoint& p) const { return inside(p.x, p.y, p.z); }
+
+  /// Lowest z any point may have: -max_depth, or -infinity without a depth limit.
+  double z_floor() const { return z_floor_; }
+  double clearance() const { return clearance_; }
+  const terrain::Terrain& terrain() const { return *terrain_; }
+
+ private:
+  const terrain::Terrain* terrain_;
+  double clearance_;
+  double z_floor_;
+  double z_always_clear_;  // above this z no seabed point can be within the clearance
+};
+
+/// E = ω1·E_L + ω2·E_D of one path and the counts behind E_D (eq. 8).
+struct CostTerms {
+  double total = 0.0;   // E, eq. (6)
+  double length = 0.0;  // E_L, eq. (7): start → P1 → … → Pn → goal, planning-frame metres
+  double danger = 0.0;  // E_D = C·(k1 + k2), eq. (8)
+  int route_points_inside = 0;       // k1: route points inside an obstacle
+  int evaluating_points_inside = 0;  // k2: evaluating points (m per segment) inside an obstacle
+};
+
+/// The path cost as an optim::Problem (Liu et al. 2015, section 4).
+///
+/// Encoding (eq. 5): x = (x1, y1, z1, …, xn, yn, zn), the n route points P1..Pn in the planning frame;
+/// the start S and goal G are fixed and not part of x, so the path is S, P1, …, Pn, G with n + 1
+/// segments. Bounds: x and y span the region's box (intersected with the terrain grid), z spans from
+/// the deepest seabed (or -max depth, whichever is shallower) to the surface z = 0.
+///
+/// Cost: E_L is the polyline length (eq. 7). E_D = C·(k1 + k2) (eq. 8), k1 counting route points P1..Pn
+/// inside an obstacle and k2 the m evaluating points at t = j/(m+1), j = 1..m, of every segment.
+/// The automatic C is 1.01·(ω1/ω2)·(n+1)·D with D the diagonal of the bounds box: no path of n + 1
+/// segments inside the box is longer than (n+1)·D, so ω2·C > ω1·E_L of any path, and any path with a
+/// collision costs more than every collision-free path.
+///
+/// improve() applies the excluding operator and then the contracting operator (each when enabled in
+/// the options); see exclude() and contract(). Immutable after construction and thread-safe; keeps a
+/// reference to the terrain, which must outlive the problem.
+class PathProblem final : public optim::Problem {
+ public:
+  /// `start` and `goal` in the planning frame. Throws std::invalid_argument for invalid options
+  /// (PathOptions::validate) or an empty bounds box. Does not check the endpoints (the planner does).
+  PathProblem(const terrain::Terrain& terrain, LocalPoint start, LocalPoint goal,
+              const PathOptions& options);
+
+  std::string name() const override { return "path"; }
+  const optim::Bounds& bounds() const override { return bounds_; }
+  /// E of eq. (6) at x (3n values).
+  double evaluate(std::span<const double> x) const override;
+  /// Excluding, then contracting (each if enabled); keeps x inside the bounds.
+  void improve(std::span<double> x) const override;
+  bool has_improve() const override {
+    return options_.operators.excluding || options_.operators.contracting;
+  }
+
+  /// E and its terms at x.
+  CostTerms cost_terms(std::span<const double> x) const;
+
+  /// Excluding operator (eq. 9, read as DESIGN item 12): every route point inside an obstacle moves
+  /// out along the seabed normal n by its distance to the clearance surface's tangent plane,
+  /// (seabed + clearance − z)·n_z; that is repeated up to 4 times where the seabed curves, and if the
+  /// point is still inside it moves vertically to seabed + clearance. A depth-limit violation moves
+  /// the point up to the limit. Points end inside the bounds; a point that cannot leave (no room
+  /// between the seabed plus clearance and the surface or depth limit) keeps its best attempt and
+  /// the cost counts it. Points outside obstacles are not touched.
+  void exclude(std::span<double> x) const;
+  /// Excluding operator on one point; returns whether the point ends outside every obstacle.
+  bool exclude_point(double& px, double& py, double& pz) const;
+
+  /// Contracting operator (eq. 10), a sequential sweep i = 1..n (DESIGN item 13):
+  /// P_i' = P_i + k·((P_{i-1} − P_i) + (P_{i+1} − P_i)) with the already-updated P_{i-1}, clamped to the
+  /// bounds. With k ∈ (0, 1), P_i' = M + (1 − 2k)(P_i − M) for M the neighbours' midpoint, and
+  /// |P−A| + |P−B| is convex and symmetric about M along that line, so no step lengthens the path.
+  /// A step that would end inside an obstacle is halved up to 3 times and otherwise not taken, so no
+  /// point moves into an obstacle. Repeats `operators.contracting_sweeps` times.
+  void contract(std::span<double> x) const;
+
+  /// The full path S, P1..Pn, G.
+  std::vector<LocalPoint> decode(std::span<const double> x) const;
+  /// The encoding of n route points evenly spaced on the straight segment S–G.
+  std::vector<double> straight_line() const;
+  /// E_L of x (eq. 7), planning-frame metres.
+  double length(std::span<const double> x) const;
+
+  /// C of eq. (8) in use (the automatic value when the options say 0).
+  double collision_cost() const { return collision_cost_; }
+  const Obstacles& obstacles() const { return obstacles_; }
+  const PathOptions& options() const { return options_; }
+  LocalPoint start() const { return start_; }
+  LocalPoint goal() const { return goal_; }
+  int route_points() const { return options_.route_points; }
+
+ private:
+  void clamp_point(double& px, double& py, double& pz) const;
+
+  const terrain::Terrain& terrain_;
+  LocalPoint start_, goal_;
+  PathOptions options_;
+  Obstacles obstacles_;
+  optim::Bounds bounds_;
+  double x_lo_, x_hi_, y_lo_, y_hi_, z_lo_, z_hi_;
+  double collision_cost_;
+  std::vector<double> sample_t_;  // t = j/(m+1), j = 1..m, computed once
+};
+
+/// The planning-frame search box of a region: x, y from the frame's box intersected with the grid,
+/// z from the deepest seabed (or −max depth) to 0. Throws std::invalid_argument if it is empty.
+struct SearchBox {
+  double x_lo, x_hi, y_lo, y_hi, z_lo, z_hi;
+};
+SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limits);
+
+/// Polyline length in the planning frame (metres, x and y compressed).
+double planning_length(std::span<const LocalPoint> path);
+/// Real length in kilometres: horizontal steps multiplied back by the frame's compression.
+double real_length_km(std::span<const LocalPoint> path, double horizontal_compression);
+
+}  // namespace auvplan::planning

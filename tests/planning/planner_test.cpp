@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: MIT
+#include "planning/planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "test_terrains.h"
+
+namespace auvplan::planning {
+namespace {
+
+using testing::flat_terrain;
+using testing::ridge_terrain;
+
+// Small and quick: 8 route points, 20 fireflies, 4,000 evaluations.
+PlanRequest small_request(const terrain::Terrain& terrain, LocalPoint start, LocalPoint goal) {
+  PlanRequest r;
+  r.start = terrain.frame().geo_from_local(start);
+  r.goal = terrain.frame().geo_from_local(goal);
+  r.path.route_points = 8;
+  r.path.cost.samples_per_segment = 8;
+  r.path.vehicle.min_clearance_m = 20.0;
+  r.algorithm_options.population = 20;
+  r.max_evaluations = 4000;
+  r.seed = 42;
+  return r;
+}
+
+double straight_distance(LocalPoint a, LocalPoint b) {
+  return std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
+}
+
+TEST(Planner, FlatSeabedGivesANearlyStraightPath) {
+  const auto terrain = flat_terrain(1000.0);
+  const LocalPoint s{-4000, -1000, -300}, g{4000, 1500, -300};
+  const PlanResult r = plan_path(terrain, small_request(terrain, s, g));
+  ASSERT_EQ(r.status, PlanStatus::kFeasible) << r.message;
+  ASSERT_EQ(r.runs.size(), 1u);
+  const RunPlan& run = r.runs[0];
+  EXPECT_EQ(run.cost.route_points_inside + run.cost.evaluating_points_inside, 0);
+  EXPECT_LT(run.length_planning, 1.01 * straight_distance(s, g));
+  EXPECT_NEAR(run.length_km, run.length_planning / 1000.0, 1e-12);  // compression 1
+  EXPECT_TRUE(run.check.collision_free);
+  EXPECT_EQ(run.evaluations, 4000u);
+  ASSERT_FALSE(run.trace.empty());
+  EXPECT_DOUBLE_EQ(run.trace.back().best, run.cost.total);  // the reported path is the traced best
+  EXPECT_EQ(run.path.size(), 10u);
+  EXPECT_EQ(run.geo_path.size(), 10u);
+  EXPECT_DOUBLE_EQ(run.geo_path.front().depth_m, 300.0);
+}
+
+TEST(Planner, ClearsARidgeHigherThanTheEndpoints) {
+  // Endpoints at 300 m on both sides of a ridge whose crest is at 100 m: the straight line runs
+  // through rock. The path must climb over (it cannot go round: the ridge spans the region).
+  const auto terrain = ridge_terrain(100.0);
+  const LocalPoint s{-4500, 0, -300}, g{4500, 500, -300};
+  for (const bool operators : {true, false}) {
+    PlanRequest request = small_request(terrain, s, g);
+    request.path.operators.excluding = operators;
+    request.path.operators.contracting = operators;
+    request.max_evaluations = operators ? 4000 : 20000;
+    const PlanResult r = plan_path(terrain, request);
+    ASSERT_EQ(r.status, PlanStatus::kFeasible) << "operators " << operators << ": " << r.message;
+    const RunPlan& run = r.runs[0];
+    EXPECT_GE(run.check.min_clearance_m, 20.0);
+    EXPECT_FALSE(run.check.hits_seabed);
+    // It crosses x = 0 above the crest plus clearance.
+    bool crossed_high = false;
+    for (std::size_t i = 1; i < run.path.size(); ++i) {
+      const LocalPoint a = run.path[i - 1], b = run.path[i];
+      if ((a.x <= 0.0) != (b.x <= 0.0)) {
+        const double t = -a.x / (b.x - a.x);
+        crossed_high = a.z + t * (b.z - a.z) >= -80.0;
+      }
+    }
+    EXPECT_TRUE(crossed_high);
+    EXPECT_GT(run.length_planning, straight_distance(s, g));
+  }
+}
+
+TEST(Planner, InvalidStartAndGoalAreStatusesNotExceptions) {
+  const auto terrain = flat_terrain(1000.0);
+  auto status_of = [&](GeoPoint start, GeoPoint goal, double max_depth = 0.0) {
+    PlanRequest request = small_request(terrain, {-4000, 0, -300}, {4000, 0, -300});
+    request.start = start;
+    request.goal = goal;
+    request.path.vehicle.max_depth_m = max_depth;
+    const PlanResult r = plan_path(terrain, request);
+    EXPECT_TRUE(r.runs.empty());
+    EXPECT_TRUE(r.summaries.empty());
+    EXPECT_FALSE(r.best.has_value());
+    return std::make_pair(r.status, r.message);
+  };
+  const GeoPoint ok_start{0.01, 0.05, 300.0}, ok_goal{0.09, 0.05, 300.0};
+  EXPECT_EQ(status_of({0.01, 0.05, 1001.0}, ok_goal).first, PlanStatus::kInvalidStart);
+  EXPECT_EQ(status_of({0.01, 0.05, 1001.0}, ok_goal).second,
+            "invalid start: depth 1001 m is below the seabed (seabed at 1000.0 m)");
+  EXPECT_EQ(status_of({0.01, 0.05, 990.0}, ok_goal).second,
+            "invalid start: depth 990 m is 10.0 m above the seabed (at 1000.0 m), less than the "
+            "required clearance 20 m");
+  EXPECT_EQ(status_of({0.01, 0.05, -1.0}, ok_goal).second,
+            "invalid start: depth -1 m is above the sea surface");
+  EXPECT_EQ(status_of({-0.01, 0.05, 300.0}, ok_goal).second,
+            "invalid start: (-0.0100°, 0.0500°) is outside the region lon [0, 0.1]°, lat [0, 0.1]°");
+  EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 300.0}, 250.0).first, PlanStatus::kInvalidStart);
+  EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 995.0}).first, PlanStatus::kInvalidGoal);
+  EXPECT_EQ(status_of(ok_start, {0.09, 0.15, 300.0}).first, PlanStatus::kInvalidGoal);
+  EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 500.0}, 400.0).second,
+            "invalid goal: depth 500 m is deeper than the vehicle's max depth 400 m");
+}
+
+TEST(Planner, SameResultsForAnyThreadCount) {
+  const auto terrain = ridge_terrain(150.0);
+  PlanRequest request = small_request(terrain, {-4500, -2000, -400}, {4500, 2000, -250});
+  request.algorithms = {"amfa", "pso"};
+  request.runs = 3;
+  request.max_evaluations = 1500;
+  request.threads = 1;
+  const PlanResult one = plan_path(terrain, request);
+  request.threads = 3;
+  const PlanResult three = plan_path(terrain, request);
+  ASSERT_EQ(one.runs.size(), 6u);
+  ASSERT_EQ(three.runs.size(), 6u);
+  for (std::size_t i = 0; i < one.runs.size(); ++i) {
+    EXPECT_EQ(one.runs[i].algorithm, three.runs[i].algorithm);
+    EXPECT_EQ(one.runs[i].run, three.runs[i].run);
+    EXPECT_EQ(one.runs[i].seed, three.runs[i].seed);
+    EXPECT_EQ(one.runs[i].cost.total, three.runs[i].cost.total);
+    ASSERT_EQ(one.runs[i].path.size(), three.runs[i].path.size());
+    for (std::size_t k = 0; k < one.runs[i].path.size(); ++k) {
+      EXPECT_EQ(one.runs[i].path[k].x, three.runs[i].path[k].x);
+      EXPECT_EQ(one.runs[i].path[k].y, three.runs[i].path[k].y);
+      EXPECT_EQ(one.runs[i].path[k].z, three.runs[i].path[k].z);
+    }
+    EXPECT_EQ(one.runs[i].trace.size(), three.runs[i].trace.size());
+  }
+  EXPECT_EQ(one.best, three.best);
+  // Runs with the same index share their seed across algorithms; different runs differ.
+  EXPECT_EQ(one.runs[0].seed, one.runs[3].seed);
+  EXPECT_NE(one.runs[0].seed, one.runs[1].seed);
+  EXPECT_NE(one.runs[0].cost.total, one.runs[1].cost.total);
+}
+
+TEST(Planner, SummaryStatisticsAndBestRun) {
+  const auto terrain = ridge_terrain(150.0);
+  PlanRequest request = small_request(terrain, {-4500, -2000, -400}, {4500, 2000, -250});
+  request.runs = 4;
+  request.max_evaluations = 1000;
+  request.threads = 2;
+  int progress_calls = 0;
+  const PlanResult r =
+      plan_path(terrain, request, [&](const RunPlan&, std::size_t done, std::size_t total) {
+        ++progress_calls;
+        EXPECT_LE(done, total);
+        EXPECT_EQ(total, 4u);
+      });
+  EXPECT_EQ(progress_calls, 4);
+  ASSERT_EQ(r.summaries.size(), 1u);
+  const AlgorithmSummary& s = r.summaries[0];
+  EXPECT_EQ(s.runs, 4);
+  std::vector<double> costs;
+  int feasible = 0;
+  for (const auto& run : r.runs) {
+    costs.push_back(run.cost.total);
+    feasible += run.status == PlanStatus::kFeasible;
+  }
+  EXPECT_EQ(s.feasible_runs, feasible);
+  EXPECT_DOUBLE_EQ(s.success_rate, feasible / 4.0);
+  std::sort(costs.begin(), costs.end());
+  EXPECT_DOUBLE_EQ(s.best_cost, costs[0]);
+  EXPECT_DOUBLE_EQ(s.worst_cost, costs[3]);
+  EXPECT_DOUBLE_EQ(s.median_cost, 0.5 * (costs[1] + costs[2]));
+  ASSERT_TRUE(r.best.has_value());
+  EXPECT_EQ(r.status, r.runs[*r.best].status);
+}
+
+TEST(Planner, MedianOfOddEvenAndEmpty) {
+  EXPECT_DOUBLE_EQ(median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_DOUBLE_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_DOUBLE_EQ(median({}), 0.0);
+}
+
+TEST(Planner, StatusIdsRoundTrip) {
+  for (const PlanStatus s : {PlanStatus::kFeasible, PlanStatus::kInfeasible,
+                             PlanStatus::kInvalidStart, PlanStatus::kInvalidGoal}) {
+    EXPECT_EQ(plan_status_from_string(to_string(s)), s);
+  }
+  EXPECT_THROW((void)plan_status_from_string("ok"), std::invalid_argument);
+}
+
+TEST(Planner, BadRequestsThrowNamingTheField) {
+  const auto terrain = flat_terrain();
+  PlanRequest request = small_request(terrain, {-4000, 0, -300}, {4000, 0, -300});
+  request.runs = 0;
+  try {
+    (void)plan_path(terrain, request);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "runs must be >= 1, got 0");
+  }
+  request.runs = 1;
+  request.algorithms = {"amfa", "amfa"};
+  EXPECT_THROW((void)plan_path(terrain, request), std::invalid_argument);
+  request.algorithms = {"nope"};
+  EXPECT_THROW((void)plan_path(terrain, request), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace auvplan::planning
