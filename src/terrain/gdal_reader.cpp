@@ -390,6 +390,15 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
     info->south_up = !lat.reversed;
     info->wrapped = wrapped;
     info->filled_nodes = filled;
+    info->warnings.clear();
+    if (filled > 0) {
+      info->warnings.push_back(fmt::format(
+          "{}: warning: filled {} of {} nodes of the region cut that had no data from their "
+          "neighbours, first at lon {}, lat {}",
+          where, filled, g.z.size(),
+          fmt_deg(g.lon_deg(static_cast<int>(first_hole % static_cast<std::size_t>(g.nx)))),
+          fmt_deg(g.lat_deg(static_cast<int>(first_hole / static_cast<std::size_t>(g.nx))))));
+    }
   }
   return g;
 }

@@ -36,6 +36,7 @@ struct GridInfo {
   bool south_up = false;            // the raster's rows run south to north (positive pixel height)
   bool wrapped = false;             // the cut crosses the raster's longitude seam
   int filled_nodes = 0;             // nodata nodes filled (NodataPolicy::kFill)
+  std::vector<std::string> warnings{};  // "PATH: warning: …" lines for the user (filled holes)
 };
 
 /// Path of the ETOPO5 netCDF file (the AUVPLAN_ETOPO5_FILE CMake cache variable, by default

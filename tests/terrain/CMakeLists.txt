@@ -1,9 +1,9 @@
-# Cheap, self-contained tests (interpolation, synthetic seabeds, small fixture files): also run under
-# ASan+UBSan. The ETOPO5 tests read the real 37 MB file from ferret-datasets.
+# Both suites are cheap (well under a second each in Release, ~2 s under ASan) and also run under
+# ASan+UBSan. terrain_etopo5_test reads the real ETOPO5 file from ferret-datasets (setup installs it).
 auvplan_test(terrain_test LABELS sanitize
   SOURCES terrain_test.cpp synthetic_test.cpp grid_file_test.cpp
   DEPS auvplan_terrain GDAL::GDAL)
-auvplan_test(terrain_etopo5_test SOURCES etopo5_test.cpp DEPS auvplan_terrain)
+auvplan_test(terrain_etopo5_test LABELS sanitize SOURCES etopo5_test.cpp DEPS auvplan_terrain)
 
 # The fixture writer (see tests/data/terrain/README.md); not a test.
 add_executable(terrain_make_fixture make_fixture.cpp)

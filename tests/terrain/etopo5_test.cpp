@@ -113,6 +113,10 @@ TEST(Etopo5, VariableByNameOrImplicit) {
       read_grid({.path = etopo5_path(), .variable = "ROSE", .sign = ValueSign::kDepth}, box);
   ASSERT_EQ(depth.z.size(), named.z.size());
   for (std::size_t k = 0; k < depth.z.size(); ++k) EXPECT_EQ(depth.z[k], -named.z[k]);
+  // A GDAL subdataset name works as the path, too.
+  const GeoGrid gdal_name =
+      read_grid({.path = "NETCDF:\"" + etopo5_path().string() + "\":ROSE"}, box);
+  EXPECT_EQ(gdal_name.z, named.z);
 }
 
 TEST(Etopo5, ErrorsVerbatim) {

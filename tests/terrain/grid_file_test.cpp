@@ -253,6 +253,10 @@ TEST(GridFile, NodataFillAveragesTheNeighbours) {
   const GeoGrid g = read_grid({.path = dir / "h.tif", .nodata = NodataPolicy::kFill},
                               GeoBox{101, 102.5, 21, 22}, &info);
   EXPECT_EQ(info.filled_nodes, 1);
+  EXPECT_EQ(info.warnings, std::vector<std::string>{
+                               (dir / "h.tif").string() +
+                               ": warning: filled 1 of 42 nodes of the region cut that had no "
+                               "data from their neighbours, first at lon 101.75, lat 21.75"});
   expect_probe_values(g);  // probe is linear, so the neighbours' mean is exact
 }
 
