@@ -8,5 +8,5 @@ endif()
 configure_file(version.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/version.cpp" @ONLY)
 
 auvplan_module(core
-  SOURCES atomic_file.cpp geo.cpp parallel.cpp rng.cpp "${CMAKE_CURRENT_BINARY_DIR}/version.cpp"
+  SOURCES atomic_file.cpp geo.cpp parallel.cpp progress.cpp rng.cpp "${CMAKE_CURRENT_BINARY_DIR}/version.cpp"
   DEPS Eigen3::Eigen fmt::fmt Threads::Threads)
