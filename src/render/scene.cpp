@@ -279,6 +279,7 @@ Box3 Scene::data_bounds() const {
   for (const auto& l : lines_) for (const Vec3& p : l.points) b.extend(p);
   for (const auto& t : tubes_) for (const Vec3& p : t.points) b.extend(p);
   for (const auto& s : spheres_) b.extend(s.center);
+  for (const auto& l : labels_) b.extend(l.position);  // so fitted cameras keep labels in view
   return b;
 }
 
@@ -308,21 +309,37 @@ void Scene::fit_camera(double aspect, double margin) {
 }
 
 std::optional<Vec3> Scene::project(Vec3 data_point, const Rect& viewport) const {
-  const CameraMatrices m = camera_matrices(camera, world_bounds(), viewport.width / viewport.height);
-  glm::mat4 view, proj;
+  return ScenePoseCache(*this, viewport).project(data_point);
+}
+
+ScenePoseCache::ScenePoseCache(const Scene& scene, const Rect& viewport)
+    : scale_(scene.scale), viewport_(viewport) {
+  const CameraMatrices m =
+      camera_matrices(scene.camera, scene.world_bounds(), viewport.width / viewport.height);
+  origin_ = m.origin;
+  // The same float matrices the GPU gets, multiplied in double.
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) {
-      view[c][r] = m.view[c * 4 + r];
-      proj[c][r] = m.projection[c * 4 + r];
+      double s = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        s += static_cast<double>(m.projection[k * 4 + r]) * static_cast<double>(m.view[c * 4 + k]);
+      }
+      view_projection_[c * 4 + r] = s;
     }
   }
-  const Vec3 w = to_world(data_point);
-  const glm::dvec4 clip = glm::dmat4(proj) * glm::dmat4(view) *
-                          glm::dvec4(w.x - m.origin.x, w.y - m.origin.y, w.z - m.origin.z, 1.0);
-  if (clip.w <= 1e-12) return std::nullopt;
-  const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-  return Vec3{viewport.x + 0.5 * (ndc.x + 1.0) * viewport.width,
-              viewport.y + 0.5 * (1.0 - ndc.y) * viewport.height, 0.5 * (ndc.z + 1.0)};
+}
+
+std::optional<Vec3> ScenePoseCache::project(Vec3 data_point) const {
+  const double p[4] = {data_point.x * scale_.x - origin_.x, data_point.y * scale_.y - origin_.y,
+                       data_point.z * scale_.z - origin_.z, 1.0};
+  double clip[4] = {0, 0, 0, 0};
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) clip[r] += view_projection_[c * 4 + r] * p[c];
+  }
+  if (clip[3] <= 1e-12) return std::nullopt;
+  const double nx = clip[0] / clip[3], ny = clip[1] / clip[3], nz = clip[2] / clip[3];
+  return Vec3{viewport_.x + 0.5 * (nx + 1.0) * viewport_.width,
+              viewport_.y + 0.5 * (1.0 - ny) * viewport_.height, 0.5 * (nz + 1.0)};
 }
 
 double Scene::world_per_pixel(Vec3 world_point, double viewport_height_px) const {

@@ -39,15 +39,18 @@ struct Camera {
 Camera fit_camera(const Box3& world_box, double aspect, const Camera& view, double margin = 0.04);
 
 /// Directional lighting (Lambert + ambient + a little Blinn–Phong specular, viewer at infinity so
-/// a flat uniformly coloured surface renders one colour).
+/// a flat uniformly coloured surface renders one colour). Meshes use the light below; tubes and
+/// spheres use a headlight from above-left of the eye, so markers read as round at any view.
 struct Lighting {
   double azimuth_deg = 315.0;    ///< bearing the light comes from (315 = north-west, hillshade style)
   double elevation_deg = 45.0;   ///< light elevation above the horizon, degrees
   bool camera_relative = false;  ///< true: azimuth is relative to the camera's bearing
   double ambient = 0.35;         ///< ambient fraction of the base colour, [0, 1]
   double diffuse = 0.65;         ///< Lambert fraction, [0, 1]
-  double specular = 0.25;        ///< highlight strength (white), [0, 1]
-  double shininess = 48.0;       ///< Blinn–Phong exponent, > 0
+  double specular = 0.06;        ///< mesh highlight strength (white), [0, 1]
+  double shininess = 32.0;       ///< Blinn–Phong exponent, > 0
+  double marker_specular = 0.35; ///< highlight strength of tubes and spheres, [0, 1]
+  double marker_shininess = 40.0;
 };
 
 /// Iso-lines of a mesh's per-vertex scalar, drawn in the fragment shader with a constant width in
@@ -142,7 +145,8 @@ class Scene {
   /// `offset_px`. Labels behind the eye are dropped.
   void add_label(Vec3 position, std::string text, const TextStyle& style, Vec2 offset_px = {});
 
-  /// Bounds of everything in data and in world coordinates (empty box for an empty scene).
+  /// Bounds of everything (label anchors included) in data and in world coordinates (empty box
+  /// for an empty scene).
   Box3 data_bounds() const;
   Box3 world_bounds() const;
   Vec3 to_world(Vec3 data) const { return {data.x * scale.x, data.y * scale.y, data.z * scale.z}; }
@@ -170,6 +174,21 @@ class Scene {
   std::vector<TubeItem> tubes_{};
   std::vector<SphereItem> spheres_{};
   std::vector<LabelItem> labels_{};
+};
+
+/// Projects many data points of a scene into a viewport with one set of matrices (Scene::project
+/// recomputes the scene bounds on every call).
+class ScenePoseCache {
+ public:
+  ScenePoseCache(const Scene& scene, const Rect& viewport);
+  /// As Scene::project.
+  std::optional<Vec3> project(Vec3 data_point) const;
+
+ private:
+  Vec3 scale_;
+  Rect viewport_;
+  Vec3 origin_;
+  double view_projection_[16];
 };
 
 /// Column-major 4×4 matrices of a camera (GL conventions), for the backend and tests. `view`

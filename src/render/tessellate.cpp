@@ -458,6 +458,7 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
     if (p.size() < 2) continue;
     MeshBatch batch;
     batch.on_top = s.on_top;
+    batch.headlight = true;
     const std::size_t n = p.size();
     const auto sides = static_cast<std::size_t>(s.sides);
     // Parallel-transported frames keep the tube from twisting.
@@ -511,6 +512,7 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
   constexpr int kSlices = 24, kStacks = 16;
   MeshBatch spheres[2];
   spheres[1].on_top = true;
+  spheres[0].headlight = spheres[1].headlight = true;
   for (const Scene::SphereItem& item : scene.spheres()) {
     const SphereStyle& s = item.style;
     const Vec3 wc = scene.to_world(item.center);
@@ -581,6 +583,13 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
   g.light_dir[0] = static_cast<float>(ld.x);
   g.light_dir[1] = static_cast<float>(ld.y);
   g.light_dir[2] = static_cast<float>(ld.z);
+  // Headlight: from the eye, turned up and to the left by about 30° each.
+  const V3 right = norm3(cross3(vd * -1.0, {0, 0, 1}), {1, 0, 0});
+  const V3 up = cross3(right, vd * -1.0);
+  const V3 hd = norm3(vd + up * 0.6 - right * 0.5);
+  g.headlight_dir[0] = static_cast<float>(hd.x);
+  g.headlight_dir[1] = static_cast<float>(hd.y);
+  g.headlight_dir[2] = static_cast<float>(hd.z);
   g.view_dir[0] = static_cast<float>(vd.x);
   g.view_dir[1] = static_cast<float>(vd.y);
   g.view_dir[2] = static_cast<float>(vd.z);

@@ -92,6 +92,7 @@ struct MeshBatch {
   std::vector<std::uint32_t> indices{};
   ContourStyle contours;  ///< interval 0 = none
   bool on_top = false;
+  bool headlight = false;  ///< lit by SceneGeometry::headlight_dir (tubes, spheres)
 };
 
 /// Screen-space thick line vertex: the point, its neighbours (equal at the ends), which side of
@@ -118,6 +119,7 @@ struct SceneGeometry {
   std::vector<MeshBatch> meshes{};
   std::vector<LineBatch> lines{};
   float light_dir[3];  ///< unit vector towards the light, world
+  float headlight_dir[3];  ///< towards the markers' light: above-left of the eye, world
   float view_dir[3];   ///< unit vector towards the viewer (at infinity), world
 };
 

@@ -76,6 +76,7 @@ class GlBackend {
   int fb_width_ = 0, fb_height_ = 0;  // output pixels
   std::map<std::uint64_t, gl::Texture> atlas_textures_;
   std::map<const Image*, gl::Texture> image_textures_;  // per render call
+  std::vector<std::uint8_t> readback_;
 };
 
 void GlBackend::ensure_framebuffer(int width, int height) {
@@ -252,14 +253,16 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glUniformMatrix4fv(gl::uniform(mesh_program_, "u_view_projection"), 1, GL_FALSE, view_proj);
-    glUniform3fv(gl::uniform(mesh_program_, "u_light_dir"), 1, g.light_dir);
     glUniform3fv(gl::uniform(mesh_program_, "u_view_dir"), 1, g.view_dir);
     glUniform1f(gl::uniform(mesh_program_, "u_ambient"), static_cast<float>(l.ambient));
     glUniform1f(gl::uniform(mesh_program_, "u_diffuse"), static_cast<float>(l.diffuse));
-    glUniform1f(gl::uniform(mesh_program_, "u_specular"), static_cast<float>(l.specular));
-    glUniform1f(gl::uniform(mesh_program_, "u_shininess"), static_cast<float>(l.shininess));
     for (const MeshBatch& m : g.meshes) {
       if (m.on_top != on_top || m.indices.empty()) continue;
+      glUniform3fv(gl::uniform(mesh_program_, "u_light_dir"), 1, m.headlight ? g.headlight_dir : g.light_dir);
+      glUniform1f(gl::uniform(mesh_program_, "u_specular"),
+                  static_cast<float>(m.headlight ? l.marker_specular : l.specular));
+      glUniform1f(gl::uniform(mesh_program_, "u_shininess"),
+                  static_cast<float>(m.headlight ? l.marker_shininess : l.shininess));
       const ContourStyle& c = m.contours;
       glUniform1f(gl::uniform(mesh_program_, "u_contour_interval"), static_cast<float>(c.interval));
       glUniform1f(gl::uniform(mesh_program_, "u_contour_offset"), static_cast<float>(c.offset));
@@ -331,7 +334,11 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
 Image GlBackend::read_back(int width, int height) {
   const int ss = supersampling(options_.antialiasing);
   const int fw = width * ss, fh = height * ss;
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(fw) * fh * 4);
+  // Reused between renders: a fresh 30 MB buffer per frame costs more in page faults than the
+  // read itself (measured with perf on the 1600×1200 benchmark).
+  const std::size_t bytes = static_cast<std::size_t>(fw) * fh * 4;
+  if (readback_.size() < bytes) readback_.resize(bytes);
+  std::uint8_t* rgba = readback_.data();
   if (options_.antialiasing == Antialiasing::kMsaa4x) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
@@ -340,7 +347,7 @@ Image GlBackend::read_back(int width, int height) {
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.id());
   }
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
   check("reading back pixels");
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
 
@@ -352,14 +359,14 @@ Image GlBackend::read_back(int width, int height) {
   for (int y = 0; y < height; ++y) {
     std::uint8_t* dst = out + static_cast<std::size_t>(y) * width * 3;
     if (ss == 1) {
-      const std::uint8_t* src = rgba.data() + static_cast<std::size_t>(height - 1 - y) * row_bytes;
+      const std::uint8_t* src = rgba + static_cast<std::size_t>(height - 1 - y) * row_bytes;
       for (int x = 0; x < width; ++x) {
         dst[3 * x] = src[4 * x];
         dst[3 * x + 1] = src[4 * x + 1];
         dst[3 * x + 2] = src[4 * x + 2];
       }
     } else {
-      const std::uint8_t* r0 = rgba.data() + static_cast<std::size_t>(fh - 1 - 2 * y) * row_bytes;
+      const std::uint8_t* r0 = rgba + static_cast<std::size_t>(fh - 1 - 2 * y) * row_bytes;
       const std::uint8_t* r1 = r0 - row_bytes;
       for (int x = 0; x < width; ++x) {
         for (int c = 0; c < 3; ++c) {
@@ -397,8 +404,9 @@ Image GlBackend::render(const Canvas& canvas) {
     if (const auto* sc = std::get_if<Canvas::SceneCmd>(&cmd)) {
       flush(list, width, height);
       draw_scene(*sc->scene, sc->viewport, height);
+      const ScenePoseCache pose(*sc->scene, sc->viewport);
       for (const Scene::LabelItem& label : sc->scene->labels()) {
-        const std::optional<Vec3> p = sc->scene->project(label.position, sc->viewport);
+        const std::optional<Vec3> p = pose.project(label.position);
         if (!p || p->z < 0.0 || p->z > 1.0) continue;
         tess.add_text({p->x + label.offset_px.x, p->y + label.offset_px.y}, label.text, label.style, list);
       }
