@@ -1,13 +1,175 @@
 // SPDX-License-Identifier: MIT
-#include <stdexcept>
+// auvplan plan: plan a path for a scenario and write its result folder (report/plan_results.h).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "core/error.h"
+#include "core/parallel.h"
+#include "core/version.h"
+#include "optim/optimizer.h"
+#include "planning/planner.h"
+#include "report/plan_hash.h"
+#include "report/plan_results.h"
+#include "scenario/scenario_loader.h"
+#include "terrain/load_terrain.h"
 
 namespace auvplan::cli {
+namespace {
 
-// Placeholder: replaced by the module that brings this command.
-int run_plan_command(std::span<const std::string>) {
-  throw std::runtime_error("'plan' is not available in this build yet");
+namespace fs = std::filesystem;
+
+// A scenario name as a folder name: anything but [A-Za-z0-9._-] becomes '-'.
+std::string folder_name(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    out.push_back(ok ? c : '-');
+  }
+  if (out.empty() || out == "." || out == "..") out = "scenario";
+  return out;
+}
+
+void progress_line(const std::string& line) {
+  std::fprintf(stderr, "plan: %s\n", line.c_str());
+  std::fflush(stderr);
+}
+
+std::string run_line(const planning::RunPlan& r) {
+  return fmt::format("{} run {}: {}, cost {:.6g}, {:.3f} km, min clearance {:.1f} m, {:.2f} s",
+                     r.algorithm, r.run, planning::to_string(r.status), r.cost.total, r.length_km,
+                     r.check.min_clearance_m, r.seconds);
+}
+
+}  // namespace
+
+int run_plan_command(std::span<const std::string> args) {
+  const CommandSpec spec(
+      "plan",
+      "auvplan plan SCENARIO [-o DIR] [--algorithm ID[,ID...]] [--runs N] [--seed S] "
+      "[--threads T] [--evaluations N]",
+      "Plans a path for SCENARIO with each algorithm, N runs each, checks every path against the\n"
+      "seabed at fine resolution, and writes DIR/result.json (status, cost and its terms,\n"
+      "lengths, clearance, parameters, provenance), DIR/summary.csv, the best path as\n"
+      "DIR/path.csv and DIR/path.geojson, its convergence trace as DIR/trace.csv, and the same\n"
+      "files for every run under DIR/runs/ALGO-NNN/. Options override the scenario's planner\n"
+      "settings. Progress goes to stderr, a summary to stdout. Results do not depend on --threads.\n"
+      "Exit status: 0 when the best path is collision-free; 1 when no collision-free path was\n"
+      "found or the start or goal is invalid (result.json says which); 2 for bad input, in which\n"
+      "case nothing is written.",
+      {{.name = "output", .short_name = 'o', .value_name = "DIR",
+        .help = "result folder (default reports/<scenario name>)"},
+       {.name = "algorithm", .short_name = 'a', .value_name = "ID[,ID...]",
+        .help = "optimizers to run: amfa, fa, pso, ga (default: the scenario's)"},
+       {.name = "runs", .short_name = 'n', .value_name = "N",
+        .help = "runs per algorithm (default: the scenario's)"},
+       {.name = "seed", .short_name = 's', .value_name = "S",
+        .help = "base seed; run r uses derive_seed(S, r) (default: the scenario's)"},
+       {.name = "threads", .short_name = 'j', .value_name = "T",
+        .help = "worker threads, 0 = all cores (default 0)"},
+       {.name = "evaluations", .short_name = 'e', .value_name = "N",
+        .help = "objective evaluations per run (default: the scenario's)"}});
+  const Args parsed = spec.parse(args, 1, 1);
+  if (parsed.help_requested()) {
+    std::fputs(spec.help().c_str(), stdout);
+    return 0;
+  }
+  const std::string scenario_file = parsed.positionals()[0];
+
+  // --- all input is read and validated before anything is written ---------------------------------
+  scenario::Scenario sc = scenario::load_scenario(scenario_file);
+  auto& planner = sc.planner;
+  planner.algorithms = parsed.get_list("algorithm", planner.algorithms, optim::optimizer_ids());
+  planner.runs = static_cast<int>(parsed.get_int("runs", planner.runs, 1, 10000));
+  planner.seed = parsed.get_u64("seed", planner.seed);
+  planner.evaluations = parsed.get_u64("evaluations", planner.evaluations);
+  const auto threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
+  if (planner.evaluations < static_cast<std::uint64_t>(planner.options.population)) {
+    throw UsageError(fmt::format("--evaluations: expected at least the population ({}), got {}",
+                                 planner.options.population, planner.evaluations));
+  }
+  const fs::path out_dir = parsed.has("output")
+                               ? fs::path(parsed.get("output", ""))
+                               : fs::path("reports") / folder_name(sc.name);
+  if (out_dir.empty()) throw UsageError("--output: expected a folder, got ''");
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir)) {
+    throw InputError(fmt::format("{}: error: the output path exists and is not a folder",
+                                 out_dir.string()));
+  }
+
+  planning::PlanRequest request;
+  request.start = sc.start;
+  request.goal = sc.goal;
+  request.path = sc.path;
+  request.algorithms = planner.algorithms;
+  request.algorithm_options = planner.options;
+  request.max_evaluations = planner.evaluations;
+  request.runs = planner.runs;
+  request.seed = planner.seed;
+  request.threads = threads;
+  request.use_improve = planner.use_improve;
+  try {
+    request.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: error: {}", scenario_file, e.what()));
+  }
+
+  report::PlanRecord record;
+  record.provenance.scenario_name = sc.name;
+  record.provenance.scenario_file = scenario_file;
+  record.provenance.scenario_sha256 = report::sha256_file(scenario_file);
+  record.provenance.scenario_yaml = scenario::to_yaml(sc);
+  record.provenance.tool_version = std::string(version());
+  record.provenance.git_commit = std::string(git_commit());
+
+  progress_line(fmt::format("scenario {} ({})", sc.name, scenario_file));
+  terrain::GridInfo info;
+  const auto t0 = std::chrono::steady_clock::now();
+  const terrain::Terrain terrain =
+      terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, &info);
+  for (const auto& w : info.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  progress_line(fmt::format(
+      "terrain {} x {} nodes, seabed {:.0f} to {:.0f} m deep, loaded in {:.2f} s{}",
+      terrain.grid().nx, terrain.grid().ny, -terrain.max_elevation(), -terrain.min_elevation(),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+      info.description.empty() ? "" : " (" + info.description + ")"));
+  progress_line(fmt::format("{} x {} run(s), {} evaluations each, {} thread(s)",
+                            fmt::join(request.algorithms, ","), request.runs,
+                            request.max_evaluations,
+                            std::min<std::size_t>(resolve_thread_count(threads),
+                                                  request.algorithms.size() *
+                                                      static_cast<std::size_t>(request.runs))));
+
+  // --- plan ----------------------------------------------------------------------------------------
+  record.result = planning::plan_path(
+      terrain, request, [](const planning::RunPlan& r, std::size_t done, std::size_t total) {
+        progress_line(fmt::format("[{}/{}] {}", done, total, run_line(r)));
+      });
+  record.request = request;
+  report::write_plan_results(out_dir, record);
+
+  // --- summary on stdout ---------------------------------------------------------------------------
+  const auto& res = record.result;
+  std::string text = fmt::format("{}: {}\n", planning::to_string(res.status), res.message);
+  for (const auto& s : res.summaries) {
+    text += fmt::format(
+        "  {:<5} {} run(s): {} feasible; cost best {:.6g}, median {:.6g}, worst {:.6g}; "
+        "best length {:.3f} km\n",
+        s.algorithm, s.runs, s.feasible_runs, s.best_cost, s.median_cost, s.worst_cost,
+        s.best_length_km);
+  }
+  text += fmt::format("results in {}\n", out_dir.string());
+  std::fputs(text.c_str(), stdout);
+  return res.status == planning::PlanStatus::kFeasible ? 0 : 1;
 }
 
 }  // namespace auvplan::cli

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// Speed of the path cost (evaluations per second), the operators, the final check and one whole AMFA
+// run of the paper's experiment 1 (40 fireflies × 30 route points, 60,000 evaluations).
+//   build/benchmarks/auvplan_bench_planning
+// The target from issue 4: one AMFA run under 0.5 s on one core.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "core/rng.h"
+#include "optim/optimizer.h"
+#include "planning/path_check.h"
+#include "planning/path_problem.h"
+#include "terrain/load_terrain.h"
+
+namespace {
+
+using namespace auvplan;
+using namespace auvplan::planning;
+
+const GeoBox kPaperRegion{111.0, 113.0, 15.5, 17.5};
+
+const terrain::Terrain& paper_terrain() {
+  static const terrain::Terrain t = terrain::load_terrain(terrain::Etopo5Source{}, kPaperRegion, 111.12);
+  return t;
+}
+
+PathOptions paper_options() {
+  PathOptions o;
+  o.route_points = 30;
+  o.operators.resistance = 0.9553;
+  return o;
+}
+
+// Experiment 1 of the paper: (111.10°E, 17.07°N, 300 m) to (112.50°E, 16.69°N, 300 m).
+const PathProblem& paper_problem() {
+  static const PathProblem p = [] {
+    const auto& t = paper_terrain();
+    return PathProblem(t, t.frame().local_from_geo({111.10, 17.07, 300.0}),
+                       t.frame().local_from_geo({112.50, 16.69, 300.0}), paper_options());
+  }();
+  return p;
+}
+
+// Random candidates inside the bounds, drawn once (what an optimizer's first generation looks like).
+std::vector<std::vector<double>> candidates(const PathProblem& p, int count) {
+  Rng rng(5);
+  const auto& b = p.bounds();
+  std::vector<std::vector<double>> xs(static_cast<std::size_t>(count));
+  for (auto& x : xs) {
+    x.resize(b.dimension());
+    for (std::size_t d = 0; d < x.size(); ++d) x[d] = rng.uniform(b.lower[d], b.upper[d]);
+  }
+  return xs;
+}
+
+// Candidates near the straight line (what a converging swarm evaluates).
+std::vector<std::vector<double>> near_line(const PathProblem& p, int count) {
+  Rng rng(6);
+  const auto& b = p.bounds();
+  const auto line = p.straight_line();
+  std::vector<std::vector<double>> xs(static_cast<std::size_t>(count), line);
+  for (auto& x : xs) {
+    for (std::size_t d = 0; d < x.size(); ++d) {
+      x[d] = std::clamp(x[d] + rng.uniform(-20.0, 20.0), b.lower[d], b.upper[d]);
+    }
+  }
+  return xs;
+}
+
+void BM_PathCostRandom(benchmark::State& state) {
+  const auto& p = paper_problem();
+  const auto xs = candidates(p, 256);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(xs[k++ & 255]));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PathCostRandom);
+
+void BM_PathCostNearLine(benchmark::State& state) {
+  const auto& p = paper_problem();
+  const auto xs = near_line(p, 256);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(xs[k++ & 255]));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PathCostNearLine);
+
+// improve() = excluding + contracting on a fresh copy of a random candidate each time.
+void BM_ImproveRandom(benchmark::State& state) {
+  const auto& p = paper_problem();
+  const auto xs = candidates(p, 256);
+  std::vector<double> x;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    x = xs[k++ & 255];
+    p.improve(x);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ImproveRandom);
+
+void BM_FinalCheck(benchmark::State& state) {
+  const auto& p = paper_problem();
+  const auto path = p.decode(p.straight_line());
+  std::size_t samples = 0;
+  for (auto _ : state) {
+    const PathCheck c = check_path(paper_terrain(), path, p.options().vehicle);
+    samples = c.samples;
+    benchmark::DoNotOptimize(c.min_clearance_m);
+  }
+  state.counters["samples"] = static_cast<double>(samples);
+}
+BENCHMARK(BM_FinalCheck)->Unit(benchmark::kMillisecond);
+
+// One whole run as `auvplan plan scenarios/paper-exp1.yaml` does it (operators on).
+void BM_AmfaRunPaperExp1(benchmark::State& state) {
+  const auto& p = paper_problem();
+  const auto amfa = optim::make_optimizer("amfa", optim::AlgorithmOptions{});
+  const optim::RunSettings settings{.max_evaluations = 60000, .use_improve = true};
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Rng rng(derive_seed(1, seed++));
+    const auto r = amfa->minimize(p, settings, rng);
+    benchmark::DoNotOptimize(r.best_value);
+  }
+  state.SetItemsProcessed(state.iterations() * 60000);
+}
+BENCHMARK(BM_AmfaRunPaperExp1)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace

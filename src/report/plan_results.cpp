@@ -1,0 +1,732 @@
+// SPDX-License-Identifier: MIT
+#include "report/plan_results.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace auvplan::report {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using planning::PlanStatus;
+
+// ---- enum ids (the scenario file's spelling) ----------------------------------------------------
+
+template <typename E>
+struct EnumName {
+  E value;
+  const char* id;
+};
+
+constexpr EnumName<optim::AmfaStep> kAmfaSteps[] = {
+    {optim::AmfaStep::kLiteral, "literal"},
+    {optim::AmfaStep::kPerCoordinate, "per_coordinate"},
+    {optim::AmfaStep::kRootD, "root_d"},
+    {optim::AmfaStep::kFixed, "fixed"},
+};
+constexpr EnumName<optim::AttractionSign> kAttractions[] = {
+    {optim::AttractionSign::kTowards, "towards"},
+    {optim::AttractionSign::kLiteral, "literal"},
+};
+constexpr EnumName<optim::DistanceMetric> kDistances[] = {
+    {optim::DistanceMetric::kRaw, "raw"},
+    {optim::DistanceMetric::kNormalized, "normalized"},
+};
+constexpr EnumName<optim::BrightestMove> kBrightest[] = {
+    {optim::BrightestMove::kRandomWalk, "random_walk"},
+    {optim::BrightestMove::kStay, "stay"},
+};
+constexpr EnumName<optim::FireflyEvaluation> kEvaluations[] = {
+    {optim::FireflyEvaluation::kEachMove, "each_move"},
+    {optim::FireflyEvaluation::kEachSweep, "each_sweep"},
+};
+constexpr EnumName<optim::GaFitness> kGaFitness[] = {
+    {optim::GaFitness::kWindowing, "windowing"},
+    {optim::GaFitness::kInverse, "inverse"},
+};
+
+template <typename E, std::size_t N>
+const char* enum_id(const EnumName<E> (&names)[N], E value) {
+  for (const auto& n : names)
+    if (n.value == value) return n.id;
+  return "unknown";
+}
+
+// ---- writing ------------------------------------------------------------------------------------
+
+// JSON has no NaN or infinity; nlohmann would write null, which the reader then rejects.
+double finite(double v) { return std::isfinite(v) ? v : 0.0; }
+
+Json geo_json(const GeoPoint& p) {
+  return {{"lon_deg", p.lon_deg}, {"lat_deg", p.lat_deg}, {"depth_m", p.depth_m}};
+}
+Json local_json(const LocalPoint& p) { return {{"x", p.x}, {"y", p.y}, {"z", p.z}}; }
+
+Json path_options_json(const planning::PathOptions& o) {
+  return {{"route_points", o.route_points},
+          {"cost",
+           {{"length_weight", o.cost.length_weight},
+            {"danger_weight", o.cost.danger_weight},
+            {"collision_cost", o.cost.collision_cost},
+            {"samples_per_segment", o.cost.samples_per_segment}}},
+          {"vehicle",
+           {{"min_clearance_m", o.vehicle.min_clearance_m}, {"max_depth_m", o.vehicle.max_depth_m}}},
+          {"operators",
+           {{"excluding", o.operators.excluding},
+            {"contracting", o.operators.contracting},
+            {"resistance", o.operators.resistance},
+            {"contracting_sweeps", o.operators.contracting_sweeps}}}};
+}
+
+// Only the blocks of the algorithms that ran, so the file says what was used and nothing else.
+Json algorithm_options_json(const optim::AlgorithmOptions& o,
+                            const std::vector<std::string>& algorithms) {
+  Json j = {{"population", o.population}};
+  for (const auto& id : algorithms) {
+    if (id == "amfa") {
+      const auto& a = o.amfa;
+      j["amfa"] = {{"beta0", a.beta0},
+                   {"gamma_begin", a.gamma_begin},
+                   {"gamma_end", a.gamma_end},
+                   {"alpha_begin", a.alpha_begin},
+                   {"alpha_end", a.alpha_end},
+                   {"step", enum_id(kAmfaSteps, a.step)},
+                   {"attraction", enum_id(kAttractions, a.attraction)},
+                   {"distance", enum_id(kDistances, a.distance)},
+                   {"autonomous_flight", a.autonomous_flight},
+                   {"brightest", enum_id(kBrightest, a.brightest)},
+                   {"evaluation", enum_id(kEvaluations, a.evaluation)}};
+    } else if (id == "fa") {
+      const auto& f = o.fa;
+      j["fa"] = {{"beta0", f.beta0},
+                 {"gamma", f.gamma},
+                 {"alpha", f.alpha},
+                 {"distance", enum_id(kDistances, f.distance)},
+                 {"evaluation", enum_id(kEvaluations, f.evaluation)}};
+    } else if (id == "pso") {
+      const auto& p = o.pso;
+      j["pso"] = {{"inertia", p.inertia},
+                  {"cognitive", p.cognitive},
+                  {"social", p.social},
+                  {"max_velocity_fraction", p.max_velocity_fraction}};
+    } else if (id == "ga") {
+      const auto& g = o.ga;
+      j["ga"] = {{"bits_per_variable", g.bits_per_variable},
+                 {"crossover_rate", g.crossover_rate},
+                 {"mutation_rate", g.mutation_rate},
+                 {"elitism", g.elitism},
+                 {"fitness", enum_id(kGaFitness, g.fitness)}};
+    }
+  }
+  return j;
+}
+
+Json endpoint_json(const planning::EndpointCheck& e) {
+  return {{"valid", e.valid},
+          {"x", e.local.x},
+          {"y", e.local.y},
+          {"z", e.local.z},
+          {"clearance_m", finite(e.clearance_m)},
+          {"reason", e.reason}};
+}
+
+Json check_json(const planning::PathCheck& c) {
+  return {{"collision_free", c.collision_free},
+          {"hits_seabed", c.hits_seabed},
+          {"samples", c.samples},
+          {"violating_samples", c.violating_samples},
+          {"step", c.step},
+          {"min_clearance_m", finite(c.min_clearance_m)},
+          {"min_clearance_at", local_json(c.min_clearance_at)},
+          {"min_clearance_along", c.min_clearance_along},
+          {"mean_clearance_m", finite(c.mean_clearance_m)},
+          {"max_depth_m", finite(c.max_depth_m)},
+          {"min_depth_m", finite(c.min_depth_m)}};
+}
+
+Json run_json(const planning::RunPlan& r) {
+  const std::string folder = run_folder(r.algorithm, r.run);
+  return {{"algorithm", r.algorithm},
+          {"run", r.run},
+          {"seed", r.seed},
+          {"status", planning::to_string(r.status)},
+          {"folder", folder},
+          {"cost",
+           {{"total", r.cost.total},
+            {"length", r.cost.length},
+            {"danger", r.cost.danger},
+            {"route_points_inside", r.cost.route_points_inside},
+            {"evaluating_points_inside", r.cost.evaluating_points_inside}}},
+          {"length_planning", r.length_planning},
+          {"length_km", r.length_km},
+          {"evaluations", r.evaluations},
+          {"trace_points", r.trace.size()},
+          {"check", check_json(r.check)}};
+}
+
+Json summary_json(const planning::AlgorithmSummary& s) {
+  return {{"algorithm", s.algorithm},
+          {"runs", s.runs},
+          {"feasible_runs", s.feasible_runs},
+          {"success_rate", s.success_rate},
+          {"best_cost", s.best_cost},
+          {"median_cost", s.median_cost},
+          {"worst_cost", s.worst_cost},
+          {"mean_cost", s.mean_cost},
+          {"best_run", s.best_run},
+          {"best_length_km", s.best_length_km},
+          {"median_length_km", s.median_length_km},
+          {"median_min_clearance_m", finite(s.median_min_clearance_m)}};
+}
+
+// ---- reading ------------------------------------------------------------------------------------
+
+// Reads one JSON document, naming the file and the key path in every error.
+class JsonReader {
+ public:
+  explicit JsonReader(std::filesystem::path file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(fmt::format("{}: error: {}: {}", file_.string(), key, what));
+  }
+
+  const Json& member(const Json& parent, const std::string& key, const std::string& path) const {
+    const std::string full = path.empty() ? key : path + "." + key;
+    if (!parent.is_object()) fail(path.empty() ? "(top level)" : path, "expected an object");
+    auto it = parent.find(key);
+    if (it == parent.end()) fail(full, "missing");
+    return *it;
+  }
+  double number(const Json& parent, const std::string& key, const std::string& path) const {
+    const Json& v = member(parent, key, path);
+    if (!v.is_number()) fail(join(path, key), "expected a number, got " + v.dump());
+    return v.get<double>();
+  }
+  std::int64_t integer(const Json& parent, const std::string& key, const std::string& path) const {
+    const Json& v = member(parent, key, path);
+    if (!v.is_number_integer()) fail(join(path, key), "expected an integer, got " + v.dump());
+    return v.get<std::int64_t>();
+  }
+  std::uint64_t unsigned_integer(const Json& parent, const std::string& key,
+                                 const std::string& path) const {
+    const Json& v = member(parent, key, path);
+    if (!v.is_number_unsigned()) fail(join(path, key), "expected a non-negative integer, got " + v.dump());
+    return v.get<std::uint64_t>();
+  }
+  bool boolean(const Json& parent, const std::string& key, const std::string& path) const {
+    const Json& v = member(parent, key, path);
+    if (!v.is_boolean()) fail(join(path, key), "expected true or false, got " + v.dump());
+    return v.get<bool>();
+  }
+  std::string string(const Json& parent, const std::string& key, const std::string& path) const {
+    const Json& v = member(parent, key, path);
+    if (!v.is_string()) fail(join(path, key), "expected a string, got " + v.dump());
+    return v.get<std::string>();
+  }
+  const Json& array(const Json& parent, const std::string& key, const std::string& path) const {
+    const Json& v = member(parent, key, path);
+    if (!v.is_array()) fail(join(path, key), "expected an array");
+    return v;
+  }
+  template <typename E, std::size_t N>
+  E enumeration(const Json& parent, const std::string& key, const std::string& path,
+                const EnumName<E> (&names)[N]) const {
+    const std::string id = string(parent, key, path);
+    for (const auto& n : names)
+      if (id == n.id) return n.value;
+    fail(join(path, key), "unknown value '" + id + "'");
+  }
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+};
+
+GeoPoint read_geo(const JsonReader& r, const Json& j, const std::string& path) {
+  return {r.number(j, "lon_deg", path), r.number(j, "lat_deg", path), r.number(j, "depth_m", path)};
+}
+LocalPoint read_local(const JsonReader& r, const Json& j, const std::string& path) {
+  return {r.number(j, "x", path), r.number(j, "y", path), r.number(j, "z", path)};
+}
+
+planning::PathOptions read_path_options(const JsonReader& r, const Json& j, const std::string& p) {
+  planning::PathOptions o;
+  o.route_points = static_cast<int>(r.integer(j, "route_points", p));
+  const Json& c = r.member(j, "cost", p);
+  const std::string cp = p + ".cost";
+  o.cost.length_weight = r.number(c, "length_weight", cp);
+  o.cost.danger_weight = r.number(c, "danger_weight", cp);
+  o.cost.collision_cost = r.number(c, "collision_cost", cp);
+  o.cost.samples_per_segment = static_cast<int>(r.integer(c, "samples_per_segment", cp));
+  const Json& v = r.member(j, "vehicle", p);
+  const std::string vp = p + ".vehicle";
+  o.vehicle.min_clearance_m = r.number(v, "min_clearance_m", vp);
+  o.vehicle.max_depth_m = r.number(v, "max_depth_m", vp);
+  const Json& op = r.member(j, "operators", p);
+  const std::string opp = p + ".operators";
+  o.operators.excluding = r.boolean(op, "excluding", opp);
+  o.operators.contracting = r.boolean(op, "contracting", opp);
+  o.operators.resistance = r.number(op, "resistance", opp);
+  o.operators.contracting_sweeps = static_cast<int>(r.integer(op, "contracting_sweeps", opp));
+  return o;
+}
+
+optim::AlgorithmOptions read_algorithm_options(const JsonReader& r, const Json& j,
+                                               const std::string& p) {
+  optim::AlgorithmOptions o;
+  o.population = static_cast<int>(r.integer(j, "population", p));
+  if (j.contains("amfa")) {
+    const Json& a = j["amfa"];
+    const std::string ap = p + ".amfa";
+    o.amfa.beta0 = r.number(a, "beta0", ap);
+    o.amfa.gamma_begin = r.number(a, "gamma_begin", ap);
+    o.amfa.gamma_end = r.number(a, "gamma_end", ap);
+    o.amfa.alpha_begin = r.number(a, "alpha_begin", ap);
+    o.amfa.alpha_end = r.number(a, "alpha_end", ap);
+    o.amfa.step = r.enumeration(a, "step", ap, kAmfaSteps);
+    o.amfa.attraction = r.enumeration(a, "attraction", ap, kAttractions);
+    o.amfa.distance = r.enumeration(a, "distance", ap, kDistances);
+    o.amfa.autonomous_flight = r.boolean(a, "autonomous_flight", ap);
+    o.amfa.brightest = r.enumeration(a, "brightest", ap, kBrightest);
+    o.amfa.evaluation = r.enumeration(a, "evaluation", ap, kEvaluations);
+  }
+  if (j.contains("fa")) {
+    const Json& f = j["fa"];
+    const std::string fp = p + ".fa";
+    o.fa.beta0 = r.number(f, "beta0", fp);
+    o.fa.gamma = r.number(f, "gamma", fp);
+    o.fa.alpha = r.number(f, "alpha", fp);
+    o.fa.distance = r.enumeration(f, "distance", fp, kDistances);
+    o.fa.evaluation = r.enumeration(f, "evaluation", fp, kEvaluations);
+  }
+  if (j.contains("pso")) {
+    const Json& s = j["pso"];
+    const std::string sp = p + ".pso";
+    o.pso.inertia = r.number(s, "inertia", sp);
+    o.pso.cognitive = r.number(s, "cognitive", sp);
+    o.pso.social = r.number(s, "social", sp);
+    o.pso.max_velocity_fraction = r.number(s, "max_velocity_fraction", sp);
+  }
+  if (j.contains("ga")) {
+    const Json& g = j["ga"];
+    const std::string gp = p + ".ga";
+    o.ga.bits_per_variable = static_cast<int>(r.integer(g, "bits_per_variable", gp));
+    o.ga.crossover_rate = r.number(g, "crossover_rate", gp);
+    o.ga.mutation_rate = r.number(g, "mutation_rate", gp);
+    o.ga.elitism = r.boolean(g, "elitism", gp);
+    o.ga.fitness = r.enumeration(g, "fitness", gp, kGaFitness);
+  }
+  return o;
+}
+
+planning::PathCheck read_check(const JsonReader& r, const Json& j, const std::string& p) {
+  planning::PathCheck c;
+  c.collision_free = r.boolean(j, "collision_free", p);
+  c.hits_seabed = r.boolean(j, "hits_seabed", p);
+  c.samples = r.unsigned_integer(j, "samples", p);
+  c.violating_samples = r.unsigned_integer(j, "violating_samples", p);
+  c.step = r.number(j, "step", p);
+  c.min_clearance_m = r.number(j, "min_clearance_m", p);
+  c.min_clearance_at = read_local(r, r.member(j, "min_clearance_at", p), p + ".min_clearance_at");
+  c.min_clearance_along = r.number(j, "min_clearance_along", p);
+  c.mean_clearance_m = r.number(j, "mean_clearance_m", p);
+  c.max_depth_m = r.number(j, "max_depth_m", p);
+  c.min_depth_m = r.number(j, "min_depth_m", p);
+  return c;
+}
+
+planning::EndpointCheck read_endpoint(const JsonReader& r, const Json& j, const std::string& p) {
+  planning::EndpointCheck e;
+  e.valid = r.boolean(j, "valid", p);
+  e.local = read_local(r, j, p);
+  e.clearance_m = r.number(j, "clearance_m", p);
+  e.reason = r.string(j, "reason", p);
+  return e;
+}
+
+// Splits CSV text into rows of fields (our files never quote: ids and numbers only).
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', start);
+      fields.push_back(line.substr(start, comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    rows.push_back(std::move(fields));
+  }
+  return rows;
+}
+
+template <typename T>
+T parse_field(const std::filesystem::path& file, std::size_t line, const std::string& s) {
+  T value{};
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) {
+    throw InputError(fmt::format("{}:{}: error: expected a number, got '{}'", file.string(), line, s));
+  }
+  return value;
+}
+
+std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file,
+                                               const std::string& header, std::size_t columns) {
+  auto rows = csv_rows(read_file(file));
+  if (rows.empty()) throw InputError(fmt::format("{}: error: the file is empty", file.string()));
+  std::string got;
+  for (const auto& f : rows[0]) got += (got.empty() ? "" : ",") + f;
+  if (got != header) {
+    throw InputError(fmt::format("{}:1: error: expected the header '{}', got '{}'", file.string(),
+                                 header, got));
+  }
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].size() != columns) {
+      throw InputError(fmt::format("{}:{}: error: expected {} fields, got {}", file.string(), i + 1,
+                                   columns, rows[i].size()));
+    }
+  }
+  rows.erase(rows.begin());
+  return rows;
+}
+
+constexpr const char* kPathHeader = "index,lon_deg,lat_deg,depth_m,x,y,z";
+constexpr const char* kTraceHeader = "evaluations,best_cost";
+
+void read_path_csv(const std::filesystem::path& file, planning::RunPlan& run) {
+  const auto rows = read_csv(file, kPathHeader, 7);
+  run.path.clear();
+  run.geo_path.clear();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i];
+    const std::size_t line = i + 2;
+    if (parse_field<std::size_t>(file, line, f[0]) != i) {
+      throw InputError(fmt::format("{}:{}: error: expected index {}, got '{}'", file.string(), line, i,
+                                   f[0]));
+    }
+    run.geo_path.push_back({parse_field<double>(file, line, f[1]), parse_field<double>(file, line, f[2]),
+                            parse_field<double>(file, line, f[3])});
+    run.path.push_back({parse_field<double>(file, line, f[4]), parse_field<double>(file, line, f[5]),
+                        parse_field<double>(file, line, f[6])});
+  }
+  if (run.path.size() < 2) {
+    throw InputError(fmt::format("{}: error: a path needs at least 2 points, got {}", file.string(),
+                                 run.path.size()));
+  }
+}
+
+void read_trace_csv(const std::filesystem::path& file, planning::RunPlan& run) {
+  const auto rows = read_csv(file, kTraceHeader, 2);
+  run.trace.clear();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    run.trace.push_back({parse_field<std::uint64_t>(file, i + 2, rows[i][0]),
+                         parse_field<double>(file, i + 2, rows[i][1])});
+  }
+}
+
+}  // namespace
+
+std::string run_folder(const std::string& algorithm, int run) {
+  return fmt::format("runs/{}-{:03d}", algorithm, run);
+}
+
+std::string plan_result_json(const PlanRecord& record) {
+  const auto& q = record.request;
+  const auto& res = record.result;
+  const auto& prov = record.provenance;
+  Json j;
+  j["format"] = "auvplan.plan";
+  j["format_version"] = kPlanFormatVersion;
+  j["tool"] = {{"name", "auvplan"}, {"version", prov.tool_version}, {"git_commit", prov.git_commit}};
+  j["scenario"] = {{"name", prov.scenario_name},
+                   {"file", prov.scenario_file},
+                   {"sha256", prov.scenario_sha256},
+                   {"resolved_yaml", prov.scenario_yaml}};
+  j["status"] = planning::to_string(res.status);
+  j["message"] = res.message;
+  j["request"] = {{"start", geo_json(q.start)},
+                  {"goal", geo_json(q.goal)},
+                  {"algorithms", q.algorithms},
+                  {"runs", q.runs},
+                  {"seed", q.seed},
+                  {"max_evaluations", q.max_evaluations},
+                  {"use_improve", q.use_improve},
+                  {"check_step", q.check_step},
+                  {"path", path_options_json(q.path)},
+                  {"algorithm_options", algorithm_options_json(q.algorithm_options, q.algorithms)}};
+  j["frame"] = {{"horizontal_compression", res.horizontal_compression},
+                {"search_box",
+                 {{"x_lo", res.box.x_lo},
+                  {"x_hi", res.box.x_hi},
+                  {"y_lo", res.box.y_lo},
+                  {"y_hi", res.box.y_hi},
+                  {"z_lo", res.box.z_lo},
+                  {"z_hi", res.box.z_hi}}}};
+  j["endpoints"] = {{"start", endpoint_json(res.start)}, {"goal", endpoint_json(res.goal)}};
+  j["collision_cost"] = res.collision_cost;
+  if (res.best) {
+    j["best_run"] = *res.best;
+  } else {
+    j["best_run"] = nullptr;
+  }
+  Json summaries = Json::array();
+  for (const auto& s : res.summaries) summaries.push_back(summary_json(s));
+  j["summary"] = std::move(summaries);
+  Json runs = Json::array();
+  for (const auto& r : res.runs) runs.push_back(run_json(r));
+  j["runs"] = std::move(runs);
+  Json run_seconds = Json::array();
+  for (const auto& r : res.runs) run_seconds.push_back(r.seconds);
+  j["timing"] = {{"threads", q.threads}, {"total_seconds", res.seconds}, {"run_seconds", run_seconds}};
+  return j.dump(2) + "\n";
+}
+
+std::string path_csv(const planning::RunPlan& run) {
+  std::string out = std::string(kPathHeader) + "\n";
+  for (std::size_t i = 0; i < run.path.size(); ++i) {
+    const GeoPoint& g = run.geo_path[i];
+    const LocalPoint& p = run.path[i];
+    out += fmt::format("{},{},{},{},{},{},{}\n", i, g.lon_deg, g.lat_deg, g.depth_m, p.x, p.y, p.z);
+  }
+  return out;
+}
+
+std::string trace_csv(const planning::RunPlan& run) {
+  std::string out = std::string(kTraceHeader) + "\n";
+  for (const auto& t : run.trace) out += fmt::format("{},{}\n", t.evaluations, t.best);
+  return out;
+}
+
+std::string path_geojson(const planning::RunPlan& run) {
+  Json coords = Json::array();
+  Json depths = Json::array();
+  for (const auto& g : run.geo_path) {
+    coords.push_back({g.lon_deg, g.lat_deg, -g.depth_m});
+    depths.push_back(g.depth_m);
+  }
+  auto point = [](const GeoPoint& g, const char* role) {
+    return Json{{"type", "Feature"},
+                {"geometry",
+                 {{"type", "Point"}, {"coordinates", {g.lon_deg, g.lat_deg, -g.depth_m}}}},
+                {"properties", {{"role", role}, {"depth_m", g.depth_m}}}};
+  };
+  Json line = {{"type", "Feature"},
+               {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+               {"properties",
+                {{"role", "path"},
+                 {"algorithm", run.algorithm},
+                 {"run", run.run},
+                 {"status", planning::to_string(run.status)},
+                 {"cost", run.cost.total},
+                 {"length_km", run.length_km},
+                 {"min_clearance_m", finite(run.check.min_clearance_m)},
+                 {"depth_m", depths}}}};
+  Json features = Json::array({line});
+  if (!run.geo_path.empty()) {
+    features.push_back(point(run.geo_path.front(), "start"));
+    features.push_back(point(run.geo_path.back(), "goal"));
+  }
+  return Json{{"type", "FeatureCollection"}, {"features", features}}.dump(2) + "\n";
+}
+
+std::string summary_csv(const planning::PlanResult& result) {
+  std::string out =
+      "algorithm,runs,feasible_runs,success_rate,best_cost,median_cost,worst_cost,mean_cost,"
+      "best_run,best_length_km,median_length_km,median_min_clearance_m\n";
+  for (const auto& s : result.summaries) {
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", s.algorithm, s.runs, s.feasible_runs,
+                       s.success_rate, s.best_cost, s.median_cost, s.worst_cost, s.mean_cost,
+                       s.best_run, s.best_length_km, s.median_length_km, s.median_min_clearance_m);
+  }
+  return out;
+}
+
+void write_plan_results(const std::filesystem::path& dir, const PlanRecord& record) {
+  const auto& res = record.result;
+  // Content first, then files: nothing is written if building any of them throws.
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  for (const auto& run : res.runs) {
+    const std::filesystem::path folder = dir / run_folder(run.algorithm, run.run);
+    files.emplace_back(folder / "path.csv", path_csv(run));
+    files.emplace_back(folder / "path.geojson", path_geojson(run));
+    files.emplace_back(folder / "trace.csv", trace_csv(run));
+  }
+  if (res.best) {
+    const auto& best = res.runs.at(*res.best);
+    files.emplace_back(dir / "path.csv", path_csv(best));
+    files.emplace_back(dir / "path.geojson", path_geojson(best));
+    files.emplace_back(dir / "trace.csv", trace_csv(best));
+    files.emplace_back(dir / "summary.csv", summary_csv(res));
+  }
+  // result.json last: a reader that finds it finds every file it names.
+  files.emplace_back(dir / "result.json", plan_result_json(record));
+  for (const auto& [path, text] : files) write_file_atomically(path, text);
+}
+
+PlanRecord load_plan_results(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "result.json";
+  const std::string text = read_file(file);
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(fmt::format("{}: error: not valid JSON: {}", file.string(), e.what()));
+  }
+  const JsonReader r(file);
+  if (!j.is_object() || !j.contains("format") || j["format"] != "auvplan.plan") {
+    r.fail("format", "expected \"auvplan.plan\" (not an auvplan plan result)");
+  }
+  const std::int64_t version = r.integer(j, "format_version", "");
+  if (version != kPlanFormatVersion) {
+    r.fail("format_version", fmt::format("expected {}, got {}", kPlanFormatVersion, version));
+  }
+
+  PlanRecord rec;
+  const Json& tool = r.member(j, "tool", "");
+  rec.provenance.tool_version = r.string(tool, "version", "tool");
+  rec.provenance.git_commit = r.string(tool, "git_commit", "tool");
+  const Json& sc = r.member(j, "scenario", "");
+  rec.provenance.scenario_name = r.string(sc, "name", "scenario");
+  rec.provenance.scenario_file = r.string(sc, "file", "scenario");
+  rec.provenance.scenario_sha256 = r.string(sc, "sha256", "scenario");
+  rec.provenance.scenario_yaml = r.string(sc, "resolved_yaml", "scenario");
+
+  auto& q = rec.request;
+  const Json& req = r.member(j, "request", "");
+  q.start = read_geo(r, r.member(req, "start", "request"), "request.start");
+  q.goal = read_geo(r, r.member(req, "goal", "request"), "request.goal");
+  q.algorithms.clear();
+  const Json& algos = r.array(req, "algorithms", "request");
+  for (std::size_t i = 0; i < algos.size(); ++i) {
+    if (!algos[i].is_string()) r.fail(fmt::format("request.algorithms[{}]", i), "expected a string");
+    q.algorithms.push_back(algos[i].get<std::string>());
+  }
+  q.runs = static_cast<int>(r.integer(req, "runs", "request"));
+  q.seed = r.unsigned_integer(req, "seed", "request");
+  q.max_evaluations = r.unsigned_integer(req, "max_evaluations", "request");
+  q.use_improve = r.boolean(req, "use_improve", "request");
+  q.check_step = r.number(req, "check_step", "request");
+  q.path = read_path_options(r, r.member(req, "path", "request"), "request.path");
+  q.algorithm_options = read_algorithm_options(r, r.member(req, "algorithm_options", "request"),
+                                               "request.algorithm_options");
+
+  auto& res = rec.result;
+  res.status = [&] {
+    const std::string id = r.string(j, "status", "");
+    try {
+      return planning::plan_status_from_string(id);
+    } catch (const std::invalid_argument& e) {
+      r.fail("status", e.what());
+    }
+  }();
+  res.message = r.string(j, "message", "");
+  const Json& frame = r.member(j, "frame", "");
+  res.horizontal_compression = r.number(frame, "horizontal_compression", "frame");
+  const Json& box = r.member(frame, "search_box", "frame");
+  res.box = {r.number(box, "x_lo", "frame.search_box"), r.number(box, "x_hi", "frame.search_box"),
+             r.number(box, "y_lo", "frame.search_box"), r.number(box, "y_hi", "frame.search_box"),
+             r.number(box, "z_lo", "frame.search_box"), r.number(box, "z_hi", "frame.search_box")};
+  const Json& ends = r.member(j, "endpoints", "");
+  res.start = read_endpoint(r, r.member(ends, "start", "endpoints"), "endpoints.start");
+  res.goal = read_endpoint(r, r.member(ends, "goal", "endpoints"), "endpoints.goal");
+  res.collision_cost = r.number(j, "collision_cost", "");
+
+  const Json& summaries = r.array(j, "summary", "");
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const std::string p = fmt::format("summary[{}]", i);
+    const Json& s = summaries[i];
+    planning::AlgorithmSummary out;
+    out.algorithm = r.string(s, "algorithm", p);
+    out.runs = static_cast<int>(r.integer(s, "runs", p));
+    out.feasible_runs = static_cast<int>(r.integer(s, "feasible_runs", p));
+    out.success_rate = r.number(s, "success_rate", p);
+    out.best_cost = r.number(s, "best_cost", p);
+    out.median_cost = r.number(s, "median_cost", p);
+    out.worst_cost = r.number(s, "worst_cost", p);
+    out.mean_cost = r.number(s, "mean_cost", p);
+    out.best_run = static_cast<int>(r.integer(s, "best_run", p));
+    out.best_length_km = r.number(s, "best_length_km", p);
+    out.median_length_km = r.number(s, "median_length_km", p);
+    out.median_min_clearance_m = r.number(s, "median_min_clearance_m", p);
+    res.summaries.push_back(std::move(out));
+  }
+
+  const Json& runs = r.array(j, "runs", "");
+  const Json& timing = r.member(j, "timing", "");
+  q.threads = static_cast<unsigned>(r.unsigned_integer(timing, "threads", "timing"));
+  res.seconds = r.number(timing, "total_seconds", "timing");
+  const Json& run_seconds = r.array(timing, "run_seconds", "timing");
+  if (run_seconds.size() != runs.size()) {
+    r.fail("timing.run_seconds", fmt::format("expected {} values (one per run), got {}", runs.size(),
+                                             run_seconds.size()));
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string p = fmt::format("runs[{}]", i);
+    const Json& jr = runs[i];
+    planning::RunPlan run;
+    run.algorithm = r.string(jr, "algorithm", p);
+    run.run = static_cast<int>(r.integer(jr, "run", p));
+    run.seed = r.unsigned_integer(jr, "seed", p);
+    const std::string status = r.string(jr, "status", p);
+    try {
+      run.status = planning::plan_status_from_string(status);
+    } catch (const std::invalid_argument& e) {
+      r.fail(p + ".status", e.what());
+    }
+    const std::string folder = r.string(jr, "folder", p);
+    if (folder != run_folder(run.algorithm, run.run)) {
+      r.fail(p + ".folder", fmt::format("expected '{}', got '{}'",
+                                        run_folder(run.algorithm, run.run), folder));
+    }
+    const Json& c = r.member(jr, "cost", p);
+    const std::string cp = p + ".cost";
+    run.cost.total = r.number(c, "total", cp);
+    run.cost.length = r.number(c, "length", cp);
+    run.cost.danger = r.number(c, "danger", cp);
+    run.cost.route_points_inside = static_cast<int>(r.integer(c, "route_points_inside", cp));
+    run.cost.evaluating_points_inside =
+        static_cast<int>(r.integer(c, "evaluating_points_inside", cp));
+    run.length_planning = r.number(jr, "length_planning", p);
+    run.length_km = r.number(jr, "length_km", p);
+    run.evaluations = r.unsigned_integer(jr, "evaluations", p);
+    run.check = read_check(r, r.member(jr, "check", p), p + ".check");
+    if (!run_seconds[i].is_number()) r.fail(fmt::format("timing.run_seconds[{}]", i), "expected a number");
+    run.seconds = run_seconds[i].get<double>();
+    read_path_csv(dir / folder / "path.csv", run);
+    read_trace_csv(dir / folder / "trace.csv", run);
+    const std::uint64_t trace_points = r.unsigned_integer(jr, "trace_points", p);
+    if (trace_points != run.trace.size()) {
+      throw InputError(fmt::format("{}: error: expected {} trace points (result.json), got {}",
+                                   (dir / folder / "trace.csv").string(), trace_points,
+                                   run.trace.size()));
+    }
+    res.runs.push_back(std::move(run));
+  }
+  const Json& best = r.member(j, "best_run", "");
+  if (!best.is_null()) {
+    if (!best.is_number_unsigned() || best.get<std::size_t>() >= res.runs.size()) {
+      r.fail("best_run", fmt::format("expected a run index below {}, got {}", res.runs.size(),
+                                     best.dump()));
+    }
+    res.best = best.get<std::size_t>();
+  }
+  return rec;
+}
+
+}  // namespace auvplan::report

@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: MIT
+#include "report/plan_results.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "report/plan_hash.h"
+
+namespace auvplan::report {
+namespace {
+
+namespace fs = std::filesystem;
+using planning::PlanStatus;
+
+fs::path fresh_dir(const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("auvplan-plan-results-" + tag);
+  fs::remove_all(dir);
+  return dir;
+}
+
+planning::RunPlan make_run(const std::string& algorithm, int index, double offset) {
+  planning::RunPlan r;
+  r.algorithm = algorithm;
+  r.run = index;
+  r.seed = 0xfedcba9876543210ULL + static_cast<unsigned>(index);
+  r.status = index == 1 ? PlanStatus::kInfeasible : PlanStatus::kFeasible;
+  r.path = {{-100.25, 3.0 + offset, -300}, {0.1 + offset, 1.0 / 3.0, -123.456789012345}, {100, 7, -300}};
+  r.geo_path = {{111.1, 17.07, 300}, {111.8 + offset, 16.9, 123.456789012345}, {112.5, 16.69, 300}};
+  r.cost = {1234.5 + offset, 2000.25, 234.5 + offset, 1, 2};
+  r.length_planning = 200.5 + offset;
+  r.length_km = 22.28 + offset;
+  r.check.collision_free = r.status == PlanStatus::kFeasible;
+  r.check.hits_seabed = !r.check.collision_free;
+  r.check.samples = 12345;
+  r.check.violating_samples = r.check.collision_free ? 0 : 17;
+  r.check.step = 0.83;
+  r.check.min_clearance_m = 21.5 - offset;
+  r.check.min_clearance_at = {1, 2, -3};
+  r.check.min_clearance_along = 55.5;
+  r.check.mean_clearance_m = 400.125;
+  r.check.max_depth_m = 310.0;
+  r.check.min_depth_m = 120.0;
+  r.evaluations = 60000;
+  r.trace = {{1, 1e9}, {40, 5.5e5 + offset}, {59999, 1234.5 + offset}};
+  r.seconds = 0.25 * (index + 1);
+  return r;
+}
+
+PlanRecord make_record() {
+  PlanRecord rec;
+  rec.provenance = {"paper-exp1", "scenarios/paper-exp1.yaml", std::string(64, 'a'),
+                    "name: paper-exp1\n", "0.1.0", "abc123"};
+  auto& q = rec.request;
+  q.start = {111.1, 17.07, 300};
+  q.goal = {112.5, 16.69, 300};
+  q.algorithms = {"amfa", "pso"};
+  q.runs = 2;
+  q.seed = 0xffffffffffffffffULL;
+  q.max_evaluations = 60000;
+  q.threads = 2;
+  q.path.route_points = 1;
+  q.path.cost.collision_cost = 0.0;
+  q.path.vehicle.max_depth_m = 800.0;
+  q.path.operators.contracting = false;
+  q.algorithm_options.population = 40;
+  q.algorithm_options.amfa.step = optim::AmfaStep::kRootD;
+  q.algorithm_options.amfa.brightest = optim::BrightestMove::kStay;
+  q.algorithm_options.pso.inertia = 0.5;
+  auto& res = rec.result;
+  res.status = PlanStatus::kFeasible;
+  res.message = "feasible path found";
+  res.start = {true, {-100.25, 3, -300}, 800.5, ""};
+  res.goal = {true, {100, 7, -300}, 700.25, ""};
+  res.collision_cost = 123456.789;
+  res.box = {-1000, 1000, -900, 900, -3000, 0};
+  res.horizontal_compression = 111.12;
+  res.runs = {make_run("amfa", 0, 0.0), make_run("amfa", 1, 1.0), make_run("pso", 0, 2.0),
+              make_run("pso", 1, 3.0)};
+  planning::AlgorithmSummary s;
+  s.algorithm = "amfa";
+  s.runs = 2;
+  s.feasible_runs = 1;
+  s.success_rate = 0.5;
+  s.best_cost = 1234.5;
+  s.median_cost = 1235.0;
+  s.worst_cost = 1235.5;
+  s.mean_cost = 1235.0;
+  s.best_run = 0;
+  s.best_length_km = 22.28;
+  s.median_length_km = 22.78;
+  s.median_min_clearance_m = 21.0;
+  res.summaries = {s, s};
+  res.summaries[1].algorithm = "pso";
+  res.best = 0;
+  res.seconds = 1.5;
+  return rec;
+}
+
+TEST(PlanResults, WriteThenReadRoundTripsEveryField) {
+  const fs::path dir = fresh_dir("roundtrip");
+  const PlanRecord in = make_record();
+  write_plan_results(dir, in);
+  for (const char* f : {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv",
+                        "runs/amfa-000/path.csv", "runs/amfa-001/trace.csv",
+                        "runs/pso-001/path.geojson"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  const PlanRecord out = load_plan_results(dir);
+  EXPECT_EQ(out.provenance.scenario_name, in.provenance.scenario_name);
+  EXPECT_EQ(out.provenance.scenario_file, in.provenance.scenario_file);
+  EXPECT_EQ(out.provenance.scenario_sha256, in.provenance.scenario_sha256);
+  EXPECT_EQ(out.provenance.scenario_yaml, in.provenance.scenario_yaml);
+  EXPECT_EQ(out.provenance.git_commit, "abc123");
+  EXPECT_EQ(out.request.seed, in.request.seed);
+  EXPECT_EQ(out.request.algorithms, in.request.algorithms);
+  EXPECT_EQ(out.request.runs, 2);
+  EXPECT_EQ(out.request.threads, 2u);
+  EXPECT_EQ(out.request.path.vehicle.max_depth_m, 800.0);
+  EXPECT_FALSE(out.request.path.operators.contracting);
+  EXPECT_EQ(out.request.algorithm_options.amfa.step, optim::AmfaStep::kRootD);
+  EXPECT_EQ(out.request.algorithm_options.amfa.brightest, optim::BrightestMove::kStay);
+  EXPECT_EQ(out.request.algorithm_options.pso.inertia, 0.5);
+  EXPECT_EQ(out.request.start.lat_deg, 17.07);
+  EXPECT_EQ(out.result.status, PlanStatus::kFeasible);
+  EXPECT_EQ(out.result.message, in.result.message);
+  EXPECT_EQ(out.result.collision_cost, in.result.collision_cost);
+  EXPECT_EQ(out.result.horizontal_compression, 111.12);
+  EXPECT_EQ(out.result.box.z_lo, -3000.0);
+  EXPECT_EQ(out.result.start.clearance_m, 800.5);
+  EXPECT_EQ(out.result.best, std::optional<std::size_t>(0));
+  ASSERT_EQ(out.result.summaries.size(), 2u);
+  EXPECT_EQ(out.result.summaries[1].algorithm, "pso");
+  EXPECT_EQ(out.result.summaries[0].median_cost, 1235.0);
+  ASSERT_EQ(out.result.runs.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& a = in.result.runs[i];
+    const auto& b = out.result.runs[i];
+    EXPECT_EQ(b.algorithm, a.algorithm);
+    EXPECT_EQ(b.run, a.run);
+    EXPECT_EQ(b.seed, a.seed);
+    EXPECT_EQ(b.status, a.status);
+    EXPECT_EQ(b.cost.total, a.cost.total);
+    EXPECT_EQ(b.cost.evaluating_points_inside, a.cost.evaluating_points_inside);
+    EXPECT_EQ(b.length_km, a.length_km);
+    EXPECT_EQ(b.check.samples, a.check.samples);
+    EXPECT_EQ(b.check.violating_samples, a.check.violating_samples);
+    EXPECT_EQ(b.check.min_clearance_m, a.check.min_clearance_m);
+    EXPECT_EQ(b.check.min_clearance_at.z, a.check.min_clearance_at.z);
+    EXPECT_EQ(b.check.hits_seabed, a.check.hits_seabed);
+    EXPECT_EQ(b.evaluations, a.evaluations);
+    EXPECT_EQ(b.seconds, a.seconds);
+    ASSERT_EQ(b.path.size(), a.path.size());
+    for (std::size_t k = 0; k < a.path.size(); ++k) {
+      EXPECT_EQ(b.path[k].x, a.path[k].x);  // bit-exact: shortest round-trip digits
+      EXPECT_EQ(b.path[k].y, a.path[k].y);
+      EXPECT_EQ(b.path[k].z, a.path[k].z);
+      EXPECT_EQ(b.geo_path[k].lon_deg, a.geo_path[k].lon_deg);
+      EXPECT_EQ(b.geo_path[k].depth_m, a.geo_path[k].depth_m);
+    }
+    ASSERT_EQ(b.trace.size(), a.trace.size());
+    for (std::size_t k = 0; k < a.trace.size(); ++k) {
+      EXPECT_EQ(b.trace[k].evaluations, a.trace[k].evaluations);
+      EXPECT_EQ(b.trace[k].best, a.trace[k].best);
+    }
+  }
+  // Writing what was read gives the same bytes (the format is stable).
+  const fs::path again = fresh_dir("roundtrip-again");
+  write_plan_results(again, out);
+  EXPECT_EQ(read_file(again / "result.json"), read_file(dir / "result.json"));
+  EXPECT_EQ(read_file(again / "runs/pso-001/path.csv"), read_file(dir / "runs/pso-001/path.csv"));
+  fs::remove_all(dir);
+  fs::remove_all(again);
+}
+
+TEST(PlanResults, CsvAndGeoJsonContent) {
+  const auto run = make_run("amfa", 0, 0.0);
+  EXPECT_EQ(path_csv(run),
+            "index,lon_deg,lat_deg,depth_m,x,y,z\n"
+            "0,111.1,17.07,300,-100.25,3,-300\n"
+            "1,111.8,16.9,123.456789012345,0.1,0.3333333333333333,-123.456789012345\n"
+            "2,112.5,16.69,300,100,7,-300\n");
+  EXPECT_EQ(trace_csv(run), "evaluations,best_cost\n1,1000000000\n40,550000\n59999,1234.5\n");
+  const auto geo = nlohmann::json::parse(path_geojson(run));
+  EXPECT_EQ(geo["type"], "FeatureCollection");
+  const auto& line = geo["features"][0];
+  EXPECT_EQ(line["geometry"]["type"], "LineString");
+  EXPECT_EQ(line["geometry"]["coordinates"][1][2].get<double>(), -123.456789012345);
+  EXPECT_EQ(line["properties"]["depth_m"][0].get<double>(), 300.0);
+  EXPECT_EQ(geo["features"][1]["properties"]["role"], "start");
+  EXPECT_EQ(geo["features"][2]["geometry"]["coordinates"][0].get<double>(), 112.5);
+  EXPECT_EQ(run_folder("ga", 12), "runs/ga-012");
+}
+
+TEST(PlanResults, InvalidStartWritesOnlyResultJson) {
+  const fs::path dir = fresh_dir("invalid");
+  PlanRecord rec = make_record();
+  rec.result.status = PlanStatus::kInvalidStart;
+  rec.result.message = "invalid start: depth 1001 m is below the seabed";
+  rec.result.runs.clear();
+  rec.result.summaries.clear();
+  rec.result.best.reset();
+  write_plan_results(dir, rec);
+  EXPECT_TRUE(fs::exists(dir / "result.json"));
+  EXPECT_FALSE(fs::exists(dir / "path.csv"));
+  EXPECT_FALSE(fs::exists(dir / "runs"));
+  const PlanRecord out = load_plan_results(dir);
+  EXPECT_EQ(out.result.status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(out.result.message, rec.result.message);
+  EXPECT_FALSE(out.result.best.has_value());
+  EXPECT_TRUE(out.result.runs.empty());
+  fs::remove_all(dir);
+}
+
+std::string load_error(const fs::path& dir) {
+  try {
+    (void)load_plan_results(dir);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlanResults, ReaderErrorsNameFileAndKey) {
+  const fs::path dir = fresh_dir("errors");
+  write_plan_results(dir, make_record());
+  const std::string json_path = (dir / "result.json").string();
+  const std::string good = read_file(dir / "result.json");
+
+  auto j = nlohmann::ordered_json::parse(good);
+  j["runs"][2]["cost"]["total"] = "cheap";
+  write_file_atomically(dir / "result.json", j.dump());
+  EXPECT_EQ(load_error(dir), json_path + ": error: runs[2].cost.total: expected a number, got \"cheap\"");
+
+  j = nlohmann::ordered_json::parse(good);
+  j["request"].erase("seed");
+  write_file_atomically(dir / "result.json", j.dump());
+  EXPECT_EQ(load_error(dir), json_path + ": error: request.seed: missing");
+
+  j = nlohmann::ordered_json::parse(good);
+  j["format_version"] = 99;
+  write_file_atomically(dir / "result.json", j.dump());
+  EXPECT_EQ(load_error(dir), json_path + ": error: format_version: expected 1, got 99");
+
+  write_file_atomically(dir / "result.json", std::string("{\"format\": \"other\"}"));
+  EXPECT_EQ(load_error(dir),
+            json_path + ": error: format: expected \"auvplan.plan\" (not an auvplan plan result)");
+
+  write_file_atomically(dir / "result.json", std::string("{not json"));
+  EXPECT_EQ(load_error(dir).rfind(json_path + ": error: not valid JSON: ", 0), 0u);
+
+  write_file_atomically(dir / "result.json", good);
+  write_file_atomically(dir / "runs/amfa-001/path.csv",
+                        std::string("index,lon_deg,lat_deg,depth_m,x,y,z\n0,1,2,3,4,5,six\n"));
+  EXPECT_EQ(load_error(dir),
+            (dir / "runs/amfa-001/path.csv").string() + ":2: error: expected a number, got 'six'");
+
+  fs::remove(dir / "runs/amfa-001/path.csv");
+  EXPECT_EQ(load_error(dir), (dir / "runs/amfa-001/path.csv").string() +
+                                ": error: cannot read: No such file or directory");
+
+  EXPECT_EQ(load_error(dir / "nowhere").rfind((dir / "nowhere/result.json").string(), 0), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(Sha256, KnownVectors) {
+  // FIPS 180-4 examples and the empty message.
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  // One million 'a' fed in uneven pieces exercises the buffering.
+  Sha256 h;
+  const std::string chunk(997, 'a');
+  std::size_t fed = 0;
+  while (fed + chunk.size() <= 1000000) {
+    h.update(chunk);
+    fed += chunk.size();
+  }
+  h.update(std::string(1000000 - fed, 'a'));
+  EXPECT_EQ(h.hex_digest(), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+}  // namespace
+}  // namespace auvplan::report
