@@ -1,13 +1,150 @@
 // SPDX-License-Identifier: MIT
-#include <stdexcept>
+// `auvplan bench`: the paper's benchmark-function experiment (Tables 2 and 4).
+#include <fmt/format.h>
 
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "cli/args.h"
 #include "cli/commands.h"
+#include "core/error.h"
+#include "core/parallel.h"
+#include "optim/benchmark_functions.h"
+#include "optim/experiment.h"
+#include "optim/optimizer.h"
+#include "report/bench_results.h"
 
 namespace auvplan::cli {
+namespace {
 
-// Placeholder: replaced by the module that brings this command.
-int run_bench_command(std::span<const std::string>) {
-  throw std::runtime_error("'bench' is not available in this build yet");
+const CommandSpec& bench_spec() {
+  static const CommandSpec spec(
+      "bench", "auvplan bench [options]",
+      "Runs AMFA, basic FA, PSO and GA on the paper's six test functions (Liu et al. 2015, section 5.1)\n"
+      "and writes runs.csv, traces.csv, tables.csv, table2.md, table4.md and summary.json with the\n"
+      "paper's values beside ours. Results are identical for any --threads.",
+      {
+          {"functions", 0, "LIST", "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
+          {"ranges", 0, "LIST", "small (Table 1), wide (Table 3) or both (default: small,wide)"},
+          {"algorithms", 0, "LIST", "comma-separated: amfa,fa,pso,ga (default: all)"},
+          {"runs", 0, "N", "independent runs per algorithm and function (default: 30)"},
+          {"evaluations", 0, "N", "objective evaluations per run (default: 60000)"},
+          {"dimension", 0, "D", "dimension of the test functions (default: 30)"},
+          {"population", 0, "M", "fireflies / particles / individuals (default: 40)"},
+          {"seed", 0, "S", "base seed (default: 1)"},
+          {"threads", 0, "T", "worker threads, 0 = all cores (default: 0)"},
+          {"shift", 0, "", "move every optimum to a random point inside the range (CEC style)"},
+          {"ablation", 0, "", "run AMFA and its variants instead of the four algorithms"},
+          {"output", 'o', "DIR", "output folder (default: reports/bench)"},
+      });
+  return spec;
+}
+
+// The ablation: each variant changes one ingredient of the default AMFA (docs/algorithms.md).
+std::vector<optim::AlgorithmEntry> ablation_variants(const optim::AlgorithmOptions& base) {
+  std::vector<optim::AlgorithmEntry> out;
+  auto add = [&](const std::string& label, auto edit) {
+    optim::AlgorithmOptions o = base;
+    edit(o.amfa);
+    out.push_back({label, "amfa", o});
+  };
+  add("amfa", [](optim::AmfaOptions&) {});
+  add("amfa-no-afs", [](optim::AmfaOptions& a) { a.autonomous_flight = false; });
+  add("amfa-literal-sign", [](optim::AmfaOptions& a) { a.attraction = optim::AttractionSign::kLiteral; });
+  add("amfa-fixed-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kFixed; });
+  add("amfa-literal-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kLiteral; });
+  add("amfa-root-d-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kRootD; });
+  add("amfa-normalized-distance", [](optim::AmfaOptions& a) { a.distance = optim::DistanceMetric::kNormalized; });
+  add("amfa-brightest-stay", [](optim::AmfaOptions& a) { a.brightest = optim::BrightestMove::kStay; });
+  add("amfa-each-sweep", [](optim::AmfaOptions& a) { a.evaluation = optim::FireflyEvaluation::kEachSweep; });
+  return out;
+}
+
+}  // namespace
+
+int run_bench_command(std::span<const std::string> words) {
+  const CommandSpec& spec = bench_spec();
+  const Args args = spec.parse(words, 0, 0);
+  if (args.help_requested()) {
+    std::fputs(spec.help().c_str(), stdout);
+    return 0;
+  }
+
+  std::vector<std::string> function_ids;
+  for (const auto f : optim::all_test_functions()) function_ids.emplace_back(optim::test_function_id(f));
+  const auto functions = args.get_list("functions", function_ids, function_ids);
+  const auto ranges = args.get_list("ranges", {"small", "wide"}, {"small", "wide"});
+  const bool ablation = args.flag("ablation");
+  if (ablation && args.has("algorithms")) {
+    throw UsageError("--ablation runs the AMFA variants; it cannot be combined with --algorithms");
+  }
+  const auto algorithms = args.get_list("algorithms", optim::optimizer_ids(), optim::optimizer_ids());
+  const auto runs = static_cast<int>(args.get_int("runs", 30, 1, 100000));
+  const auto evaluations = static_cast<std::uint64_t>(args.get_int("evaluations", 60000, 1, 1'000'000'000'000));
+  const auto dimension = static_cast<std::size_t>(args.get_int("dimension", 30, 2, 100000));
+  const auto population = static_cast<int>(args.get_int("population", 40, 2, 1000000));
+  const std::uint64_t seed = args.get_u64("seed", 1);
+  const auto threads = static_cast<unsigned>(args.get_int("threads", 0, 0, 4096));
+  const bool shifted = args.flag("shift");
+  const std::filesystem::path out_dir = args.get("output", "reports/bench");
+  if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir)) {
+    throw InputError(fmt::format("{}: error: output path exists and is not a folder", out_dir.string()));
+  }
+
+  optim::AlgorithmOptions base;
+  base.population = population;
+  report::BenchData data;
+  data.dimension = dimension;
+  data.shifted = shifted;
+  data.ablation = ablation;
+  if (ablation) {
+    data.spec.algorithms = ablation_variants(base);
+  } else {
+    for (const auto& id : algorithms) data.spec.algorithms.push_back({id, id, base});
+  }
+  // Paper order: every function in the small ranges, then in the wide ones.
+  for (const auto& r : ranges) {
+    const optim::RangeSet range = *optim::parse_range_set(r);
+    for (const auto& f : functions) {
+      const optim::TestFunction fn = *optim::parse_test_function(f);
+      auto problem = std::make_shared<optim::BenchmarkFunction>(
+          optim::BenchmarkFunction::paper(fn, range, dimension, shifted, seed));
+      data.cases.push_back({fn, range, optim::paper_range(fn, range), problem->shift()});
+      data.spec.problems.push_back({f + "/" + r, std::move(problem)});
+    }
+  }
+  data.spec.runs = runs;
+  data.spec.seed = seed;
+  data.spec.settings = {.max_evaluations = evaluations, .use_improve = false};
+  data.spec.checkpoints = optim::trace_checkpoints(evaluations);
+  data.spec.keep_best_points = false;
+  data.spec.threads = threads;
+
+  const std::size_t groups = data.spec.algorithms.size() * data.spec.problems.size();
+  std::fprintf(stderr, "bench: %zu algorithms x %zu functions x %d runs x %llu evaluations, D=%zu, %u threads%s\n",
+               data.spec.algorithms.size(), data.spec.problems.size(), runs,
+               static_cast<unsigned long long>(evaluations), dimension, resolve_thread_count(threads),
+               shifted ? ", shifted optima" : "");
+  std::map<std::size_t, int> done_per_group;
+  std::size_t groups_done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  data.records = optim::run_experiment(data.spec, [&](const optim::RunRecord& rec, std::size_t, std::size_t) {
+    const std::size_t group = rec.algorithm * data.spec.problems.size() + rec.problem;
+    if (++done_per_group[group] < runs) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "[%zu/%zu] %s %s done (%.1f s)\n", ++groups_done, groups,
+                 data.spec.algorithms[rec.algorithm].label.c_str(), data.spec.problems[rec.problem].key.c_str(),
+                 elapsed);
+  });
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const auto files = report::write_bench_outputs(out_dir, data);
+  std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);
+  for (const auto& f : files) std::printf("wrote %s\n", (out_dir / f).string().c_str());
+  return 0;
 }
 
 }  // namespace auvplan::cli
