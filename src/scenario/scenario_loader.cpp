@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -71,6 +73,17 @@ std::optional<std::string> nearest(std::string_view word, const std::vector<std:
     }
   }
   return best;
+}
+
+/// Text with control characters escaped, so a message stays one readable line (yaml-cpp puts the
+/// offending raw character into some of its messages).
+std::string printable(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    out += (u < 0x20 || u == 0x7f) ? fmt::format("\\x{:02x}", u) : std::string(1, c);
+  }
+  return out;
 }
 
 /// A user's text inside a message: quoted, shortened, control characters escaped, so a message is
@@ -744,25 +757,86 @@ RenderSettings read_render(const MapReader& root) {
   return r;
 }
 
+/// Records where each document of a stream starts, without building nodes.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// Rejects the C0 control characters YAML does not allow in a stream (YAML 1.2, section 5.1:
+/// only tab, line feed and carriage return), before yaml-cpp sees them.
+void check_characters(const Context& ctx, std::string_view yaml) {
+  YAML::Mark mark;
+  for (char c : yaml) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\t' && c != '\n' && c != '\r') || u == 0x7f) {
+      ctx.fail(mark, "", fmt::format("invalid YAML: control character \\x{:02x} is not allowed", u));
+    }
+    if (c == '\n') {
+      ++mark.line;
+      mark.column = 0;
+    } else {
+      ++mark.column;
+    }
+    ++mark.pos;
+  }
+}
+
 /// Parses the text into its one document, turning every yaml-cpp exception into an InputError.
 YAML::Node parse_document(const Context& ctx, std::string_view yaml) {
-  std::vector<YAML::Node> docs;
+  check_characters(ctx, yaml);
+  const std::string text(yaml);
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(std::string(yaml));
+    // First pass: count documents. YAML::LoadAll is not used: yaml-cpp 0.7 loops forever on a
+    // token that cannot start a node, such as a lone ',' (jbeder/yaml-cpp#1040, fixed upstream
+    // in 2024 by #1319), emitting the same empty document again and again. Seeing a document
+    // start where the previous one started is that loop.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts documents;
+    while (documents.starts.size() < 3 && parser.HandleNextDocument(documents)) {
+      const auto& starts = documents.starts;
+      if (starts.size() >= 2 && starts[starts.size() - 1].pos == starts[starts.size() - 2].pos) {
+        const YAML::Mark& at = starts.back();
+        const std::size_t pos = at.pos >= 0 ? static_cast<std::size_t>(at.pos) : 0;
+        const std::string shown = pos < text.size() ? quote(text.substr(pos, 1)) : "end of input";
+        ctx.fail(at, "", "invalid YAML: unexpected " + shown);
+      }
+    }
+    if (documents.starts.empty()) {
+      ctx.fail(YAML::Mark(), "",
+               "expected a mapping of scenario keys (region, bathymetry, start, goal, …), got an "
+               "empty document");
+    }
+    if (documents.starts.size() > 1) {
+      ctx.fail(documents.starts[1], "", "expected one YAML document, got a second one");
+    }
+    root = YAML::Load(text);  // builds the first (only) document
   } catch (const YAML::DeepRecursion& e) {
     ctx.fail(e.mark, "", "invalid YAML: collections nested too deeply (a scenario needs 4 levels)");
   } catch (const YAML::ParserException& e) {
-    ctx.fail(e.mark, "", "invalid YAML: " + e.msg);
+    ctx.fail(e.mark, "", "invalid YAML: " + printable(e.msg));
   } catch (const YAML::Exception& e) {
-    ctx.fail(e.mark, "", "invalid YAML: " + e.msg);
+    ctx.fail(e.mark, "", "invalid YAML: " + printable(e.msg));
   }
-  const std::string expected = "expected a mapping of scenario keys (region, bathymetry, start, goal, …)";
-  if (docs.empty()) ctx.fail(YAML::Mark(), "", expected + ", got an empty document");
-  if (docs.size() > 1) {
-    ctx.fail(docs[1].Mark(), "", fmt::format("expected one YAML document, got {}", docs.size()));
+  if (!root.IsMap()) {
+    ctx.fail(root.Mark(), "",
+             "expected a mapping of scenario keys (region, bathymetry, start, goal, …), got " +
+                 describe(root));
   }
-  const YAML::Node& root = docs.front();
-  if (!root.IsMap()) ctx.fail(root.Mark(), "", expected + ", got " + describe(root));
   return root;
 }
 

@@ -60,7 +60,9 @@ const std::vector<Case> kCases = {
                     "a sequence"},
   {"scalar-document", "1:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), "
                       "got 'just some text'"},
-  {"two-documents", "6:1: error: expected one YAML document, got 2"},
+  {"two-documents", "5:1: error: expected one YAML document, got a second one"},
+  {"lone-comma", "2:1: error: invalid YAML: unexpected ','"},
+  {"control-character", "2:8: error: invalid YAML: control character \\x00 is not allowed"},
   {"start-outside-region", "4:8: error: start: (110.2°E, 17°N) is outside the region [111, 113]°E × "
                            "[15.5, 17.5]°N"},
   {"goal-outside-region", "5:7: error: goal: (112.5°E, 18°N) is outside the region [111, 113]°E × [15.5, 17.5]°N"},

@@ -1,0 +1,20 @@
+# The scenario loader's fuzz target. Always built as a plain replay of the corpus (a ctest, also run
+# under ASan+UBSan); with AUVPLAN_FUZZ=ON and clang (scripts/fuzz.sh) also as a libFuzzer binary.
+add_executable(scenario_fuzz_replay scenario_loader_fuzz.cpp replay_main.cpp)
+target_link_libraries(scenario_fuzz_replay PRIVATE auvplan_scenario)
+target_compile_definitions(scenario_fuzz_replay PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+auvplan_target_defaults(scenario_fuzz_replay)
+add_test(NAME scenario_fuzz_replay COMMAND scenario_fuzz_replay "${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+set_tests_properties(scenario_fuzz_replay PROPERTIES LABELS sanitize)
+
+if(AUVPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AUVPLAN_FUZZ needs clang (libFuzzer); configure with CXX=clang++")
+  endif()
+  add_executable(scenario_loader_fuzz scenario_loader_fuzz.cpp)
+  target_link_libraries(scenario_loader_fuzz PRIVATE auvplan_scenario)
+  target_compile_definitions(scenario_loader_fuzz PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  auvplan_target_defaults(scenario_loader_fuzz)
+  target_compile_options(scenario_loader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(scenario_loader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+endif()
