@@ -32,8 +32,9 @@ class Mutation {
     }
   }
 
-  /// Flipped bit positions for one genome, appended to `out` (cleared first).
-  void draw(Rng& rng, std::vector<std::size_t>& out) const {
+  /// Flipped bit positions for one genome, appended to `out` (cleared first). `seen` is scratch
+  /// space of length/64 + 1 zero words, left zeroed.
+  void draw(Rng& rng, std::vector<std::size_t>& out, std::vector<std::uint64_t>& seen) const {
     out.clear();
     if (p_ <= 0.0) return;
     if (!use_count_) {
@@ -47,8 +48,12 @@ class Mutation {
     while (count + 1 < cdf_.size() && u >= cdf_[count]) ++count;
     while (out.size() < count) {
       const auto pos = static_cast<std::size_t>(rng.below(length_));
-      if (std::find(out.begin(), out.end(), pos) == out.end()) out.push_back(pos);
+      const std::uint64_t bit = std::uint64_t{1} << (pos % 64);
+      if ((seen[pos / 64] & bit) != 0) continue;  // distinct positions: a uniform k-subset
+      seen[pos / 64] |= bit;
+      out.push_back(pos);
     }
+    for (const std::size_t pos : out) seen[pos / 64] = 0;
   }
 
  private:
@@ -76,6 +81,7 @@ class GaRun {
         length_(dim_ * bits_),
         mutation_(length_, o.mutation_rate > 0.0 ? o.mutation_rate : 1.0 / static_cast<double>(dim_)) {
     x_.resize(dim_);
+    seen_.assign(length_ / 64 + 1, 0);
   }
 
   void run(std::size_t m) {
@@ -197,7 +203,7 @@ class GaRun {
   }
 
   void mutate(std::vector<std::uint64_t>& genes) {
-    mutation_.draw(rng_, flips_);
+    mutation_.draw(rng_, flips_, seen_);
     for (const std::size_t pos : flips_) {
       genes[pos / bits_] ^= std::uint64_t{1} << (bits_ - 1 - pos % bits_);
     }
@@ -215,6 +221,7 @@ class GaRun {
   std::vector<Individual> pop_;
   std::vector<double> x_;
   std::vector<std::size_t> flips_;
+  std::vector<std::uint64_t> seen_;
 };
 
 }  // namespace
