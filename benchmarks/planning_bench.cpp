@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Speed of the path cost (evaluations per second), the operators, the final check and one whole AMFA
-// run of the paper's experiment 1 (40 fireflies × 30 route points, 60,000 evaluations).
+// Speed of the path cost (evaluations per second), the operators, the final check and one whole
+// AMFA run of the paper's experiment 1 (40 fireflies × 30 route points, 60,000 evaluations).
 //   build/benchmarks/auvplan_bench_planning
 // The target from issue 4: one AMFA run under 0.5 s on one core.
 #include <benchmark/benchmark.h>
@@ -22,7 +22,8 @@ using namespace auvplan::planning;
 const GeoBox kPaperRegion{111.0, 113.0, 15.5, 17.5};
 
 const terrain::Terrain& paper_terrain() {
-  static const terrain::Terrain t = terrain::load_terrain(terrain::Etopo5Source{}, kPaperRegion, 111.12);
+  static const terrain::Terrain t =
+      terrain::load_terrain(terrain::Etopo5Source{}, kPaperRegion, 111.12);
   return t;
 }
 
@@ -43,7 +44,8 @@ const PathProblem& paper_problem() {
   return p;
 }
 
-// Random candidates inside the bounds, drawn once (what an optimizer's first generation looks like).
+// Random candidates inside the bounds, drawn once (what an optimizer's first generation looks
+// like).
 std::vector<std::vector<double>> candidates(const PathProblem& p, int count) {
   Rng rng(5);
   const auto& b = p.bounds();

@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/parallel.h"
+#include "core/progress.h"
 #include "core/version.h"
 #include "optim/optimizer.h"
 #include "planning/planner.h"
@@ -62,21 +63,34 @@ int run_plan_command(std::span<const std::string> args) {
       "lengths, clearance, parameters, provenance), DIR/summary.csv, the best path as\n"
       "DIR/path.csv and DIR/path.geojson, its convergence trace as DIR/trace.csv, and the same\n"
       "files for every run under DIR/runs/ALGO-NNN/. Options override the scenario's planner\n"
-      "settings. Progress goes to stderr, a summary to stdout. Results do not depend on --threads.\n"
+      "settings. Progress goes to stderr, a summary to stdout. Results do not depend on "
+      "--threads.\n"
       "Exit status: 0 when the best path is collision-free; 1 when no collision-free path was\n"
       "found or the start or goal is invalid (result.json says which); 2 for bad input, in which\n"
       "case nothing is written.",
-      {{.name = "output", .short_name = 'o', .value_name = "DIR",
+      {{.name = "output",
+        .short_name = 'o',
+        .value_name = "DIR",
         .help = "result folder (default reports/<scenario name>)"},
-       {.name = "algorithm", .short_name = 'a', .value_name = "ID[,ID...]",
+       {.name = "algorithm",
+        .short_name = 'a',
+        .value_name = "ID[,ID...]",
         .help = "optimizers to run: amfa, fa, pso, ga (default: the scenario's)"},
-       {.name = "runs", .short_name = 'n', .value_name = "N",
+       {.name = "runs",
+        .short_name = 'n',
+        .value_name = "N",
         .help = "runs per algorithm (default: the scenario's)"},
-       {.name = "seed", .short_name = 's', .value_name = "S",
+       {.name = "seed",
+        .short_name = 's',
+        .value_name = "S",
         .help = "base seed; run r uses derive_seed(S, r) (default: the scenario's)"},
-       {.name = "threads", .short_name = 'j', .value_name = "T",
+       {.name = "threads",
+        .short_name = 'j',
+        .value_name = "T",
         .help = "worker threads, 0 = all cores (default 0)"},
-       {.name = "evaluations", .short_name = 'e', .value_name = "N",
+       {.name = "evaluations",
+        .short_name = 'e',
+        .value_name = "N",
         .help = "objective evaluations per run (default: the scenario's)"}});
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
@@ -85,7 +99,8 @@ int run_plan_command(std::span<const std::string> args) {
   }
   const std::string scenario_file = parsed.positionals()[0];
 
-  // --- all input is read and validated before anything is written ---------------------------------
+  // --- all input is read and validated before anything is written
+  // ---------------------------------
   scenario::Scenario sc = scenario::load_scenario(scenario_file);
   auto& planner = sc.planner;
   planner.algorithms = parsed.get_list("algorithm", planner.algorithms, optim::optimizer_ids());
@@ -97,13 +112,12 @@ int run_plan_command(std::span<const std::string> args) {
     throw UsageError(fmt::format("--evaluations: expected at least the population ({}), got {}",
                                  planner.options.population, planner.evaluations));
   }
-  const fs::path out_dir = parsed.has("output")
-                               ? fs::path(parsed.get("output", ""))
-                               : fs::path("reports") / folder_name(sc.name);
+  const fs::path out_dir = parsed.has("output") ? fs::path(parsed.get("output", ""))
+                                                : fs::path("reports") / folder_name(sc.name);
   if (out_dir.empty()) throw UsageError("--output: expected a folder, got ''");
   if (fs::exists(out_dir) && !fs::is_directory(out_dir)) {
-    throw InputError(fmt::format("{}: error: the output path exists and is not a folder",
-                                 out_dir.string()));
+    throw InputError(
+        fmt::format("{}: error: the output path exists and is not a folder", out_dir.string()));
   }
 
   planning::PlanRequest request;
@@ -142,22 +156,26 @@ int run_plan_command(std::span<const std::string> args) {
       terrain.grid().nx, terrain.grid().ny, -terrain.max_elevation(), -terrain.min_elevation(),
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
       info.description.empty() ? "" : " (" + info.description + ")"));
-  progress_line(fmt::format("{} x {} run(s), {} evaluations each, {} thread(s)",
-                            fmt::join(request.algorithms, ","), request.runs,
-                            request.max_evaluations,
-                            std::min<std::size_t>(resolve_thread_count(threads),
-                                                  request.algorithms.size() *
-                                                      static_cast<std::size_t>(request.runs))));
+  progress_line(fmt::format(
+      "{} x {} run(s), {} evaluations each, {} thread(s)", fmt::join(request.algorithms, ","),
+      request.runs, request.max_evaluations,
+      std::min<std::size_t>(resolve_thread_count(threads),
+                            request.algorithms.size() * static_cast<std::size_t>(request.runs))));
 
-  // --- plan ----------------------------------------------------------------------------------------
+  // --- plan
+  // ----------------------------------------------------------------------------------------
+  Progress progress("plan " + sc.name,
+                    request.algorithms.size() * static_cast<std::size_t>(request.runs));
   record.result = planning::plan_path(
-      terrain, request, [](const planning::RunPlan& r, std::size_t done, std::size_t total) {
-        progress_line(fmt::format("[{}/{}] {}", done, total, run_line(r)));
+      terrain, request, [&progress](const planning::RunPlan& r, std::size_t, std::size_t) {
+        progress.advance(run_line(r));
       });
+  progress.finish(planning::to_string(record.result.status));
   record.request = request;
   report::write_plan_results(out_dir, record);
 
-  // --- summary on stdout ---------------------------------------------------------------------------
+  // --- summary on stdout
+  // ---------------------------------------------------------------------------
   const auto& res = record.result;
   std::string text = fmt::format("{}: {}\n", planning::to_string(res.status), res.message);
   for (const auto& s : res.summaries) {

@@ -73,8 +73,8 @@ PathCheck check_path(const terrain::Terrain& terrain, std::span<const LocalPoint
     along += len;
   }
   total_length = along;
-  check.mean_clearance_m = total_length > 0.0 ? weighted_clearance / total_length
-                                              : check.min_clearance_m;
+  check.mean_clearance_m =
+      total_length > 0.0 ? weighted_clearance / total_length : check.min_clearance_m;
   check.collision_free = check.violating_samples == 0;
   return check;
 }

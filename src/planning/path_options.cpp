@@ -46,7 +46,8 @@ void VehicleLimits::validate() const {
 }
 
 void OperatorOptions::validate() const {
-  if (!(resistance > 0.0 && resistance < 1.0)) fail("operators.resistance", "in (0, 1)", resistance);
+  if (!(resistance > 0.0 && resistance < 1.0))
+    fail("operators.resistance", "in (0, 1)", resistance);
   if (contracting_sweeps < 1 || contracting_sweeps > 1000) {
     fail("operators.contracting_sweeps", "in [1, 1000]", contracting_sweeps);
   }

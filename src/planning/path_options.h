@@ -5,12 +5,12 @@ namespace auvplan::planning {
 
 /// Cost of a candidate path, E = ω1·E_L + ω2·E_D (Liu et al. 2015, eqs. 6–8).
 struct CostOptions {
-  double length_weight = 0.5;   // ω1, in [0, 1]; ω1 + ω2 = 1
-  double danger_weight = 0.5;   // ω2, in [0, 1]
+  double length_weight = 0.5;  // ω1, in [0, 1]; ω1 + ω2 = 1
+  double danger_weight = 0.5;  // ω2, in [0, 1]
   /// C of eq. (8), cost per route or evaluating point inside an obstacle, planning-frame metres.
-  /// 0 means "automatic": C = 1.01·(ω1/ω2)·(n+1)·D with D the diagonal of the search box (PathProblem
-  /// docs), so ω2·C exceeds ω1 times the longest possible path and one collision always costs more than
-  /// any detour inside the region.
+  /// 0 means "automatic": C = 1.01·(ω1/ω2)·(n+1)·D with D the diagonal of the search box
+  /// (PathProblem docs), so ω2·C exceeds ω1 times the longest possible path and one collision
+  /// always costs more than any detour inside the region.
   double collision_cost = 0.0;
   int samples_per_segment = 10;  // m of eq. (8): evaluating points per path segment, >= 1
   void validate() const;
@@ -26,10 +26,10 @@ struct VehicleLimits {
 
 /// The excluding (eq. 9) and contracting (eq. 10) operators.
 struct OperatorOptions {
-  bool excluding = true;              // push points inside an obstacle out along the seabed normal
-  bool contracting = true;            // pull each point towards its neighbours
-  double resistance = 0.9553;         // k of eq. (10), in (0, 1)
-  int contracting_sweeps = 1;         // sequential passes over the route points per call, >= 1
+  bool excluding = true;       // push points inside an obstacle out along the seabed normal
+  bool contracting = true;     // pull each point towards its neighbours
+  double resistance = 0.9553;  // k of eq. (10), in (0, 1)
+  int contracting_sweeps = 1;  // sequential passes over the route points per call, >= 1
   void validate() const;
 };
 

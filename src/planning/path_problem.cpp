@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -23,14 +24,65 @@ double distance(double ax, double ay, double az, double bx, double by, double bz
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// Upper bound of a bicubic cell from 16 samples of it: the samples at t, s ∈ {0, 1/3, 2/3, 1}
+// determine the polynomial, whose Bernstein coefficients b = A⁻¹·V·A⁻ᵀ (A[a][k] = B_k(t_a), the
+// cubic Bernstein basis at the sample positions) bound it from above by the convex-hull property.
+std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain) {
+  const auto& g = terrain.grid();
+  Eigen::Matrix4d a;
+  for (int r = 0; r < 4; ++r) {
+    const double t = r / 3.0, u = 1.0 - t;
+    a(r, 0) = u * u * u;
+    a(r, 1) = 3.0 * t * u * u;
+    a(r, 2) = 3.0 * t * t * u;
+    a(r, 3) = t * t * t;
+  }
+  const Eigen::Matrix4d inv = a.inverse();
+  std::vector<double> bounds(static_cast<std::size_t>(g.nx - 1) * (g.ny - 1));
+  for (int j = 0; j < g.ny - 1; ++j) {
+    for (int i = 0; i < g.nx - 1; ++i) {
+      Eigen::Matrix4d v;
+      double scale = 0.0;
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) {
+          // Sample positions strictly as the cell's own coordinates (the corners are nodes).
+          const double x = g.x0 + (i + r / 3.0) * g.dx;
+          const double y = g.y0 + (j + c / 3.0) * g.dy;
+          v(r, c) = terrain.elevation(x, y);
+          scale = std::max(scale, std::abs(v(r, c)));
+        }
+      }
+      const Eigen::Matrix4d b = inv * v * inv.transpose();
+      // Rounding in the samples and the transform is ~1e-12 of the values; 1e-9 relative plus
+      // 1e-6 m covers it with a wide margin.
+      bounds[static_cast<std::size_t>(j) * (g.nx - 1) + i] = b.maxCoeff() + 1e-9 * scale + 1e-6;
+    }
+  }
+  return bounds;
+}
+
 }  // namespace
 
 Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits)
     : terrain_(&terrain),
       clearance_(limits.min_clearance_m),
       z_floor_(limits.max_depth_m > 0.0 ? -limits.max_depth_m
-                                         : -std::numeric_limits<double>::infinity()),
-      z_always_clear_(terrain.max_elevation() + limits.min_clearance_m) {}
+                                        : -std::numeric_limits<double>::infinity()) {
+  const auto& g = terrain.grid();
+  cell_clear_z_ = cell_upper_bounds(terrain);
+  double highest = -std::numeric_limits<double>::infinity();
+  for (double& b : cell_clear_z_) {
+    highest = std::max(highest, b);
+    b += clearance_;
+  }
+  z_always_clear_ = highest + clearance_;
+  x0_ = g.x0, y0_ = g.y0;
+  inv_dx_ = 1.0 / g.dx, inv_dy_ = 1.0 / g.dy;
+  // Largest cell index; a coordinate on the far edge maps into the last cell, as in the terrain.
+  u_last_ = std::nextafter(static_cast<double>(g.nx - 1), 0.0);
+  v_last_ = std::nextafter(static_cast<double>(g.ny - 1), 0.0);
+  cells_x_ = static_cast<std::size_t>(g.nx - 1);
+}
 
 SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limits) {
   const LocalFrame& frame = terrain.frame();
@@ -48,9 +100,9 @@ SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limit
   b.z_lo = terrain.min_elevation();
   if (limits.max_depth_m > 0.0) b.z_lo = std::max(b.z_lo, -limits.max_depth_m);
   if (!(b.x_lo < b.x_hi) || !(b.y_lo < b.y_hi)) {
-    throw std::invalid_argument(fmt::format(
-        "the region box and the terrain grid do not overlap (x [{}, {}], y [{}, {}])", b.x_lo, b.x_hi,
-        b.y_lo, b.y_hi));
+    throw std::invalid_argument(
+        fmt::format("the region box and the terrain grid do not overlap (x [{}, {}], y [{}, {}])",
+                    b.x_lo, b.x_hi, b.y_lo, b.y_hi));
   }
   if (!(b.z_lo < b.z_hi)) {
     throw std::invalid_argument(
@@ -80,10 +132,9 @@ PathProblem::PathProblem(const terrain::Terrain& terrain, LocalPoint start, Loca
   }
   const double diagonal = distance(x_lo_, y_lo_, z_lo_, x_hi_, y_hi_, z_hi_);
   const auto& cost = options_.cost;
-  collision_cost_ =
-      cost.collision_cost > 0.0
-          ? cost.collision_cost
-          : 1.01 * (cost.length_weight / cost.danger_weight) * static_cast<double>(n + 1) * diagonal;
+  collision_cost_ = cost.collision_cost > 0.0 ? cost.collision_cost
+                                              : 1.01 * (cost.length_weight / cost.danger_weight) *
+                                                    static_cast<double>(n + 1) * diagonal;
   // With ω1 = 0 the automatic rule gives 0, but E_D must still count: any positive C then works.
   if (!(collision_cost_ > 0.0)) collision_cost_ = 1.0;
   const int m = cost.samples_per_segment;
@@ -158,8 +209,8 @@ bool PathProblem::exclude_point(double& px, double& py, double& pz) const {
     clamp_point(px, py, pz);
     if (!obstacles_.inside(px, py, pz)) return true;
   }
-  // Curved seabed or a clamp at the box edge: fall back to a vertical move, which always ends on the
-  // clearance surface when there is water above it.
+  // Curved seabed or a clamp at the box edge: fall back to a vertical move, which always ends on
+  // the clearance surface when there is water above it.
   const double floor_z = terrain_.elevation(px, py) + clearance + kExcludeMargin;
   if (pz < floor_z) pz = std::min(floor_z, z_hi_);
   if (pz < z_lo_) pz = z_lo_;

@@ -14,20 +14,22 @@
 
 namespace auvplan::planning {
 
-/// The obstacle test of DESIGN item 11 in the planning frame (x east, y north, z up, metres; x and y
-/// divided by the horizontal compression). A point is inside an obstacle when it is above the sea
-/// surface (z > 0), deeper than the vehicle's max depth (when one is set), or closer to the seabed than
-/// the required clearance (z < seabed + clearance, which includes "below the seabed").
-/// Holds a reference to the terrain, which must outlive it. Immutable and thread-safe.
+/// The obstacle test of DESIGN item 11 in the planning frame (x east, y north, z up, metres; x and
+/// y divided by the horizontal compression). A point is inside an obstacle when it is above the sea
+/// surface (z > 0), deeper than the vehicle's max depth (when one is set), or closer to the seabed
+/// than the required clearance (z < seabed + clearance, which includes "below the seabed"). Holds a
+/// reference to the terrain, which must outlive it. Immutable and thread-safe.
 class Obstacles {
  public:
   Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits);
 
   /// Whether (x, y, z) is inside an obstacle. Inline because the cost calls it ~400 times per
-  /// evaluation; the seabed lookup is skipped when z is above the shoalest seabed plus clearance.
+  /// evaluation. The bicubic seabed lookup (the expensive part) is skipped when z is above an upper
+  /// bound of the seabed over the point's grid cell plus the clearance.
   bool inside(double x, double y, double z) const {
     if (z > 0.0 || z < z_floor_) return true;
     if (z >= z_always_clear_) return false;
+    if (z >= cell_clear_z_[cell_index(x, y)]) return false;
     return z < terrain_->elevation(x, y) + clearance_;
   }
   bool inside(const LocalPoint& p) const { return inside(p.x, p.y, p.z); }
@@ -36,12 +38,31 @@ class Obstacles {
   double z_floor() const { return z_floor_; }
   double clearance() const { return clearance_; }
   const terrain::Terrain& terrain() const { return *terrain_; }
+  /// Upper bound of the seabed elevation over the grid cell holding (x, y) (clamped to the grid,
+  /// as the terrain clamps), metres. Rigorous for the terrain's bicubic cells: the largest
+  /// Bernstein coefficient of the cell's polynomial, plus 1e-6 m for rounding.
+  double cell_max_elevation(double x, double y) const {
+    return cell_clear_z_[cell_index(x, y)] - clearance_;
+  }
 
  private:
+  std::size_t cell_index(double x, double y) const {
+    double u = (x - x0_) * inv_dx_, v = (y - y0_) * inv_dy_;
+    // Clamp as the terrain does (NaN goes to cell 0 too).
+    u = u > 0.0 ? (u < u_last_ ? u : u_last_) : 0.0;
+    v = v > 0.0 ? (v < v_last_ ? v : v_last_) : 0.0;
+    return static_cast<std::size_t>(static_cast<int>(v)) * cells_x_ +
+           static_cast<std::size_t>(static_cast<int>(u));
+  }
+
   const terrain::Terrain* terrain_;
   double clearance_;
   double z_floor_;
-  double z_always_clear_;  // above this z no seabed point can be within the clearance
+  double z_always_clear_;             // above this z no seabed point is within the clearance
+  std::vector<double> cell_clear_z_;  // per grid cell: seabed upper bound + clearance
+  double x0_, y0_, inv_dx_, inv_dy_;
+  double u_last_, v_last_;  // largest cell index along x and y, as doubles
+  std::size_t cells_x_;
 };
 
 /// E = ω1·E_L + ω2·E_D of one path and the counts behind E_D (eq. 8).
@@ -55,24 +76,25 @@ struct CostTerms {
 
 /// The path cost as an optim::Problem (Liu et al. 2015, section 4).
 ///
-/// Encoding (eq. 5): x = (x1, y1, z1, …, xn, yn, zn), the n route points P1..Pn in the planning frame;
-/// the start S and goal G are fixed and not part of x, so the path is S, P1, …, Pn, G with n + 1
-/// segments. Bounds: x and y span the region's box (intersected with the terrain grid), z spans from
-/// the deepest seabed (or -max depth, whichever is shallower) to the surface z = 0.
+/// Encoding (eq. 5): x = (x1, y1, z1, …, xn, yn, zn), the n route points P1..Pn in the planning
+/// frame; the start S and goal G are fixed and not part of x, so the path is S, P1, …, Pn, G with n
+/// + 1 segments. Bounds: x and y span the region's box (intersected with the terrain grid), z spans
+/// from the deepest seabed (or -max depth, whichever is shallower) to the surface z = 0.
 ///
-/// Cost: E_L is the polyline length (eq. 7). E_D = C·(k1 + k2) (eq. 8), k1 counting route points P1..Pn
-/// inside an obstacle and k2 the m evaluating points at t = j/(m+1), j = 1..m, of every segment.
-/// The automatic C is 1.01·(ω1/ω2)·(n+1)·D with D the diagonal of the bounds box: no path of n + 1
-/// segments inside the box is longer than (n+1)·D, so ω2·C > ω1·E_L of any path, and any path with a
-/// collision costs more than every collision-free path.
+/// Cost: E_L is the polyline length (eq. 7). E_D = C·(k1 + k2) (eq. 8), k1 counting route points
+/// P1..Pn inside an obstacle and k2 the m evaluating points at t = j/(m+1), j = 1..m, of every
+/// segment. The automatic C is 1.01·(ω1/ω2)·(n+1)·D with D the diagonal of the bounds box: no path
+/// of n + 1 segments inside the box is longer than (n+1)·D, so ω2·C > ω1·E_L of any path, and any
+/// path with a collision costs more than every collision-free path.
 ///
 /// improve() applies the excluding operator and then the contracting operator (each when enabled in
-/// the options); see exclude() and contract(). Immutable after construction and thread-safe; keeps a
-/// reference to the terrain, which must outlive the problem.
+/// the options); see exclude() and contract(). Immutable after construction and thread-safe; keeps
+/// a reference to the terrain, which must outlive the problem.
 class PathProblem final : public optim::Problem {
  public:
   /// `start` and `goal` in the planning frame. Throws std::invalid_argument for invalid options
-  /// (PathOptions::validate) or an empty bounds box. Does not check the endpoints (the planner does).
+  /// (PathOptions::validate) or an empty bounds box. Does not check the endpoints (the planner
+  /// does).
   PathProblem(const terrain::Terrain& terrain, LocalPoint start, LocalPoint goal,
               const PathOptions& options);
 
@@ -91,21 +113,21 @@ class PathProblem final : public optim::Problem {
 
   /// Excluding operator (eq. 9, read as DESIGN item 12): every route point inside an obstacle moves
   /// out along the seabed normal n by its distance to the clearance surface's tangent plane,
-  /// (seabed + clearance − z)·n_z; that is repeated up to 4 times where the seabed curves, and if the
-  /// point is still inside it moves vertically to seabed + clearance. A depth-limit violation moves
-  /// the point up to the limit. Points end inside the bounds; a point that cannot leave (no room
-  /// between the seabed plus clearance and the surface or depth limit) keeps its best attempt and
-  /// the cost counts it. Points outside obstacles are not touched.
+  /// (seabed + clearance − z)·n_z; that is repeated up to 4 times where the seabed curves, and if
+  /// the point is still inside it moves vertically to seabed + clearance. A depth-limit violation
+  /// moves the point up to the limit. Points end inside the bounds; a point that cannot leave (no
+  /// room between the seabed plus clearance and the surface or depth limit) keeps its best attempt
+  /// and the cost counts it. Points outside obstacles are not touched.
   void exclude(std::span<double> x) const;
   /// Excluding operator on one point; returns whether the point ends outside every obstacle.
   bool exclude_point(double& px, double& py, double& pz) const;
 
   /// Contracting operator (eq. 10), a sequential sweep i = 1..n (DESIGN item 13):
-  /// P_i' = P_i + k·((P_{i-1} − P_i) + (P_{i+1} − P_i)) with the already-updated P_{i-1}, clamped to the
-  /// bounds. With k ∈ (0, 1), P_i' = M + (1 − 2k)(P_i − M) for M the neighbours' midpoint, and
-  /// |P−A| + |P−B| is convex and symmetric about M along that line, so no step lengthens the path.
-  /// A step that would end inside an obstacle is halved up to 3 times and otherwise not taken, so no
-  /// point moves into an obstacle. Repeats `operators.contracting_sweeps` times.
+  /// P_i' = P_i + k·((P_{i-1} − P_i) + (P_{i+1} − P_i)) with the already-updated P_{i-1}, clamped
+  /// to the bounds. With k ∈ (0, 1), P_i' = M + (1 − 2k)(P_i − M) for M the neighbours' midpoint,
+  /// and |P−A| + |P−B| is convex and symmetric about M along that line, so no step lengthens the
+  /// path. A step that would end inside an obstacle is halved up to 3 times and otherwise not
+  /// taken, so no point moves into an obstacle. Repeats `operators.contracting_sweeps` times.
   void contract(std::span<double> x) const;
 
   /// The full path S, P1..Pn, G.

@@ -59,10 +59,14 @@ AlgorithmSummary summarise(const std::string& algorithm, std::span<const RunPlan
 
 std::string_view to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kFeasible: return "feasible";
-    case PlanStatus::kInfeasible: return "infeasible";
-    case PlanStatus::kInvalidStart: return "invalid_start";
-    case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kFeasible:
+      return "feasible";
+    case PlanStatus::kInfeasible:
+      return "infeasible";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid_goal";
   }
   return "unknown";
 }
@@ -72,9 +76,10 @@ PlanStatus plan_status_from_string(std::string_view id) {
                              PlanStatus::kInvalidStart, PlanStatus::kInvalidGoal}) {
     if (to_string(s) == id) return s;
   }
-  throw std::invalid_argument(fmt::format(
-      "unknown plan status '{}' (expected one of: feasible, infeasible, invalid_start, invalid_goal)",
-      id));
+  throw std::invalid_argument(
+      fmt::format("unknown plan status '{}' (expected one of: feasible, infeasible, invalid_start, "
+                  "invalid_goal)",
+                  id));
 }
 
 double median(std::vector<double> values) {
@@ -87,7 +92,8 @@ double median(std::vector<double> values) {
 void PlanRequest::validate() const {
   path.validate();
   algorithm_options.validate();
-  if (algorithms.empty()) throw std::invalid_argument("algorithms must name at least one optimizer");
+  if (algorithms.empty())
+    throw std::invalid_argument("algorithms must name at least one optimizer");
   for (const auto& id : algorithms) (void)optim::make_optimizer(id, algorithm_options);
   for (std::size_t i = 0; i < algorithms.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
@@ -103,8 +109,8 @@ void PlanRequest::validate() const {
   }
   for (const auto* p : {&start, &goal}) {
     if (!std::isfinite(p->lon_deg) || !std::isfinite(p->lat_deg) || !std::isfinite(p->depth_m)) {
-      throw std::invalid_argument(fmt::format("{} must have finite coordinates",
-                                              p == &start ? "start" : "goal"));
+      throw std::invalid_argument(
+          fmt::format("{} must have finite coordinates", p == &start ? "start" : "goal"));
     }
   }
 }
@@ -118,10 +124,9 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
   const bool in_region = region.contains(point.lon_deg, point.lat_deg) && c.local.x >= box.x_lo &&
                          c.local.x <= box.x_hi && c.local.y >= box.y_lo && c.local.y <= box.y_hi;
   if (!in_region) {
-    c.reason = fmt::format(
-        "({:.4f}°, {:.4f}°) is outside the region lon [{}, {}]°, lat [{}, {}]°", point.lon_deg,
-        point.lat_deg, region.lon_min_deg, region.lon_max_deg, region.lat_min_deg,
-        region.lat_max_deg);
+    c.reason = fmt::format("({:.4f}°, {:.4f}°) is outside the region lon [{}, {}]°, lat [{}, {}]°",
+                           point.lon_deg, point.lat_deg, region.lon_min_deg, region.lon_max_deg,
+                           region.lat_min_deg, region.lat_max_deg);
     return c;
   }
   const double seabed_z = terrain.elevation(c.local.x, c.local.y);
@@ -136,7 +141,8 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
                            -seabed_z);
   } else if (c.clearance_m < limits.min_clearance_m) {
     c.reason = fmt::format(
-        "depth {} m is {:.1f} m above the seabed (at {:.1f} m), less than the required clearance {} m",
+        "depth {} m is {:.1f} m above the seabed (at {:.1f} m), less than the required clearance "
+        "{} m",
         point.depth_m, c.clearance_m, -seabed_z, limits.min_clearance_m);
   } else {
     c.valid = true;
@@ -225,7 +231,8 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
           ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
                         b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
           : fmt::format(
-                "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, {} of {} "
+                "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, {} of "
+                "{} "
                 "check samples inside an obstacle",
                 b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
                 b.check.samples);

@@ -35,18 +35,18 @@ PlanStatus plan_status_from_string(std::string_view id);
 
 /// Everything a plan needs besides the terrain (the scenario maps to it; the CLI may override).
 struct PlanRequest {
-  GeoPoint start;                                // start (lon, lat, depth)
-  GeoPoint goal;                                 // goal (lon, lat, depth)
-  PathOptions path;                              // encoding, cost, vehicle limits, operators
-  std::vector<std::string> algorithms{"amfa"};   // optimizer ids (optim::optimizer_ids()), >= 1
-  optim::AlgorithmOptions algorithm_options;     // population and per-algorithm parameters
-  std::uint64_t max_evaluations = 60000;         // budget per run, >= 1
-  int runs = 1;                                  // runs per algorithm, >= 1
-  std::uint64_t seed = 1;                        // run r uses Rng(derive_seed(seed, r))
-  unsigned threads = 1;                          // worker threads, 0 = all cores; never changes results
-  bool use_improve = true;                       // apply the enabled operators through the
-                                                 // optimizer's improve() hook; false = none
-  double check_step = 0.0;                       // final check spacing, planning metres; 0 = default
+  GeoPoint start;                               // start (lon, lat, depth)
+  GeoPoint goal;                                // goal (lon, lat, depth)
+  PathOptions path;                             // encoding, cost, vehicle limits, operators
+  std::vector<std::string> algorithms{"amfa"};  // optimizer ids (optim::optimizer_ids()), >= 1
+  optim::AlgorithmOptions algorithm_options;    // population and per-algorithm parameters
+  std::uint64_t max_evaluations = 60000;        // budget per run, >= 1
+  int runs = 1;                                 // runs per algorithm, >= 1
+  std::uint64_t seed = 1;                       // run r uses Rng(derive_seed(seed, r))
+  unsigned threads = 1;     // worker threads, 0 = all cores; never changes results
+  bool use_improve = true;  // apply the enabled operators through the
+                            // optimizer's improve() hook; false = none
+  double check_step = 0.0;  // final check spacing, planning metres; 0 = default
   /// Throws std::invalid_argument naming the field ("runs must be >= 1, got 0"), including the
   /// nested options and unknown algorithm ids.
   void validate() const;
@@ -67,19 +67,19 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
 
 /// One optimizer run and its checked best path.
 struct RunPlan {
-  std::string algorithm;            // optimizer id
-  int run = 0;                      // run index within the algorithm, 0-based
-  std::uint64_t seed = 0;           // derive_seed(request.seed, run)
+  std::string algorithm;   // optimizer id
+  int run = 0;             // run index within the algorithm, 0-based
+  std::uint64_t seed = 0;  // derive_seed(request.seed, run)
   PlanStatus status = PlanStatus::kInfeasible;
-  std::vector<LocalPoint> path;     // start, P1..Pn, goal in the planning frame
-  std::vector<GeoPoint> geo_path;   // the same points as (lon, lat, depth)
-  CostTerms cost;                   // E and its terms of the best path
-  double length_planning = 0.0;     // polyline length, planning-frame metres
-  double length_km = 0.0;           // real length, horizontal compression undone, kilometres
-  PathCheck check;                  // final check at fine resolution
-  std::uint64_t evaluations = 0;    // objective evaluations used
+  std::vector<LocalPoint> path;          // start, P1..Pn, goal in the planning frame
+  std::vector<GeoPoint> geo_path;        // the same points as (lon, lat, depth)
+  CostTerms cost;                        // E and its terms of the best path
+  double length_planning = 0.0;          // polyline length, planning-frame metres
+  double length_km = 0.0;                // real length, horizontal compression undone, kilometres
+  PathCheck check;                       // final check at fine resolution
+  std::uint64_t evaluations = 0;         // objective evaluations used
   std::vector<optim::TracePoint> trace;  // every improvement of the best-so-far cost
-  double seconds = 0.0;             // wall-clock time of the run (the only non-deterministic field)
+  double seconds = 0.0;  // wall-clock time of the run (the only non-deterministic field)
 };
 
 /// Statistics of one algorithm's runs.
@@ -90,10 +90,10 @@ struct AlgorithmSummary {
   double success_rate = 0.0;  // feasible_runs / runs
   double best_cost = 0.0, median_cost = 0.0, worst_cost = 0.0;
   double mean_cost = 0.0;
-  double best_length_km = 0.0;    // length of the lowest-cost run
+  double best_length_km = 0.0;  // length of the lowest-cost run
   double median_length_km = 0.0;
   double median_min_clearance_m = 0.0;
-  int best_run = 0;               // run index of the lowest-cost run (feasible first)
+  int best_run = 0;  // run index of the lowest-cost run (feasible first)
   double mean_seconds = 0.0;
 };
 
@@ -101,12 +101,12 @@ struct AlgorithmSummary {
 struct PlanResult {
   /// kFeasible/kInfeasible: the status of the best run; kInvalidStart/kInvalidGoal: nothing ran.
   PlanStatus status = PlanStatus::kInfeasible;
-  std::string message;       // one line for the user explaining the status
+  std::string message;  // one line for the user explaining the status
   EndpointCheck start, goal;
   double collision_cost = 0.0;  // C of eq. (8) used
   SearchBox box{};              // planning-frame bounds of the search
   double horizontal_compression = 1.0;
-  std::vector<RunPlan> runs;    // algorithm-major: all runs of algorithms[0], then [1], …
+  std::vector<RunPlan> runs;  // algorithm-major: all runs of algorithms[0], then [1], …
   std::vector<AlgorithmSummary> summaries;  // one per algorithm, request order
   std::optional<std::size_t> best;          // index into runs of the best run (feasible first)
   double seconds = 0.0;                     // wall-clock time of all runs

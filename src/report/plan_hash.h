@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// SHA-256 (FIPS 180-4) for provenance: result files record the digest of the scenario they came from.
+// SHA-256 (FIPS 180-4) for provenance: result files record the digest of the scenario they came
+// from.
 #pragma once
 
 #include <array>

@@ -72,19 +72,20 @@ Json geo_json(const GeoPoint& p) {
 Json local_json(const LocalPoint& p) { return {{"x", p.x}, {"y", p.y}, {"z", p.z}}; }
 
 Json path_options_json(const planning::PathOptions& o) {
-  return {{"route_points", o.route_points},
-          {"cost",
-           {{"length_weight", o.cost.length_weight},
-            {"danger_weight", o.cost.danger_weight},
-            {"collision_cost", o.cost.collision_cost},
-            {"samples_per_segment", o.cost.samples_per_segment}}},
-          {"vehicle",
-           {{"min_clearance_m", o.vehicle.min_clearance_m}, {"max_depth_m", o.vehicle.max_depth_m}}},
-          {"operators",
-           {{"excluding", o.operators.excluding},
-            {"contracting", o.operators.contracting},
-            {"resistance", o.operators.resistance},
-            {"contracting_sweeps", o.operators.contracting_sweeps}}}};
+  return {
+      {"route_points", o.route_points},
+      {"cost",
+       {{"length_weight", o.cost.length_weight},
+        {"danger_weight", o.cost.danger_weight},
+        {"collision_cost", o.cost.collision_cost},
+        {"samples_per_segment", o.cost.samples_per_segment}}},
+      {"vehicle",
+       {{"min_clearance_m", o.vehicle.min_clearance_m}, {"max_depth_m", o.vehicle.max_depth_m}}},
+      {"operators",
+       {{"excluding", o.operators.excluding},
+        {"contracting", o.operators.contracting},
+        {"resistance", o.operators.resistance},
+        {"contracting_sweeps", o.operators.contracting_sweeps}}}};
 }
 
 // Only the blocks of the algorithms that ran, so the file says what was used and nothing else.
@@ -219,7 +220,8 @@ class JsonReader {
   std::uint64_t unsigned_integer(const Json& parent, const std::string& key,
                                  const std::string& path) const {
     const Json& v = member(parent, key, path);
-    if (!v.is_number_unsigned()) fail(join(path, key), "expected a non-negative integer, got " + v.dump());
+    if (!v.is_number_unsigned())
+      fail(join(path, key), "expected a non-negative integer, got " + v.dump());
     return v.get<std::uint64_t>();
   }
   bool boolean(const Json& parent, const std::string& key, const std::string& path) const {
@@ -381,7 +383,8 @@ T parse_field(const std::filesystem::path& file, std::size_t line, const std::st
   T value{};
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) {
-    throw InputError(fmt::format("{}:{}: error: expected a number, got '{}'", file.string(), line, s));
+    throw InputError(
+        fmt::format("{}:{}: error: expected a number, got '{}'", file.string(), line, s));
   }
   return value;
 }
@@ -393,8 +396,8 @@ std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file
   std::string got;
   for (const auto& f : rows[0]) got += (got.empty() ? "" : ",") + f;
   if (got != header) {
-    throw InputError(fmt::format("{}:1: error: expected the header '{}', got '{}'", file.string(),
-                                 header, got));
+    throw InputError(
+        fmt::format("{}:1: error: expected the header '{}', got '{}'", file.string(), header, got));
   }
   for (std::size_t i = 1; i < rows.size(); ++i) {
     if (rows[i].size() != columns) {
@@ -417,12 +420,14 @@ void read_path_csv(const std::filesystem::path& file, planning::RunPlan& run) {
     const auto& f = rows[i];
     const std::size_t line = i + 2;
     if (parse_field<std::size_t>(file, line, f[0]) != i) {
-      throw InputError(fmt::format("{}:{}: error: expected index {}, got '{}'", file.string(), line, i,
-                                   f[0]));
+      throw InputError(
+          fmt::format("{}:{}: error: expected index {}, got '{}'", file.string(), line, i, f[0]));
     }
-    run.geo_path.push_back({parse_field<double>(file, line, f[1]), parse_field<double>(file, line, f[2]),
+    run.geo_path.push_back({parse_field<double>(file, line, f[1]),
+                            parse_field<double>(file, line, f[2]),
                             parse_field<double>(file, line, f[3])});
-    run.path.push_back({parse_field<double>(file, line, f[4]), parse_field<double>(file, line, f[5]),
+    run.path.push_back({parse_field<double>(file, line, f[4]),
+                        parse_field<double>(file, line, f[5]),
                         parse_field<double>(file, line, f[6])});
   }
   if (run.path.size() < 2) {
@@ -453,7 +458,8 @@ std::string plan_result_json(const PlanRecord& record) {
   Json j;
   j["format"] = "auvplan.plan";
   j["format_version"] = kPlanFormatVersion;
-  j["tool"] = {{"name", "auvplan"}, {"version", prov.tool_version}, {"git_commit", prov.git_commit}};
+  j["tool"] = {
+      {"name", "auvplan"}, {"version", prov.tool_version}, {"git_commit", prov.git_commit}};
   j["scenario"] = {{"name", prov.scenario_name},
                    {"file", prov.scenario_file},
                    {"sha256", prov.scenario_sha256},
@@ -493,7 +499,8 @@ std::string plan_result_json(const PlanRecord& record) {
   j["runs"] = std::move(runs);
   Json run_seconds = Json::array();
   for (const auto& r : res.runs) run_seconds.push_back(r.seconds);
-  j["timing"] = {{"threads", q.threads}, {"total_seconds", res.seconds}, {"run_seconds", run_seconds}};
+  j["timing"] = {
+      {"threads", q.threads}, {"total_seconds", res.seconds}, {"run_seconds", run_seconds}};
   return j.dump(2) + "\n";
 }
 
@@ -521,10 +528,10 @@ std::string path_geojson(const planning::RunPlan& run) {
     depths.push_back(g.depth_m);
   }
   auto point = [](const GeoPoint& g, const char* role) {
-    return Json{{"type", "Feature"},
-                {"geometry",
-                 {{"type", "Point"}, {"coordinates", {g.lon_deg, g.lat_deg, -g.depth_m}}}},
-                {"properties", {{"role", role}, {"depth_m", g.depth_m}}}};
+    return Json{
+        {"type", "Feature"},
+        {"geometry", {{"type", "Point"}, {"coordinates", {g.lon_deg, g.lat_deg, -g.depth_m}}}},
+        {"properties", {{"role", role}, {"depth_m", g.depth_m}}}};
   };
   Json line = {{"type", "Feature"},
                {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
@@ -550,9 +557,10 @@ std::string summary_csv(const planning::PlanResult& result) {
       "algorithm,runs,feasible_runs,success_rate,best_cost,median_cost,worst_cost,mean_cost,"
       "best_run,best_length_km,median_length_km,median_min_clearance_m\n";
   for (const auto& s : result.summaries) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", s.algorithm, s.runs, s.feasible_runs,
-                       s.success_rate, s.best_cost, s.median_cost, s.worst_cost, s.mean_cost,
-                       s.best_run, s.best_length_km, s.median_length_km, s.median_min_clearance_m);
+    out +=
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", s.algorithm, s.runs, s.feasible_runs,
+                    s.success_rate, s.best_cost, s.median_cost, s.worst_cost, s.mean_cost,
+                    s.best_run, s.best_length_km, s.median_length_km, s.median_min_clearance_m);
   }
   return out;
 }
@@ -614,7 +622,8 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
   q.algorithms.clear();
   const Json& algos = r.array(req, "algorithms", "request");
   for (std::size_t i = 0; i < algos.size(); ++i) {
-    if (!algos[i].is_string()) r.fail(fmt::format("request.algorithms[{}]", i), "expected a string");
+    if (!algos[i].is_string())
+      r.fail(fmt::format("request.algorithms[{}]", i), "expected a string");
     q.algorithms.push_back(algos[i].get<std::string>());
   }
   q.runs = static_cast<int>(r.integer(req, "runs", "request"));
@@ -673,8 +682,8 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
   res.seconds = r.number(timing, "total_seconds", "timing");
   const Json& run_seconds = r.array(timing, "run_seconds", "timing");
   if (run_seconds.size() != runs.size()) {
-    r.fail("timing.run_seconds", fmt::format("expected {} values (one per run), got {}", runs.size(),
-                                             run_seconds.size()));
+    r.fail("timing.run_seconds", fmt::format("expected {} values (one per run), got {}",
+                                             runs.size(), run_seconds.size()));
   }
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const std::string p = fmt::format("runs[{}]", i);
@@ -691,8 +700,8 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     }
     const std::string folder = r.string(jr, "folder", p);
     if (folder != run_folder(run.algorithm, run.run)) {
-      r.fail(p + ".folder", fmt::format("expected '{}', got '{}'",
-                                        run_folder(run.algorithm, run.run), folder));
+      r.fail(p + ".folder",
+             fmt::format("expected '{}', got '{}'", run_folder(run.algorithm, run.run), folder));
     }
     const Json& c = r.member(jr, "cost", p);
     const std::string cp = p + ".cost";
@@ -706,7 +715,8 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     run.length_km = r.number(jr, "length_km", p);
     run.evaluations = r.unsigned_integer(jr, "evaluations", p);
     run.check = read_check(r, r.member(jr, "check", p), p + ".check");
-    if (!run_seconds[i].is_number()) r.fail(fmt::format("timing.run_seconds[{}]", i), "expected a number");
+    if (!run_seconds[i].is_number())
+      r.fail(fmt::format("timing.run_seconds[{}]", i), "expected a number");
     run.seconds = run_seconds[i].get<double>();
     read_path_csv(dir / folder / "path.csv", run);
     read_trace_csv(dir / folder / "trace.csv", run);
@@ -721,8 +731,8 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
   const Json& best = r.member(j, "best_run", "");
   if (!best.is_null()) {
     if (!best.is_number_unsigned() || best.get<std::size_t>() >= res.runs.size()) {
-      r.fail("best_run", fmt::format("expected a run index below {}, got {}", res.runs.size(),
-                                     best.dump()));
+      r.fail("best_run",
+             fmt::format("expected a run index below {}, got {}", res.runs.size(), best.dump()));
     }
     res.best = best.get<std::size_t>();
   }

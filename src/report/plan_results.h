@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Result files of `auvplan plan`, written and read back (by `auvplan render`, the figure builder and
-// regression tests).
+// Result files of `auvplan plan`, written and read back (by `auvplan render`, the figure builder
+// and regression tests).
 //
 // Folder layout (format "auvplan.plan", version 1):
 //
@@ -16,8 +16,8 @@
 // Every value is deterministic for a given scenario, seed and binary except the "timing" object of
 // result.json (wall-clock seconds and the thread count), which a comparison should ignore.
 //
-// path.csv: index,lon_deg,lat_deg,depth_m,x,y,z — start, route points, goal; x, y, z in the planning
-// frame (x east, y north, z up, metres; x and y divided by the horizontal compression).
+// path.csv: index,lon_deg,lat_deg,depth_m,x,y,z — start, route points, goal; x, y, z in the
+// planning frame (x east, y north, z up, metres; x and y divided by the horizontal compression).
 // trace.csv: evaluations,best_cost — every improvement of the best-so-far cost E.
 // path.geojson: a FeatureCollection with the path as a LineString and the start and goal as Points.
 // Coordinates are [lon, lat, elevation] as RFC 7946 defines the third element (metres, up

@@ -24,17 +24,21 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-nlohmann::json result_json(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "result.json")); }
+nlohmann::json result_json(const fs::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "result.json"));
+}
 
 TEST(PlanCommand, TinyRidgeWritesAFeasibleResultFolder) {
   const fs::path dir = fs::path(make_temp_dir("plan-tiny")) / "out";
-  const auto r = run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--threads", "1"});
+  const auto r =
+      run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--threads", "1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind("feasible: feasible path found (amfa run 0)", 0), 0u) << r.out;
-  EXPECT_NE(r.err.find("plan: [1/1] amfa run 0: feasible"), std::string::npos) << r.err;
-  for (const char* f : {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv",
-                        "runs/amfa-000/path.csv", "runs/amfa-000/path.geojson",
-                        "runs/amfa-000/trace.csv"}) {
+  EXPECT_NE(r.err.find("plan tiny-ridge: 1/1 (100%)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" amfa run 0: feasible, cost "), std::string::npos) << r.err;
+  for (const char* f :
+       {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv",
+        "runs/amfa-000/path.csv", "runs/amfa-000/path.geojson", "runs/amfa-000/trace.csv"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const auto j = result_json(dir);
@@ -64,8 +68,9 @@ TEST(PlanCommand, TinyRidgeWritesAFeasibleResultFolder) {
 
 TEST(PlanCommand, SeveralAlgorithmsAndRunsGivePerRunFoldersAndASummary) {
   const fs::path dir = fs::path(make_temp_dir("plan-multi")) / "out";
-  const auto r = run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--algorithm",
-                              "amfa,pso", "--runs", "2", "--evaluations", "600", "--seed", "9"});
+  const auto r =
+      run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--algorithm",
+                   "amfa,pso", "--runs", "2", "--evaluations", "600", "--seed", "9"});
   ASSERT_LE(r.exit_code, 1) << r.err;
   for (const char* f : {"runs/amfa-000", "runs/amfa-001", "runs/pso-000", "runs/pso-001"}) {
     EXPECT_TRUE(fs::exists(dir / f / "trace.csv")) << f;
@@ -78,15 +83,15 @@ TEST(PlanCommand, SeveralAlgorithmsAndRunsGivePerRunFoldersAndASummary) {
   EXPECT_EQ(j["runs"][3]["evaluations"], 600);
   const std::string summary = slurp(dir / "summary.csv");
   EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 3) << summary;
-  EXPECT_EQ(r.err.find("[4/4]") != std::string::npos, true) << r.err;
+  EXPECT_NE(r.err.find("plan tiny-ridge: 4/4 (100%)"), std::string::npos) << r.err;
   fs::remove_all(dir.parent_path());
 }
 
 TEST(PlanCommand, ResultsDoNotDependOnThreads) {
   const std::string base = make_temp_dir("plan-threads");
   const fs::path one = fs::path(base) / "one", two = fs::path(base) / "two";
-  const std::vector<std::string> common = {"plan", "scenarios/tiny-ridge.yaml", "--runs", "3",
-                                           "--evaluations", "500"};
+  const std::vector<std::string> common = {
+      "plan", "scenarios/tiny-ridge.yaml", "--runs", "3", "--evaluations", "500"};
   auto with = [&](const fs::path& dir, const char* threads) {
     auto args = common;
     args.insert(args.end(), {"-o", dir.string(), "--threads", threads});
@@ -99,8 +104,8 @@ TEST(PlanCommand, ResultsDoNotDependOnThreads) {
   a.erase("timing");  // wall-clock seconds and the thread count: the only expected differences
   b.erase("timing");
   EXPECT_EQ(a.dump(), b.dump());
-  for (const char* f : {"runs/amfa-000/path.csv", "runs/amfa-002/trace.csv", "summary.csv",
-                        "path.geojson"}) {
+  for (const char* f :
+       {"runs/amfa-000/path.csv", "runs/amfa-002/trace.csv", "summary.csv", "path.geojson"}) {
     EXPECT_EQ(slurp(one / f), slurp(two / f)) << f;
   }
   fs::remove_all(base);
@@ -108,7 +113,8 @@ TEST(PlanCommand, ResultsDoNotDependOnThreads) {
 
 TEST(PlanCommand, InvalidStartIsAResultWithExitOne) {
   const fs::path dir = fs::path(make_temp_dir("plan-invalid")) / "out";
-  const auto r = run_auvplan({"plan", "tests/data/planning/invalid-start.yaml", "-o", dir.string()});
+  const auto r =
+      run_auvplan({"plan", "tests/data/planning/invalid-start.yaml", "-o", dir.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(r.out.rfind("invalid_start: invalid start: depth 1200 m is below the seabed", 0), 0u)
       << r.out;
@@ -139,8 +145,10 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
        "auvplan plan: --evaluations: expected at least the population (12), got 5\n"},
       {{"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--seed", "x"},
        "auvplan plan: --seed: expected a non-negative integer, got 'x'\n"},
-      {{"plan", "no/such.yaml", "-o", dir.string()}, "auvplan plan: no/such.yaml: error: cannot read"},
-      {{"plan", "-o", dir.string()}, "auvplan plan: missing argument; usage: auvplan plan SCENARIO"},
+      {{"plan", "no/such.yaml", "-o", dir.string()},
+       "auvplan plan: no/such.yaml: error: cannot read"},
+      {{"plan", "-o", dir.string()},
+       "auvplan plan: missing argument; usage: auvplan plan SCENARIO"},
       {{"plan", "scenarios/tiny-ridge.yaml", "--frobnicate"},
        "auvplan plan: unknown option '--frobnicate'"},
   };
@@ -165,8 +173,8 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
 TEST(PlanCommand, HelpListsOptionsAndExitStatus) {
   const auto r = run_auvplan({"plan", "--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* s : {"--algorithm", "--runs", "--seed", "--threads", "--evaluations", "-o, --output",
-                        "Exit status"}) {
+  for (const char* s : {"--algorithm", "--runs", "--seed", "--threads", "--evaluations",
+                        "-o, --output", "Exit status"}) {
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   }
 }

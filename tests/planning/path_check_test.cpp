@@ -62,15 +62,14 @@ TEST(PathCheck, ReportsSeabedHitsClearanceAndDepthViolations) {
   EXPECT_NEAR(below.min_clearance_m, -10.0, 1e-9);
   EXPECT_NEAR(below.min_clearance_at.x, 0.0, 1e-9);
 
-  const PathCheck close =
-      check_path(terrain, std::vector<LocalPoint>{{-100, 0, -900}, {100, 0, -985}}, limits(20.0), 1.0);
+  const PathCheck close = check_path(
+      terrain, std::vector<LocalPoint>{{-100, 0, -900}, {100, 0, -985}}, limits(20.0), 1.0);
   EXPECT_FALSE(close.collision_free);
   EXPECT_FALSE(close.hits_seabed);
   EXPECT_NEAR(close.min_clearance_m, 15.0, 1e-9);
 
-  const PathCheck deep =
-      check_path(terrain, std::vector<LocalPoint>{{-100, 0, -500}, {100, 0, -700}}, limits(20.0, 600.0),
-                 1.0);
+  const PathCheck deep = check_path(
+      terrain, std::vector<LocalPoint>{{-100, 0, -500}, {100, 0, -700}}, limits(20.0, 600.0), 1.0);
   EXPECT_FALSE(deep.collision_free);
   EXPECT_DOUBLE_EQ(deep.max_depth_m, 700.0);
 
@@ -106,8 +105,8 @@ TEST(PathCheck, CatchesWhatTheCostSamplingMisses) {
 TEST(PathCheck, DefaultStepIsAHundredthOfTheGridSpacing) {
   const auto terrain = flat_terrain();
   EXPECT_DOUBLE_EQ(default_check_step(terrain), terrain.grid().dx / 100.0);
-  const PathCheck c = check_path(terrain, std::vector<LocalPoint>{{0, 0, -10}, {1000, 0, -10}},
-                                 limits(0.0));
+  const PathCheck c =
+      check_path(terrain, std::vector<LocalPoint>{{0, 0, -10}, {1000, 0, -10}}, limits(0.0));
   EXPECT_LE(c.step, default_check_step(terrain));
   EXPECT_THROW((void)check_path(terrain, std::vector<LocalPoint>{}, limits(0.0)),
                std::invalid_argument);

@@ -182,6 +182,38 @@ TEST(PathLength, RealLengthUndoesHorizontalCompressionOnly) {
   EXPECT_DOUBLE_EQ(real_length_km(path, 100.0), (5000.0 + 120.0) / 1000.0);
 }
 
+// The cost skips the bicubic lookup above a per-cell upper bound of the seabed: the bound must hold
+// everywhere, including outside the grid (where the terrain clamps), and be reasonably tight.
+TEST(Obstacles, CellBoundIsAnUpperBoundOfTheSeabed) {
+  for (const auto& terrain : {bumpy_terrain(), ridge_terrain(100.0)}) {
+    const Obstacles obstacles(terrain, VehicleLimits{});
+    const auto& g = terrain.grid();
+    Rng rng(3);
+    double worst_gap = 0.0;
+    for (int k = 0; k < 200000; ++k) {
+      const double x = rng.uniform(g.x0 - 500.0, g.x_max() + 500.0);
+      const double y = rng.uniform(g.y0 - 500.0, g.y_max() + 500.0);
+      const double z = terrain.elevation(x, y);
+      const double bound = obstacles.cell_max_elevation(x, y);
+      ASSERT_LE(z, bound) << x << " " << y;
+      worst_gap = std::max(worst_gap, bound - z);
+    }
+    // Tight: the bound of a cell is within a fraction of the relief, not the whole range.
+    EXPECT_LT(obstacles.cell_max_elevation(0.0, 0.0) - terrain.elevation(0.0, 0.0), 300.0);
+    // And the skip never changes the obstacle test: compare with the plain definition.
+    const double clearance = 20.0;
+    VehicleLimits v;
+    v.min_clearance_m = clearance;
+    const Obstacles with_clearance(terrain, v);
+    for (int k = 0; k < 200000; ++k) {
+      const double x = rng.uniform(g.x0, g.x_max()), y = rng.uniform(g.y0, g.y_max());
+      const double z = rng.uniform(terrain.min_elevation() - 10.0, 10.0);
+      const bool plain = z > 0.0 || z < terrain.elevation(x, y) + clearance;
+      ASSERT_EQ(with_clearance.inside(x, y, z), plain) << x << " " << y << " " << z;
+    }
+  }
+}
+
 // Excluding operator: randomised property test on a curved seabed, with the points drawn inside the
 // seabed or the clearance band, and some clear of it.
 TEST(ExcludingOperator, MovesEveryInsidePointOutAndLeavesOutsidePointsAlone) {
@@ -265,7 +297,8 @@ TEST(ContractingOperator, NeverLengthensAndNeverMovesAPointIntoAnObstacle) {
     p.contract(x);
     EXPECT_LE(total_length(p, x), before_length * (1.0 + 1e-12) + 1e-9) << "trial " << trial;
     for (std::size_t i = 0; i < x.size(); i += 3) {
-      const bool moved = x[i] != before[i] || x[i + 1] != before[i + 1] || x[i + 2] != before[i + 2];
+      const bool moved =
+          x[i] != before[i] || x[i + 1] != before[i + 1] || x[i + 2] != before[i + 2];
       if (moved) {
         EXPECT_FALSE(p.obstacles().inside(x[i], x[i + 1], x[i + 2])) << "trial " << trial;
       }

@@ -32,7 +32,8 @@ PlanRequest small_request(const terrain::Terrain& terrain, LocalPoint start, Loc
 }
 
 double straight_distance(LocalPoint a, LocalPoint b) {
-  return std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) + (b.z - a.z) * (b.z - a.z));
+  return std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) +
+                   (b.z - a.z) * (b.z - a.z));
 }
 
 TEST(Planner, FlatSeabedGivesANearlyStraightPath) {
@@ -105,8 +106,9 @@ TEST(Planner, InvalidStartAndGoalAreStatusesNotExceptions) {
             "required clearance 20 m");
   EXPECT_EQ(status_of({0.01, 0.05, -1.0}, ok_goal).second,
             "invalid start: depth -1 m is above the sea surface");
-  EXPECT_EQ(status_of({-0.01, 0.05, 300.0}, ok_goal).second,
-            "invalid start: (-0.0100°, 0.0500°) is outside the region lon [0, 0.1]°, lat [0, 0.1]°");
+  EXPECT_EQ(
+      status_of({-0.01, 0.05, 300.0}, ok_goal).second,
+      "invalid start: (-0.0100°, 0.0500°) is outside the region lon [0, 0.1]°, lat [0, 0.1]°");
   EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 300.0}, 250.0).first, PlanStatus::kInvalidStart);
   EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 995.0}).first, PlanStatus::kInvalidGoal);
   EXPECT_EQ(status_of(ok_start, {0.09, 0.15, 300.0}).first, PlanStatus::kInvalidGoal);

@@ -15,8 +15,8 @@ namespace auvplan::planning::testing {
 inline GeoBox test_region() { return {0.0, 0.1, 0.0, 0.1}; }
 
 /// A grid covering the region with one node of margin, `nodes` nodes a side, z = f(x, y).
-inline terrain::Terrain make_terrain(const std::function<double(double, double)>& f,
-                                     int nodes = 25, double compression = 1.0) {
+inline terrain::Terrain make_terrain(const std::function<double(double, double)>& f, int nodes = 25,
+                                     double compression = 1.0) {
   const LocalFrame frame(test_region(), compression);
   const LocalPoint ne = frame.local_from_geo({0.1, 0.1, 0.0});
   const double half = ne.x > ne.y ? ne.x : ne.y;
@@ -54,8 +54,9 @@ inline terrain::Terrain bumpy_terrain() {
         auto bump = [](double x0, double y0, double w, double dx, double dy) {
           return std::exp(-((dx - x0) * (dx - x0) + (dy - y0) * (dy - y0)) / (2.0 * w * w));
         };
-        return -1500.0 + 1200.0 * bump(-2000, 1000, 900, x, y) + 800.0 * bump(2500, -1500, 600, x, y) +
-               600.0 * bump(0, 0, 1500, x, y) - 200.0 * std::exp(-(y + 3000) * (y + 3000) / 2e5) +
+        return -1500.0 + 1200.0 * bump(-2000, 1000, 900, x, y) +
+               800.0 * bump(2500, -1500, 600, x, y) + 600.0 * bump(0, 0, 1500, x, y) -
+               200.0 * std::exp(-(y + 3000) * (y + 3000) / 2e5) +
                40.0 * std::sin(x / 700.0) * std::cos(y / 500.0);
       },
       33);

@@ -30,7 +30,8 @@ planning::RunPlan make_run(const std::string& algorithm, int index, double offse
   r.run = index;
   r.seed = 0xfedcba9876543210ULL + static_cast<unsigned>(index);
   r.status = index == 1 ? PlanStatus::kInfeasible : PlanStatus::kFeasible;
-  r.path = {{-100.25, 3.0 + offset, -300}, {0.1 + offset, 1.0 / 3.0, -123.456789012345}, {100, 7, -300}};
+  r.path = {
+      {-100.25, 3.0 + offset, -300}, {0.1 + offset, 1.0 / 3.0, -123.456789012345}, {100, 7, -300}};
   r.geo_path = {{111.1, 17.07, 300}, {111.8 + offset, 16.9, 123.456789012345}, {112.5, 16.69, 300}};
   r.cost = {1234.5 + offset, 2000.25, 234.5 + offset, 1, 2};
   r.length_planning = 200.5 + offset;
@@ -54,8 +55,12 @@ planning::RunPlan make_run(const std::string& algorithm, int index, double offse
 
 PlanRecord make_record() {
   PlanRecord rec;
-  rec.provenance = {"paper-exp1", "scenarios/paper-exp1.yaml", std::string(64, 'a'),
-                    "name: paper-exp1\n", "0.1.0", "abc123"};
+  rec.provenance = {"paper-exp1",
+                    "scenarios/paper-exp1.yaml",
+                    std::string(64, 'a'),
+                    "name: paper-exp1\n",
+                    "0.1.0",
+                    "abc123"};
   auto& q = rec.request;
   q.start = {111.1, 17.07, 300};
   q.goal = {112.5, 16.69, 300};
@@ -106,9 +111,9 @@ TEST(PlanResults, WriteThenReadRoundTripsEveryField) {
   const fs::path dir = fresh_dir("roundtrip");
   const PlanRecord in = make_record();
   write_plan_results(dir, in);
-  for (const char* f : {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv",
-                        "runs/amfa-000/path.csv", "runs/amfa-001/trace.csv",
-                        "runs/pso-001/path.geojson"}) {
+  for (const char* f :
+       {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv",
+        "runs/amfa-000/path.csv", "runs/amfa-001/trace.csv", "runs/pso-001/path.geojson"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const PlanRecord out = load_plan_results(dir);
@@ -235,7 +240,8 @@ TEST(PlanResults, ReaderErrorsNameFileAndKey) {
   auto j = nlohmann::ordered_json::parse(good);
   j["runs"][2]["cost"]["total"] = "cheap";
   write_file_atomically(dir / "result.json", j.dump());
-  EXPECT_EQ(load_error(dir), json_path + ": error: runs[2].cost.total: expected a number, got \"cheap\"");
+  EXPECT_EQ(load_error(dir),
+            json_path + ": error: runs[2].cost.total: expected a number, got \"cheap\"");
 
   j = nlohmann::ordered_json::parse(good);
   j["request"].erase("seed");
@@ -262,7 +268,7 @@ TEST(PlanResults, ReaderErrorsNameFileAndKey) {
 
   fs::remove(dir / "runs/amfa-001/path.csv");
   EXPECT_EQ(load_error(dir), (dir / "runs/amfa-001/path.csv").string() +
-                                ": error: cannot read: No such file or directory");
+                                 ": error: cannot read: No such file or directory");
 
   EXPECT_EQ(load_error(dir / "nowhere").rfind((dir / "nowhere/result.json").string(), 0), 0u);
   fs::remove_all(dir);
