@@ -284,27 +284,30 @@ double total_length(const PathProblem& p, const std::vector<double>& x) { return
 TEST(ContractingOperator, NeverLengthensAndNeverMovesAPointIntoAnObstacle) {
   const auto terrain = ridge_terrain(150.0);
   Rng rng(11);
-  for (int trial = 0; trial < 300; ++trial) {
+  // 30 option sets × 10 random paths (building a problem costs more than contracting a path).
+  for (int set = 0; set < 30; ++set) {
     PathOptions o = small_options(1 + static_cast<int>(rng.below(40)), 3, 20.0);
     o.operators.resistance = rng.uniform(0.01, 0.99);
     o.operators.contracting_sweeps = 1 + static_cast<int>(rng.below(3));
     const PathProblem p(terrain, {-5000, -2000, -400}, {5000, 2500, -200}, o);
     const auto& b = p.bounds();
-    std::vector<double> x(b.dimension());
-    for (std::size_t d = 0; d < x.size(); ++d) x[d] = rng.uniform(b.lower[d], b.upper[d]);
-    const std::vector<double> before = x;
-    const double before_length = total_length(p, x);
-    p.contract(x);
-    EXPECT_LE(total_length(p, x), before_length * (1.0 + 1e-12) + 1e-9) << "trial " << trial;
-    for (std::size_t i = 0; i < x.size(); i += 3) {
-      const bool moved =
-          x[i] != before[i] || x[i + 1] != before[i + 1] || x[i + 2] != before[i + 2];
-      if (moved) {
-        EXPECT_FALSE(p.obstacles().inside(x[i], x[i + 1], x[i + 2])) << "trial " << trial;
-      }
-      for (std::size_t d = i; d < i + 3; ++d) {
-        EXPECT_GE(x[d], b.lower[d]);
-        EXPECT_LE(x[d], b.upper[d]);
+    for (int trial = 0; trial < 10; ++trial) {
+      std::vector<double> x(b.dimension());
+      for (std::size_t d = 0; d < x.size(); ++d) x[d] = rng.uniform(b.lower[d], b.upper[d]);
+      const std::vector<double> before = x;
+      const double before_length = total_length(p, x);
+      p.contract(x);
+      EXPECT_LE(total_length(p, x), before_length * (1.0 + 1e-12) + 1e-9) << set << "/" << trial;
+      for (std::size_t i = 0; i < x.size(); i += 3) {
+        const bool moved =
+            x[i] != before[i] || x[i + 1] != before[i + 1] || x[i + 2] != before[i + 2];
+        if (moved) {
+          EXPECT_FALSE(p.obstacles().inside(x[i], x[i + 1], x[i + 2])) << set << "/" << trial;
+        }
+        for (std::size_t d = i; d < i + 3; ++d) {
+          EXPECT_GE(x[d], b.lower[d]);
+          EXPECT_LE(x[d], b.upper[d]);
+        }
       }
     }
   }
