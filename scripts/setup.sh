@@ -28,6 +28,7 @@ packages=(
   libosmesa6-dev libgl-dev mesa-common-dev
   libgdal-dev gdal-bin
   libgtest-dev libgmock-dev libbenchmark-dev
+  libompl-dev libpagmo-dev libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   fonts-dejavu-core
   ferret-datasets
 )
