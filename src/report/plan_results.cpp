@@ -728,6 +728,12 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     }
     res.runs.push_back(std::move(run));
   }
+  // Not stored (timing is kept apart from the deterministic summary): recomputed from the runs.
+  for (auto& s : res.summaries) {
+    double total = 0.0;
+    for (const auto& run : res.runs) total += run.algorithm == s.algorithm ? run.seconds : 0.0;
+    s.mean_seconds = s.runs > 0 ? total / s.runs : 0.0;
+  }
   const Json& best = r.member(j, "best_run", "");
   if (!best.is_null()) {
     if (!best.is_number_unsigned() || best.get<std::size_t>() >= res.runs.size()) {

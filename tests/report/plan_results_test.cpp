@@ -142,6 +142,7 @@ TEST(PlanResults, WriteThenReadRoundTripsEveryField) {
   ASSERT_EQ(out.result.summaries.size(), 2u);
   EXPECT_EQ(out.result.summaries[1].algorithm, "pso");
   EXPECT_EQ(out.result.summaries[0].median_cost, 1235.0);
+  EXPECT_DOUBLE_EQ(out.result.summaries[0].mean_seconds, (0.25 + 0.5) / 2.0);
   ASSERT_EQ(out.result.runs.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     const auto& a = in.result.runs[i];
