@@ -31,8 +31,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     yaml = auvplan::scenario::to_yaml(auvplan::scenario::parse_scenario(text, "fuzz.yaml", base_dir));
   } catch (const auvplan::InputError& e) {
     const std::string message = e.what();
+    // (No check for yaml-cpp's "bad conversion": the loader never calls Node::as<>(), the only
+    // source of it, and a message may legitimately quote input that spells it.)
     if (message.rfind("fuzz.yaml:", 0) != 0 || message.find(": error: ") == std::string::npos ||
-        message.find('\n') != std::string::npos || message.find("bad conversion") != std::string::npos) {
+        message.find('\n') != std::string::npos) {
       bug("malformed error message", message);
     }
     return 0;

@@ -35,8 +35,12 @@ TEST(FuzzCorpus, EveryInputIsAcceptedOrCleanlyRejected) {
       const std::string message = e.what();
       EXPECT_EQ(message.rfind("input.yaml:", 0), 0u) << message;
       EXPECT_NE(message.find(": error: "), std::string::npos) << message;
-      EXPECT_EQ(message.find("bad conversion"), std::string::npos) << message;
-      EXPECT_EQ(message.find("yaml-cpp"), std::string::npos) << message;
+      // yaml-cpp's own wording never reaches a user (unless the input itself spells it).
+      for (const char* internal : {"bad conversion", "yaml-cpp"}) {
+        if (text.str().find(internal) == std::string::npos) {
+          EXPECT_EQ(message.find(internal), std::string::npos) << message;
+        }
+      }
       EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     } catch (const std::exception& e) {
       ADD_FAILURE() << "escaped: " << e.what();
