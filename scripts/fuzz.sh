@@ -10,10 +10,11 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 build="$here/build-fuzz"
 
+mkdir -p "$build"
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$flags" -DAUVPLAN_FUZZ=ON \
-  -DAUVPLAN_BUILD_BENCHMARKS=OFF > "$build.configure.log" || { cat "$build.configure.log"; exit 1; }
+  -DAUVPLAN_BUILD_BENCHMARKS=OFF > "$build/configure.log" || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" --target scenario_loader_fuzz -j2
 
 mkdir -p "$build/corpus-new" "$build/artifacts"
