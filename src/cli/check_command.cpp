@@ -18,7 +18,10 @@ int run_check_command(std::span<const std::string> args) {
       "With several files each is preceded by a '# FILE' line. Every file is checked, even after\n"
       "an invalid one; each error goes to stderr as FILE:LINE:COL: error: KEY: message.\n"
       "Writes no files. Exit status: 0 when every file is valid, 2 when any is not.",
-      {{.name = "quiet", .short_name = 'q', .value_name = "", .help = "print only 'FILE: ok' for each valid file"}});
+      {{.name = "quiet",
+        .short_name = 'q',
+        .value_name = "",
+        .help = "print only 'FILE: ok' for each valid file"}});
   const Args parsed = spec.parse(args, 1, static_cast<std::size_t>(-1));
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);

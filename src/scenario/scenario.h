@@ -22,7 +22,7 @@ struct CameraSettings {
   double azimuth_deg = 210.0;   // compass bearing from the scene centre to the camera, clockwise
                                 // from north, degrees, in [-360, 360]; 210 = looking north-east
   double elevation_deg = 35.0;  // angle above the horizontal, degrees, in [0, 90]
-  double distance = 2.2;        // distance as a multiple of the scene's bounding radius, in (0, 100]
+  double distance = 2.2;  // distance as a multiple of the scene's bounding radius, in (0, 100]
 };
 
 /// Colour maps a scenario may name; the renderer implements each of them.
@@ -33,13 +33,13 @@ inline const std::vector<std::string>& colormap_names() {
 
 /// Figure settings of a scenario.
 struct RenderSettings {
-  int width_px = 1600;                // image width, pixels, in [16, 8192]
-  int height_px = 1200;               // image height, pixels, in [16, 8192]
-  CameraSettings camera;              // 3D view
-  double vertical_exaggeration = 0.0; // depth scale of the 3D view, in [0, 1000]; 0 = automatic
-  std::string colormap = "deep";      // one of colormap_names()
-  double contour_interval_m = 0.0;    // depth between contour lines, metres, in [0, 10000]; 0 = auto
-  bool show_contours = true;          // draw depth contours in plan views
+  int width_px = 1600;                 // image width, pixels, in [16, 8192]
+  int height_px = 1200;                // image height, pixels, in [16, 8192]
+  CameraSettings camera;               // 3D view
+  double vertical_exaggeration = 0.0;  // depth scale of the 3D view, in [0, 1000]; 0 = automatic
+  std::string colormap = "deep";       // one of colormap_names()
+  double contour_interval_m = 0.0;  // depth between contour lines, metres, in [0, 10000]; 0 = auto
+  bool show_contours = true;        // draw depth contours in plan views
 };
 
 /// Algorithm ids a scenario may name, in report order (the optimizer factory's ids).
@@ -51,26 +51,26 @@ inline const std::vector<std::string>& algorithm_ids() {
 /// Which optimizers to run on the path problem, with what budget.
 struct PlannerSettings {
   std::vector<std::string> algorithms = {"amfa"};  // ids from algorithm_ids(), unique, non-empty
-  optim::AlgorithmOptions options;      // population and per-algorithm parameters (paper defaults)
-  std::uint64_t evaluations = 60000;    // objective evaluations per run, in [population, 1e10]
-  int runs = 1;                         // independent runs per algorithm, in [1, 10000]
-  std::uint64_t seed = 1;               // base seed; run r uses derive_seed(seed, r)
-  bool use_improve = true;              // apply the excluding/contracting operators to candidates
+  optim::AlgorithmOptions options;    // population and per-algorithm parameters (paper defaults)
+  std::uint64_t evaluations = 60000;  // objective evaluations per run, in [population, 1e10]
+  int runs = 1;                       // independent runs per algorithm, in [1, 10000]
+  std::uint64_t seed = 1;             // base seed; run r uses derive_seed(seed, r)
+  bool use_improve = true;            // apply the excluding/contracting operators to candidates
 };
 
 /// A whole scenario: the chart, the seabed, the endpoints and every planner and figure setting.
 struct Scenario {
-  std::string name;                    // short title; defaults to the file's stem
-  std::string description;             // free text, may be empty
-  std::filesystem::path source_file;   // the file it was read from (messages, provenance); not
-                                       // part of the printed scenario
-  GeoBox region;                       // chart region, degrees
+  std::string name;                   // short title; defaults to the file's stem
+  std::string description;            // free text, may be empty
+  std::filesystem::path source_file;  // the file it was read from (messages, provenance); not
+                                      // part of the printed scenario
+  GeoBox region;                      // chart region, degrees
   terrain::BathymetrySource bathymetry = terrain::Etopo5Source{};  // file paths are absolute
-  GeoPoint start;                      // inside region, depth_m >= 0
-  GeoPoint goal;                       // inside region, depth_m >= 0
-  double horizontal_compression = 1.0; // divides x and y of the planning frame; 1 = true metres,
-                                       // 111.12 = the paper's (section 5.2); in (0, 1e6]
-  planning::PathOptions path;          // route points, cost, vehicle limits, operators
+  GeoPoint start;                                                  // inside region, depth_m >= 0
+  GeoPoint goal;                                                   // inside region, depth_m >= 0
+  double horizontal_compression = 1.0;  // divides x and y of the planning frame; 1 = true metres,
+                                        // 111.12 = the paper's (section 5.2); in (0, 1e6]
+  planning::PathOptions path;           // route points, cost, vehicle limits, operators
   PlannerSettings planner;
   RenderSettings render;
 };

@@ -61,7 +61,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }
 
 /// The nearest of `candidates` to `word`, if it is close enough to be a plausible typo.
-std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& candidates) {
+std::optional<std::string> nearest(std::string_view word,
+                                   const std::vector<std::string>& candidates) {
   if (word.size() > 64) return std::nullopt;  // nobody mistypes a key that long; keep it O(small)
   std::optional<std::string> best;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
@@ -182,7 +183,8 @@ struct Range {
     if (std::isinf(lo) && std::isinf(hi)) return "";
     if (std::isinf(hi)) return fmt::format(" {} {}", lo_open ? ">" : ">=", num(lo));
     if (std::isinf(lo)) return fmt::format(" {} {}", hi_open ? "<" : "<=", num(hi));
-    return fmt::format(" in {}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi), hi_open ? ")" : "]");
+    return fmt::format(" in {}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi),
+                       hi_open ? ")" : "]");
   }
 };
 constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
@@ -204,7 +206,8 @@ bool is_non_finite_word(std::string_view s) {
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
   std::string lower(s);
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return lower == ".inf" || lower == "inf" || lower == "infinity" || lower == ".nan" || lower == "nan";
+  return lower == ".inf" || lower == "inf" || lower == "infinity" || lower == ".nan" ||
+         lower == "nan";
 }
 
 /// A finite double in YAML's decimal notation ("12", "-0.5", "1e3", "+7"); nullopt otherwise.
@@ -222,7 +225,8 @@ double read_number(const Context& ctx, const Value& v, const Range& range) {
   if (is_non_finite_word(s)) ctx.fail(v, "expected a finite number, got " + quote(s));
   const auto value = parse_double(s);
   if (!value) ctx.fail(v, fmt::format("expected a number{}, got {}", range.text(), quote(s)));
-  if (!range.contains(*value)) ctx.fail(v, fmt::format("expected a number{}, got {}", range.text(), s));
+  if (!range.contains(*value))
+    ctx.fail(v, fmt::format("expected a number{}, got {}", range.text(), s));
   return *value;
 }
 
@@ -234,7 +238,8 @@ std::int64_t read_integer(const Context& ctx, const Value& v, std::int64_t lo, s
   if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
   std::int64_t value = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (ec == std::errc::result_out_of_range) ctx.fail(v, fmt::format("expected {}, got {}", range, s));
+  if (ec == std::errc::result_out_of_range)
+    ctx.fail(v, fmt::format("expected {}, got {}", range, s));
   if (ec != std::errc() || end != digits.data() + digits.size()) {
     const auto x = parse_double(s);
     if (!x) ctx.fail(v, fmt::format("expected {}, got {}", range, quote(s)));
@@ -290,7 +295,8 @@ std::vector<std::string> enum_names(const EnumTable<E>& table) {
 template <typename E>
 E read_enum(const Context& ctx, const Value& v, const EnumTable<E>& table) {
   const std::string expected = "one of: " + join(enum_names(table));
-  if (!v.node.IsScalar()) ctx.fail(v, fmt::format("expected {}, got {}", expected, describe(v.node)));
+  if (!v.node.IsScalar())
+    ctx.fail(v, fmt::format("expected {}, got {}", expected, describe(v.node)));
   for (const auto& [name, value] : table) {
     if (v.node.Scalar() == name) return value;
   }
@@ -417,8 +423,9 @@ class MapReader {
 const EnumTable<terrain::ValueSign> kSigns = {{"elevation", terrain::ValueSign::kElevation},
                                               {"depth", terrain::ValueSign::kDepth}};
 using FeatureKind = terrain::SyntheticFeature::Kind;
-const EnumTable<FeatureKind> kFeatureKinds = {
-    {"seamount", FeatureKind::kSeamount}, {"ridge", FeatureKind::kRidge}, {"canyon", FeatureKind::kCanyon}};
+const EnumTable<FeatureKind> kFeatureKinds = {{"seamount", FeatureKind::kSeamount},
+                                              {"ridge", FeatureKind::kRidge},
+                                              {"canyon", FeatureKind::kCanyon}};
 const EnumTable<optim::AmfaStep> kAmfaSteps = {{"literal", optim::AmfaStep::kLiteral},
                                                {"per_coordinate", optim::AmfaStep::kPerCoordinate},
                                                {"root_d", optim::AmfaStep::kRootD},
@@ -431,8 +438,9 @@ const EnumTable<optim::BrightestMove> kBrightestMoves = {
     {"random_walk", optim::BrightestMove::kRandomWalk}, {"stay", optim::BrightestMove::kStay}};
 
 enum class SourceKind { kEtopo5, kFile, kSynthetic };
-const EnumTable<SourceKind> kSources = {
-    {"etopo5", SourceKind::kEtopo5}, {"file", SourceKind::kFile}, {"synthetic", SourceKind::kSynthetic}};
+const EnumTable<SourceKind> kSources = {{"etopo5", SourceKind::kEtopo5},
+                                        {"file", SourceKind::kFile},
+                                        {"synthetic", SourceKind::kSynthetic}};
 
 template <typename T>
 EnumTable<T> string_table(const std::vector<std::string>& names) {
@@ -461,8 +469,9 @@ GeoBox read_region(const MapReader& root) {
   box.lat_min_deg = r.required_number("lat_min_deg", closed(-90, 90));
   box.lat_max_deg = r.required_number("lat_max_deg", closed(-90, 90));
   if (box.lon_max_deg <= box.lon_min_deg) {
-    r.ctx().fail(*r.find("lon_max_deg"), fmt::format("expected a number > region.lon_min_deg ({}), got {}",
-                                                     num(box.lon_min_deg), num(box.lon_max_deg)));
+    r.ctx().fail(*r.find("lon_max_deg"),
+                 fmt::format("expected a number > region.lon_min_deg ({}), got {}",
+                             num(box.lon_min_deg), num(box.lon_max_deg)));
   }
   if (box.lon_max_deg - box.lon_min_deg > 360) {
     r.ctx().fail(*r.find("lon_max_deg"),
@@ -470,8 +479,9 @@ GeoBox read_region(const MapReader& root) {
                              num(box.lon_min_deg), num(box.lon_max_deg)));
   }
   if (box.lat_max_deg <= box.lat_min_deg) {
-    r.ctx().fail(*r.find("lat_max_deg"), fmt::format("expected a number > region.lat_min_deg ({}), got {}",
-                                                     num(box.lat_min_deg), num(box.lat_max_deg)));
+    r.ctx().fail(*r.find("lat_max_deg"),
+                 fmt::format("expected a number > region.lat_min_deg ({}), got {}",
+                             num(box.lat_min_deg), num(box.lat_max_deg)));
   }
   return box;
 }
@@ -523,10 +533,9 @@ terrain::SyntheticFeature read_feature(const Context& ctx, const Value& item) {
 terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path& base_dir) {
   const MapReader b(root.ctx(), root.require("bathymetry"), "a mapping (source, …)");
   const Context& ctx = b.ctx();
-  const std::vector<std::string> all = {"source",      "path",        "variable",
-                                        "sign",        "seed",        "base_depth_m",
-                                        "roughness_m", "random_seamounts", "features",
-                                        "resolution"};
+  const std::vector<std::string> all = {
+      "source",       "path",        "variable",         "sign",     "seed",
+      "base_depth_m", "roughness_m", "random_seamounts", "features", "resolution"};
   if (!b.has("source")) b.allow(all);
   const SourceKind kind = read_enum(ctx, b.require("source"), kSources);
   switch (kind) {
@@ -618,9 +627,10 @@ planning::CostOptions read_cost(const MapReader& root) {
   if (has_danger && !has_length) cost.length_weight = 1.0 - cost.danger_weight;
   const double sum = cost.length_weight + cost.danger_weight;
   if (std::abs(sum - 1.0) > 1e-9) {
-    c->ctx().fail(c->self(),
-                  fmt::format("expected length_weight + danger_weight = 1 (eq. 6), got {} + {} = {}",
-                              num(cost.length_weight), num(cost.danger_weight), num(sum)));
+    c->ctx().fail(
+        c->self(),
+        fmt::format("expected length_weight + danger_weight = 1 (eq. 6), got {} + {} = {}",
+                    num(cost.length_weight), num(cost.danger_weight), num(sum)));
   }
   cost.collision_cost = c->number("collision_cost", cost.collision_cost, at_least(0));
   return cost;
@@ -640,7 +650,8 @@ void read_path(const MapReader& root, planning::PathOptions& path) {
     v->allow({"min_clearance_m", "max_depth_m"});
     path.vehicle.min_clearance_m =
         v->number("min_clearance_m", path.vehicle.min_clearance_m, closed(0, kMaxDepthM));
-    path.vehicle.max_depth_m = v->number("max_depth_m", path.vehicle.max_depth_m, closed(0, kMaxDepthM));
+    path.vehicle.max_depth_m =
+        v->number("max_depth_m", path.vehicle.max_depth_m, closed(0, kMaxDepthM));
   }
   if (const auto o = root.section("operators")) {
     o->allow({"excluding", "contracting", "resistance", "contracting_sweeps"});
@@ -750,7 +761,8 @@ RenderSettings read_render(const MapReader& root) {
     r.camera.elevation_deg = c->number("elevation_deg", r.camera.elevation_deg, closed(0, 90));
     r.camera.distance = c->number("distance", r.camera.distance, left_open(0, 100));
   }
-  r.vertical_exaggeration = m->number("vertical_exaggeration", r.vertical_exaggeration, closed(0, 1000));
+  r.vertical_exaggeration =
+      m->number("vertical_exaggeration", r.vertical_exaggeration, closed(0, 1000));
   r.colormap = m->enumeration("colormap", r.colormap, string_table<std::string>(colormap_names()));
   r.contour_interval_m = m->number("contour_interval_m", r.contour_interval_m, closed(0, 10000));
   r.show_contours = m->boolean("show_contours", r.show_contours);
@@ -766,7 +778,8 @@ class DocumentStarts : public YAML::EventHandler {
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
   void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {}
   void OnSequenceEnd() override {}
@@ -782,7 +795,8 @@ void check_characters(const Context& ctx, std::string_view yaml) {
   for (char c : yaml) {
     const auto u = static_cast<unsigned char>(c);
     if ((u < 0x20 && c != '\t' && c != '\n' && c != '\r') || u == 0x7f) {
-      ctx.fail(mark, "", fmt::format("invalid YAML: control character \\x{:02x} is not allowed", u));
+      ctx.fail(mark, "",
+               fmt::format("invalid YAML: control character \\x{:02x} is not allowed", u));
     }
     if (c == '\n') {
       ++mark.line;
@@ -873,8 +887,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   const Context ctx(display_path);
   const YAML::Node doc = parse_document(ctx, yaml);
   const MapReader root(ctx, Value{doc, doc.Mark(), ""});
-  root.allow({"name", "description", "region", "bathymetry", "start", "goal", "frame", "path", "cost",
-              "vehicle", "operators", "planner", "render"});
+  root.allow({"name", "description", "region", "bathymetry", "start", "goal", "frame", "path",
+              "cost", "vehicle", "operators", "planner", "render"});
 
   Scenario s;
   s.source_file = display_path;
@@ -932,8 +946,9 @@ Scenario load_scenario(const std::filesystem::path& file) {
     throw InputError(fmt::format("{}: error: cannot read: {}", display, std::strerror(read_errno)));
   }
   if (text.size() > kMaxScenarioBytes) {
-    throw InputError(fmt::format("{}: error: cannot read: larger than {} bytes, not a scenario file",
-                                 display, kMaxScenarioBytes));
+    throw InputError(
+        fmt::format("{}: error: cannot read: larger than {} bytes, not a scenario file", display,
+                    kMaxScenarioBytes));
   }
   fs::path base = file.parent_path();
   if (base.empty()) base = ".";

@@ -79,8 +79,10 @@ TEST(CheckCommand, InvalidScenarioExitsTwoWithTheMessageOnStderr) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err,
-            "auvplan check: tests/data/scenarios/invalid/unknown-key.yaml:7:3: error: planner: unknown key "
-            "'populaton' (did you mean 'population'? valid keys: algorithms, population, evaluations, runs, "
+            "auvplan check: tests/data/scenarios/invalid/unknown-key.yaml:7:3: error: planner: "
+            "unknown key "
+            "'populaton' (did you mean 'population'? valid keys: algorithms, population, "
+            "evaluations, runs, "
             "seed, use_improve, amfa, fa, pso, ga)\n");
 }
 
@@ -89,10 +91,11 @@ TEST(CheckCommand, EveryFileIsCheckedEvenAfterAnInvalidOne) {
                               "tests/data/scenarios/valid/minimal.yaml", "no-such.yaml"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "tests/data/scenarios/valid/minimal.yaml: ok\n");
-  EXPECT_EQ(r.err,
-            "auvplan check: tests/data/scenarios/invalid/nan.yaml:7:20: error: vehicle.min_clearance_m: "
-            "expected a finite number, got '.nan'\n"
-            "auvplan check: no-such.yaml: error: cannot read: No such file or directory\n");
+  EXPECT_EQ(
+      r.err,
+      "auvplan check: tests/data/scenarios/invalid/nan.yaml:7:20: error: vehicle.min_clearance_m: "
+      "expected a finite number, got '.nan'\n"
+      "auvplan check: no-such.yaml: error: cannot read: No such file or directory\n");
 }
 
 TEST(CheckCommand, EveryInvalidFixtureIsRejectedCleanlyAndWritesNothing) {
@@ -130,20 +133,23 @@ TEST(CheckCommand, ValidCheckWritesNothing) {
   const auto r = run_auvplan({"check", dir + "/tiny-ridge.yaml"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(listing(dir), before);
-  EXPECT_EQ(slurp(dir + "/tiny-ridge.yaml"), slurp(AUVPLAN_SOURCE_DIR "/scenarios/tiny-ridge.yaml"));
+  EXPECT_EQ(slurp(dir + "/tiny-ridge.yaml"),
+            slurp(AUVPLAN_SOURCE_DIR "/scenarios/tiny-ridge.yaml"));
   fs::remove_all(dir);
 }
 
 TEST(CheckCommand, UsageErrors) {
   const auto none = run_auvplan({"check"});
   EXPECT_EQ(none.exit_code, 2);
-  EXPECT_EQ(none.err,
-            "auvplan check: missing argument; usage: auvplan check [--quiet] SCENARIO... (run 'auvplan "
-            "check --help' for the options)\n");
+  EXPECT_EQ(
+      none.err,
+      "auvplan check: missing argument; usage: auvplan check [--quiet] SCENARIO... (run 'auvplan "
+      "check --help' for the options)\n");
   const auto bad = run_auvplan({"check", "--quite", "scenarios/tiny-ridge.yaml"});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_EQ(bad.err,
-            "auvplan check: unknown option '--quite' (run 'auvplan check --help' for the options)\n");
+  EXPECT_EQ(
+      bad.err,
+      "auvplan check: unknown option '--quite' (run 'auvplan check --help' for the options)\n");
 }
 
 TEST(CheckCommand, HelpDescribesTheCommand) {
@@ -151,7 +157,8 @@ TEST(CheckCommand, HelpDescribesTheCommand) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_EQ(r.out.rfind("usage: auvplan check [--quiet] SCENARIO...\n", 0), 0u) << r.out;
   EXPECT_NE(r.out.find("--quiet"), std::string::npos);
-  EXPECT_NE(r.out.find("Exit status: 0 when every file is valid, 2 when any is not."), std::string::npos);
+  EXPECT_NE(r.out.find("Exit status: 0 when every file is valid, 2 when any is not."),
+            std::string::npos);
 }
 
 }  // namespace

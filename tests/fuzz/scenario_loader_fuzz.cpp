@@ -28,7 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string base_dir = AUVPLAN_SOURCE_DIR "/tests/data/scenarios/valid";
   std::string yaml;
   try {
-    yaml = auvplan::scenario::to_yaml(auvplan::scenario::parse_scenario(text, "fuzz.yaml", base_dir));
+    yaml =
+        auvplan::scenario::to_yaml(auvplan::scenario::parse_scenario(text, "fuzz.yaml", base_dir));
   } catch (const auvplan::InputError& e) {
     const std::string message = e.what();
     // (No check for yaml-cpp's "bad conversion": the loader never calls Node::as<>(), the only

@@ -21,68 +21,95 @@ struct Case {
   std::string message;  // everything after "<fixture path>:"
 };
 
-// clang-format off
 const std::vector<Case> kCases = {
-  {"missing-required-key", "2:1: error: missing required key 'goal'"},
-  {"missing-nested-key", "3:3: error: region: missing required key 'lat_max_deg'"},
-  {"wrong-type-mapping", "4:8: error: start: expected a mapping (lon_deg, lat_deg, depth_m), got a sequence"},
-  {"null-value", "6:1: error: planner: expected a mapping, got nothing (null)"},
-  {"number-as-word", "7:12: error: start.depth_m: expected a number in [0, 11000], got 'deep'"},
-  {"quoted-number", "7:15: error: planner.population: expected an integer in [2, 100000], got the string '40'"},
-  {"integer-as-float", "7:15: error: planner.population: expected an integer, got 3.5"},
-  {"out-of-range-integer", "7:15: error: planner.population: expected an integer in [2, 100000], got -3"},
-  {"out-of-range-number", "8:14: error: planner.pso.inertia: expected a number in [0, 1], got 1.3"},
-  {"open-interval", "7:15: error: operators.resistance: expected a number in (0, 1), got 1"},
-  {"nan", "7:20: error: vehicle.min_clearance_m: expected a finite number, got '.nan'"},
-  {"infinity", "7:27: error: frame.horizontal_compression: expected a finite number, got '.inf'"},
-  {"unknown-key", "7:3: error: planner: unknown key 'populaton' (did you mean 'population'? valid keys: "
-                  "algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga)"},
-  {"unknown-key-top-level", "4:1: error: unknown key 'strat' (did you mean 'start'? valid keys: name, "
-                            "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
-                            "operators, planner, render)"},
-  {"unknown-key-for-source", "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source)"},
-  {"bad-enum", "7:22: error: planner.algorithms[1]: unknown value 'psoo' (expected one of: amfa, fa, pso, ga)"},
-  {"bad-enum-option", "8:11: error: planner.amfa.step: unknown value 'per-coordinate' (expected one of: "
-                      "literal, per_coordinate, root_d, fixed)"},
-  {"bad-source", "3:22: error: bathymetry.source: unknown value 'gebco' (expected one of: etopo5, file, synthetic)"},
-  {"bad-bool", "7:14: error: operators.excluding: expected true or false, got 'yes'"},
-  {"duplicate-key", "8:3: error: planner: duplicate key 'population' (first given at line 7)"},
-  {"duplicate-algorithm", "7:27: error: planner.algorithms[2]: expected each algorithm once, got 'amfa' again"},
-  {"empty-algorithms", "7:15: error: planner.algorithms: expected a list of algorithm ids (amfa, fa, pso, ga), "
-                       "got an empty sequence"},
-  {"syntax-error", "3:11: error: invalid YAML: end of map flow not found"},
-  {"syntax-error-indentation", "4:3: error: invalid YAML: end of map not found"},
-  {"empty", "1:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), got an "
-            "empty document"},
-  {"comments-only", "1:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), got "
-                    "an empty document"},
-  {"not-a-mapping", "2:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), got "
-                    "a sequence"},
-  {"scalar-document", "1:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), "
-                      "got 'just some text'"},
-  {"two-documents", "5:1: error: expected one YAML document, got a second one"},
-  {"lone-comma", "2:1: error: invalid YAML: unexpected ','"},
-  {"control-character", "2:8: error: invalid YAML: control character \\x00 is not allowed"},
-  {"start-outside-region", "4:8: error: start: (110.2°E, 17°N) is outside the region [111, 113]°E × "
-                           "[15.5, 17.5]°N"},
-  {"goal-outside-region", "5:7: error: goal: (112.5°E, 18°N) is outside the region [111, 113]°E × [15.5, 17.5]°N"},
-  {"region-inverted", "2:41: error: region.lon_max_deg: expected a number > region.lon_min_deg (113), got 111"},
-  {"latitude-out-of-range", "2:78: error: region.lat_max_deg: expected a number in [-90, 90], got 95"},
-  {"weights-not-summing", "7:3: error: cost: expected length_weight + danger_weight = 1 (eq. 6), got 0.7 + 0.5 "
-                          "= 1.2"},
-  {"deeper-than-max-depth", "5:49: error: goal.depth_m: expected a depth <= vehicle.max_depth_m (400), got 450"},
-  {"evaluations-below-population", "8:16: error: planner.evaluations: expected an integer in [40, 10000000000], "
-                                   "got 10"},
-  {"negative-seed", "7:9: error: planner.seed: expected an integer in [0, 18446744073709551615], got -1"},
-  {"missing-bathymetry-file", "5:9: error: bathymetry.path: cannot read '" AUVPLAN_SOURCE_DIR
-                              "/tests/data/scenarios/invalid/grids/missing.asc': No such file or directory"},
-  {"feature-missing-end", "6:7: error: bathymetry.features[0]: missing required key 'v2'"},
-  {"unknown-colormap", "7:13: error: render.colormap: unknown value 'jet' (expected one of: deep, viridis, "
-                       "cividis, haxby, gray)"},
-  {"deep-nesting", "6:1214: error: invalid YAML: collections nested too deeply (a scenario needs 4 levels)"},
-  {"non-string-key", "6:1: error: expected a key name, got a mapping"},
+    {"missing-required-key", "2:1: error: missing required key 'goal'"},
+    {"missing-nested-key", "3:3: error: region: missing required key 'lat_max_deg'"},
+    {"wrong-type-mapping",
+     "4:8: error: start: expected a mapping (lon_deg, lat_deg, depth_m), got a sequence"},
+    {"null-value", "6:1: error: planner: expected a mapping, got nothing (null)"},
+    {"number-as-word", "7:12: error: start.depth_m: expected a number in [0, 11000], got 'deep'"},
+    {"quoted-number",
+     "7:15: error: planner.population: expected an integer in [2, 100000], got the string '40'"},
+    {"integer-as-float", "7:15: error: planner.population: expected an integer, got 3.5"},
+    {"out-of-range-integer",
+     "7:15: error: planner.population: expected an integer in [2, 100000], got -3"},
+    {"out-of-range-number",
+     "8:14: error: planner.pso.inertia: expected a number in [0, 1], got 1.3"},
+    {"open-interval", "7:15: error: operators.resistance: expected a number in (0, 1), got 1"},
+    {"nan", "7:20: error: vehicle.min_clearance_m: expected a finite number, got '.nan'"},
+    {"infinity", "7:27: error: frame.horizontal_compression: expected a finite number, got '.inf'"},
+    {"unknown-key",
+     "7:3: error: planner: unknown key 'populaton' (did you mean 'population'? valid keys: "
+     "algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga)"},
+    {"unknown-key-top-level",
+     "4:1: error: unknown key 'strat' (did you mean 'start'? valid keys: name, "
+     "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
+     "operators, planner, render)"},
+    {"unknown-key-for-source",
+     "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source)"},
+    {"bad-enum",
+     "7:22: error: planner.algorithms[1]: unknown value 'psoo' (expected one of: amfa, fa, pso, "
+     "ga)"},
+    {"bad-enum-option",
+     "8:11: error: planner.amfa.step: unknown value 'per-coordinate' (expected one of: "
+     "literal, per_coordinate, root_d, fixed)"},
+    {"bad-source",
+     "3:22: error: bathymetry.source: unknown value 'gebco' (expected one of: etopo5, file, "
+     "synthetic)"},
+    {"bad-bool", "7:14: error: operators.excluding: expected true or false, got 'yes'"},
+    {"duplicate-key", "8:3: error: planner: duplicate key 'population' (first given at line 7)"},
+    {"duplicate-algorithm",
+     "7:27: error: planner.algorithms[2]: expected each algorithm once, got 'amfa' again"},
+    {"empty-algorithms",
+     "7:15: error: planner.algorithms: expected a list of algorithm ids (amfa, fa, pso, ga), "
+     "got an empty sequence"},
+    {"syntax-error", "3:11: error: invalid YAML: end of map flow not found"},
+    {"syntax-error-indentation", "4:3: error: invalid YAML: end of map not found"},
+    {"empty",
+     "1:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), got an "
+     "empty document"},
+    {"comments-only",
+     "1:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), got "
+     "an empty document"},
+    {"not-a-mapping",
+     "2:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), got "
+     "a sequence"},
+    {"scalar-document",
+     "1:1: error: expected a mapping of scenario keys (region, bathymetry, start, goal, …), "
+     "got 'just some text'"},
+    {"two-documents", "5:1: error: expected one YAML document, got a second one"},
+    {"lone-comma", "2:1: error: invalid YAML: unexpected ','"},
+    {"control-character", "2:8: error: invalid YAML: control character \\x00 is not allowed"},
+    {"start-outside-region",
+     "4:8: error: start: (110.2°E, 17°N) is outside the region [111, 113]°E × "
+     "[15.5, 17.5]°N"},
+    {"goal-outside-region",
+     "5:7: error: goal: (112.5°E, 18°N) is outside the region [111, 113]°E × [15.5, 17.5]°N"},
+    {"region-inverted",
+     "2:41: error: region.lon_max_deg: expected a number > region.lon_min_deg (113), got 111"},
+    {"latitude-out-of-range",
+     "2:78: error: region.lat_max_deg: expected a number in [-90, 90], got 95"},
+    {"weights-not-summing",
+     "7:3: error: cost: expected length_weight + danger_weight = 1 (eq. 6), got 0.7 + 0.5 "
+     "= 1.2"},
+    {"deeper-than-max-depth",
+     "5:49: error: goal.depth_m: expected a depth <= vehicle.max_depth_m (400), got 450"},
+    {"evaluations-below-population",
+     "8:16: error: planner.evaluations: expected an integer in [40, 10000000000], "
+     "got 10"},
+    {"negative-seed",
+     "7:9: error: planner.seed: expected an integer in [0, 18446744073709551615], got -1"},
+    {"missing-bathymetry-file",
+     "5:9: error: bathymetry.path: cannot read '" AUVPLAN_SOURCE_DIR
+     "/tests/data/scenarios/invalid/grids/missing.asc': No such file or directory"},
+    {"feature-missing-end", "6:7: error: bathymetry.features[0]: missing required key 'v2'"},
+    {"unknown-colormap",
+     "7:13: error: render.colormap: unknown value 'jet' (expected one of: deep, viridis, "
+     "cividis, haxby, gray)"},
+    {"deep-nesting",
+     "6:1214: error: invalid YAML: collections nested too deeply (a scenario needs 4 levels)"},
+    {"non-string-key", "6:1: error: expected a key name, got a mapping"},
 };
-// clang-format on
 
 class InvalidScenario : public ::testing::TestWithParam<Case> {};
 

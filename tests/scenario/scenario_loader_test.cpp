@@ -18,7 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kMinimal = R"(region: {lon_min_deg: 111, lon_max_deg: 113, lat_min_deg: 15.5, lat_max_deg: 17.5}
+const std::string kMinimal =
+    R"(region: {lon_min_deg: 111, lon_max_deg: 113, lat_min_deg: 15.5, lat_max_deg: 17.5}
 bathymetry: {source: etopo5}
 start: {lon_deg: 111.1, lat_deg: 17.07, depth_m: 300}
 goal: {lon_deg: 112.5, lat_deg: 16.69, depth_m: 300}
@@ -261,8 +262,9 @@ TEST(ScenarioLoader, MissingFileIsReportedWithItsPath) {
     load_scenario("tests/data/scenarios/no-such-file.yaml");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "tests/data/scenarios/no-such-file.yaml: error: cannot read: No such file or directory");
+    EXPECT_STREQ(
+        e.what(),
+        "tests/data/scenarios/no-such-file.yaml: error: cannot read: No such file or directory");
   }
 }
 
@@ -277,7 +279,8 @@ TEST(ScenarioLoader, DirectoryIsReportedAsUnreadable) {
 
 TEST(ScenarioLoader, UnreadableFileIsReported) {
   if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their mode";
-  const fs::path path = fs::temp_directory_path() / ("auvplan-unreadable-" + std::to_string(::getpid()));
+  const fs::path path =
+      fs::temp_directory_path() / ("auvplan-unreadable-" + std::to_string(::getpid()));
   std::ofstream(path) << kMinimal;
   fs::permissions(path, fs::perms::none);
   try {
@@ -299,8 +302,9 @@ TEST(ScenarioLoader, OversizedFileIsRejectedBeforeParsing) {
     load_scenario(path);
     ADD_FAILURE() << "accepted an oversized file";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path.string() + ": error: cannot read: larger than 1048576 bytes, not a scenario file");
+    EXPECT_EQ(
+        std::string(e.what()),
+        path.string() + ": error: cannot read: larger than 1048576 bytes, not a scenario file");
   }
   fs::remove(path);
 }
@@ -313,15 +317,17 @@ TEST(ScenarioLoader, BathymetryPathThatIsADirectoryIsRejected) {
     parse_scenario(yaml, "s.yaml", "tests/data/scenarios");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "s.yaml:2:34: error: bathymetry.path: cannot read '" AUVPLAN_SOURCE_DIR
-                                     "/tests/data/scenarios/valid': Is a directory");
+    EXPECT_EQ(std::string(e.what()),
+              "s.yaml:2:34: error: bathymetry.path: cannot read '" AUVPLAN_SOURCE_DIR
+              "/tests/data/scenarios/valid': Is a directory");
   }
 }
 
 TEST(ScenarioLoader, NoSuggestionForAFarOffKey) {
-  EXPECT_EQ(error_of(kMinimal + "render: {zzzzzz: 1}\n"),
-            "s.yaml:5:10: error: render: unknown key 'zzzzzz' (valid keys: width_px, height_px, camera, "
-            "vertical_exaggeration, colormap, contour_interval_m, show_contours)");
+  EXPECT_EQ(
+      error_of(kMinimal + "render: {zzzzzz: 1}\n"),
+      "s.yaml:5:10: error: render: unknown key 'zzzzzz' (valid keys: width_px, height_px, camera, "
+      "vertical_exaggeration, colormap, contour_interval_m, show_contours)");
 }
 
 TEST(ScenarioLoader, UnknownKeyIsReportedBeforeAMissingOne) {
@@ -332,39 +338,47 @@ TEST(ScenarioLoader, UnknownKeyIsReportedBeforeAMissingOne) {
 }
 
 TEST(ScenarioLoader, NestedKeyPathsAreNamedInFull) {
-  EXPECT_EQ(error_of(kMinimal + "render: {camera: {elevation_deg: 91}}\n"),
-            "s.yaml:5:34: error: render.camera.elevation_deg: expected a number in [0, 90], got 91");
+  EXPECT_EQ(
+      error_of(kMinimal + "render: {camera: {elevation_deg: 91}}\n"),
+      "s.yaml:5:34: error: render.camera.elevation_deg: expected a number in [0, 90], got 91");
 }
 
 TEST(ScenarioLoader, SeamountTakesNoSecondEnd) {
   std::string synthetic = kMinimal;
   synthetic.replace(synthetic.find("{source: etopo5}"), 16,
                     "{source: synthetic, features: [{kind: seamount, u2: 0.5}]}");
-  EXPECT_EQ(error_of(synthetic),
-            "s.yaml:2:61: error: bathymetry.features[0]: unknown key 'u2' (did you mean 'u'? valid keys "
-            "for kind seamount: kind, u, v, height_m, width)");
+  EXPECT_EQ(
+      error_of(synthetic),
+      "s.yaml:2:61: error: bathymetry.features[0]: unknown key 'u2' (did you mean 'u'? valid keys "
+      "for kind seamount: kind, u, v, height_m, width)");
 }
 
 TEST(ScenarioLoader, IntegerLimitsAndNotation) {
   EXPECT_EQ(error_of(kMinimal + "planner: {runs: 99999999999999999999}\n"),
-            "s.yaml:5:17: error: planner.runs: expected an integer in [1, 10000], got 99999999999999999999");
-  EXPECT_EQ(error_of(kMinimal + "planner: {seed: 18446744073709551616}\n"),
-            "s.yaml:5:17: error: planner.seed: expected an integer in [0, 18446744073709551615], got "
-            "18446744073709551616");
+            "s.yaml:5:17: error: planner.runs: expected an integer in [1, 10000], got "
+            "99999999999999999999");
+  EXPECT_EQ(
+      error_of(kMinimal + "planner: {seed: 18446744073709551616}\n"),
+      "s.yaml:5:17: error: planner.seed: expected an integer in [0, 18446744073709551615], got "
+      "18446744073709551616");
   EXPECT_EQ(error_of(kMinimal + "planner: {seed: 1.5}\n"),
-            "s.yaml:5:17: error: planner.seed: expected an integer in [0, 18446744073709551615], got 1.5");
-  EXPECT_EQ(error_of(kMinimal + "planner: {population: 0x10}\n"),
-            "s.yaml:5:23: error: planner.population: expected an integer in [2, 100000], got '0x10'");
-  EXPECT_EQ(error_of(kMinimal + "frame: {horizontal_compression: 1e999}\n"),
-            "s.yaml:5:33: error: frame.horizontal_compression: expected a number in (0, 1000000], got "
-            "'1e999'");
+            "s.yaml:5:17: error: planner.seed: expected an integer in [0, 18446744073709551615], "
+            "got 1.5");
+  EXPECT_EQ(
+      error_of(kMinimal + "planner: {population: 0x10}\n"),
+      "s.yaml:5:23: error: planner.population: expected an integer in [2, 100000], got '0x10'");
+  EXPECT_EQ(
+      error_of(kMinimal + "frame: {horizontal_compression: 1e999}\n"),
+      "s.yaml:5:33: error: frame.horizontal_compression: expected a number in (0, 1000000], got "
+      "'1e999'");
 }
 
 TEST(ScenarioLoader, MessagesQuoteControlCharactersAndLongValues) {
-  const std::string yaml = kMinimal + "render: {colormap: \"a\\tb" + std::string(100, 'c') + "\"}\n";
-  EXPECT_EQ(error_of(yaml),
-            "s.yaml:5:20: error: render.colormap: unknown value 'a\\x09b" + std::string(57, 'c') +
-                "...' (expected one of: deep, viridis, cividis, haxby, gray)");
+  const std::string yaml =
+      kMinimal + "render: {colormap: \"a\\tb" + std::string(100, 'c') + "\"}\n";
+  EXPECT_EQ(error_of(yaml), "s.yaml:5:20: error: render.colormap: unknown value 'a\\x09b" +
+                                std::string(57, 'c') +
+                                "...' (expected one of: deep, viridis, cividis, haxby, gray)");
 }
 
 TEST(ScenarioLoader, DeeplyNestedInputIsAnErrorNotACrash) {
