@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+#include "report/figure_convergence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "render/chart.h"
+#include "report/figure_common.h"
+
+namespace auvplan::report {
+namespace {
+
+using render::Color;
+
+// Quantile q of sorted values by linear interpolation between order statistics (R's type 7,
+// numpy's default), so two runs give their mean as the median.
+double quantile(const std::vector<double>& sorted, double q) {
+  const double h = (static_cast<double>(sorted.size()) - 1.0) * q;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+// A step function drawn as a stair: each value holds until the next x.
+void stairs(const std::vector<double>& x, const std::vector<double>& y, std::vector<double>* sx,
+            std::vector<double>* sy) {
+  sx->clear();
+  sy->clear();
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (i > 0) {
+      sx->push_back(x[i]);
+      sy->push_back(y[i - 1]);
+    }
+    sx->push_back(x[i]);
+    sy->push_back(y[i]);
+  }
+}
+
+void check_size(int v, const char* name) {
+  if (v < 16 || v > 16384) {
+    throw std::invalid_argument(fmt::format("convergence.{} must be in [16, 16384], got {}", name, v));
+  }
+}
+
+}  // namespace
+
+void ConvergenceFigureOptions::validate() const {
+  check_size(width_px, "width_px");
+  check_size(height_px, "height_px");
+}
+
+ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series, std::size_t max_points) {
+  ConvergenceStatistics st;
+  std::vector<const std::vector<optim::TracePoint>*> runs;
+  for (const auto& r : series.runs) {
+    if (!r.empty()) runs.push_back(&r);
+  }
+  st.runs = runs.size();
+  if (runs.empty()) return st;
+  std::vector<double> grid;
+  for (const auto* r : runs) {
+    for (const auto& t : *r) grid.push_back(static_cast<double>(t.evaluations));
+  }
+  if (series.end_evaluations > 0) grid.push_back(static_cast<double>(series.end_evaluations));
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  if (grid.size() > std::max<std::size_t>(max_points, 2)) {
+    const double first = grid.front(), last = grid.back();
+    const std::size_t n = std::max<std::size_t>(max_points, 2);
+    grid.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      grid[i] = std::round(first + (last - first) * static_cast<double>(i) / static_cast<double>(n - 1));
+    }
+  }
+  std::vector<std::size_t> cursor(runs.size(), 0);
+  std::vector<double> values;
+  for (double x : grid) {
+    values.clear();
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const auto& trace = *runs[r];
+      while (cursor[r] + 1 < trace.size() && static_cast<double>(trace[cursor[r] + 1].evaluations) <= x) {
+        ++cursor[r];
+      }
+      if (static_cast<double>(trace[cursor[r]].evaluations) > x) continue;  // not started yet
+      const double v = trace[cursor[r]].best;
+      if (!std::isnan(v)) values.push_back(v);
+    }
+    if (values.empty()) continue;
+    std::sort(values.begin(), values.end());
+    st.evaluations.push_back(x);
+    st.median.push_back(quantile(values, 0.5));
+    st.lower_quartile.push_back(quantile(values, 0.25));
+    st.upper_quartile.push_back(quantile(values, 0.75));
+  }
+  return st;
+}
+
+ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& series,
+                                  const ConvergenceFigureOptions& options) {
+  options.validate();
+  if (series.empty()) throw std::invalid_argument("convergence figure: no series");
+  const double s = figure_scale(options.width_px, options.height_px);
+
+  std::vector<ConvergenceStatistics> stats;
+  double min_positive = std::numeric_limits<double>::infinity();
+  double max_x = 0.0;
+  bool any = false, any_nonpositive = false;
+  std::size_t max_runs = 0;
+  for (const auto& se : series) {
+    stats.push_back(convergence_statistics(se));
+    const auto& st = stats.back();
+    max_runs = std::max(max_runs, st.runs);
+    for (std::size_t i = 0; i < st.evaluations.size(); ++i) {
+      any = true;
+      max_x = std::max(max_x, st.evaluations[i]);
+      for (double v : {st.median[i], st.lower_quartile[i], st.upper_quartile[i]}) {
+        if (v > 0.0 && std::isfinite(v)) min_positive = std::min(min_positive, v);
+        if (v <= 0.0) any_nonpositive = true;
+      }
+    }
+  }
+  if (!any) throw std::invalid_argument("convergence figure: the series have no trace points");
+  if (!std::isfinite(min_positive)) min_positive = 1.0;  // every value is 0: one decade shown
+  const double floor_value = std::pow(10.0, std::floor(std::log10(min_positive)) - 1.0);
+  auto clamp_floor = [&](double v) { return v <= 0.0 ? floor_value : v; };
+
+  render::Canvas canvas(options.width_px, options.height_px);
+  std::string subtitle = options.subtitle;
+  if (max_runs > 1) {
+    const std::string note = fmt::format("lines: median of {} runs; shaded: interquartile range", max_runs);
+    subtitle = subtitle.empty() ? note : subtitle + "; " + note;
+  }
+  if (any_nonpositive) {
+    subtitle += fmt::format("{}values of 0 drawn at {}", subtitle.empty() ? "" : "; ",
+                            render::format_power_of_ten(static_cast<int>(std::lround(std::log10(floor_value)))));
+  }
+  const double top = draw_header(canvas, options.title, subtitle, s);
+
+  render::ChartOptions co;
+  co.tick_font_px = 13.0 * s;
+  co.label_font_px = 14.0 * s;
+  co.title_font_px = 17.0 * s;
+  co.legend_font_px = 13.0 * s;
+  co.x.label = "Evaluations";
+  co.x.min = 0.0;
+  co.x.max = std::max(max_x, 1.0);
+  co.x.nice = false;
+  co.y.label = options.y_label;
+  co.y.scale = render::AxisScale::kLog10;
+  if (any_nonpositive) co.y.min = floor_value;
+  co.legend = render::LegendPlacement::kUpperRight;
+  render::Chart chart(co);
+
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const ConvergenceStatistics& st = stats[k];
+    if (st.evaluations.empty()) continue;
+    std::vector<double> lo, hi;
+    for (std::size_t i = 0; i < st.evaluations.size(); ++i) {
+      lo.push_back(clamp_floor(st.lower_quartile[i]));
+      hi.push_back(clamp_floor(st.upper_quartile[i]));
+    }
+    if (st.runs > 1) {
+      render::BandSeries band;
+      std::vector<double> sx;
+      stairs(st.evaluations, lo, &sx, &band.lower);
+      stairs(st.evaluations, hi, &band.x, &band.upper);
+      band.color = series[k].color.with_alpha(0.22f);
+      chart.add_band(std::move(band));
+    }
+  }
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const ConvergenceStatistics& st = stats[k];
+    if (st.evaluations.empty()) continue;
+    std::vector<double> med;
+    for (double v : st.median) med.push_back(clamp_floor(v));
+    render::LineSeries line;
+    line.label = series[k].label;
+    stairs(st.evaluations, med, &line.x, &line.y);
+    line.style = {.color = series[k].color, .width_px = 2.2 * s};
+    chart.add_line(std::move(line));
+  }
+  render::ChartLayout layout =
+      chart.draw(canvas, {10.0 * s, top, options.width_px - 20.0 * s, options.height_px - top - 10.0 * s});
+  return {std::move(canvas), std::move(layout)};
+}
+
+}  // namespace auvplan::report

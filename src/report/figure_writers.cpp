@@ -1,0 +1,451 @@
+// SPDX-License-Identifier: MIT
+#include "report/figure_writers.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/version.h"
+#include "optim/benchmark_functions.h"
+#include "render/image.h"
+#include "report/figure_common.h"
+#include "report/figure_plan_view.h"
+#include "report/figure_profile.h"
+#include "report/figure_terrain3d.h"
+#include "scenario/scenario_loader.h"
+
+namespace auvplan::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kBenchWidth = 1200;
+constexpr int kBenchHeight = 800;
+
+const char* const kFunctions[] = {"sphere", "rosenbrock", "rastrigin", "griewank", "ackley", "zakharov"};
+const char* const kRanges[] = {"small", "wide"};
+
+// Paper figure number of (function, range): Figures 5–10 small ranges, 11–16 wide.
+std::optional<int> paper_figure(const std::string& function, const std::string& range) {
+  for (int r = 0; r < 2; ++r) {
+    for (int f = 0; f < 6; ++f) {
+      if (function == kFunctions[f] && range == kRanges[r]) return 5 + 6 * r + f;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string bench_stem(const std::string& function, const std::string& range) {
+  return fmt::format("fig{:02d}_{}_{}", paper_figure(function, range).value_or(0), function, range);
+}
+
+bool wanted(const FigureWriteOptions& o, const std::string& stem) {
+  return o.only.empty() || std::find(o.only.begin(), o.only.end(), stem) != o.only.end();
+}
+
+void check_only(const FigureWriteOptions& o, const std::vector<std::string>& names) {
+  for (const std::string& n : o.only) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) {
+      std::string list;
+      for (const std::string& k : names) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument(fmt::format("unknown figure '{}' (expected one of: {})", n, list));
+    }
+  }
+}
+
+// tEXt values are Latin-1; provenance strings are kept to printable ASCII so any reader shows
+// them unchanged.
+std::string ascii(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
+  return out;
+}
+
+struct PendingPng {
+  std::string name;
+  render::Image image;
+  std::vector<render::PngText> text;
+};
+
+// Renders everything first, then writes: a failure while rendering leaves no new files.
+std::vector<std::string> write_all(const fs::path& dir, std::vector<PendingPng>& pending) {
+  std::vector<std::string> names;
+  for (PendingPng& p : pending) {
+    render::PngOptions png;
+    png.text = std::move(p.text);
+    render::write_png(dir / p.name, p.image, png);
+    names.push_back(p.name);
+  }
+  return names;
+}
+
+std::vector<render::PngText> common_text(const std::string& title) {
+  return {{"Title", ascii(title)},
+          {"Software", ascii(fmt::format("auvplan {} ({})", version(), git_commit()))}};
+}
+
+}  // namespace
+
+void FigureWriteOptions::validate() const {
+  for (const auto& [v, name] : {std::pair{width_px, "width_px"}, std::pair{height_px, "height_px"}}) {
+    if (v != 0 && (v < 16 || v > 16384)) {
+      throw std::invalid_argument(fmt::format("figures.{} must be 0 or in [16, 16384], got {}", name, v));
+    }
+  }
+}
+
+const std::vector<std::string>& plan_figure_names() {
+  static const std::vector<std::string> kNames = {"terrain3d", "plan_view", "depth_profile", "convergence"};
+  return kNames;
+}
+
+const std::vector<std::string>& bench_figure_names() {
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> names;
+    for (const char* r : kRanges) {
+      for (const char* f : kFunctions) names.push_back(bench_stem(f, r));
+    }
+    return names;
+  }();
+  return kNames;
+}
+
+std::string bathymetry_credit(const terrain::BathymetrySource& source) {
+  if (std::holds_alternative<terrain::Etopo5Source>(source)) return "Bathymetry: ETOPO5 (NOAA NGDC 1988)";
+  if (const auto* g = std::get_if<terrain::GridFileSource>(&source)) {
+    return fmt::format("Bathymetry: {}", g->path.filename().string());
+  }
+  const auto& syn = std::get<terrain::SyntheticSource>(source);
+  return fmt::format("Synthetic seabed (seed {})", syn.seed);
+}
+
+PathFigureData plan_figure_data(const PlanRecord& record, const std::string& credit) {
+  const planning::PlanResult& res = record.result;
+  PathFigureData d;
+  d.title = record.provenance.scenario_name;
+  d.start = res.start.local;
+  d.goal = res.goal.local;
+  d.min_clearance_m = record.request.path.vehicle.min_clearance_m;
+  d.credit = credit;
+  auto add = [&](const planning::RunPlan& run, std::size_t index) {
+    FigurePath p;
+    p.label = algorithm_label(run.algorithm);
+    p.color = algorithm_color(run.algorithm, index);
+    p.points = run.path;
+    if (p.points.size() >= 2) d.paths.push_back(std::move(p));
+  };
+  std::optional<std::string> primary;
+  if (res.best && *res.best < res.runs.size()) {
+    add(res.runs[*res.best], 0);
+    primary = res.runs[*res.best].algorithm;
+  }
+  for (std::size_t a = 0; a < res.summaries.size(); ++a) {
+    const planning::AlgorithmSummary& s = res.summaries[a];
+    if (primary && s.algorithm == *primary) continue;
+    for (const planning::RunPlan& run : res.runs) {
+      if (run.algorithm == s.algorithm && run.run == s.best_run) add(run, a);
+    }
+  }
+  return d;
+}
+
+std::vector<ConvergenceSeries> plan_convergence_series(const PlanRecord& record) {
+  std::vector<ConvergenceSeries> out;
+  const auto& algorithms = record.request.algorithms;
+  for (std::size_t a = 0; a < algorithms.size(); ++a) {
+    ConvergenceSeries s;
+    s.label = algorithm_label(algorithms[a]);
+    s.color = algorithm_color(algorithms[a], a);
+    for (const planning::RunPlan& run : record.result.runs) {
+      if (run.algorithm != algorithms[a]) continue;
+      s.runs.push_back(run.trace);
+      s.end_evaluations = std::max(s.end_evaluations, run.evaluations);
+    }
+    if (!s.runs.empty()) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<std::string> write_plan_figures(const fs::path& result_dir, const PlanRecord& record,
+                                            const terrain::Terrain& terrain,
+                                            const scenario::RenderSettings& settings,
+                                            const FigureWriteOptions& options,
+                                            render::Renderer* renderer) {
+  options.validate();
+  check_only(options, plan_figure_names());
+  const int w = options.width_px > 0 ? options.width_px : settings.width_px;
+  const int h = options.height_px > 0 ? options.height_px : settings.height_px;
+  // The credit names the data, which the resolved scenario in the record holds; the figures are
+  // still drawn when it cannot be read.
+  std::string credit;
+  try {
+    credit = bathymetry_credit(
+        scenario::parse_scenario(record.provenance.scenario_yaml, "result.json scenario", result_dir).bathymetry);
+  } catch (const InputError&) {
+    credit.clear();
+  }
+  const PathFigureData data = plan_figure_data(record, credit);
+  std::optional<render::Renderer> own;
+  if (renderer == nullptr) renderer = &own.emplace();
+
+  const PlanProvenance& pv = record.provenance;
+  std::string algorithms;
+  for (const std::string& a : record.request.algorithms) algorithms += (algorithms.empty() ? "" : ",") + a;
+  auto text_for = [&](const std::string& title) {
+    auto t = common_text(title);
+    t.emplace_back("auvplan:scenario", ascii(pv.scenario_name));
+    t.emplace_back("auvplan:scenario_sha256", ascii(pv.scenario_sha256));
+    t.emplace_back("auvplan:seed", std::to_string(record.request.seed));
+    t.emplace_back("auvplan:algorithms", ascii(algorithms));
+    t.emplace_back("auvplan:result_version", ascii(pv.tool_version));
+    t.emplace_back("auvplan:result_commit", ascii(pv.git_commit));
+    return t;
+  };
+
+  std::vector<PendingPng> pending;
+  const bool have_paths = !data.paths.empty();
+  if (wanted(options, "terrain3d")) {
+    Terrain3dOptions o;
+    o.width_px = w;
+    o.height_px = h;
+    o.azimuth_deg = settings.camera.azimuth_deg;
+    o.elevation_deg = settings.camera.elevation_deg;
+    o.distance = settings.camera.distance;
+    o.vertical_exaggeration = settings.vertical_exaggeration;
+    o.colormap = settings.colormap;
+    o.contour_interval_m = settings.contour_interval_m;
+    o.show_contours = settings.show_contours;
+    Terrain3dFigure fig = terrain3d_figure(terrain, data, o);
+    pending.push_back({"terrain3d.png", renderer->render(fig.canvas), text_for(pv.scenario_name + ": 3D view")});
+  }
+  if (wanted(options, "plan_view")) {
+    PlanViewOptions o;
+    o.width_px = w;
+    o.height_px = h;
+    o.colormap = settings.colormap;
+    o.contour_interval_m = settings.contour_interval_m;
+    o.show_contours = settings.show_contours;
+    PlanViewFigure fig = plan_view_figure(terrain, data, o);
+    pending.push_back({"plan_view.png", renderer->render(fig.canvas), text_for(pv.scenario_name + ": plan view")});
+  }
+  if (have_paths && wanted(options, "depth_profile")) {
+    ProfileFigureOptions o;
+    o.width_px = w;
+    o.height_px = std::max(16, h / 2);
+    ProfileFigure fig = profile_figure(terrain, data, o);
+    pending.push_back(
+        {"depth_profile.png", renderer->render(fig.canvas), text_for(pv.scenario_name + ": depth profile")});
+  }
+  const std::vector<ConvergenceSeries> series = plan_convergence_series(record);
+  bool any_trace = false;
+  for (const auto& s : series) {
+    for (const auto& r : s.runs) any_trace = any_trace || !r.empty();
+  }
+  if (any_trace && wanted(options, "convergence")) {
+    ConvergenceFigureOptions o;
+    o.width_px = w;
+    o.height_px = std::max(16, h * 3 / 4);
+    o.title = fmt::format("{}: convergence of the path cost", pv.scenario_name);
+    o.subtitle = fmt::format("{} evaluations per run, seed {}", record.request.max_evaluations, record.request.seed);
+    o.y_label = "Best path cost E (eq. 6)";
+    ConvergenceFigure fig = convergence_figure(series, o);
+    pending.push_back({"convergence.png", renderer->render(fig.canvas), text_for(o.title)});
+  }
+  return write_all(result_dir, pending);
+}
+
+std::vector<BenchTraceSet> load_bench_traces(const fs::path& traces_csv) {
+  const std::string text = read_file(traces_csv);
+  const std::string file = traces_csv.string();
+  // (function, range) → label → run → trace, with labels kept in order of first appearance.
+  std::map<std::pair<int, int>, std::vector<std::pair<std::string, std::map<long, std::vector<optim::TracePoint>>>>> groups;
+  std::size_t pos = 0;
+  int line_no = 0;
+  bool header_seen = false;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!header_seen) {
+      if (line != "algorithm,function,range,run,evaluations,best") {
+        throw InputError(fmt::format("{}:{}: error: expected the header 'algorithm,function,range,run,evaluations,best', got '{}'",
+                                     file, line_no, line));
+      }
+      header_seen = true;
+      continue;
+    }
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::size_t a = 0;
+    while (true) {
+      const std::size_t c = line.find(',', a);
+      f.push_back(line.substr(a, c == std::string::npos ? std::string::npos : c - a));
+      if (c == std::string::npos) break;
+      a = c + 1;
+    }
+    if (f.size() != 6) {
+      throw InputError(fmt::format("{}:{}: error: expected 6 fields, got {}", file, line_no, f.size()));
+    }
+    int fi = -1, ri = -1;
+    for (int k = 0; k < 6; ++k) fi = f[1] == kFunctions[k] ? k : fi;
+    for (int k = 0; k < 2; ++k) ri = f[2] == kRanges[k] ? k : ri;
+    if (fi < 0) throw InputError(fmt::format("{}:{}: error: function: unknown value '{}'", file, line_no, f[1]));
+    if (ri < 0) throw InputError(fmt::format("{}:{}: error: range: unknown value '{}' (expected small or wide)", file, line_no, f[2]));
+    long run = 0;
+    std::uint64_t evals = 0;
+    const auto r1 = std::from_chars(f[3].data(), f[3].data() + f[3].size(), run);
+    if (r1.ec != std::errc() || r1.ptr != f[3].data() + f[3].size() || run < 0) {
+      throw InputError(fmt::format("{}:{}: error: run: expected a non-negative integer, got '{}'", file, line_no, f[3]));
+    }
+    const auto r2 = std::from_chars(f[4].data(), f[4].data() + f[4].size(), evals);
+    if (r2.ec != std::errc() || r2.ptr != f[4].data() + f[4].size()) {
+      throw InputError(fmt::format("{}:{}: error: evaluations: expected a non-negative integer, got '{}'", file, line_no, f[4]));
+    }
+    char* stop = nullptr;
+    const double best = std::strtod(f[5].c_str(), &stop);
+    if (f[5].empty() || stop != f[5].c_str() + f[5].size()) {
+      throw InputError(fmt::format("{}:{}: error: best: expected a number, got '{}'", file, line_no, f[5]));
+    }
+    if (f[0].empty()) throw InputError(fmt::format("{}:{}: error: algorithm: expected a label, got ''", file, line_no));
+    auto& labels = groups[{ri, fi}];
+    auto it = std::find_if(labels.begin(), labels.end(), [&](const auto& e) { return e.first == f[0]; });
+    if (it == labels.end()) {
+      labels.emplace_back(f[0], std::map<long, std::vector<optim::TracePoint>>{});
+      it = std::prev(labels.end());
+    }
+    auto& trace = it->second[run];
+    if (!trace.empty() && trace.back().evaluations > evals) {
+      throw InputError(fmt::format("{}:{}: error: evaluations: expected >= {} (rows of a run in order), got {}",
+                                   file, line_no, trace.back().evaluations, evals));
+    }
+    trace.push_back({evals, best});
+  }
+  if (!header_seen) throw InputError(fmt::format("{}: error: the file is empty", file));
+
+  std::vector<BenchTraceSet> out;
+  for (auto& [key, labels] : groups) {
+    BenchTraceSet set;
+    set.range = kRanges[key.first];
+    set.function = kFunctions[key.second];
+    std::size_t extra = 0;
+    for (auto& [label, runs] : labels) {
+      ConvergenceSeries s;
+      s.label = algorithm_label(label);
+      const bool base = label == "amfa" || label == "fa" || label == "pso" || label == "ga";
+      s.color = algorithm_color(label, base ? 0 : extra++);
+      for (auto& [run, trace] : runs) {
+        if (!trace.empty()) s.end_evaluations = std::max(s.end_evaluations, trace.back().evaluations);
+        s.runs.push_back(std::move(trace));
+      }
+      set.series.push_back(std::move(s));
+    }
+    out.push_back(std::move(set));
+  }
+  return out;
+}
+
+std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const FigureWriteOptions& options,
+                                             render::Renderer* renderer) {
+  options.validate();
+  check_only(options, bench_figure_names());
+  std::vector<BenchTraceSet> sets = load_bench_traces(bench_dir / "traces.csv");
+
+  // Optional settings and provenance from summary.json (the figures do not need them).
+  nlohmann::json summary;
+  const fs::path summary_file = bench_dir / "summary.json";
+  if (fs::exists(summary_file)) {
+    try {
+      summary = nlohmann::json::parse(read_file(summary_file));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(fmt::format("{}: error: not valid JSON: {}", summary_file.string(), e.what()));
+    }
+  }
+  auto setting = [&](const char* key) -> std::optional<nlohmann::json> {
+    if (summary.is_object() && summary.contains("settings") && summary["settings"].is_object() &&
+        summary["settings"].contains(key)) {
+      return summary["settings"][key];
+    }
+    return std::nullopt;
+  };
+  auto str_of = [&](const char* key) {
+    return summary.is_object() && summary.contains(key) && summary[key].is_string()
+               ? summary[key].get<std::string>()
+               : std::string();
+  };
+  // Legend names of the algorithm labels ("AMFA (literal eq. 3)") as the bench wrote them.
+  std::map<std::string, std::string> names;
+  if (summary.is_object() && summary.contains("algorithms") && summary["algorithms"].is_array()) {
+    for (const auto& a : summary["algorithms"]) {
+      if (a.is_object() && a.contains("label") && a.contains("name") && a["label"].is_string() && a["name"].is_string()) {
+        names[algorithm_label(a["label"].get<std::string>())] = a["name"].get<std::string>();
+      }
+    }
+  }
+  std::string settings_line;
+  if (auto d = setting("dimension"); d && d->is_number()) settings_line += fmt::format("D = {}", d->get<long>());
+  if (auto p = setting("population"); p && p->is_number()) {
+    settings_line += fmt::format("{}population {}", settings_line.empty() ? "" : ", ", p->get<long>());
+  }
+  if (auto r = setting("runs"); r && r->is_number()) {
+    settings_line += fmt::format("{}{} runs", settings_line.empty() ? "" : ", ", r->get<long>());
+  }
+  if (auto sh = setting("shifted"); sh && sh->is_boolean() && sh->get<bool>()) {
+    settings_line += fmt::format("{}shifted optimum", settings_line.empty() ? "" : ", ");
+  }
+  std::string seed;
+  if (auto s = setting("seed"); s && s->is_number()) seed = std::to_string(s->get<std::uint64_t>());
+
+  const int w = options.width_px > 0 ? options.width_px : kBenchWidth;
+  const int h = options.height_px > 0 ? options.height_px : kBenchHeight;
+  std::optional<render::Renderer> own;
+  if (renderer == nullptr) renderer = &own.emplace();
+  std::vector<PendingPng> pending;
+  for (BenchTraceSet& set : sets) {
+    const std::string stem = bench_stem(set.function, set.range);
+    if (!wanted(options, stem)) continue;
+    for (ConvergenceSeries& s : set.series) {
+      if (auto it = names.find(s.label); it != names.end()) s.label = it->second;
+    }
+    const auto fn = optim::parse_test_function(set.function);
+    const auto rg = optim::parse_range_set(set.range);
+    std::string range_text = set.range + " range";
+    if (fn && rg) {
+      const optim::FunctionRange b = optim::paper_range(*fn, *rg);
+      range_text += fmt::format(" [{:g}, {:g}]", b.lower, b.upper);
+    }
+    ConvergenceFigureOptions o;
+    o.width_px = w;
+    o.height_px = h;
+    o.title = fmt::format("Figure {}: {}, {}", paper_figure(set.function, set.range).value_or(0),
+                          fn ? std::string(optim::test_function_display_name(*fn)) : set.function, range_text);
+    o.subtitle = settings_line;
+    o.y_label = "Best function value";
+    ConvergenceFigure fig = convergence_figure(set.series, o);
+    std::string algorithms;
+    for (const auto& s : set.series) algorithms += (algorithms.empty() ? "" : ",") + ascii(s.label);
+    auto text = common_text(o.title);
+    text.emplace_back("auvplan:function", set.function);
+    text.emplace_back("auvplan:range", set.range);
+    if (!seed.empty()) text.emplace_back("auvplan:seed", seed);
+    text.emplace_back("auvplan:algorithms", algorithms);
+    if (!str_of("version").empty()) text.emplace_back("auvplan:result_version", ascii(str_of("version")));
+    if (!str_of("commit").empty()) text.emplace_back("auvplan:result_commit", ascii(str_of("commit")));
+    pending.push_back({stem + ".png", renderer->render(fig.canvas), std::move(text)});
+  }
+  return write_all(bench_dir, pending);
+}
+
+}  // namespace auvplan::report
