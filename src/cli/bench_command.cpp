@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <stdexcept>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -15,6 +16,8 @@
 #include "optim/benchmark_functions.h"
 #include "optim/experiment.h"
 #include "optim/optimizer.h"
+#include "peers/pagmo_optimizers.h"
+#include "peers/peer_ids.h"
 #include "report/bench_results.h"
 
 namespace auvplan::cli {
@@ -38,6 +41,9 @@ const CommandSpec& bench_spec() {
           {"threads", 0, "T", "worker threads, 0 = all cores (default: 0)"},
           {"shift", 0, "", "move every optimum to a random point inside the range (CEC style)"},
           {"ablation", 0, "", "run AMFA and its variants instead of the four algorithms"},
+          {"pagmo", 0, "LIST",
+           "also run pagmo2 algorithms as extra columns (a different implementation, docs/peers.md): "
+           "pagmo-pso,pagmo-sga,pagmo-de,pagmo-cmaes (default: none)"},
           {"output", 'o', "DIR", "output folder (default: reports/bench)"},
       });
   return spec;
@@ -89,6 +95,14 @@ int run_bench_command(std::span<const std::string> words) {
   const std::uint64_t seed = args.get_u64("seed", 1);
   const auto threads = static_cast<unsigned>(args.get_int("threads", 0, 0, 4096));
   const bool shifted = args.flag("shift");
+  const auto pagmo = args.get_list("pagmo", {}, peers::pagmo_algorithm_ids());
+  for (const auto& id : pagmo) {
+    try {
+      peers::PagmoSettings{.max_evaluations = evaluations, .population = population}.validate(id);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(fmt::format("--pagmo: {}", e.what()));
+    }
+  }
   const std::filesystem::path out_dir = args.get("output", "reports/bench");
   if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir)) {
     throw InputError(fmt::format("{}: error: output path exists and is not a folder", out_dir.string()));
@@ -139,6 +153,17 @@ int run_bench_command(std::span<const std::string> words) {
                  data.spec.algorithms[rec.algorithm].label.c_str(), data.spec.problems[rec.problem].key.c_str(),
                  elapsed);
   });
+  if (!pagmo.empty()) {
+    // Extra columns after ours, labelled as pagmo2's so nobody reads them as our PSO or GA.
+    auto extra = peers::run_pagmo_experiment(data.spec, pagmo, population);
+    for (auto& a : extra.algorithms) {
+      a.label = peers::algorithm_display_name(a.id);
+      data.spec.algorithms.push_back(std::move(a));
+    }
+    data.records.insert(data.records.end(), extra.records.begin(), extra.records.end());
+    std::fprintf(stderr, "bench: pagmo2 %zu algorithms done (%.1f s)\n", pagmo.size(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const auto files = report::write_bench_outputs(out_dir, data);
