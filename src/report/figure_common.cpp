@@ -24,9 +24,16 @@ constexpr Color kPalette[] = {
     Color::hex(0x009E73),  // bluish green: pso
     Color::hex(0xCC79A7),  // reddish purple: ga
     Color::hex(0xE69F00),  // orange
+    Color::hex(0x56B4E9),  // sky blue
     Color::hex(0x6A3D9A),  // purple
     Color::hex(0x8C510A),  // brown
-    Color::hex(0x333333),  // near black
+    Color::hex(0x222222),  // near black
+    Color::hex(0xF0027F),  // magenta
+    Color::hex(0x1B9E77),  // teal
+    Color::hex(0x808000),  // olive
+    Color::hex(0x888888),  // grey
+    Color::hex(0x1F3A93),  // navy
+    Color::hex(0xC9A400),  // gold
 };
 constexpr std::size_t kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 
@@ -49,12 +56,8 @@ Color algorithm_color(std::string_view id, std::size_t index) {
 }
 
 std::string algorithm_label(std::string_view id) {
-  const auto dash = id.find('-');
-  if (dash == std::string_view::npos) return optim::optimizer_display_name(id);
-  std::string base = optim::optimizer_display_name(id.substr(0, dash));
-  std::string variant(id.substr(dash + 1));
-  std::replace(variant.begin(), variant.end(), '-', ' ');
-  return fmt::format("{} ({})", base, variant);
+  // Variants keep their label, as the benchmark tables print them, so legend and table match.
+  return optim::optimizer_display_name(id);
 }
 
 render::Colormap depth_colormap(std::string_view id) {

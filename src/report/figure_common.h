@@ -31,13 +31,13 @@ struct PathFigureData {
 };
 
 /// Colour of an algorithm in every figure, by optimizer id ("amfa", "fa", "pso", "ga"); other ids
-/// (ablation labels such as "amfa-literal") get the remaining palette entries by `index`. The four
-/// base colours (Okabe–Ito vermillion, blue, bluish green, reddish purple) stay apart for common
-/// colour-vision deficiencies and against the "deep" depth map.
+/// (ablation labels such as "amfa-literal-step") get the 11 further palette entries by `index`
+/// (cycling). The four base colours (Okabe–Ito vermillion, blue, bluish green, reddish purple)
+/// stay apart for common colour-vision deficiencies and against the "deep" depth map.
 render::Color algorithm_color(std::string_view id, std::size_t index);
 
-/// Display name of an algorithm id or experiment label: "AMFA", "Basic FA", "PSO", "GA", or
-/// "AMFA (literal)" for "amfa-literal" (unknown suffixes are kept as written).
+/// Display name of an algorithm id or experiment label: "AMFA", "Basic FA", "PSO", "GA"; other
+/// labels ("amfa-literal-step") as written, the way the benchmark tables print them.
 std::string algorithm_label(std::string_view id);
 
 /// The depth colour map of a scenario's `render.colormap` id, oriented so that index 0 is the

@@ -152,7 +152,23 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   co.y.label = options.y_label;
   co.y.scale = render::AxisScale::kLog10;
   if (any_nonpositive) co.y.min = floor_value;
-  co.legend = render::LegendPlacement::kUpperRight;
+  // Labelled decades at a 1-2-5 stride (10⁰, 10⁻⁵, 10⁻¹⁰ …): log_ticks labels every
+  // ceil(decades / (target − 1))-th decade, so the target is picked to give that stride.
+  {
+    double max_value = min_positive;
+    for (const auto& st : stats) {
+      for (double v : st.upper_quartile) {
+        if (std::isfinite(v)) max_value = std::max(max_value, v);
+      }
+    }
+    const double lo = any_nonpositive ? floor_value : min_positive;
+    const int decades = std::max(1, static_cast<int>(std::ceil(std::log10(max_value) - 1e-9) -
+                                                     std::floor(std::log10(lo) + 1e-9)));
+    int stride = 1;
+    for (int k = 0; decades > 8 * stride; ++k) stride = (k % 3 == 1) ? stride * 5 / 2 : stride * 2;
+    co.y.target_ticks = (decades + stride - 1) / stride + 1;
+  }
+  co.legend = render::LegendPlacement::kAuto;
   render::Chart chart(co);
 
   for (std::size_t k = 0; k < series.size(); ++k) {
@@ -166,8 +182,14 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     if (st.runs > 1) {
       render::BandSeries band;
       std::vector<double> sx;
-      stairs(st.evaluations, lo, &sx, &band.lower);
-      stairs(st.evaluations, hi, &band.x, &band.upper);
+      if (options.stairs) {
+        stairs(st.evaluations, lo, &sx, &band.lower);
+        stairs(st.evaluations, hi, &band.x, &band.upper);
+      } else {
+        band.x = st.evaluations;
+        band.lower = lo;
+        band.upper = hi;
+      }
       band.color = series[k].color.with_alpha(0.22f);
       chart.add_band(std::move(band));
     }
@@ -179,7 +201,12 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     for (double v : st.median) med.push_back(clamp_floor(v));
     render::LineSeries line;
     line.label = series[k].label;
-    stairs(st.evaluations, med, &line.x, &line.y);
+    if (options.stairs) {
+      stairs(st.evaluations, med, &line.x, &line.y);
+    } else {
+      line.x = st.evaluations;
+      line.y = med;
+    }
     line.style = {.color = series[k].color, .width_px = 2.2 * s};
     chart.add_line(std::move(line));
   }

@@ -47,6 +47,9 @@ struct ConvergenceFigureOptions {
   std::string title{};                  // e.g. "Figure 5: Sphere, small range"
   std::string subtitle{};               // smaller second line, e.g. "D = 30, 30 runs; median and IQR"
   std::string y_label = "Best cost";    // with units where there are any
+  bool stairs = true;                   // traces list every improvement (exact step functions,
+                                        // drawn as stairs); false: they are checkpoint samples,
+                                        // joined by straight lines
   void validate() const;
 };
 

@@ -215,7 +215,8 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   if (contour_interval > 0.0) {
     subtitle += fmt::format("; contours every {} m", render::format_number(contour_interval, contour_interval));
   }
-  if (!data.paths.empty()) subtitle += "; path coloured by its depth";
+  if (data.paths.size() == 1) subtitle += "; path coloured by its depth";
+  if (data.paths.size() > 1) subtitle += "; best path of each algorithm";
   const double top = draw_header(canvas, title, subtitle, s);
 
   const double lon_span = geo.lon_max_deg - geo.lon_min_deg, lat_span = geo.lat_max_deg - geo.lat_min_deg;
@@ -268,7 +269,10 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
     }
   }
 
-  // Paths: secondary ones first in their colours, the primary last, coloured by its depth.
+  // One path: coloured by its own depth. Several (a comparison): each in its algorithm's colour,
+  // as in the other figures, since a depth-coded line beside coloured ones reads as another
+  // algorithm. Secondary paths are drawn first, the primary on top; the legend lists the primary
+  // first, then the others in order (legend-only entries without points).
   auto geo_line = [&](const FigurePath& p, std::vector<double>& lon, std::vector<double>& lat,
                       std::vector<double>& depth) {
     for (const LocalPoint& q : p.points) {
@@ -278,8 +282,13 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
       depth.push_back(g.depth_m);
     }
   };
+  const bool depth_coded = data.paths.size() == 1;
   const render::Colormap path_map = path_depth_colormap();
   double path_lo = 0.0, path_hi = 0.0;
+  auto style_of = [&](std::size_t k) {
+    return render::LineStyle{.color = data.paths[k].color, .width_px = (k == 0 ? 3.6 : 2.4) * s,
+                             .cap = render::LineCap::kRound};
+  };
   for (std::size_t k = data.paths.size(); k-- > 0;) {
     const FigurePath& p = data.paths[k];
     std::vector<double> lon, lat, depth;
@@ -293,22 +302,26 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
     render::LineSeries line;
     line.x = lon;
     line.y = lat;
-    line.style = {.color = p.color, .width_px = (k == 0 ? 3.6 : 2.4) * s, .cap = render::LineCap::kRound};
+    line.style = style_of(k);
     if (k == 0) {
-      path_lo = *std::min_element(depth.begin(), depth.end());
-      path_hi = *std::max_element(depth.begin(), depth.end());
-      if (path_hi - path_lo < 1.0) {
-        path_lo -= 0.5;
-        path_hi += 0.5;
-      }
-      for (double d : depth) line.colors.push_back(path_map.map(d, path_lo, path_hi));
-      line.style.color = path_map.at(0.5);
       line.label = p.label.empty() ? "Path" : p.label;
-      if (data.paths.size() > 1) line.label += " (best; colour = depth)";
-    } else {
-      line.label = p.label;
+      if (depth_coded) {
+        path_lo = *std::min_element(depth.begin(), depth.end());
+        path_hi = *std::max_element(depth.begin(), depth.end());
+        if (path_hi - path_lo < 1.0) {
+          path_lo -= 0.5;
+          path_hi += 0.5;
+        }
+        for (double d : depth) line.colors.push_back(path_map.map(d, path_lo, path_hi));
+        line.style.color = path_map.at(0.5);
+      } else {
+        line.label += " (best)";
+      }
     }
     chart.add_line(std::move(line));
+  }
+  for (std::size_t k = 1; k < data.paths.size(); ++k) {
+    if (!data.paths[k].label.empty()) chart.add_line({.label = data.paths[k].label, .style = style_of(k)});
   }
   const GeoPoint start = frame.geo_from_local(data.start);
   const GeoPoint goal = frame.geo_from_local(data.goal);
@@ -361,7 +374,7 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
            .valign = render::VAlign::kTop});
   taken.push_back(arrow_box);
 
-  if (!data.paths.empty()) {
+  if (depth_coded) {
     const double kw = 150.0 * s, kh = 10.0 * s;
     const Rect key{plot.right() - kw - 22.0 * s, plot.bottom() - kh - 30.0 * s, kw, kh};
     const Rect backing{key.x - 12.0 * s, key.y - 24.0 * s, kw + 24.0 * s, kh + 48.0 * s};

@@ -32,8 +32,8 @@ struct PlanViewFigure {
 
 /// The region as a map: longitude and latitude axes in degrees (labels like 111.5°E, true
 /// aspect), the seabed sampled through Terrain::elevation and coloured by depth (a flat seabed is
-/// one colour), labelled contour lines, the primary path (data.paths[0]) coloured by its own depth
-/// on a white casing with a small colour key, other paths in their colours, start (black) and goal
+/// one colour), labelled contour lines, a single path coloured by its own depth on a white casing
+/// with a small colour key (several paths: each in its colour, the primary on top), start (black) and goal
 /// (red), a scale bar in true kilometres, a north arrow, a legend, the depth colour bar and a
 /// title. Throws std::invalid_argument for bad options or a path with fewer than 2 points.
 PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigureData& data,

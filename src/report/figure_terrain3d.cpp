@@ -243,13 +243,15 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   scene->add_mesh(side_walls(grid, -floor_depth));
 
   // Paths: a lit tube, depth tested, plus a faint on-top trace that shows through ridges.
-  for (const FigurePath& p : data.paths) {
+  for (std::size_t n = 0; n < data.paths.size(); ++n) {
+    const FigurePath& p = data.paths[n];
     std::vector<Vec3> pts;
     pts.reserve(p.points.size());
     for (const LocalPoint& q : p.points) pts.push_back({q.x, q.y, q.z});
     // Drop lines from the route points to the seabed show the height above it, which a tube
-    // alone does not (a path at 300 m over a 1000 m seabed looks as if it lay on it).
-    for (std::size_t k = 1; k + 1 < p.points.size(); ++k) {
+    // alone does not (a path at 300 m over a 1000 m seabed looks as if it lay on it). Only for the
+    // primary path: for every path they would hide the seabed.
+    for (std::size_t k = 1; n == 0 && k + 1 < p.points.size(); ++k) {
       const LocalPoint& q = p.points[k];
       scene->add_line({{q.x, q.y, q.z}, {q.x, q.y, terrain.elevation(q.x, q.y)}},
                       {.color = Color{0.15f, 0.15f, 0.15f, 0.55f}, .width_px = 1.0 * s});

@@ -65,7 +65,15 @@ void check_only(const FigureWriteOptions& o, const std::vector<std::string>& nam
 
 // tEXt values are Latin-1; provenance strings are kept to printable ASCII so any reader shows
 // them unchanged.
-std::string ascii(const std::string& s) {
+std::string ascii(std::string s) {
+  static const std::pair<const char*, const char*> kPlain[] = {
+      {"\u2212", "-"}, {"\u2013", "-"}, {"\u2014", "-"}, {"\u00D7", "x"}, {"\u00B0", " deg"}};
+  for (const auto& [from, to] : kPlain) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at)) {
+      s.replace(at, std::string_view(from).size(), to);
+      at += std::string_view(to).size();
+    }
+  }
   std::string out;
   for (unsigned char c : s) out.push_back(c >= 0x20 && c < 0x7F ? static_cast<char>(c) : '?');
   return out;
@@ -399,8 +407,8 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
   if (auto p = setting("population"); p && p->is_number()) {
     settings_line += fmt::format("{}population {}", settings_line.empty() ? "" : ", ", p->get<long>());
   }
-  if (auto r = setting("runs"); r && r->is_number()) {
-    settings_line += fmt::format("{}{} runs", settings_line.empty() ? "" : ", ", r->get<long>());
+  if (auto e = setting("evaluations"); e && e->is_number()) {
+    settings_line += fmt::format("{}{} evaluations", settings_line.empty() ? "" : ", ", e->get<std::uint64_t>());
   }
   if (auto sh = setting("shifted"); sh && sh->is_boolean() && sh->get<bool>()) {
     settings_line += fmt::format("{}shifted optimum", settings_line.empty() ? "" : ", ");
@@ -421,10 +429,24 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
     }
     const auto fn = optim::parse_test_function(set.function);
     const auto rg = optim::parse_range_set(set.range);
-    std::string range_text = set.range + " range";
-    if (fn && rg) {
+    // The bounds as run (summary.json), else the paper's for this range set.
+    std::optional<std::pair<double, double>> bounds;
+    if (summary.is_object() && summary.contains("cases") && summary["cases"].is_array()) {
+      for (const auto& c : summary["cases"]) {
+        if (c.is_object() && c.value("function", "") == set.function && c.value("range", "") == set.range &&
+            c.contains("lower") && c.contains("upper") && c["lower"].is_number() && c["upper"].is_number()) {
+          bounds = std::pair{c["lower"].get<double>(), c["upper"].get<double>()};
+        }
+      }
+    }
+    if (!bounds && fn && rg) {
       const optim::FunctionRange b = optim::paper_range(*fn, *rg);
-      range_text += fmt::format(" [{:g}, {:g}]", b.lower, b.upper);
+      bounds = std::pair{b.lower, b.upper};
+    }
+    std::string range_text = set.range + " range";
+    if (bounds) {
+      auto num = [](double v) { return (v < 0 ? "\u2212" : "") + fmt::format("{:g}", std::abs(v)); };
+      range_text += fmt::format(" [{}, {}]", num(bounds->first), num(bounds->second));
     }
     ConvergenceFigureOptions o;
     o.width_px = w;
@@ -433,6 +455,7 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
                           fn ? std::string(optim::test_function_display_name(*fn)) : set.function, range_text);
     o.subtitle = settings_line;
     o.y_label = "Best function value";
+    o.stairs = false;  // traces.csv holds checkpoint samples, not every improvement
     ConvergenceFigure fig = convergence_figure(set.series, o);
     std::string algorithms;
     for (const auto& s : set.series) algorithms += (algorithms.empty() ? "" : ",") + ascii(s.label);

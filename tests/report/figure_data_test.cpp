@@ -133,8 +133,7 @@ TEST(FigureLabels, DegreesAndAlgorithms) {
   EXPECT_EQ(format_latitude(0.0, 1.0), "0\u00B0");
   EXPECT_EQ(algorithm_label("amfa"), "AMFA");
   EXPECT_EQ(algorithm_label("fa"), "Basic FA");
-  EXPECT_EQ(algorithm_label("amfa-literal"), "AMFA (literal)");
-  EXPECT_EQ(algorithm_label("amfa-no-afs"), "AMFA (no afs)");
+  EXPECT_EQ(algorithm_label("amfa-no-afs"), "amfa-no-afs");
   EXPECT_NE(algorithm_color("amfa", 0), algorithm_color("pso", 0));
   EXPECT_NE(algorithm_color("amfa-literal", 0), algorithm_color("amfa-no-afs", 1));
 }
