@@ -195,6 +195,50 @@ double draw_header(render::Canvas& canvas, const std::string& title, const std::
   return y;
 }
 
+void chunk_band(const std::vector<double>& x, const std::vector<double>& lower,
+                const std::vector<double>& upper, std::size_t chunk, std::vector<double>* out_x,
+                std::vector<double>* out_lower, std::vector<double>* out_upper) {
+  out_x->clear();
+  out_lower->clear();
+  out_upper->clear();
+  const std::size_t step = std::max<std::size_t>(chunk, 2) - 1;
+  for (std::size_t start = 0; start + 1 < x.size(); start += step) {
+    if (start > 0) {
+      out_x->push_back(std::nan(""));
+      out_lower->push_back(std::nan(""));
+      out_upper->push_back(std::nan(""));
+    }
+    const std::size_t end = std::min(x.size() - 1, start + step);
+    for (std::size_t i = start; i <= end; ++i) {
+      out_x->push_back(x[i]);
+      out_lower->push_back(lower[i]);
+      out_upper->push_back(upper[i]);
+    }
+  }
+}
+
+void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base, std::size_t chunk,
+                   std::vector<double>* out_x, std::vector<double>* out_y) {
+  out_x->clear();
+  out_y->clear();
+  const std::size_t step = std::max<std::size_t>(chunk, 2) - 1;
+  for (std::size_t start = 0; start + 1 < x.size(); start += step) {
+    if (start > 0) {
+      out_x->push_back(std::nan(""));
+      out_y->push_back(std::nan(""));
+    }
+    const std::size_t end = std::min(x.size() - 1, start + step);
+    for (std::size_t i = start; i <= end; ++i) {
+      out_x->push_back(x[i]);
+      out_y->push_back(y[i]);
+    }
+    out_x->push_back(x[end]);
+    out_y->push_back(base);
+    out_x->push_back(x[start]);
+    out_y->push_back(base);
+  }
+}
+
 double nice_contour_interval(double lo, double hi, int target_lines) {
   const double span = hi - lo;
   if (!(span > 0.0) || !std::isfinite(span)) return 0.0;

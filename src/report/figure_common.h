@@ -76,6 +76,19 @@ std::pair<int, int> grid_size_for(double width, double height, int max_nodes);
 double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
                    double scale);
 
+/// Chart series arrays of a band between `lower` and `upper` over `x`, cut into pieces of
+/// `chunk` points separated by NaN (each piece repeats the previous one's last point, so they
+/// join without a gap). The render module fills a polygon through a stencil fan plus its bounding
+/// box, which for one long band costs about the whole plot area; short pieces cost their own.
+void chunk_band(const std::vector<double>& x, const std::vector<double>& lower,
+                const std::vector<double>& upper, std::size_t chunk, std::vector<double>* out_x,
+                std::vector<double>* out_lower, std::vector<double>* out_upper);
+
+/// Polygon arrays (NaN-separated pieces, as chunk_band) filling between the curve (x, y) and the
+/// horizontal line y = base, for a PolygonSeries.
+void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base, std::size_t chunk,
+                   std::vector<double>* out_x, std::vector<double>* out_y);
+
 /// A "nice" contour interval (1, 2, 2.5 or 5 × 10^k metres) giving about `target_lines` lines over
 /// [lo, hi] metres; 0 when the range is empty.
 double nice_contour_interval(double lo, double hi, int target_lines);

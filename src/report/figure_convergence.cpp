@@ -182,14 +182,16 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     if (st.runs > 1) {
       render::BandSeries band;
       std::vector<double> sx;
+      std::vector<double> bx, blo, bhi;
       if (options.stairs) {
-        stairs(st.evaluations, lo, &sx, &band.lower);
-        stairs(st.evaluations, hi, &band.x, &band.upper);
+        stairs(st.evaluations, lo, &sx, &blo);
+        stairs(st.evaluations, hi, &bx, &bhi);
       } else {
-        band.x = st.evaluations;
-        band.lower = lo;
-        band.upper = hi;
+        bx = st.evaluations;
+        blo = lo;
+        bhi = hi;
       }
+      chunk_band(bx, blo, bhi, 24, &band.x, &band.lower, &band.upper);
       band.color = series[k].color.with_alpha(0.22f);
       chart.add_band(std::move(band));
     }

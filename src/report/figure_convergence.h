@@ -38,7 +38,7 @@ struct ConvergenceStatistics {
 
 /// Computes ConvergenceStatistics of `series` (see there). Empty runs are ignored.
 ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series,
-                                             std::size_t max_points = 4000);
+                                             std::size_t max_points = 1000);
 
 /// Options of a convergence figure.
 struct ConvergenceFigureOptions {

@@ -123,12 +123,7 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   render::PolygonSeries seabed;
   seabed.label = "Seabed";
   seabed.color = Color::hex(0x9C8A6E);
-  seabed.x = p.along_km;
-  seabed.y = p.seabed_depth_m;
-  seabed.x.push_back(p.along_km.back());
-  seabed.y.push_back(*co.y.max);
-  seabed.x.push_back(p.along_km.front());
-  seabed.y.push_back(*co.y.max);
+  chunk_fill_to(p.along_km, p.seabed_depth_m, *co.y.max, 32, &seabed.x, &seabed.y);
   chart.add_polygon(std::move(seabed));
 
   if (data.min_clearance_m > 0.0) {
@@ -136,10 +131,10 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
     band.label = fmt::format("Within {} m of the seabed",
                              render::format_number(data.min_clearance_m, data.min_clearance_m < 10 ? 0.1 : 1.0));
     band.color = Color::hex(0xE69F00, 0.45f);
-    band.x = p.along_km;
-    band.upper = p.seabed_depth_m;
-    band.lower.reserve(p.seabed_depth_m.size());
-    for (double d : p.seabed_depth_m) band.lower.push_back(std::max(0.0, d - data.min_clearance_m));
+    std::vector<double> lower;
+    lower.reserve(p.seabed_depth_m.size());
+    for (double d : p.seabed_depth_m) lower.push_back(std::max(0.0, d - data.min_clearance_m));
+    chunk_band(p.along_km, lower, p.seabed_depth_m, 32, &band.x, &band.lower, &band.upper);
     chart.add_band(std::move(band));
   }
 
