@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+// The report's tables and fact lists as plain cells, built once from a ReportModel and rendered by
+// both the HTML page (page_html.h) and the Markdown summary (page_markdown.h).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "report/report_model.h"
+
+namespace auvplan::report {
+
+/// One table cell.
+struct PageCell {
+  std::string text{};     // plain text (renderers escape it)
+  std::string href{};     // link target relative to the report folder ("#sc-x" for anchors); may be empty
+  int rowspan = 1;        // rows covered (HTML); Markdown repeats nothing below the first row
+  int colspan = 1;        // columns covered (HTML); Markdown fills the extra columns with blanks
+  bool header = false;    // a row or column heading (th)
+  bool numeric = false;   // right-aligned, tabular figures
+  bool best = false;      // the best value of its row or column (bold)
+  bool paper = false;     // a value printed in the paper, not ours (muted)
+  std::string css{};      // extra class for HTML ("ok", "bad"); may be empty
+};
+
+/// A table: heading rows and body rows of cells (rowspan/colspan already accounted for: a row
+/// lists only the cells that start in it).
+struct PageTable {
+  std::string id;                              // HTML id, may be empty
+  std::string caption;                         // one line above the table, may be empty
+  std::vector<std::vector<PageCell>> head;
+  std::vector<std::vector<PageCell>> body;
+  std::string note;                            // one line below the table, may be empty
+};
+
+/// Label/value pairs ("Cost E", "892.81").
+using PageFacts = std::vector<std::pair<std::string, std::string>>;
+
+/// Overview: one row per scenario (name linked to its section, status, best cost, lengths,
+/// clearance).
+PageTable summary_table(const ReportModel& model);
+
+/// The paper's Table 2 ("small") or Table 4 ("wide"): per function Best, Mean, STD, "0" times and
+/// runs below 1e-8, ours beside the paper's for each algorithm; the best of ours per row in bold.
+PageTable paper_table(const BenchReport& bench, const std::string& range);
+
+/// The ablation in one range set ("small" or "wide"): one row per variant with what it changes,
+/// one column per function with the mean final value and the runs below 1e-8; the lowest mean of
+/// each column in bold.
+PageTable ablation_table(const BenchReport& ablation, const std::string& range);
+
+/// Benchmark settings (dimension, population, evaluations, runs, seed, shift).
+PageFacts bench_settings_facts(const BenchReport& bench);
+
+/// Parameters of every algorithm of a benchmark (one row per algorithm).
+PageTable bench_parameters_table(const BenchReport& bench);
+
+/// The best path's result: status, cost and its terms, lengths, clearance, depths, evaluations.
+PageFacts scenario_result_facts(const ScenarioReport& s);
+
+/// The scenario's settings: region, endpoints, frame, path encoding, cost, vehicle, operators,
+/// planner budget.
+PageFacts scenario_settings_facts(const ScenarioReport& s);
+
+/// Per-algorithm statistics over the runs (one row per algorithm).
+PageTable algorithm_statistics_table(const ScenarioReport& s);
+
+/// Per-run results (algorithm, run, seed, status, cost, length, clearance, evaluations).
+PageTable runs_table(const ScenarioReport& s);
+
+/// Parameters of the algorithms the scenario ran (one row per algorithm).
+PageTable scenario_parameters_table(const ScenarioReport& s);
+
+/// Provenance of one scenario's results: file, hash, seed, tool, commit, reuse key.
+PageFacts scenario_provenance_facts(const ScenarioReport& s);
+
+/// Status as shown ("feasible", "infeasible", "invalid start", "invalid goal") and its CSS class.
+std::pair<std::string, std::string> status_badge(planning::PlanStatus status);
+
+/// Number formats used throughout: costs with 6 significant digits, km with 3 decimals, metres
+/// with 1 decimal.
+std::string format_cost(double v);
+/// An integer with thousands separators ("60,000").
+std::string thousands(std::uint64_t v);
+std::string format_km(double v);
+std::string format_m(double v);
+
+}  // namespace auvplan::report
