@@ -19,6 +19,7 @@
 #include "peers/pagmo_optimizers.h"
 #include "peers/peer_ids.h"
 #include "report/bench_results.h"
+#include "report/figure_writers.h"
 
 namespace auvplan::cli {
 namespace {
@@ -28,7 +29,9 @@ const CommandSpec& bench_spec() {
       "bench", "auvplan bench [options]",
       "Runs AMFA, basic FA, PSO and GA on the paper's six test functions (Liu et al. 2015, section 5.1)\n"
       "and writes runs.csv, traces.csv, tables.csv, table2.md, table4.md and summary.json with the\n"
-      "paper's values beside ours. Results are identical for any --threads.",
+      "paper's values beside ours, and one convergence figure per function and range (the paper's\n"
+      "Figures 5-16: fig05_sphere_small.png ... fig16_zakharov_wide.png). Results are identical for\n"
+      "any --threads.",
       {
           {"functions", 0, "LIST", "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
           {"ranges", 0, "LIST", "small (Table 1), wide (Table 3) or both (default: small,wide)"},
@@ -45,6 +48,7 @@ const CommandSpec& bench_spec() {
            "also run pagmo2 algorithms as extra columns (a different implementation, docs/peers.md): "
            "pagmo-pso,pagmo-sga,pagmo-de,pagmo-cmaes (default: none)"},
           {"output", 'o', "DIR", "output folder (default: reports/bench)"},
+          {"no-figures", 0, "", "write tables and traces only; render later with 'auvplan render DIR'"},
       });
   return spec;
 }
@@ -169,6 +173,11 @@ int run_bench_command(std::span<const std::string> words) {
   const auto files = report::write_bench_outputs(out_dir, data);
   std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);
   for (const auto& f : files) std::printf("wrote %s\n", (out_dir / f).string().c_str());
+  if (!args.flag("no-figures")) {
+    for (const auto& f : report::write_bench_figures(out_dir)) {
+      std::printf("wrote %s\n", (out_dir / f).string().c_str());
+    }
+  }
   return 0;
 }
 

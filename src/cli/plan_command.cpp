@@ -17,7 +17,10 @@
 #include "core/progress.h"
 #include "core/version.h"
 #include "optim/optimizer.h"
+#include "peers/peer_ids.h"
+#include "peers/peer_planner.h"
 #include "planning/planner.h"
+#include "report/figure_writers.h"
 #include "report/plan_hash.h"
 #include "report/plan_results.h"
 #include "scenario/scenario_loader.h"
@@ -61,8 +64,9 @@ int run_plan_command(std::span<const std::string> args) {
       "Plans a path for SCENARIO with each algorithm, N runs each, checks every path against the\n"
       "seabed at fine resolution, and writes DIR/result.json (status, cost and its terms,\n"
       "lengths, clearance, parameters, provenance), DIR/summary.csv, the best path as\n"
-      "DIR/path.csv and DIR/path.geojson, its convergence trace as DIR/trace.csv, and the same\n"
-      "files for every run under DIR/runs/ALGO-NNN/. Options override the scenario's planner\n"
+      "DIR/path.csv and DIR/path.geojson, its convergence trace as DIR/trace.csv, the same\n"
+      "files for every run under DIR/runs/ALGO-NNN/, and the figures terrain3d.png,\n"
+      "plan_view.png, depth_profile.png and convergence.png. Options override the scenario's planner\n"
       "settings. Progress goes to stderr, a summary to stdout. Results do not depend on "
       "--threads.\n"
       "Exit status: 0 when the best path is collision-free; 1 when no collision-free path was\n"
@@ -75,7 +79,8 @@ int run_plan_command(std::span<const std::string> args) {
        {.name = "algorithm",
         .short_name = 'a',
         .value_name = "ID[,ID...]",
-        .help = "optimizers to run: amfa, fa, pso, ga (default: the scenario's)"},
+        .help = "optimizers to run: amfa, fa, pso, ga, or OMPL peers ompl-rrtconnect, "
+                "ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar (default: the scenario's)"},
        {.name = "runs",
         .short_name = 'n',
         .value_name = "N",
@@ -91,7 +96,16 @@ int run_plan_command(std::span<const std::string> args) {
        {.name = "evaluations",
         .short_name = 'e',
         .value_name = "N",
-        .help = "objective evaluations per run (default: the scenario's)"}});
+        .help = "objective evaluations per run (default: the scenario's)"},
+       {.name = "ompl-time",
+        .value_name = "SECONDS",
+        .help = "wall-time budget of each OMPL run (default 1)"},
+       {.name = "ompl-match",
+        .value_name = "ID",
+        .help = "give OMPL run r the wall time of optimizer ID's run r (equal-time comparison)"},
+       {.name = "ompl-simplify", .help = "apply OMPL's path simplifier to OMPL paths"},
+       {.name = "no-figures",
+        .help = "write results only; render later with 'auvplan render DIR'"}});
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -103,7 +117,13 @@ int run_plan_command(std::span<const std::string> args) {
   // ---------------------------------
   scenario::Scenario sc = scenario::load_scenario(scenario_file);
   auto& planner = sc.planner;
-  planner.algorithms = parsed.get_list("algorithm", planner.algorithms, optim::optimizer_ids());
+  std::vector<std::string> known_ids = optim::optimizer_ids();
+  for (const auto& id : peers::ompl_planner_ids()) known_ids.push_back(id);
+  planner.algorithms = parsed.get_list("algorithm", planner.algorithms, known_ids);
+  peers::PeerPlanOptions peer;
+  peer.ompl.time_limit_s = parsed.get_double("ompl-time", peer.ompl.time_limit_s);
+  peer.ompl.simplify = parsed.flag("ompl-simplify");
+  peer.match_time_of = parsed.get("ompl-match", "");
   planner.runs = static_cast<int>(parsed.get_int("runs", planner.runs, 1, 10000));
   planner.seed = parsed.get_u64("seed", planner.seed);
   planner.evaluations = parsed.get_u64("evaluations", planner.evaluations);
@@ -132,7 +152,7 @@ int run_plan_command(std::span<const std::string> args) {
   request.threads = threads;
   request.use_improve = planner.use_improve;
   try {
-    request.validate();
+    peers::validate_peer_request(request, peer);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: error: {}", scenario_file, e.what()));
   }
@@ -166,13 +186,20 @@ int run_plan_command(std::span<const std::string> args) {
   // ----------------------------------------------------------------------------------------
   Progress progress("plan " + sc.name,
                     request.algorithms.size() * static_cast<std::size_t>(request.runs));
-  record.result = planning::plan_path(
-      terrain, request, [&progress](const planning::RunPlan& r, std::size_t, std::size_t) {
-        progress.advance(run_line(r));
-      });
+  record.result = peers::plan_with_peers(terrain, request, peer,
+                                         [&progress](const planning::RunPlan& r, std::size_t,
+                                                     std::size_t) { progress.advance(run_line(r)); })
+                      .result;
   progress.finish(planning::to_string(record.result.status));
   record.request = request;
   report::write_plan_results(out_dir, record);
+  if (!parsed.flag("no-figures")) {
+    const auto t_fig = std::chrono::steady_clock::now();
+    const auto written = report::write_plan_figures(out_dir, record, terrain, sc.render);
+    progress_line(fmt::format(
+        "figures {} in {:.2f} s", fmt::join(written, ", "),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fig).count()));
+  }
 
   // --- summary on stdout
   // ---------------------------------------------------------------------------

@@ -138,7 +138,8 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
        "auvplan plan: tests/data/planning/bad-key.yaml:8:3: error: planner: unknown key "
        "'populaton'"},
       {{"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--algorithm", "amfa,psoo"},
-       "auvplan plan: --algorithm: unknown value 'psoo' (expected one of: amfa, fa, pso, ga)\n"},
+       "auvplan plan: --algorithm: unknown value 'psoo' (expected one of: amfa, fa, pso, ga, "
+       "ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)\n"},
       {{"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--runs", "0"},
        "auvplan plan: --runs: expected an integer in [1, 10000], got 0\n"},
       {{"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--evaluations", "5"},
