@@ -211,7 +211,10 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
     contour_interval = options.contour_interval_m > 0.0 ? options.contour_interval_m
                                                         : nice_contour_interval(shoalest, deepest, 10);
   }
-  std::string subtitle = fmt::format("Seabed depth {:.0f}\u2013{:.0f} m", shoalest, deepest);
+  // Land (negative depth) is named as such rather than printed as a negative depth.
+  std::string subtitle = shoalest >= 0.0
+                             ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m", shoalest, deepest)
+                             : fmt::format("Seabed from {:.0f} m above the sea surface to {:.0f} m deep", -shoalest, deepest);
   if (contour_interval > 0.0) {
     subtitle += fmt::format("; contours every {} m", render::format_number(contour_interval, contour_interval));
   }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -90,7 +91,7 @@ Rect drawn_extent(const render::Canvas& canvas, const render::Scene& scene, cons
 }
 
 // Side walls from the seabed's edge down to the box floor, so the surface reads as a block.
-render::Mesh side_walls(const terrain::ElevationGrid& g, double floor_z) {
+render::Mesh side_walls(const terrain::ElevationGrid& g, double floor_z, double z_scale) {
   render::Mesh m;
   m.color = Color::hex(0xD9D1C1);
   auto wall = [&](int count, auto node, Vec3 normal) {
@@ -110,12 +111,15 @@ render::Mesh side_walls(const terrain::ElevationGrid& g, double floor_z) {
   const int nx = g.nx, ny = g.ny;
   auto at = [&](int i, int j) { return Vec3{g.x0 + i * g.dx, g.y0 + j * g.dy, g.at(i, j)}; };
   // Normals tilted up from the outward direction: a wall facing away from the light still reads
-  // as a lit surface, a little darker than its neighbour.
+  // as a lit surface, a little darker than its neighbour. The renderer divides data normals by
+  // the scene's scale, so the z part is multiplied by it here to give these world normals at any
+  // vertical exaggeration.
   const double t = 1.0 / std::sqrt(1.25);
-  wall(nx, [&](int i) { return at(i, 0); }, {0.0, -0.5 * t, t});
-  wall(nx, [&](int i) { return at(i, ny - 1); }, {0.0, 0.5 * t, t});
-  wall(ny, [&](int j) { return at(0, j); }, {-0.5 * t, 0.0, t});
-  wall(ny, [&](int j) { return at(nx - 1, j); }, {0.5 * t, 0.0, t});
+  const double up = t * z_scale;
+  wall(nx, [&](int i) { return at(i, 0); }, {0.0, -0.5 * t, up});
+  wall(nx, [&](int i) { return at(i, ny - 1); }, {0.0, 0.5 * t, up});
+  wall(ny, [&](int j) { return at(0, j); }, {-0.5 * t, 0.0, up});
+  wall(ny, [&](int j) { return at(nx - 1, j); }, {0.5 * t, 0.0, up});
   return m;
 }
 
@@ -240,7 +244,7 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   scene->add_mesh(render::height_field_mesh(field, node_colors, node_depths),
                   {.interval = contour_interval, .offset = 0.0, .width_px = 1.0 * s,
                    .color = Color{0.0f, 0.0f, 0.0f, 0.33f}});
-  scene->add_mesh(side_walls(grid, -floor_depth));
+  scene->add_mesh(side_walls(grid, -floor_depth, scene->scale.z));
 
   // Paths: a lit tube, depth tested, plus a faint on-top trace that shows through ridges.
   for (std::size_t n = 0; n < data.paths.size(); ++n) {
@@ -343,6 +347,7 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   // exaggerations): measured with the camera fitted to the box before the axes exist.
   const double aspect = viewport.width / viewport.height;
   scene->fit_camera(aspect, 0.06);
+  bool show_depth_axis = true;
   {
     const Projector project(*scene, viewport);
     const auto a = project({x_vert, y_near, -floor_depth}), b = project({x_vert, y_near, 0.0});
@@ -358,15 +363,45 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
     if (axes.z.ticks.size() > 2 && edge_px * depth_step / floor_depth < min_gap) {
       axes.z.ticks = {0.0, -floor_depth};  // too short for round steps: the two ends only
     }
+    if (edge_px < 3.0 * axes.tick_style.size_px) {
+      // Seen from (nearly) straight above the edge is a dot: no depth axis at all. An empty list
+      // would mean automatic ticks, so the one tick lies outside the box, where none is drawn.
+      show_depth_axis = false;
+      axes.z.ticks = {1e300};
+    }
     axes.z.format = [=](double z) { return render::format_number(std::abs(z), depth_step); };
+
+    // Where the nearest corner holds a longitude and a latitude tick, their labels can meet
+    // (views along the box diagonal): then the latitude one goes.
+    const double size = std::max(width * scene->scale.x, height * scene->scale.y);
+    const double y_out = std::cos(az_rad) >= 0.0 ? 1.0 : -1.0, x_out = std::sin(az_rad) >= 0.0 ? 1.0 : -1.0;
+    auto corner_box = [&](Vec3 at, const std::string& text) -> std::optional<Rect> {
+      const auto q = project(at);
+      if (!q) return std::nullopt;
+      return canvas.text_bounds(*q, text, axes.tick_style);
+    };
+    const auto near = [](double u, double v, double span) { return std::abs(u - v) <= 1e-9 * span; };
+    const auto lon_corner = std::find_if(axes.x.ticks.begin(), axes.x.ticks.end(),
+                                         [&](double v) { return near(v, x_near, width); });
+    const auto lat_corner = std::find_if(axes.y.ticks.begin(), axes.y.ticks.end(),
+                                         [&](double v) { return near(v, y_near, height); });
+    if (lon_corner != axes.x.ticks.end() && lat_corner != axes.y.ticks.end()) {
+      const auto bx = corner_box({x_near, y_near + y_out * axes.label_fraction * size / scene->scale.y, box.min.z},
+                                 axes.x.format(x_near));
+      const auto by = corner_box({x_near + x_out * axes.label_fraction * size / scene->scale.x, y_near, box.min.z},
+                                 axes.y.format(y_near));
+      if (bx && by && bx->inset(-3.0 * s).overlaps(*by)) axes.y.ticks.erase(lat_corner);
+    }
   }
   render::add_axes_box(*scene, box, axes);
   // The depth title goes above the vertical edge: beside it, it would meet the tick labels when
   // the edge points away from the viewer.
-  scene->add_label({x_vert, y_near, 0.0}, "Depth (m)",
-                   {.size_px = axes.label_style.size_px, .color = axes.label_style.color,
-                    .halign = render::HAlign::kCenter, .valign = render::VAlign::kBottom},
-                   {0.0, -1.6 * axes.tick_style.size_px});
+  if (show_depth_axis) {
+    scene->add_label({x_vert, y_near, 0.0}, "Depth (m)",
+                     {.size_px = axes.label_style.size_px, .color = axes.label_style.color,
+                      .halign = render::HAlign::kCenter, .valign = render::VAlign::kBottom},
+                     {0.0, -1.6 * axes.tick_style.size_px});
+  }
 
   // Fit the box, then re-centre and shrink until its labels are inside the viewport too.
   scene->fit_camera(aspect, 0.02);
