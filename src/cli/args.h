@@ -12,10 +12,10 @@ namespace auvplan::cli {
 
 /// One option of a subcommand: `--name VALUE` (or `--name=VALUE`, `-s VALUE`), or a flag `--name`.
 struct OptionSpec {
-  std::string name;        // long name without dashes: "threads"
-  char short_name = 0;     // 'o' for -o, 0 for none
-  std::string value_name;  // "N", "DIR"; empty for a flag
-  std::string help;        // one line, with the default where there is one
+  std::string name{};        // long name without dashes: "threads"
+  char short_name = 0;       // 'o' for -o, 0 for none
+  std::string value_name{};  // "N", "DIR"; empty for a flag
+  std::string help{};        // one line, with the default where there is one
 };
 
 /// Parsed command line of one subcommand. Getters throw UsageError naming the option and the value.
