@@ -84,11 +84,13 @@ BENCHMARK(BM_Run)
                    {static_cast<int>(TestFunction::kSphere), static_cast<int>(TestFunction::kRastrigin)}})
     ->Unit(benchmark::kMillisecond);
 
-// GA with one expected bit flip per child (pm = 1/L, L = 600 bits) instead of the default
-// pm = 1/D (~20 flips per child): shows what the mutation rate costs.
+// GA with one expected bit flip per child (pm = 1/L per bit, L = 600 bits; the default per-variable
+// pm = 1/D also flips ~1 bit per child) instead of pm = 1/D per bit (~20 flips per child): shows
+// what the mutation rate costs.
 void BM_RunGaOneFlip(benchmark::State& state) {
   const auto problem = BenchmarkFunction::paper(TestFunction::kSphere, RangeSet::kSmall, kDim, false, 1);
   AlgorithmOptions o;
+  o.ga.mutation = GaMutation::kPerBit;
   o.ga.mutation_rate = 1.0 / (20.0 * kDim);
   const auto opt = make_optimizer("ga", o);
   std::uint64_t seed = 1;

@@ -47,6 +47,28 @@ enum class GaFitness {
   kInverse,    // w_i = 1 / (1 + f_i - f_best)
 };
 
+/// What pm of the GA is the probability of (section 5.1: "p_m = 1/n, and n was the dimension of the
+/// optimization function"; both readings are measured in docs/algorithms.md).
+enum class GaMutation {
+  kPerBit,       // every bit flips independently with probability pm (~bits·D·pm flips per child)
+  kPerVariable,  // every variable mutates with probability pm: one uniformly chosen bit of it flips
+};
+
+/// What Vmax_d of PSO is a fraction of (section 5.1: "V_max = X_max", stated for ranges symmetric
+/// about 0, where the two readings agree).
+enum class PsoVelocityLimit {
+  kMagnitude,  // max(|lower_d|, |upper_d|): the bound's largest magnitude
+  kHalfRange,  // (upper_d − lower_d) / 2: half the range, independent of where 0 lies
+};
+
+/// What an optimizer keeps when the problem's improve() hook repairs a candidate (path planning's
+/// excluding and contracting operators, eqs. 9–10).
+enum class RepairMemory {
+  kLamarckian,  // the repaired point replaces the candidate (position and memories)
+  kBaldwinian,  // the candidate keeps its own coordinates and takes the repaired point's cost; the
+                // run's best point is still the repaired one (the Evaluator records it)
+};
+
 struct FaOptions {
   double beta0 = 1.0;  // maximum attraction β0, > 0
   double gamma = 1.0;  // absorption coefficient γ, >= 0
@@ -68,6 +90,7 @@ struct AmfaOptions {
   bool autonomous_flight = true;  // AFS: keep a move only if it improves the firefly's cost
   BrightestMove brightest = BrightestMove::kRandomWalk;
   FireflyEvaluation evaluation = FireflyEvaluation::kEachMove;  // when a move is evaluated
+  RepairMemory repair = RepairMemory::kLamarckian;  // what a firefly keeps of a repaired candidate
   void validate() const;
 };
 
@@ -75,16 +98,20 @@ struct PsoOptions {
   double inertia = 0.729;            // ω, in [0, 1]
   double cognitive = 1.494;          // c1, >= 0
   double social = 1.494;             // c2, >= 0
-  // Vmax per dimension as a fraction of max(|lower|, |upper|) (= the paper's Vmax = Xmax on its
-  // symmetric ranges; the max keeps Vmax > 0 for a range like depth [-3000, 0]), > 0
+  // Vmax per dimension as a fraction of velocity_limit's reference, by default max(|lower|,
+  // |upper|) (= the paper's Vmax = Xmax on its symmetric ranges; the max keeps Vmax > 0 for a range
+  // like depth [-3000, 0]), > 0. Path planning needs far less (docs/algorithms.md, "Path problem")
   double max_velocity_fraction = 1.0;
+  PsoVelocityLimit velocity_limit = PsoVelocityLimit::kMagnitude;  // what Vmax is a fraction of
+  RepairMemory repair = RepairMemory::kLamarckian;  // what a particle keeps of a repaired candidate
   void validate() const;
 };
 
 struct GaOptions {
   int bits_per_variable = 20;     // binary encoding resolution, in [2, 52]
   double crossover_rate = 0.6;    // pc, single-point crossover, in [0, 1]
-  double mutation_rate = 0.0;     // pm per bit; 0 means 1/n with n the problem dimension
+  double mutation_rate = 0.0;     // pm per bit or per variable (see mutation); 0 means 1/n, n = D
+  GaMutation mutation = GaMutation::kPerVariable;  // what pm is the probability of (see docs)
   bool elitism = true;            // keep the best individual (the paper does not say; see docs)
   GaFitness fitness = GaFitness::kWindowing;  // cost → roulette weight (see docs/algorithms.md)
   void validate() const;

@@ -25,6 +25,7 @@ struct FireflyParams {
   bool autonomous_flight;
   BrightestMove brightest;
   FireflyEvaluation evaluation;
+  bool keep_repaired;  // RepairMemory::kLamarckian
 };
 
 class FireflyRun {
@@ -45,7 +46,7 @@ class FireflyRun {
   }
 
   void run(std::size_t m) {
-    if (detail::initialize(pop_, m, ev_, rng_) < m) return;
+    if (detail::initialize(pop_, m, ev_, rng_, p_.keep_repaired) < m) return;
     const std::uint64_t init_used = ev_.used();
     const std::uint64_t after_init = ev_.budget() - init_used;
     while (!ev_.exhausted()) {
@@ -157,7 +158,7 @@ class FireflyRun {
   // acceptance rule. Returns false when the budget is spent.
   bool try_candidate(std::size_t i, double reference) {
     if (ev_.exhausted()) return false;
-    const double f = ev_.evaluate(std::span<double>(cand_.data(), dim_));
+    const double f = detail::evaluate_point(ev_, cand_.data(), dim_, p_.keep_repaired, scratch_);
     if (!p_.autonomous_flight || f < reference) {
       std::copy_n(cand_.data(), dim_, pop_.row(i));
       pop_.value[i] = f;
@@ -204,7 +205,8 @@ class FireflyRun {
   std::size_t dim_;
   Population pop_;
   double gamma_ = 0.0, alpha_ = 0.0;
-  std::vector<double> inv_width2_, diff_, eps_, cand_, start_, scale_, sorted_x_, sorted_value_;
+  std::vector<double> inv_width2_, diff_, eps_, cand_, start_, scale_, sorted_x_, sorted_value_,
+      scratch_;
   std::vector<std::size_t> order_;
 };
 
@@ -230,7 +232,8 @@ RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& setti
                         .distance = options_.distance,
                         .autonomous_flight = false,
                         .brightest = BrightestMove::kRandomWalk,
-                        .evaluation = options_.evaluation};
+                        .evaluation = options_.evaluation,
+                        .keep_repaired = true};
   return run_firefly(p, population_, problem, settings, rng);
 }
 
@@ -245,7 +248,8 @@ RunResult AmfaOptimizer::minimize(const Problem& problem, const RunSettings& set
                         .distance = options_.distance,
                         .autonomous_flight = options_.autonomous_flight,
                         .brightest = options_.brightest,
-                        .evaluation = options_.evaluation};
+                        .evaluation = options_.evaluation,
+                        .keep_repaired = options_.repair == RepairMemory::kLamarckian};
   return run_firefly(p, population_, problem, settings, rng);
 }
 

@@ -32,7 +32,9 @@ class FaOptimizer final : public Optimizer {
 /// AmfaOptions::step (the default, |x_i,d − x_j,d| per coordinate, is our reading; kLiteral is eq. (3)
 /// as printed). Autonomous flight (AFS): a candidate is evaluated and kept only if it lowers that
 /// firefly's cost. The brightest firefly walks randomly by α(t)·(mean distance to the others)·ε
-/// under AFS. Attraction sign and distance metric are options (ablation).
+/// under AFS. Attraction sign and distance metric are options (ablation). With the problem's
+/// improve() hook, an accepted candidate is kept repaired (Lamarckian, default) or as proposed
+/// (AmfaOptions::repair = kBaldwinian).
 class AmfaOptimizer final : public Optimizer {
  public:
   /// `options` must be valid (make_optimizer validates); population >= 2.

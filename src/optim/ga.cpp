@@ -11,9 +11,10 @@
 namespace auvplan::optim {
 namespace {
 
-// Bit flips of one genome of `length` bits, each bit independently with probability p. For the
-// usual small p, draw the number of flips from Binomial(length, p) by inversion of a table and then
-// that many distinct positions, instead of one random number per bit.
+// Mutated positions of one genome (bits of the string, or variables for GaMutation::kPerVariable)
+// out of `length`, each independently with probability p. For the usual small p, draw the count
+// from Binomial(length, p) by inversion of a table and then that many distinct positions, instead
+// of one random number per position.
 class Mutation {
  public:
   Mutation(std::size_t length, double p) : length_(length), p_(p) {
@@ -32,7 +33,7 @@ class Mutation {
     }
   }
 
-  /// Flipped bit positions for one genome, appended to `out` (cleared first). `seen` is scratch
+  /// Mutated positions for one genome, appended to `out` (cleared first). `seen` is scratch
   /// space of length/64 + 1 zero words, left zeroed.
   void draw(Rng& rng, std::vector<std::size_t>& out, std::vector<std::uint64_t>& seen) const {
     out.clear();
@@ -79,7 +80,9 @@ class GaRun {
         bits_(static_cast<unsigned>(o.bits_per_variable)),
         max_gene_((std::uint64_t{1} << bits_) - 1),
         length_(dim_ * bits_),
-        mutation_(length_, o.mutation_rate > 0.0 ? o.mutation_rate : 1.0 / static_cast<double>(dim_)) {
+        // Per bit: positions are bits of the string; per variable: positions are variables.
+        mutation_(o.mutation == GaMutation::kPerBit ? length_ : dim_,
+                  o.mutation_rate > 0.0 ? o.mutation_rate : 1.0 / static_cast<double>(dim_)) {
     x_.resize(dim_);
     seen_.assign(length_ / 64 + 1, 0);
   }
@@ -204,6 +207,11 @@ class GaRun {
 
   void mutate(std::vector<std::uint64_t>& genes) {
     mutation_.draw(rng_, flips_, seen_);
+    if (o_.mutation == GaMutation::kPerVariable) {
+      // Each drawn variable flips one of its bits, uniformly chosen (~D·pm flips per child).
+      for (const std::size_t d : flips_) genes[d] ^= std::uint64_t{1} << rng_.below(bits_);
+      return;
+    }
     for (const std::size_t pos : flips_) {
       genes[pos / bits_] ^= std::uint64_t{1} << (bits_ - 1 - pos % bits_);
     }

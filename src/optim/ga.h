@@ -12,7 +12,8 @@ namespace auvplan::optim {
 /// Generational binary GA: each variable is a `bits_per_variable`-bit unsigned integer mapped
 /// linearly onto [lower, upper]; roulette-wheel selection on weights from GaOptions::fitness
 /// (minimisation needs a transform); single-point crossover over the whole bit string with
-/// probability pc; independent bit flips with probability pm (1/D by default); optional elitism
+/// probability pc; mutation with probability pm (1/D by default) per bit, or per variable (one
+/// random bit of a mutated variable flips; GaOptions::mutation); optional elitism
 /// (the best individual is copied unchanged and not re-evaluated). When the problem's improve()
 /// hook changes a point, the repaired point is re-encoded into the genome (Lamarckian).
 class GaOptimizer final : public Optimizer {

@@ -48,13 +48,24 @@ inline void draw_initial(Population& pop, std::size_t size, const Bounds& b, Rng
   }
 }
 
-/// draw_initial, then evaluates the points in order (keeping repaired points). Stops early when the
-/// budget runs out; returns how many were evaluated.
-inline std::size_t initialize(Population& pop, std::size_t size, Evaluator& ev, Rng& rng) {
+/// Evaluates x; with `keep_repaired` false the evaluator repairs a copy (in `scratch`, resized as
+/// needed) and x keeps its own coordinates (RepairMemory::kBaldwinian).
+inline double evaluate_point(Evaluator& ev, double* x, std::size_t dim, bool keep_repaired,
+                             std::vector<double>& scratch) {
+  if (keep_repaired || !ev.improves()) return ev.evaluate(std::span<double>(x, dim));
+  scratch.assign(x, x + dim);
+  return ev.evaluate(std::span<double>(scratch.data(), dim));
+}
+
+/// draw_initial, then evaluates the points in order (keeping repaired points unless
+/// `keep_repaired` is false). Stops early when the budget runs out; returns how many were evaluated.
+inline std::size_t initialize(Population& pop, std::size_t size, Evaluator& ev, Rng& rng,
+                              bool keep_repaired = true) {
   draw_initial(pop, size, ev.problem().bounds(), rng);
+  std::vector<double> scratch;
   for (std::size_t i = 0; i < size; ++i) {
     if (ev.exhausted()) return i;
-    pop.value[i] = ev.evaluate(std::span<double>(pop.row(i), pop.dimension));
+    pop.value[i] = evaluate_point(ev, pop.row(i), pop.dimension, keep_repaired, scratch);
   }
   return size;
 }

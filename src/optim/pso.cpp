@@ -15,12 +15,18 @@ RunResult PsoOptimizer::minimize(const Problem& problem, const RunSettings& sett
   const Bounds& b = problem.bounds();
   const std::size_t m = static_cast<std::size_t>(population_);
   const std::size_t dim = b.dimension();
+  // Lamarckian: the particle moves to the repaired point; Baldwinian: it keeps its own coordinates.
+  const bool keep_repaired = options_.repair == RepairMemory::kLamarckian;
+  std::vector<double> scratch;
   detail::Population pop;
-  if (detail::initialize(pop, m, ev, rng) < m) return detail::make_result(ev);
+  if (detail::initialize(pop, m, ev, rng, keep_repaired) < m) return detail::make_result(ev);
 
   std::vector<double> vmax(dim);
   for (std::size_t d = 0; d < dim; ++d) {
-    vmax[d] = options_.max_velocity_fraction * std::max(std::fabs(b.lower[d]), std::fabs(b.upper[d]));
+    const double reference = options_.velocity_limit == PsoVelocityLimit::kMagnitude
+                                 ? std::max(std::fabs(b.lower[d]), std::fabs(b.upper[d]))
+                                 : 0.5 * (b.upper[d] - b.lower[d]);
+    vmax[d] = options_.max_velocity_fraction * reference;
   }
   std::vector<double> velocity(m * dim, 0.0);
   std::vector<double> pbest = pop.x;
@@ -52,7 +58,7 @@ RunResult PsoOptimizer::minimize(const Problem& problem, const RunSettings& sett
         x[d] = xd;
         v[d] = vd;
       }
-      const double f = ev.evaluate(std::span<double>(x, dim));
+      const double f = detail::evaluate_point(ev, x, dim, keep_repaired, scratch);
       pop.value[i] = f;
       if (f < pbest_value[i]) {
         pbest_value[i] = f;

@@ -13,7 +13,10 @@ namespace auvplan::optim {
 ///   v ← ω·v + c1·r1·(p_i − x) + c2·r2·(g − x),  |v_d| <= Vmax_d,  x ← x + v,
 /// r1, r2 uniform per dimension; the global best g is updated as soon as a particle finds a better
 /// point (asynchronous). Positions are clamped to the bounds and a clamped coordinate's velocity is
-/// set to 0 ("absorbing walls"). Velocities start at 0.
+/// set to 0 ("absorbing walls"). Velocities start at 0. Vmax_d = max_velocity_fraction times
+/// max(|lower_d|, |upper_d|) or (upper_d − lower_d)/2 (PsoOptions::velocity_limit). With the
+/// problem's improve() hook, a particle moves to the repaired point (Lamarckian, default) or keeps
+/// its own coordinates (PsoOptions::repair = kBaldwinian).
 class PsoOptimizer final : public Optimizer {
  public:
   /// `options` must be valid (make_optimizer validates); population >= 2.

@@ -24,14 +24,13 @@ struct Case {
   // Loose target on the 10-D sphere after 20,000 evaluations (a random point has E f ≈ 87, the
   // best of the initial 40 is ~40): variants known to be weak get a looser one.
   double sphere_target = 1.0;
+  // RepairMemory::kLamarckian: the optimizer keeps repaired points (else it keeps its own).
+  bool keeps_repaired = true;
 };
 
 std::vector<Case> cases() {
   std::vector<Case> out;
-  for (const auto& id : optimizer_ids()) {
-    // GA's default pm = 1/D per bit flips ~20 of 600 bits per child: it creeps.
-    out.push_back({id, id, AlgorithmOptions{}, id == "ga" ? 5.0 : 1.0});
-  }
+  for (const auto& id : optimizer_ids()) out.push_back({id, id, AlgorithmOptions{}});
   AlgorithmOptions o;
   o.amfa.autonomous_flight = false;
   out.push_back({"amfa_no_afs", "amfa", o});
@@ -56,6 +55,22 @@ std::vector<Case> cases() {
   o.ga.fitness = GaFitness::kInverse;
   o.ga.mutation_rate = 0.3;  // the per-bit mutation path
   out.push_back({"ga_inverse_no_elitism", "ga", o, 30.0});
+  o = {};
+  o.ga.mutation = GaMutation::kPerBit;
+  out.push_back({"ga_per_bit", "ga", o, 5.0});  // pm = 1/D per bit: ~20 of 600 bits per child
+  o = {};
+  o.ga.mutation = GaMutation::kPerVariable;
+  out.push_back({"ga_per_variable", "ga", o});
+  o = {};
+  o.pso.velocity_limit = PsoVelocityLimit::kHalfRange;
+  o.pso.max_velocity_fraction = 0.2;
+  out.push_back({"pso_half_range", "pso", o});
+  o = {};
+  o.pso.repair = RepairMemory::kBaldwinian;
+  out.push_back({"pso_baldwinian", "pso", o, 1.0, false});
+  o = {};
+  o.amfa.repair = RepairMemory::kBaldwinian;
+  out.push_back({"amfa_baldwinian", "amfa", o, 1.0, false});
   return out;
 }
 
@@ -138,7 +153,7 @@ TEST_P(OptimizerContract, ResultIsTheBestEvaluatedPoint) {
 
 TEST_P(OptimizerContract, ImproveHookIsHonouredAndKept) {
   // improve() snaps every candidate to P; an optimizer that keeps the repaired points (Lamarckian)
-  // proposes points near P once its population has been repaired.
+  // proposes points near P once its population has been repaired; a Baldwinian one does not.
   AlgorithmOptions o = GetParam().options;
   o.population = 10;
   o.fa.alpha = 1e-4;         // FA's fixed random step would otherwise keep it ±0.5 from P
@@ -161,7 +176,11 @@ TEST_P(OptimizerContract, ImproveHookIsHonouredAndKept) {
       ++total;
     }
   }
-  EXPECT_GT(static_cast<double>(close) / static_cast<double>(total), 0.9) << GetParam().name;
+  if (GetParam().keeps_repaired) {
+    EXPECT_GT(static_cast<double>(close) / static_cast<double>(total), 0.9) << GetParam().name;
+  } else {
+    EXPECT_LT(static_cast<double>(close) / static_cast<double>(total), 0.01) << GetParam().name;
+  }
 
   // Disabled: improve() is never called and the optimizer goes for the real optimum at 3.
   SnapToPoint q(b, p_point);

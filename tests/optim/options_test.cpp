@@ -38,6 +38,12 @@ TEST(AlgorithmOptions, DefaultsAreThePapersAndValid) {
   EXPECT_EQ(o.pso.cognitive, 1.494);
   EXPECT_EQ(o.ga.bits_per_variable, 20);
   EXPECT_EQ(o.ga.crossover_rate, 0.6);
+  EXPECT_EQ(o.ga.mutation_rate, 0.0);  // 1/n
+  EXPECT_EQ(o.ga.mutation, GaMutation::kPerVariable);
+  EXPECT_EQ(o.pso.max_velocity_fraction, 1.0);
+  EXPECT_EQ(o.pso.velocity_limit, PsoVelocityLimit::kMagnitude);
+  EXPECT_EQ(o.pso.repair, RepairMemory::kLamarckian);
+  EXPECT_EQ(o.amfa.repair, RepairMemory::kLamarckian);
 }
 
 TEST(AlgorithmOptions, MessagesNameTheFieldTheRuleAndTheValue) {
