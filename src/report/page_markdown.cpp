@@ -140,7 +140,8 @@ std::string render_markdown_summary(const ReportModel& m) {
     file_links(out, m.ablation->files);
   }
   for (const auto& s : m.scenarios) {
-    out += fmt::format("## {}\n\n", s.title);
+    // The summary table links to "#sc-<id>"; Markdown viewers make their own heading anchors.
+    out += fmt::format("<a id=\"sc-{}\"></a>\n\n## {}\n\n", s.id, s.title);
     if (!s.description.empty()) out += s.description + "\n\n";
     out += "### Result\n\n";
     facts(out, scenario_result_facts(s));
