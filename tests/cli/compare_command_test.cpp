@@ -209,5 +209,47 @@ TEST_F(CompareCommand, Help) {
   EXPECT_THAT(r.out, HasSubstr("--min-ssim"));
 }
 
+// The CI visual regression: every scenario of tests/golden/scenarios.txt is planned and rendered
+// by the real binary exactly as scripts/nightly.sh does, then compared with its golden folder.
+// Bless intended changes with scripts/nightly.sh -- --update (docs/nightly.md).
+TEST(GoldenScenarios, RenderedFiguresAndResultsMatchTheGoldens) {
+  const fs::path golden = fs::path(AUVPLAN_SOURCE_DIR) / "tests" / "golden";
+  std::ifstream manifest(golden / "scenarios.txt");
+  ASSERT_TRUE(manifest) << "no tests/golden/scenarios.txt";
+  const std::string root = make_temp_dir("golden");
+  int scenarios = 0;
+  for (std::string line; std::getline(manifest, line);) {
+    std::istringstream words(line);
+    std::string name, scenario;
+    if (!(words >> name) || name[0] == '#' || !(words >> scenario)) continue;
+    ++scenarios;
+    const std::string dir = (fs::path(root) / name).string();
+    std::vector<std::string> plan = {"plan", scenario, "-o", dir};
+    std::vector<std::string> render = {"render", dir};
+    bool after_separator = false;
+    for (std::string w; words >> w;) {
+      if (w == "--") {
+        after_separator = true;
+        continue;
+      }
+      (after_separator ? render : plan).push_back(w);
+    }
+    const CliResult planned = run_auvplan(plan);
+    ASSERT_TRUE(planned.exit_code == 0 || planned.exit_code == 1) << name << ": " << planned.err;
+    if (after_separator) {
+      const CliResult rendered = run_auvplan(render);
+      ASSERT_EQ(rendered.exit_code, 0) << name << ": " << rendered.err;
+    }
+    const CliResult compared = run_auvplan({"compare", (golden / name).string(), dir, "-o",
+                                            (fs::path(root) / ("compare-" + name)).string()});
+    EXPECT_EQ(compared.exit_code, 0)
+        << name << " drifted from tests/golden/" << name << " (page in " << root << "/compare-"
+        << name << "/index.html):\n"
+        << compared.out << compared.err;
+  }
+  EXPECT_GE(scenarios, 1);
+  if (!HasFailure()) fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace auvplan::testing
