@@ -105,9 +105,13 @@ class Walker {
       const long double x = as_long_double(g), y = as_long_double(a);
       const long double diff = std::fabs(x - y);
       const long double scale = std::max(std::fabs(x), std::fabs(y));
-      if (diff <=
-          static_cast<long double>(t_.abs_tol) + static_cast<long double>(t_.rel_tol) * scale)
-        return;
+      // Integers on both sides are counts, seeds and indices: exact. Tolerances are for
+      // floating-point values.
+      const bool integers = g.is_number_integer() && a.is_number_integer();
+      const long double allowed = integers ? 0.0L
+                                           : static_cast<long double>(t_.abs_tol) +
+                                                 static_cast<long double>(t_.rel_tol) * scale;
+      if (diff <= allowed) return;
       out_.changes.push_back({.path = shown(path),
                               .kind = "changed",
                               .golden = show(g),

@@ -18,7 +18,8 @@ std::vector<std::string> default_ignored_keys();
 
 /// Tolerances of a result-file comparison.
 struct NumberTolerances {
-  /// Numbers a (golden) and b (new) agree when |a − b| <= abs_tol + rel_tol · max(|a|, |b|).
+  /// Floating-point numbers a (golden) and b (new) agree when |a − b| <= abs_tol + rel_tol ·
+  /// max(|a|, |b|); integers on both sides (counts, seeds) must be equal.
   double rel_tol = 1e-6;  ///< relative tolerance, >= 0
   double abs_tol = 1e-9;  ///< absolute tolerance, >= 0
   /// Key patterns to skip (see default_ignored_keys()).

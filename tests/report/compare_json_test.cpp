@@ -75,12 +75,19 @@ TEST(CompareJson, NumbersWithinTolerancePass) {
 }
 
 TEST(CompareJson, IntegersAreComparedExactlyEvenBeyondDoublePrecision) {
-  // 2^64 − 1 and 2^64 − 2 are the same double; a changed 64-bit seed must still be seen.
+  // 2^64 − 1 and 2^64 − 2 are the same double; a changed 64-bit seed must still be seen, and the
+  // relative tolerance (1.8e13 at this size) does not apply to integers.
   const JsonComparison c =
-      compare(replaced(kGolden, "18446744073709551615", "18446744073709551614"),
-              {.rel_tol = 0.0, .abs_tol = 0.0});
+      compare(replaced(kGolden, "18446744073709551615", "18446744073709551614"));
   ASSERT_EQ(c.changes.size(), 1u);
   EXPECT_EQ(c.changes[0].path, "summary[0].seed");
+  EXPECT_EQ(c.changes[0].abs_diff, 1.0);
+  // A count off by one fails under any tolerance; an integer against a float uses the tolerance.
+  EXPECT_FALSE(compare(replaced(kGolden, R"("feasible_runs": 3)", R"("feasible_runs": 4)"),
+                       {.rel_tol = 0.5, .abs_tol = 0.0})
+                   .pass());
+  EXPECT_TRUE(
+      compare(replaced(kGolden, R"("feasible_runs": 3)", R"("feasible_runs": 3.0000001)")).pass());
 }
 
 TEST(CompareJson, StringsBooleansTypesMissingAndExtraKeys) {
