@@ -34,7 +34,8 @@ std::string command_line(std::span<const std::string> args) {
 
 int run_report_command(std::span<const std::string> args) {
   const CommandSpec spec(
-      "report", "auvplan report [SCENARIO...] [--paper] [-o DIR] [--threads T] [--runs N] [--force]",
+      "report",
+      "auvplan report [SCENARIO...] [--paper] [-o DIR] [--threads T] [--runs N] [--force]",
       "Plans every SCENARIO (and with --paper runs the paper's benchmark experiment, its AMFA\n"
       "ablation and path-planning experiments 1 and 2), renders the figures, and writes a static\n"
       "page DIR/index.html (inline CSS, no scripts or external assets; thumbnails link to the\n"
@@ -47,15 +48,25 @@ int run_report_command(std::span<const std::string> args) {
       "Progress goes to stderr, a summary to stdout.\n"
       "Exit status: 0 when the report was written (whatever the plans found; the page says),\n"
       "1 on failure, 2 for bad input, in which case nothing is written.",
-      {{.name = "paper", .short_name = 0, .value_name = "",
+      {{.name = "paper",
+        .short_name = 0,
+        .value_name = "",
         .help = "add the paper's Tables 2 and 4, Figures 5-18 and the AMFA ablation"},
-       {.name = "output", .short_name = 'o', .value_name = "DIR",
+       {.name = "output",
+        .short_name = 'o',
+        .value_name = "DIR",
         .help = "report folder (default reports/paper with --paper, else reports/report)"},
-       {.name = "threads", .short_name = 'j', .value_name = "T",
+       {.name = "threads",
+        .short_name = 'j',
+        .value_name = "T",
         .help = "worker threads, 0 = all cores (default 0); results do not depend on it"},
-       {.name = "runs", .short_name = 'n', .value_name = "N",
+       {.name = "runs",
+        .short_name = 'n',
+        .value_name = "N",
         .help = "runs per algorithm of every plan and benchmark (default: each one's own)"},
-       {.name = "force", .short_name = 0, .value_name = "",
+       {.name = "force",
+        .short_name = 0,
+        .value_name = "",
         .help = "recompute everything, even folders whose inputs are unchanged"}});
   const Args parsed = spec.parse(args, 0, 1000);
   if (parsed.help_requested()) {
@@ -75,15 +86,17 @@ int run_report_command(std::span<const std::string> args) {
 
   const report::ReportOutcome outcome = report::build_report(options);
 
-  // --- summary on stdout ---------------------------------------------------------------------------
+  // --- summary on stdout
+  // ---------------------------------------------------------------------------
   const std::string dir = options.output_dir.string();
-  std::string text = fmt::format("report: wrote {}/index.html and {}/report.md ({} files in all)\n", dir, dir,
-                                 outcome.written.size());
+  std::string text = fmt::format("report: wrote {}/index.html and {}/report.md ({} files in all)\n",
+                                 dir, dir, outcome.written.size());
   for (const auto& s : outcome.steps) {
-    text += fmt::format("  {:<9} {:<22} {:<8} {}{}, {}\n", s.kind, s.folder, s.reused ? "reused" : "computed",
-                        s.reason,
-                        s.figures_written > 0 ? fmt::format(", {} figures", s.figures_written) : std::string(),
-                        format_duration(s.seconds));
+    text += fmt::format(
+        "  {:<9} {:<22} {:<8} {}{}, {}\n", s.kind, s.folder, s.reused ? "reused" : "computed",
+        s.reason,
+        s.figures_written > 0 ? fmt::format(", {} figures", s.figures_written) : std::string(),
+        format_duration(s.seconds));
   }
   for (const auto& sc : outcome.model.scenarios) {
     const auto& res = sc.record.result;

@@ -103,12 +103,13 @@ void Progress::write_line(std::string_view detail) {
 
 void Progress::draw_bar(std::string_view detail) {
   constexpr int kBarCells = 24;
-  const double fraction = total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
+  const double fraction =
+      total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
   const auto filled = static_cast<int>(fraction * kBarCells);
-  std::string line = fmt::format("{} [{}{}] {}/{} {:3}% {}", label_, std::string(filled, '#'),
-                                 std::string(kBarCells - filled, '.'), done_, total_,
-                                 static_cast<int>(fraction * 100.0),
-                                 format_duration(elapsed_seconds()));
+  std::string line =
+      fmt::format("{} [{}{}] {}/{} {:3}% {}", label_, std::string(filled, '#'),
+                  std::string(kBarCells - filled, '.'), done_, total_,
+                  static_cast<int>(fraction * 100.0), format_duration(elapsed_seconds()));
   if (!detail.empty()) line += fmt::format("  {}", detail);
   // One column is kept free: writing the last column makes some terminals wrap.
   const auto width = static_cast<std::size_t>(options_.width - 1);

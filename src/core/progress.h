@@ -33,7 +33,8 @@ struct ProgressOptions {
 /// Whether `stream` is a terminal (isatty on its descriptor).
 bool is_terminal(std::FILE* stream);
 
-/// A duration for people: "0.42 s", "12.3 s", "2 min 05 s", "1 h 02 min". Negative values count as 0.
+/// A duration for people: "0.42 s", "12.3 s", "2 min 05 s", "1 h 02 min". Negative values count as
+/// 0.
 std::string format_duration(double seconds);
 
 /// Progress of `total` steps of one task, named `label` ("bench", "plan paper-exp1").

@@ -26,9 +26,12 @@ std::string lon_text(double lon) {
   const double wrapped = lon > 180.0 ? lon - 360.0 : lon;
   return fmt::format("{:.4g}°{}", std::abs(wrapped), wrapped < 0 ? 'W' : 'E');
 }
-std::string lat_text(double lat) { return fmt::format("{:.4g}°{}", std::abs(lat), lat < 0 ? 'S' : 'N'); }
+std::string lat_text(double lat) {
+  return fmt::format("{:.4g}°{}", std::abs(lat), lat < 0 ? 'S' : 'N');
+}
 std::string point_text(const GeoPoint& p) {
-  return fmt::format("{}, {}, {} m deep", lon_text(p.lon_deg), lat_text(p.lat_deg), format_m(p.depth_m));
+  return fmt::format("{}, {}, {} m deep", lon_text(p.lon_deg), lat_text(p.lat_deg),
+                     format_m(p.depth_m));
 }
 
 // The run shown as "the result": the overall best (feasible first), when there is one.
@@ -39,14 +42,17 @@ const planning::RunPlan* best_run(const ScenarioReport& s) {
 }
 
 std::string bathymetry_text(const terrain::BathymetrySource& b) {
-  if (std::holds_alternative<terrain::Etopo5Source>(b)) return "ETOPO5, 5′ global relief (NOAA NGDC 1988)";
+  if (std::holds_alternative<terrain::Etopo5Source>(b))
+    return "ETOPO5, 5′ global relief (NOAA NGDC 1988)";
   if (const auto* g = std::get_if<terrain::GridFileSource>(&b)) {
-    return g->variable.empty() ? g->path.filename().string()
-                               : fmt::format("{} (variable {})", g->path.filename().string(), g->variable);
+    return g->variable.empty()
+               ? g->path.filename().string()
+               : fmt::format("{} (variable {})", g->path.filename().string(), g->variable);
   }
   const auto& syn = std::get<terrain::SyntheticSource>(b);
   return fmt::format("synthetic (seed {}, base depth {} m, {} features, {} × {} nodes)", syn.seed,
-                     format_m(syn.base_depth_m), syn.features.size() + static_cast<std::size_t>(syn.random_seamounts),
+                     format_m(syn.base_depth_m),
+                     syn.features.size() + static_cast<std::size_t>(syn.random_seamounts),
                      syn.resolution, syn.resolution);
 }
 
@@ -91,10 +97,14 @@ std::string format_m(double v) { return fmt::format("{:.1f}", v); }
 
 std::pair<std::string, std::string> status_badge(planning::PlanStatus status) {
   switch (status) {
-    case planning::PlanStatus::kFeasible: return {"feasible", "ok"};
-    case planning::PlanStatus::kInfeasible: return {"infeasible", "bad"};
-    case planning::PlanStatus::kInvalidStart: return {"invalid start", "bad"};
-    case planning::PlanStatus::kInvalidGoal: return {"invalid goal", "bad"};
+    case planning::PlanStatus::kFeasible:
+      return {"feasible", "ok"};
+    case planning::PlanStatus::kInfeasible:
+      return {"infeasible", "bad"};
+    case planning::PlanStatus::kInvalidStart:
+      return {"invalid start", "bad"};
+    case planning::PlanStatus::kInvalidGoal:
+      return {"invalid goal", "bad"};
   }
   return {"?", "bad"};
 }
@@ -102,23 +112,25 @@ std::pair<std::string, std::string> status_badge(planning::PlanStatus status) {
 PageTable summary_table(const ReportModel& model) {
   PageTable t;
   t.id = "summary-table";
-  t.head.push_back({head("Scenario"), head("Status"), head("Algorithms × runs"), head("Best cost E"),
-                    head("Length (planning m)"), head("Length (km)"), head("Min clearance (m)"),
-                    head("Feasible runs")});
+  t.head.push_back({head("Scenario"), head("Status"), head("Algorithms × runs"),
+                    head("Best cost E"), head("Length (planning m)"), head("Length (km)"),
+                    head("Min clearance (m)"), head("Feasible runs")});
   for (const auto& s : model.scenarios) {
     const auto& res = s.record.result;
     const auto [status, css] = status_badge(res.status);
     std::vector<PageCell> row;
     row.push_back({.text = s.title, .href = "#sc-" + s.id});
     row.push_back({.text = status, .css = css});
-    row.push_back(text(fmt::format("{} × {}", s.record.request.algorithms.size(), s.record.request.runs)));
+    row.push_back(
+        text(fmt::format("{} × {}", s.record.request.algorithms.size(), s.record.request.runs)));
     if (const auto* b = best_run(s)) {
       row.push_back(num(format_cost(b->cost.total)));
       row.push_back(num(format_cost(b->length_planning)));
       row.push_back(num(format_km(b->length_km)));
       row.push_back(num(format_m(b->check.min_clearance_m)));
       int feasible = 0;
-      for (const auto& r : res.runs) feasible += r.status == planning::PlanStatus::kFeasible ? 1 : 0;
+      for (const auto& r : res.runs)
+        feasible += r.status == planning::PlanStatus::kFeasible ? 1 : 0;
       row.push_back(num(fmt::format("{} / {}", feasible, res.runs.size())));
     } else {
       for (int i = 0; i < 5; ++i) row.push_back(num("—"));
@@ -145,7 +157,8 @@ PageTable paper_table(const BenchReport& bench, const std::string& range) {
     const char* title;
     bool larger_is_better;
   };
-  const Term terms[] = {{"Best", false}, {"Mean", false}, {"STD", false}, {"\"0\" times", true}, {"< 1e-8", true}};
+  const Term terms[] = {
+      {"Best", false}, {"Mean", false}, {"STD", false}, {"\"0\" times", true}, {"< 1e-8", true}};
   for (const auto& fn : bench_functions(bench)) {
     const BenchTableRow* any = nullptr;
     for (const auto& a : algs) any = any ? any : find_table_row(bench, range, fn, a.label);
@@ -153,7 +166,8 @@ PageTable paper_table(const BenchReport& bench, const std::string& range) {
     for (int ti = 0; ti < 5; ++ti) {
       std::vector<PageCell> row;
       if (ti == 0) {
-        row.push_back(head(fmt::format("{} [{}, {}]", function_display_name(fn), any->lower, any->upper), 1, 5));
+        row.push_back(head(
+            fmt::format("{} [{}, {}]", function_display_name(fn), any->lower, any->upper), 1, 5));
       }
       row.push_back(head(terms[ti].title));
       std::vector<std::size_t> cols;
@@ -164,11 +178,31 @@ PageTable paper_table(const BenchReport& bench, const std::string& range) {
         double v = std::nan("");
         if (r) {
           switch (ti) {
-            case 0: v = r->best; ours = format_table_value(v); paper = r->paper_best; break;
-            case 1: v = r->mean; ours = format_table_value(v); paper = r->paper_mean; break;
-            case 2: v = r->std; ours = format_table_value(v); paper = r->paper_std; break;
-            case 3: v = r->exact_zeros; ours = std::to_string(r->exact_zeros); paper = r->paper_zero_runs; break;
-            default: v = r->below_threshold; ours = std::to_string(r->below_threshold); paper = "—"; break;
+            case 0:
+              v = r->best;
+              ours = format_table_value(v);
+              paper = r->paper_best;
+              break;
+            case 1:
+              v = r->mean;
+              ours = format_table_value(v);
+              paper = r->paper_mean;
+              break;
+            case 2:
+              v = r->std;
+              ours = format_table_value(v);
+              paper = r->paper_std;
+              break;
+            case 3:
+              v = r->exact_zeros;
+              ours = std::to_string(r->exact_zeros);
+              paper = r->paper_zero_runs;
+              break;
+            default:
+              v = r->below_threshold;
+              ours = std::to_string(r->below_threshold);
+              paper = "—";
+              break;
           }
         }
         cols.push_back(row.size());
@@ -187,11 +221,14 @@ PageTable paper_table(const BenchReport& bench, const std::string& range) {
   }
   const auto& s = bench.summary;
   t.note = fmt::format(
-      "Ours: {} runs of {} evaluations each, D = {}, population {}, seed {}{}; \"0\" times = runs ending "
-      "exactly at 0.0, < 1e-8 = runs below 1e-8. Paper: Liu et al. 2015, Table {}, as printed. Bold: best "
+      "Ours: {} runs of {} evaluations each, D = {}, population {}, seed {}{}; \"0\" times = runs "
+      "ending "
+      "exactly at 0.0, < 1e-8 = runs below 1e-8. Paper: Liu et al. 2015, Table {}, as printed. "
+      "Bold: best "
       "of ours in the row.",
       s.runs, thousands(s.evaluations), s.dimension, s.population, s.seed,
-      s.shifted ? ", optima shifted away from the origin (not the paper's setting)" : "", small ? 2 : 4);
+      s.shifted ? ", optima shifted away from the origin (not the paper's setting)" : "",
+      small ? 2 : 4);
   return t;
 }
 
@@ -204,22 +241,25 @@ PageTable ablation_table(const BenchReport& ablation, const std::string& range) 
   for (const auto& fn : functions) {
     const BenchTableRow* any = nullptr;
     for (const auto& a : algs) any = any ? any : find_table_row(ablation, range, fn, a.label);
-    h.push_back(head(any ? fmt::format("{} [{}, {}]", function_display_name(fn), any->lower, any->upper)
-                         : function_display_name(fn)));
+    h.push_back(
+        head(any ? fmt::format("{} [{}, {}]", function_display_name(fn), any->lower, any->upper)
+                 : function_display_name(fn)));
   }
   t.head = {h};
   // Column-wise best: per function, the variant with the lowest mean.
   std::vector<double> best(functions.size(), std::numeric_limits<double>::infinity());
   for (std::size_t f = 0; f < functions.size(); ++f) {
     for (const auto& a : algs) {
-      if (const auto* r = find_table_row(ablation, range, functions[f], a.label)) best[f] = std::min(best[f], r->mean);
+      if (const auto* r = find_table_row(ablation, range, functions[f], a.label))
+        best[f] = std::min(best[f], r->mean);
     }
   }
   for (const auto& a : algs) {
     std::vector<PageCell> row = {head(a.label), text(variant_description(ablation.summary, a))};
     for (std::size_t f = 0; f < functions.size(); ++f) {
       const BenchTableRow* r = find_table_row(ablation, range, functions[f], a.label);
-      PageCell c = num(r ? fmt::format("{} ({})", format_table_value(r->mean), r->below_threshold) : "—");
+      PageCell c =
+          num(r ? fmt::format("{} ({})", format_table_value(r->mean), r->below_threshold) : "—");
       c.best = r != nullptr && r->mean == best[f];
       row.push_back(std::move(c));
     }
@@ -227,9 +267,11 @@ PageTable ablation_table(const BenchReport& ablation, const std::string& range) 
   }
   const auto& s = ablation.summary;
   t.note = fmt::format(
-      "{} ranges. Mean of the final best values over {} runs of {} evaluations (D = {}, population {}, seed {}); "
+      "{} ranges. Mean of the final best values over {} runs of {} evaluations (D = {}, population "
+      "{}, seed {}); "
       "in brackets the runs that ended below 1e-8. Bold: lowest mean of the column.",
-      range == "small" ? "Small" : "Wide", s.runs, thousands(s.evaluations), s.dimension, s.population, s.seed);
+      range == "small" ? "Small" : "Wide", s.runs, thousands(s.evaluations), s.dimension,
+      s.population, s.seed);
   return t;
 }
 
@@ -245,14 +287,16 @@ PageFacts bench_settings_facts(const BenchReport& bench) {
           {"Evaluations per run", thousands(s.evaluations)},
           {"Runs per algorithm and function", std::to_string(s.runs)},
           {"Base seed", std::to_string(s.seed)},
-          {"Optima", s.shifted ? "shifted to a random point per function (CEC style)" : "at the origin (as in the paper)"},
+          {"Optima", s.shifted ? "shifted to a random point per function (CEC style)"
+                               : "at the origin (as in the paper)"},
           {"Written by", fmt::format("auvplan {} ({})", s.version, s.commit)}};
 }
 
 PageTable bench_parameters_table(const BenchReport& bench) {
   PageTable t;
   t.head = {{head("Algorithm"), head("Parameters")}};
-  for (const auto& a : bench.summary.algorithms) t.body.push_back({head(a.name), text(options_text(a))});
+  for (const auto& a : bench.summary.algorithms)
+    t.body.push_back({head(a.name), text(options_text(a))});
   return t;
 }
 
@@ -267,23 +311,31 @@ PageFacts scenario_result_facts(const ScenarioReport& s) {
     if (!res.goal.valid) f.emplace_back("Goal", res.goal.reason);
     return f;
   }
-  f.emplace_back("Best run", fmt::format("{} run {} (seed {})", optim::optimizer_display_name(b->algorithm), b->run, b->seed));
+  f.emplace_back("Best run",
+                 fmt::format("{} run {} (seed {})", optim::optimizer_display_name(b->algorithm),
+                             b->run, b->seed));
   f.emplace_back("Cost E = ω1·E_L + ω2·E_D", format_cost(b->cost.total));
   f.emplace_back("Length term E_L (planning m)", format_cost(b->cost.length));
-  f.emplace_back("Danger term E_D", fmt::format("{} ({} route points and {} evaluating points inside obstacles)",
-                                                 format_cost(b->cost.danger), b->cost.route_points_inside,
-                                                 b->cost.evaluating_points_inside));
-  f.emplace_back("Length, planning frame", fmt::format("{} m (horizontal compression {}×)",
-                                                        format_cost(b->length_planning), res.horizontal_compression));
+  f.emplace_back("Danger term E_D",
+                 fmt::format("{} ({} route points and {} evaluating points inside obstacles)",
+                             format_cost(b->cost.danger), b->cost.route_points_inside,
+                             b->cost.evaluating_points_inside));
+  f.emplace_back("Length, planning frame",
+                 fmt::format("{} m (horizontal compression {}×)", format_cost(b->length_planning),
+                             res.horizontal_compression));
   f.emplace_back("Length, real", fmt::format("{} km", format_km(b->length_km)));
-  f.emplace_back("Minimum clearance", fmt::format("{} m above the seabed (required {} m)",
-                                                  format_m(b->check.min_clearance_m),
-                                                  format_m(s.record.request.path.vehicle.min_clearance_m)));
+  f.emplace_back(
+      "Minimum clearance",
+      fmt::format("{} m above the seabed (required {} m)", format_m(b->check.min_clearance_m),
+                  format_m(s.record.request.path.vehicle.min_clearance_m)));
   f.emplace_back("Mean clearance", fmt::format("{} m", format_m(b->check.mean_clearance_m)));
-  f.emplace_back("Depth along the path", fmt::format("{} to {} m", format_m(b->check.min_depth_m), format_m(b->check.max_depth_m)));
-  f.emplace_back("Final check", fmt::format("{}; {} samples at most {} planning m apart, {} inside an obstacle",
-                                            b->check.collision_free ? "collision-free" : "collides",
-                                            b->check.samples, format_m(b->check.step), b->check.violating_samples));
+  f.emplace_back("Depth along the path", fmt::format("{} to {} m", format_m(b->check.min_depth_m),
+                                                     format_m(b->check.max_depth_m)));
+  f.emplace_back(
+      "Final check",
+      fmt::format("{}; {} samples at most {} planning m apart, {} inside an obstacle",
+                  b->check.collision_free ? "collision-free" : "collides", b->check.samples,
+                  format_m(b->check.step), b->check.violating_samples));
   f.emplace_back("Evaluations", thousands(b->evaluations));
   return f;
 }
@@ -293,29 +345,40 @@ PageFacts scenario_settings_facts(const ScenarioReport& s) {
   PageFacts f;
   if (s.scenario) {
     const auto& r = s.scenario->region;
-    f.emplace_back("Region", fmt::format("{} to {}, {} to {}", lon_text(r.lon_min_deg), lon_text(r.lon_max_deg),
-                                         lat_text(r.lat_min_deg), lat_text(r.lat_max_deg)));
+    f.emplace_back("Region", fmt::format("{} to {}, {} to {}", lon_text(r.lon_min_deg),
+                                         lon_text(r.lon_max_deg), lat_text(r.lat_min_deg),
+                                         lat_text(r.lat_max_deg)));
     f.emplace_back("Bathymetry", bathymetry_text(s.scenario->bathymetry));
   }
   f.emplace_back("Start", point_text(q.start));
   f.emplace_back("Goal", point_text(q.goal));
-  f.emplace_back("Horizontal compression", fmt::format("{}× (1 = true metres)", s.record.result.horizontal_compression));
+  f.emplace_back("Horizontal compression",
+                 fmt::format("{}× (1 = true metres)", s.record.result.horizontal_compression));
   f.emplace_back("Route points n", std::to_string(q.path.route_points));
-  f.emplace_back("Cost weights", fmt::format("ω1 = {}, ω2 = {}", q.path.cost.length_weight, q.path.cost.danger_weight));
-  f.emplace_back("Collision cost C", fmt::format("{}{}", format_cost(s.record.result.collision_cost),
-                                                  q.path.cost.collision_cost == 0.0 ? " (automatic)" : ""));
-  f.emplace_back("Evaluating points per segment m", std::to_string(q.path.cost.samples_per_segment));
-  f.emplace_back("Vehicle", fmt::format("clearance ≥ {} m, {}", format_m(q.path.vehicle.min_clearance_m),
-                                        q.path.vehicle.max_depth_m > 0 ? fmt::format("max depth {} m", format_m(q.path.vehicle.max_depth_m))
-                                                                       : "no depth limit"));
-  f.emplace_back("Operators", q.use_improve ? fmt::format("excluding {}, contracting {} (k = {}, {} sweep{})",
-                                                         on_off(q.path.operators.excluding),
-                                                         on_off(q.path.operators.contracting),
-                                                         q.path.operators.resistance, q.path.operators.contracting_sweeps,
-                                                         q.path.operators.contracting_sweeps == 1 ? "" : "s")
-                                            : "off");
+  f.emplace_back("Cost weights", fmt::format("ω1 = {}, ω2 = {}", q.path.cost.length_weight,
+                                             q.path.cost.danger_weight));
+  f.emplace_back("Collision cost C",
+                 fmt::format("{}{}", format_cost(s.record.result.collision_cost),
+                             q.path.cost.collision_cost == 0.0 ? " (automatic)" : ""));
+  f.emplace_back("Evaluating points per segment m",
+                 std::to_string(q.path.cost.samples_per_segment));
+  f.emplace_back(
+      "Vehicle",
+      fmt::format("clearance ≥ {} m, {}", format_m(q.path.vehicle.min_clearance_m),
+                  q.path.vehicle.max_depth_m > 0
+                      ? fmt::format("max depth {} m", format_m(q.path.vehicle.max_depth_m))
+                      : "no depth limit"));
+  f.emplace_back(
+      "Operators",
+      q.use_improve
+          ? fmt::format("excluding {}, contracting {} (k = {}, {} sweep{})",
+                        on_off(q.path.operators.excluding), on_off(q.path.operators.contracting),
+                        q.path.operators.resistance, q.path.operators.contracting_sweeps,
+                        q.path.operators.contracting_sweeps == 1 ? "" : "s")
+          : "off");
   std::string algs;
-  for (const auto& a : q.algorithms) algs += (algs.empty() ? "" : ", ") + optim::optimizer_display_name(a);
+  for (const auto& a : q.algorithms)
+    algs += (algs.empty() ? "" : ", ") + optim::optimizer_display_name(a);
   f.emplace_back("Algorithms", algs);
   f.emplace_back("Population", std::to_string(q.algorithm_options.population));
   f.emplace_back("Evaluations per run", thousands(q.max_evaluations));
@@ -326,8 +389,9 @@ PageFacts scenario_settings_facts(const ScenarioReport& s) {
 
 PageTable algorithm_statistics_table(const ScenarioReport& s) {
   PageTable t;
-  t.head = {{head("Algorithm"), head("Runs"), head("Feasible"), head("Best cost"), head("Median cost"),
-             head("Worst cost"), head("Mean cost"), head("Best run length (km)"), head("Median length (km)"),
+  t.head = {{head("Algorithm"), head("Runs"), head("Feasible"), head("Best cost"),
+             head("Median cost"), head("Worst cost"), head("Mean cost"),
+             head("Best run length (km)"), head("Median length (km)"),
              head("Median min clearance (m)")}};
   std::vector<std::size_t> cols = {3, 4, 6};
   std::vector<std::vector<double>> values(3);
@@ -351,22 +415,28 @@ PageTable algorithm_statistics_table(const ScenarioReport& s) {
       }
     }
   }
-  t.note = "Statistics over the runs of each algorithm; feasible = passed the final collision check. "
-           "Bold: lowest best, median and mean cost.";
+  t.note =
+      "Statistics over the runs of each algorithm; feasible = passed the final collision check. "
+      "Bold: lowest best, median and mean cost.";
   return t;
 }
 
 PageTable runs_table(const ScenarioReport& s) {
   PageTable t;
-  t.head = {{head("Algorithm"), head("Run"), head("Seed"), head("Status"), head("Cost E"), head("Length (km)"),
-             head("Min clearance (m)"), head("Evaluations"), head("Files")}};
+  t.head = {{head("Algorithm"), head("Run"), head("Seed"), head("Status"), head("Cost E"),
+             head("Length (km)"), head("Min clearance (m)"), head("Evaluations"), head("Files")}};
   for (const auto& r : s.record.result.runs) {
     const auto [status, css] = status_badge(r.status);
     const std::string folder = s.folder + "/" + run_folder(r.algorithm, r.run);
-    t.body.push_back({text(optim::optimizer_display_name(r.algorithm)), num(std::to_string(r.run)),
-                      num(std::to_string(r.seed)), {.text = status, .css = css}, num(format_cost(r.cost.total)),
-                      num(format_km(r.length_km)), num(format_m(r.check.min_clearance_m)),
-                      num(thousands(r.evaluations)), {.text = "path.csv", .href = folder + "/path.csv"}});
+    t.body.push_back({text(optim::optimizer_display_name(r.algorithm)),
+                      num(std::to_string(r.run)),
+                      num(std::to_string(r.seed)),
+                      {.text = status, .css = css},
+                      num(format_cost(r.cost.total)),
+                      num(format_km(r.length_km)),
+                      num(format_m(r.check.min_clearance_m)),
+                      num(thousands(r.evaluations)),
+                      {.text = "path.csv", .href = folder + "/path.csv"}});
   }
   return t;
 }
@@ -374,7 +444,8 @@ PageTable runs_table(const ScenarioReport& s) {
 PageTable scenario_parameters_table(const ScenarioReport& s) {
   PageTable t;
   t.head = {{head("Algorithm"), head("Parameters")}};
-  for (const auto& a : s.algorithm_parameters) t.body.push_back({head(a.name), text(options_text(a))});
+  for (const auto& a : s.algorithm_parameters)
+    t.body.push_back({head(a.name), text(options_text(a))});
   return t;
 }
 
@@ -386,7 +457,8 @@ PageFacts scenario_provenance_facts(const ScenarioReport& s) {
           {"Tool version", p.tool_version},
           {"Git commit", p.git_commit},
           {"Inputs key", s.inputs_key.empty() ? "—" : s.inputs_key},
-          {"Results", s.reused ? "reused from an earlier run with the same inputs" : "computed for this report"}};
+          {"Results", s.reused ? "reused from an earlier run with the same inputs"
+                               : "computed for this report"}};
 }
 
 }  // namespace auvplan::report

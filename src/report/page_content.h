@@ -14,25 +14,26 @@ namespace auvplan::report {
 
 /// One table cell.
 struct PageCell {
-  std::string text{};     // plain text (renderers escape it)
-  std::string href{};     // link target relative to the report folder ("#sc-x" for anchors); may be empty
-  int rowspan = 1;        // rows covered (HTML); Markdown repeats nothing below the first row
-  int colspan = 1;        // columns covered (HTML); Markdown fills the extra columns with blanks
-  bool header = false;    // a row or column heading (th)
-  bool numeric = false;   // right-aligned, tabular figures
-  bool best = false;      // the best value of its row or column (bold)
-  bool paper = false;     // a value printed in the paper, not ours (muted)
-  std::string css{};      // extra class for HTML ("ok", "bad"); may be empty
+  std::string text{};  // plain text (renderers escape it)
+  std::string
+      href{};       // link target relative to the report folder ("#sc-x" for anchors); may be empty
+  int rowspan = 1;  // rows covered (HTML); Markdown repeats nothing below the first row
+  int colspan = 1;  // columns covered (HTML); Markdown fills the extra columns with blanks
+  bool header = false;   // a row or column heading (th)
+  bool numeric = false;  // right-aligned, tabular figures
+  bool best = false;     // the best value of its row or column (bold)
+  bool paper = false;    // a value printed in the paper, not ours (muted)
+  std::string css{};     // extra class for HTML ("ok", "bad"); may be empty
 };
 
 /// A table: heading rows and body rows of cells (rowspan/colspan already accounted for: a row
 /// lists only the cells that start in it).
 struct PageTable {
-  std::string id;                              // HTML id, may be empty
-  std::string caption;                         // one line above the table, may be empty
+  std::string id;       // HTML id, may be empty
+  std::string caption;  // one line above the table, may be empty
   std::vector<std::vector<PageCell>> head;
   std::vector<std::vector<PageCell>> body;
-  std::string note;                            // one line below the table, may be empty
+  std::string note;  // one line below the table, may be empty
 };
 
 /// Label/value pairs ("Cost E", "892.81").

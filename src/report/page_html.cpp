@@ -76,7 +76,8 @@ class Html {
   void raw(std::string_view s) { out_ += s; }
   void text(std::string_view s) { out_ += html_escape(s); }
   void element(std::string_view tag, std::string_view content, std::string_view attrs = {}) {
-    out_ += fmt::format("<{}{}{}>{}</{}>", tag, attrs.empty() ? "" : " ", attrs, html_escape(content), tag);
+    out_ += fmt::format("<{}{}{}>{}</{}>", tag, attrs.empty() ? "" : " ", attrs,
+                        html_escape(content), tag);
   }
   std::string& str() { return out_; }
 
@@ -107,7 +108,8 @@ void write_cell(Html& h, const PageCell& c, bool in_head) {
   if (th && in_head) a += c.colspan > 1 ? " scope=\"colgroup\"" : " scope=\"col\"";
   h.raw(fmt::format("<{}{}>", th ? "th" : "td", a));
   if (!c.href.empty()) {
-    h.raw(fmt::format("<a href=\"{}\">", c.href.starts_with("#") ? html_escape(c.href) : url_path(c.href)));
+    h.raw(fmt::format("<a href=\"{}\">",
+                      c.href.starts_with("#") ? html_escape(c.href) : url_path(c.href)));
     h.text(c.text);
     h.raw("</a>");
   } else {
@@ -160,8 +162,10 @@ void write_figures(Html& h, const std::vector<FigureRef>& figures, bool pairs) {
     h.raw("<figure>");
     if (f.exists) {
       // The full PNG scaled by CSS is the thumbnail; the link opens it at full size.
-      h.raw(fmt::format("<a href=\"{0}\"><img src=\"{0}\" width=\"{1}\" height=\"{2}\" alt=\"{3}\" loading=\"lazy\"></a>",
-                        url_path(f.file), f.width_px, f.height_px, html_escape(f.title)));
+      h.raw(
+          fmt::format("<a href=\"{0}\"><img src=\"{0}\" width=\"{1}\" height=\"{2}\" alt=\"{3}\" "
+                      "loading=\"lazy\"></a>",
+                      url_path(f.file), f.width_px, f.height_px, html_escape(f.title)));
     } else {
       h.raw("<div class=\"missing\">");
       h.text(fmt::format("missing: {}", f.file));
@@ -217,7 +221,9 @@ void write_scenario(Html& h, const ScenarioReport& s) {
   write_figures(h, s.figures, true);
   h.raw("<details><summary>Every run</summary>\n");
   write_table(h, runs_table(s));
-  h.raw("</details>\n<details><summary>Provenance, algorithm parameters and resolved scenario</summary>\n");
+  h.raw(
+      "</details>\n<details><summary>Provenance, algorithm parameters and resolved "
+      "scenario</summary>\n");
   write_facts(h, scenario_provenance_facts(s));
   write_table(h, scenario_parameters_table(s));
   h.raw("<pre><code>");
@@ -235,12 +241,23 @@ std::string html_escape(std::string_view text) {
   out.reserve(text.size());
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -250,8 +267,8 @@ std::string url_path(std::string_view relative_path) {
   std::string out;
   for (const char c : relative_path) {
     const auto u = static_cast<unsigned char>(c);
-    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                       c == '_' || c == '~' || c == '-' || c == '/';
+    const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                       c == '.' || c == '_' || c == '~' || c == '-' || c == '/';
     out += plain ? std::string(1, c) : fmt::format("%{:02X}", u);
   }
   return out;
@@ -261,7 +278,8 @@ std::string render_html_page(const ReportModel& m) {
   Html h;
   h.raw("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
   h.raw("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n");
-  h.raw(fmt::format("<meta name=\"generator\"{}>\n", attr("content", fmt::format("auvplan {} ({})", m.tool_version, m.git_commit))));
+  h.raw(fmt::format("<meta name=\"generator\"{}>\n",
+                    attr("content", fmt::format("auvplan {} ({})", m.tool_version, m.git_commit))));
   h.element("title", m.title);
   h.raw("\n<style>");
   h.raw(kCss);
@@ -269,15 +287,20 @@ std::string render_html_page(const ReportModel& m) {
   h.element("h1", m.title);
   h.raw("\n<p>");
   if (m.paper) {
-    h.text("Liu, Zhao, Gao and Liu, “Three-Dimensional Path Planning Method for Autonomous Underwater Vehicle "
-           "Based on Modified Firefly Algorithm”, Mathematical Problems in Engineering, 2015 — reproduced with auvplan.");
+    h.text(
+        "Liu, Zhao, Gao and Liu, “Three-Dimensional Path Planning Method for Autonomous Underwater "
+        "Vehicle "
+        "Based on Modified Firefly Algorithm”, Mathematical Problems in Engineering, 2015 — "
+        "reproduced with auvplan.");
   } else {
     h.text("Path planning results of auvplan.");
   }
   h.raw("</p>\n<p>");
   h.text(fmt::format("auvplan {}, commit {} · made with ", m.tool_version, m.git_commit));
   h.element("code", m.command);
-  h.raw("</p>\n</header>\n<div class=\"layout\">\n<nav class=\"toc\" aria-label=\"Contents\">\n<h2>Contents</h2>\n<ol>\n");
+  h.raw(
+      "</p>\n</header>\n<div class=\"layout\">\n<nav class=\"toc\" "
+      "aria-label=\"Contents\">\n<h2>Contents</h2>\n<ol>\n");
   auto toc = [&](const std::string& anchor, const std::string& label) {
     h.raw(fmt::format("<li><a href=\"#{}\">", html_escape(anchor)));
     h.text(label);
@@ -297,18 +320,22 @@ std::string render_html_page(const ReportModel& m) {
   // --- summary ---------------------------------------------------------------------------------
   h.raw("<section id=\"summary\">\n<h2>Summary</h2>\n");
   if (!m.scenarios.empty()) {
-    h.element("p",
-              "Each scenario's best path (lowest cost, collision-free runs first); lengths in the planning frame "
-              "(horizontal distances divided by the scenario's compression) and in real kilometres.",
-              "class=\"lede\"");
+    h.element(
+        "p",
+        "Each scenario's best path (lowest cost, collision-free runs first); lengths in the "
+        "planning frame "
+        "(horizontal distances divided by the scenario's compression) and in real kilometres.",
+        "class=\"lede\"");
     write_table(h, summary_table(m));
   }
   if (m.bench) {
     h.element("p",
-              fmt::format("Benchmark functions: {} algorithms × {} functions × {} runs × {} evaluations (D = {}); "
+              fmt::format("Benchmark functions: {} algorithms × {} functions × {} runs × {} "
+                          "evaluations (D = {}); "
                           "our values beside the paper's in Tables 2 and 4 below.",
-                          m.bench->summary.algorithms.size(), bench_functions(*m.bench).size(), m.bench->summary.runs,
-                          thousands(m.bench->summary.evaluations), m.bench->summary.dimension),
+                          m.bench->summary.algorithms.size(), bench_functions(*m.bench).size(),
+                          m.bench->summary.runs, thousands(m.bench->summary.evaluations),
+                          m.bench->summary.dimension),
               "class=\"lede\"");
   }
   h.raw("</section>\n\n");
@@ -329,9 +356,12 @@ std::string render_html_page(const ReportModel& m) {
       write_table(h, paper_table(b, range));
       h.raw("</section>\n\n");
     }
-    h.raw("<section id=\"convergence\">\n<h2>Figures 5–16: convergence on the benchmark functions</h2>\n");
+    h.raw(
+        "<section id=\"convergence\">\n<h2>Figures 5–16: convergence on the benchmark "
+        "functions</h2>\n");
     h.element("p",
-              "Best value found against objective evaluations (log scale) for each algorithm: the median over the "
+              "Best value found against objective evaluations (log scale) for each algorithm: the "
+              "median over the "
               "runs, with the interquartile range shaded. Click a figure for the full-size image.",
               "class=\"lede\"");
     write_figures(h, b.figures, false);
@@ -342,7 +372,9 @@ std::string render_html_page(const ReportModel& m) {
   if (m.ablation) {
     const auto& a = *m.ablation;
     h.raw("<section id=\"ablation\">\n<h2>AMFA ablation</h2>\n");
-    h.element("p", "What each ingredient of AMFA is worth: every variant changes one option of the default AMFA.",
+    h.element("p",
+              "What each ingredient of AMFA is worth: every variant changes one option of the "
+              "default AMFA.",
               "class=\"lede\"");
     for (const std::string range : {"small", "wide"}) write_table(h, ablation_table(a, range));
     h.element("h3", "Data files");
@@ -358,21 +390,28 @@ std::string render_html_page(const ReportModel& m) {
                     {"Git commit", m.git_commit},
                     {"Command", m.command}};
   for (const auto& s : m.scenarios) {
-    prov.emplace_back(s.title, fmt::format("{} (SHA-256 {}), seed {}, {}", s.record.provenance.scenario_file,
-                                           s.record.provenance.scenario_sha256, s.record.request.seed,
-                                           s.reused ? "reused" : "computed"));
+    prov.emplace_back(s.title,
+                      fmt::format("{} (SHA-256 {}), seed {}, {}", s.record.provenance.scenario_file,
+                                  s.record.provenance.scenario_sha256, s.record.request.seed,
+                                  s.reused ? "reused" : "computed"));
   }
-  if (m.bench) prov.emplace_back("Benchmark", fmt::format("seed {}, {}", m.bench->summary.seed, m.bench->reused ? "reused" : "computed"));
-  if (m.ablation) prov.emplace_back("Ablation", fmt::format("seed {}, {}", m.ablation->summary.seed, m.ablation->reused ? "reused" : "computed"));
+  if (m.bench)
+    prov.emplace_back("Benchmark", fmt::format("seed {}, {}", m.bench->summary.seed,
+                                               m.bench->reused ? "reused" : "computed"));
+  if (m.ablation)
+    prov.emplace_back("Ablation", fmt::format("seed {}, {}", m.ablation->summary.seed,
+                                              m.ablation->reused ? "reused" : "computed"));
   write_facts(h, prov);
   h.element("p",
-            "Every PNG carries the same provenance in tEXt chunks (tool version, commit, scenario hash, seed); "
-            "every result folder holds report-inputs.json, whose key decides whether a later report may reuse it.",
+            "Every PNG carries the same provenance in tEXt chunks (tool version, commit, scenario "
+            "hash, seed); "
+            "every result folder holds report-inputs.json, whose key decides whether a later "
+            "report may reuse it.",
             "class=\"note\"");
   h.raw("</section>\n");
   h.raw("<footer>");
-  h.text(fmt::format("Generated by auvplan {} ({}). Static page: no scripts, no external assets.", m.tool_version,
-                     m.git_commit));
+  h.text(fmt::format("Generated by auvplan {} ({}). Static page: no scripts, no external assets.",
+                     m.tool_version, m.git_commit));
   h.raw("</footer>\n</main>\n</div>\n</body>\n</html>\n");
   return std::move(h.str());
 }

@@ -11,9 +11,12 @@ namespace {
 std::string md_escape(const std::string& s) {
   std::string out;
   for (const char c : s) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out;
 }
@@ -22,10 +25,14 @@ std::string md_escape(const std::string& s) {
 std::string md_href(const std::string& href) {
   std::string out;
   for (const char c : href) {
-    if (c == ' ') out += "%20";
-    else if (c == '(') out += "%28";
-    else if (c == ')') out += "%29";
-    else out += c;
+    if (c == ' ')
+      out += "%20";
+    else if (c == '(')
+      out += "%28";
+    else if (c == ')')
+      out += "%29";
+    else
+      out += c;
   }
   return out;
 }
@@ -41,8 +48,8 @@ std::string cell_text(const PageCell& c) {
 
 // Places the cells of `rows` on a grid, honouring rowspan and colspan. `fill_spans` repeats a
 // cell's text over every grid position it covers; otherwise only its first position holds it.
-std::vector<std::vector<std::string>> grid(const std::vector<std::vector<PageCell>>& rows, bool fill_spans,
-                                           std::size_t& columns) {
+std::vector<std::vector<std::string>> grid(const std::vector<std::vector<PageCell>>& rows,
+                                           bool fill_spans, std::size_t& columns) {
   std::vector<std::vector<std::string>> g(rows.size());
   std::map<std::pair<std::size_t, std::size_t>, bool> taken;
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -52,7 +59,8 @@ std::vector<std::vector<std::string>> grid(const std::vector<std::vector<PageCel
       const std::string t = cell_text(cell);
       for (int dr = 0; dr < cell.rowspan; ++dr) {
         for (int dc = 0; dc < cell.colspan; ++dc) {
-          const std::size_t rr = r + static_cast<std::size_t>(dr), cc = c + static_cast<std::size_t>(dc);
+          const std::size_t rr = r + static_cast<std::size_t>(dr),
+                            cc = c + static_cast<std::size_t>(dc);
           taken[{rr, cc}] = true;
           if (rr >= g.size()) continue;  // a rowspan running past the last row
           if (g[rr].size() <= cc) g[rr].resize(cc + 1);
@@ -68,7 +76,8 @@ std::vector<std::vector<std::string>> grid(const std::vector<std::vector<PageCel
 
 std::string row_text(const std::vector<std::string>& cells, std::size_t columns) {
   std::string out = "|";
-  for (std::size_t c = 0; c < columns; ++c) out += " " + (c < cells.size() ? cells[c] : std::string()) + " |";
+  for (std::size_t c = 0; c < columns; ++c)
+    out += " " + (c < cells.size() ? cells[c] : std::string()) + " |";
   return out + "\n";
 }
 
@@ -79,7 +88,8 @@ void facts(std::string& out, const PageFacts& f) {
 
 void figure_links(std::string& out, const std::vector<FigureRef>& figures) {
   for (const auto& f : figures) {
-    out += fmt::format("- [{}]({}){}\n", md_escape(f.title), md_href(f.file), f.exists ? "" : " (missing)");
+    out += fmt::format("- [{}]({}){}\n", md_escape(f.title), md_href(f.file),
+                       f.exists ? "" : " (missing)");
   }
   out += "\n";
 }
@@ -117,9 +127,10 @@ std::string markdown_table(const PageTable& table) {
 
 std::string render_markdown_summary(const ReportModel& m) {
   std::string out = fmt::format("# {}\n\n", m.title);
-  out += fmt::format("auvplan {} (commit {}), made with `{}`. The HTML page index.html beside this file shows the "
-                     "same content with the figures inline.\n\n",
-                     m.tool_version, m.git_commit, m.command);
+  out += fmt::format(
+      "auvplan {} (commit {}), made with `{}`. The HTML page index.html beside this file shows the "
+      "same content with the figures inline.\n\n",
+      m.tool_version, m.git_commit, m.command);
   if (!m.scenarios.empty()) {
     out += "## Summary\n\n";
     out += markdown_table(summary_table(m));
@@ -136,7 +147,8 @@ std::string render_markdown_summary(const ReportModel& m) {
   }
   if (m.ablation) {
     out += "## AMFA ablation\n\n";
-    for (const std::string range : {"small", "wide"}) out += markdown_table(ablation_table(*m.ablation, range));
+    for (const std::string range : {"small", "wide"})
+      out += markdown_table(ablation_table(*m.ablation, range));
     file_links(out, m.ablation->files);
   }
   for (const auto& s : m.scenarios) {
@@ -160,7 +172,9 @@ std::string render_markdown_summary(const ReportModel& m) {
     file_links(out, s.files);
   }
   out += "## Provenance\n\n";
-  facts(out, {{"Tool", fmt::format("auvplan {}", m.tool_version)}, {"Git commit", m.git_commit}, {"Command", m.command}});
+  facts(out, {{"Tool", fmt::format("auvplan {}", m.tool_version)},
+              {"Git commit", m.git_commit},
+              {"Command", m.command}});
   return out;
 }
 

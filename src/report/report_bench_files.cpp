@@ -22,7 +22,8 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    out.push_back(
+        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -66,7 +67,8 @@ std::vector<BenchTableRow> read_bench_tables(const std::filesystem::path& tables
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line_no == 1) {
       if (line != kTablesHeader) {
-        throw InputError(fmt::format("{}:1: error: not a bench tables.csv (header '{}')", path, line));
+        throw InputError(
+            fmt::format("{}:1: error: not a bench tables.csv (header '{}')", path, line));
       }
       continue;
     }
@@ -78,19 +80,23 @@ std::vector<BenchTableRow> read_bench_tables(const std::filesystem::path& tables
     if (f.size() != 19) throw bad(fmt::format("expected 19 fields, got {}", f.size()));
     BenchTableRow r;
     int shifted = 0;
-    if (!parse_int(f[0], r.table) || (r.table != 2 && r.table != 4)) throw bad("table: expected 2 or 4, got '" + f[0] + "'");
+    if (!parse_int(f[0], r.table) || (r.table != 2 && r.table != 4))
+      throw bad("table: expected 2 or 4, got '" + f[0] + "'");
     r.range = f[1];
     r.function = f[2];
-    if (!parse_double(f[3], r.lower) || !parse_double(f[4], r.upper)) throw bad("lower/upper: expected numbers");
+    if (!parse_double(f[3], r.lower) || !parse_double(f[4], r.upper))
+      throw bad("lower/upper: expected numbers");
     if (!parse_int(f[5], shifted)) throw bad("shifted: expected 0 or 1, got '" + f[5] + "'");
     r.shifted = shifted != 0;
     r.algorithm = f[6];
     if (!parse_int(f[7], r.runs)) throw bad("runs: expected an integer, got '" + f[7] + "'");
     double* stats[] = {&r.best, &r.mean, &r.median, &r.std, &r.worst};
     for (int i = 0; i < 5; ++i) {
-      if (!parse_double(f[8 + i], *stats[i])) throw bad(fmt::format("field {}: expected a number, got '{}'", 9 + i, f[8 + i]));
+      if (!parse_double(f[8 + i], *stats[i]))
+        throw bad(fmt::format("field {}: expected a number, got '{}'", 9 + i, f[8 + i]));
     }
-    if (!parse_int(f[13], r.exact_zeros) || !parse_int(f[14], r.below_threshold)) throw bad("counts: expected integers");
+    if (!parse_int(f[13], r.exact_zeros) || !parse_int(f[14], r.below_threshold))
+      throw bad("counts: expected integers");
     r.paper_best = f[15];
     r.paper_mean = f[16];
     r.paper_std = f[17];
@@ -138,7 +144,8 @@ BenchSummaryInfo read_bench_summary(const std::filesystem::path& summary_json) {
       alg.label = a.at("label").get<std::string>();
       alg.id = a.at("id").get<std::string>();
       alg.name = a.at("name").get<std::string>();
-      for (const auto& [name, value] : a.at("options").items()) alg.options.emplace_back(name, scalar_text(value));
+      for (const auto& [name, value] : a.at("options").items())
+        alg.options.emplace_back(name, scalar_text(value));
       info.algorithms.push_back(std::move(alg));
     }
     return info;

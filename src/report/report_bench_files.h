@@ -14,32 +14,32 @@ namespace auvplan::report {
 /// One row of tables.csv: our statistics of one algorithm label on one (function, range), and the
 /// paper's printed values (empty strings when the paper has none, e.g. for ablation labels).
 struct BenchTableRow {
-  int table = 0;              // 2 (small ranges) or 4 (wide ranges)
-  std::string range;          // "small" | "wide"
-  std::string function;       // "sphere" …
-  double lower = 0.0;         // search range of every coordinate
+  int table = 0;         // 2 (small ranges) or 4 (wide ranges)
+  std::string range;     // "small" | "wide"
+  std::string function;  // "sphere" …
+  double lower = 0.0;    // search range of every coordinate
   double upper = 0.0;
-  bool shifted = false;       // optimum moved away from the origin
-  std::string algorithm;      // label ("amfa", "amfa-no-afs", …)
+  bool shifted = false;   // optimum moved away from the origin
+  std::string algorithm;  // label ("amfa", "amfa-no-afs", …)
   int runs = 0;
   double best = 0.0, mean = 0.0, median = 0.0, std = 0.0, worst = 0.0;
-  int exact_zeros = 0;        // runs ending exactly at 0.0
-  int below_threshold = 0;    // runs ending below 1e-8
+  int exact_zeros = 0;                                             // runs ending exactly at 0.0
+  int below_threshold = 0;                                         // runs ending below 1e-8
   std::string paper_best, paper_mean, paper_std, paper_zero_runs;  // as printed in the paper
 };
 
 /// One algorithm column of a benchmark (summary.json "algorithms").
 struct BenchAlgorithmInfo {
-  std::string label;   // column label ("amfa", "amfa-no-afs")
-  std::string id;      // optimizer id
-  std::string name;    // display name ("AMFA", "Basic FA", or the label)
+  std::string label;  // column label ("amfa", "amfa-no-afs")
+  std::string id;     // optimizer id
+  std::string name;   // display name ("AMFA", "Basic FA", or the label)
   std::vector<std::pair<std::string, std::string>> options;  // parameter name → value, file order
 };
 
 /// summary.json of a benchmark folder: settings and algorithms.
 struct BenchSummaryInfo {
-  std::string version;        // tool version that wrote it
-  std::string commit;         // git commit that wrote it
+  std::string version;  // tool version that wrote it
+  std::string commit;   // git commit that wrote it
   int dimension = 0;
   int population = 0;
   std::uint64_t evaluations = 0;

@@ -43,8 +43,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 struct PlanJob {
   std::string folder;
   std::string title;
-  int paper_figure = 0;   // 17 or 18 for the paper's experiments
-  std::string file;       // the scenario file as given
+  int paper_figure = 0;  // 17 or 18 for the paper's experiments
+  std::string file;      // the scenario file as given
   scenario::Scenario scenario;
   planning::PlanRequest request;
   PlanProvenance provenance;
@@ -70,13 +70,17 @@ std::vector<optim::AlgorithmEntry> ablation_variants(const optim::AlgorithmOptio
   };
   add("amfa", [](optim::AmfaOptions&) {});
   add("amfa-no-afs", [](optim::AmfaOptions& a) { a.autonomous_flight = false; });
-  add("amfa-literal-sign", [](optim::AmfaOptions& a) { a.attraction = optim::AttractionSign::kLiteral; });
+  add("amfa-literal-sign",
+      [](optim::AmfaOptions& a) { a.attraction = optim::AttractionSign::kLiteral; });
   add("amfa-fixed-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kFixed; });
   add("amfa-literal-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kLiteral; });
   add("amfa-root-d-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kRootD; });
-  add("amfa-normalized-distance", [](optim::AmfaOptions& a) { a.distance = optim::DistanceMetric::kNormalized; });
-  add("amfa-brightest-stay", [](optim::AmfaOptions& a) { a.brightest = optim::BrightestMove::kStay; });
-  add("amfa-each-sweep", [](optim::AmfaOptions& a) { a.evaluation = optim::FireflyEvaluation::kEachSweep; });
+  add("amfa-normalized-distance",
+      [](optim::AmfaOptions& a) { a.distance = optim::DistanceMetric::kNormalized; });
+  add("amfa-brightest-stay",
+      [](optim::AmfaOptions& a) { a.brightest = optim::BrightestMove::kStay; });
+  add("amfa-each-sweep",
+      [](optim::AmfaOptions& a) { a.evaluation = optim::FireflyEvaluation::kEachSweep; });
   return out;
 }
 
@@ -105,7 +109,8 @@ BenchJob make_bench_job(const std::string& folder, bool ablation, int runs, unsi
           optim::BenchmarkFunction::paper(fn, range, kDimension, false, kSeed));
       d.cases.push_back({fn, range, optim::paper_range(fn, range), problem->shift()});
       d.spec.problems.push_back(
-          {fmt::format("{}/{}", optim::test_function_id(fn), optim::range_set_id(range)), std::move(problem)});
+          {fmt::format("{}/{}", optim::test_function_id(fn), optim::range_set_id(range)),
+           std::move(problem)});
     }
   }
   d.spec.runs = runs;
@@ -117,12 +122,17 @@ BenchJob make_bench_job(const std::string& folder, bool ablation, int runs, unsi
 
   // Everything that changes a result; the algorithm options are the tool's defaults, which the
   // tool version and commit pin down.
-  std::string settings = fmt::format("dimension={} population={} evaluations={} runs={} seed={} shifted=0\n",
-                                     kDimension, base.population, kEvaluations, runs, kSeed);
-  for (const auto& a : d.spec.algorithms) settings += fmt::format("algorithm {} = {}\n", a.label, a.id);
+  std::string settings =
+      fmt::format("dimension={} population={} evaluations={} runs={} seed={} shifted=0\n",
+                  kDimension, base.population, kEvaluations, runs, kSeed);
+  for (const auto& a : d.spec.algorithms)
+    settings += fmt::format("algorithm {} = {}\n", a.label, a.id);
   for (const auto& p : d.spec.problems) settings += fmt::format("problem {}\n", p.key);
-  job.inputs = {.kind = ablation ? "ablation" : "bench", .source_file = {}, .source_sha256 = {},
-                .settings = settings, .tool_version = std::string(version()),
+  job.inputs = {.kind = ablation ? "ablation" : "bench",
+                .source_file = {},
+                .source_sha256 = {},
+                .settings = settings,
+                .tool_version = std::string(version()),
                 .git_commit = std::string(git_commit())};
   return job;
 }
@@ -176,9 +186,12 @@ PlanJob make_plan_job(const fs::path& file, const std::string& title, int paper_
   p.tool_version = std::string(version());
   p.git_commit = std::string(git_commit());
 
-  job.inputs = {.kind = "plan", .source_file = job.file, .source_sha256 = p.scenario_sha256,
+  job.inputs = {.kind = "plan",
+                .source_file = job.file,
+                .source_sha256 = p.scenario_sha256,
                 .settings = p.scenario_yaml + bathymetry_identity(sc.bathymetry),
-                .tool_version = p.tool_version, .git_commit = p.git_commit};
+                .tool_version = p.tool_version,
+                .git_commit = p.git_commit};
   return job;
 }
 
@@ -187,7 +200,8 @@ std::vector<std::string> bench_result_files() {
 }
 
 // Figures of `names` missing from `dir`.
-std::vector<std::string> missing_figures(const fs::path& dir, const std::vector<std::string>& names) {
+std::vector<std::string> missing_figures(const fs::path& dir,
+                                         const std::vector<std::string>& names) {
   std::vector<std::string> out;
   for (const auto& n : names) {
     std::error_code ec;
@@ -201,7 +215,9 @@ std::vector<std::string> expected_plan_figures(const PlanRecord& record) {
   return {"terrain3d", "plan_view"};  // no runs: there is no path to profile or converge
 }
 
-std::string with_folder(const std::string& folder, const std::string& name) { return folder + "/" + name; }
+std::string with_folder(const std::string& folder, const std::string& name) {
+  return folder + "/" + name;
+}
 
 class Builder {
  public:
@@ -212,7 +228,9 @@ class Builder {
     prepare();  // reads and validates every input; writes nothing
     std::error_code ec;
     fs::create_directories(o_.output_dir, ec);
-    if (ec) throw std::runtime_error(fmt::format("{}: cannot create the report folder: {}", o_.output_dir.string(), ec.message()));
+    if (ec)
+      throw std::runtime_error(fmt::format("{}: cannot create the report folder: {}",
+                                           o_.output_dir.string(), ec.message()));
 
     for (auto& job : bench_jobs_) run_bench(job);
     for (auto& job : plan_jobs_) run_plan(job);
@@ -234,7 +252,8 @@ class Builder {
 
   void prepare() {
     if (fs::exists(o_.output_dir) && !fs::is_directory(o_.output_dir)) {
-      throw InputError(fmt::format("{}: error: the output path exists and is not a folder", o_.output_dir.string()));
+      throw InputError(fmt::format("{}: error: the output path exists and is not a folder",
+                                   o_.output_dir.string()));
     }
     if (o_.paper) {
       const auto& ps = o_.paper_settings;
@@ -243,26 +262,28 @@ class Builder {
       bench_jobs_.push_back(make_bench_job("bench", false, bench_runs, o_.threads));
       bench_jobs_.push_back(make_bench_job("ablation", true, ablation_runs, o_.threads));
       const int plan_runs = o_.runs > 0 ? o_.runs : ps.plan_runs;
-      const std::pair<const char*, const char*> experiments[] = {{"paper-exp1.yaml", "Experiment 1"},
-                                                                 {"paper-exp2.yaml", "Experiment 2"}};
+      const std::pair<const char*, const char*> experiments[] = {
+          {"paper-exp1.yaml", "Experiment 1"}, {"paper-exp2.yaml", "Experiment 2"}};
       int figure = 17;
       for (const auto& [file, title] : experiments) {
         plan_jobs_.push_back(make_plan_job(o_.paper_scenario_dir / file,
-                                           fmt::format("{} (paper Figure {})", title, figure), figure,
-                                           &ps.plan_algorithms, plan_runs, o_.threads));
+                                           fmt::format("{} (paper Figure {})", title, figure),
+                                           figure, &ps.plan_algorithms, plan_runs, o_.threads));
         ++figure;
       }
     }
     for (const auto& file : o_.scenarios) {
       plan_jobs_.push_back(make_plan_job(file, "", 0, nullptr, o_.runs, o_.threads));
     }
-    std::map<std::string, std::string> seen = {{"index.html", "the page"}, {"report.md", "the summary"}};
+    std::map<std::string, std::string> seen = {{"index.html", "the page"},
+                                               {"report.md", "the summary"}};
     for (const auto& b : bench_jobs_) seen[b.folder] = "the benchmark";
     for (const auto& j : plan_jobs_) {
       const auto [it, fresh] = seen.emplace(j.folder, j.file);
       if (!fresh) {
-        throw InputError(fmt::format("{}: error: name: '{}' gives the report folder '{}', already used by {}", j.file,
-                                     j.scenario.name, j.folder, it->second));
+        throw InputError(
+            fmt::format("{}: error: name: '{}' gives the report folder '{}', already used by {}",
+                        j.file, j.scenario.name, j.folder, it->second));
       }
     }
   }
@@ -278,7 +299,8 @@ class Builder {
     const auto t0 = std::chrono::steady_clock::now();
     const fs::path dir = o_.output_dir / job.folder;
     ReportStep step{.kind = job.inputs.kind, .folder = job.folder};
-    const std::string blocker = o_.force ? "--force" : reuse_blocker(dir, job.inputs, bench_result_files());
+    const std::string blocker =
+        o_.force ? "--force" : reuse_blocker(dir, job.inputs, bench_result_files());
     if (blocker.empty()) {
       step.reused = true;
       step.reason = "inputs unchanged";
@@ -290,16 +312,19 @@ class Builder {
       const std::size_t total = job.data.spec.algorithms.size() * job.data.spec.problems.size() *
                                 static_cast<std::size_t>(job.data.spec.runs);
       Progress progress(job.inputs.kind, total, progress_options());
-      job.data.records = optim::run_experiment(job.data.spec, [&](const optim::RunRecord& r, std::size_t, std::size_t) {
-        progress.advance(fmt::format("{} {}", job.data.spec.algorithms[r.algorithm].label,
-                                     job.data.spec.problems[r.problem].key));
-      });
+      job.data.records = optim::run_experiment(
+          job.data.spec, [&](const optim::RunRecord& r, std::size_t, std::size_t) {
+            progress.advance(fmt::format("{} {}", job.data.spec.algorithms[r.algorithm].label,
+                                         job.data.spec.problems[r.problem].key));
+          });
       progress.finish(fmt::format("{} runs", total));
-      for (const auto& f : write_bench_outputs(dir, job.data)) outcome_.written.push_back(with_folder(job.folder, f));
+      for (const auto& f : write_bench_outputs(dir, job.data))
+        outcome_.written.push_back(with_folder(job.folder, f));
     }
     if (job.figures) {
       // Without new results only missing figures are drawn; new results redraw them all.
-      const auto missing = blocker.empty() ? missing_figures(dir, bench_figure_names()) : bench_figure_names();
+      const auto missing =
+          blocker.empty() ? missing_figures(dir, bench_figure_names()) : bench_figure_names();
       if (!missing.empty()) {
         Progress progress(fmt::format("figures {}", job.folder), 0, progress_options());
         log(fmt::format("figures {}: rendering {}", job.folder, missing.size()));
@@ -323,7 +348,8 @@ class Builder {
     const auto t0 = std::chrono::steady_clock::now();
     const fs::path dir = o_.output_dir / job.folder;
     ReportStep step{.kind = "plan", .folder = job.folder};
-    const std::string blocker = o_.force ? "--force" : reuse_blocker(dir, job.inputs, {"result.json"});
+    const std::string blocker =
+        o_.force ? "--force" : reuse_blocker(dir, job.inputs, {"result.json"});
     std::optional<PlanRecord> record;
     if (blocker.empty()) {
       try {
@@ -334,8 +360,9 @@ class Builder {
     }
     std::optional<terrain::Terrain> terrain;
     auto load_seabed = [&] {
-      if (!terrain) terrain.emplace(terrain::load_terrain(job.scenario.bathymetry, job.scenario.region,
-                                                          job.scenario.horizontal_compression));
+      if (!terrain)
+        terrain.emplace(terrain::load_terrain(job.scenario.bathymetry, job.scenario.region,
+                                              job.scenario.horizontal_compression));
       return std::cref(*terrain);
     };
     if (record) {
@@ -344,25 +371,30 @@ class Builder {
       log(fmt::format("plan {}: reusing {} (inputs unchanged)", job.scenario.name, dir.string()));
     } else {
       step.reason = blocker.empty() ? "unreadable results" : blocker;
-      log(fmt::format("plan {}: planning into {} ({})", job.scenario.name, dir.string(), step.reason));
+      log(fmt::format("plan {}: planning into {} ({})", job.scenario.name, dir.string(),
+                      step.reason));
       remove_result_inputs(dir);
       const auto& seabed = load_seabed().get();
-      const std::size_t total = job.request.algorithms.size() * static_cast<std::size_t>(job.request.runs);
+      const std::size_t total =
+          job.request.algorithms.size() * static_cast<std::size_t>(job.request.runs);
       Progress progress(fmt::format("plan {}", job.scenario.name), total, progress_options());
       PlanRecord fresh;
       fresh.provenance = job.provenance;
       fresh.request = job.request;
-      fresh.result = planning::plan_path(seabed, job.request,
-                                         [&](const planning::RunPlan& r, std::size_t, std::size_t) {
-                                           progress.advance(fmt::format("{} run {}: {}, cost {}", r.algorithm, r.run,
-                                                                        planning::to_string(r.status),
-                                                                        format_cost_short(r.cost.total)));
-                                         });
-      progress.finish(fmt::format("{}: {}", planning::to_string(fresh.result.status), fresh.result.message));
+      fresh.result = planning::plan_path(
+          seabed, job.request, [&](const planning::RunPlan& r, std::size_t, std::size_t) {
+            progress.advance(fmt::format("{} run {}: {}, cost {}", r.algorithm, r.run,
+                                         planning::to_string(r.status),
+                                         format_cost_short(r.cost.total)));
+          });
+      progress.finish(
+          fmt::format("{}: {}", planning::to_string(fresh.result.status), fresh.result.message));
       write_plan_results(dir, fresh);
-      for (const auto& f : {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv"}) {
+      for (const auto& f :
+           {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv"}) {
         std::error_code ec;
-        if (fs::is_regular_file(dir / f, ec)) outcome_.written.push_back(with_folder(job.folder, f));
+        if (fs::is_regular_file(dir / f, ec))
+          outcome_.written.push_back(with_folder(job.folder, f));
       }
       for (const auto& r : fresh.result.runs) {
         const std::string rf = run_folder(r.algorithm, r.run);
@@ -379,7 +411,8 @@ class Builder {
       log(fmt::format("figures {}: rendering {}", job.folder, missing.size()));
       FigureWriteOptions fo;
       if (missing.size() != expected.size()) fo.only = missing;
-      const auto names = write_plan_figures(dir, *record, load_seabed().get(), job.scenario.render, fo, &renderer());
+      const auto names = write_plan_figures(dir, *record, load_seabed().get(), job.scenario.render,
+                                            fo, &renderer());
       for (const auto& n : names) outcome_.written.push_back(with_folder(job.folder, n));
       step.figures_written = static_cast<int>(names.size());
       progress.finish(fmt::format("{} figures", names.size()));
@@ -397,7 +430,8 @@ class Builder {
   ReportModel gather() const {
     ReportModel m;
     m.paper = o_.paper;
-    m.title = o_.paper ? "Liu et al. 2015 reproduced: AMFA for 3D AUV path planning" : "auvplan report";
+    m.title =
+        o_.paper ? "Liu et al. 2015 reproduced: AMFA for 3D AUV path planning" : "auvplan report";
     m.tool_version = std::string(version());
     m.git_commit = std::string(git_commit());
     m.command = o_.command;
@@ -408,7 +442,8 @@ class Builder {
       (job.inputs.kind == "ablation" ? m.ablation : m.bench) = std::move(b);
     }
     for (const auto& job : plan_jobs_) {
-      ScenarioReport s = load_scenario_report(o_.output_dir, job.folder, job.title, job.paper_figure);
+      ScenarioReport s =
+          load_scenario_report(o_.output_dir, job.folder, job.title, job.paper_figure);
       s.description = job.scenario.description;
       s.inputs_key = job.inputs.key();
       s.reused = step_reused(job.folder);
@@ -447,8 +482,8 @@ void ReportOptions::validate() const {
 std::string scenario_folder_name(const std::string& scenario_name) {
   std::string out;
   for (const char c : scenario_name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
-                    c == '_' || c == '-';
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
     out.push_back(ok ? c : '-');
   }
   // "." and ".." would leave the report folder; "index.html"-like names cannot clash with a folder.

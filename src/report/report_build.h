@@ -33,29 +33,29 @@ struct PaperReportSettings {
 struct ReportOptions {
   std::vector<std::filesystem::path> scenarios;  // scenario files, in page order (may be empty
                                                  // with `paper`)
-  bool paper = false;                            // add the paper's benchmark tables, Figures 5–16,
-                                                 // the ablation and experiments 1 and 2
+  bool paper = false;  // add the paper's benchmark tables, Figures 5–16,
+                       // the ablation and experiments 1 and 2
   std::filesystem::path paper_scenario_dir = "scenarios";  // holds paper-exp1.yaml, paper-exp2.yaml
-  PaperReportSettings paper_settings;            // see PaperReportSettings
-  std::filesystem::path output_dir;              // report folder, created if missing; non-empty
-  unsigned threads = 0;                          // worker threads, 0 = all cores; never changes results
-  int runs = 0;                                  // runs per algorithm of every plan and benchmark,
-                                                 // >= 0; 0 = each one's default
-  bool force = false;                            // recompute even when a folder could be reused
-  ProgressOptions progress;                      // where and how progress is shown
-  std::string command;                           // the command line, shown on the page
+  PaperReportSettings paper_settings;                      // see PaperReportSettings
+  std::filesystem::path output_dir;  // report folder, created if missing; non-empty
+  unsigned threads = 0;              // worker threads, 0 = all cores; never changes results
+  int runs = 0;                      // runs per algorithm of every plan and benchmark,
+                                     // >= 0; 0 = each one's default
+  bool force = false;                // recompute even when a folder could be reused
+  ProgressOptions progress;          // where and how progress is shown
+  std::string command;               // the command line, shown on the page
   /// Throws UsageError: no scenario and no `paper`, an empty output folder, negative runs.
   void validate() const;
 };
 
 /// One piece of work of a report and what happened to it.
 struct ReportStep {
-  std::string kind{};   // "bench", "ablation" or "plan"
-  std::string folder{}; // result folder, relative to the report folder
-  bool reused = false;  // results were reused (figures may still have been rendered)
-  std::string reason{}; // why it was recomputed ("inputs changed (scenario file)") or reused
-  int figures_written = 0;   // PNGs rendered in this step
-  double seconds = 0.0;      // wall-clock time of the step
+  std::string kind{};       // "bench", "ablation" or "plan"
+  std::string folder{};     // result folder, relative to the report folder
+  bool reused = false;      // results were reused (figures may still have been rendered)
+  std::string reason{};     // why it was recomputed ("inputs changed (scenario file)") or reused
+  int figures_written = 0;  // PNGs rendered in this step
+  double seconds = 0.0;     // wall-clock time of the step
 };
 
 /// What build_report() did.

@@ -14,14 +14,14 @@ namespace auvplan::report {
 /// What the results in one folder were made from. Two runs with equal keys give the same results
 /// (the tool is deterministic for a given input, settings and binary).
 struct ResultInputs {
-  std::string kind;            // "plan", "bench" or "ablation"
-  std::string source_file;     // the scenario file as given (empty for a benchmark); not hashed,
-                               // so a folder stays valid when the same file is named differently
-  std::string source_sha256;   // SHA-256 of the scenario file's bytes; empty for a benchmark
-  std::string settings;        // every setting that changes results, as canonical text (the
-                               // resolved scenario with overrides, or the benchmark settings)
-  std::string tool_version;    // auvplan version
-  std::string git_commit;      // commit the binary was built from
+  std::string kind;           // "plan", "bench" or "ablation"
+  std::string source_file;    // the scenario file as given (empty for a benchmark); not hashed,
+                              // so a folder stays valid when the same file is named differently
+  std::string source_sha256;  // SHA-256 of the scenario file's bytes; empty for a benchmark
+  std::string settings;       // every setting that changes results, as canonical text (the
+                              // resolved scenario with overrides, or the benchmark settings)
+  std::string tool_version;   // auvplan version
+  std::string git_commit;     // commit the binary was built from
 
   /// SHA-256 (lowercase hex) over kind, source_sha256, settings, tool_version and git_commit.
   std::string key() const;
@@ -46,7 +46,8 @@ void remove_result_inputs(const std::filesystem::path& dir);
 std::optional<ResultInputs> read_result_inputs(const std::filesystem::path& dir);
 
 /// Why `dir` cannot be reused for `wanted`: "no earlier results", "unreadable report-inputs.json",
-/// "inputs changed (…)", "missing FILE"; an empty string when it can. `required` are file names relative to `dir`.
+/// "inputs changed (…)", "missing FILE"; an empty string when it can. `required` are file names
+/// relative to `dir`.
 std::string reuse_blocker(const std::filesystem::path& dir, const ResultInputs& wanted,
                           const std::vector<std::string>& required);
 

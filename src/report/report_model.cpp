@@ -26,8 +26,8 @@ std::string json_scalar_text(const nlohmann::ordered_json& v) {
 }
 
 // The algorithm blocks of result.json's request.algorithm_options, in run order.
-std::vector<BenchAlgorithmInfo> read_algorithm_parameters(const std::filesystem::path& result_json,
-                                                          const std::vector<std::string>& algorithms) {
+std::vector<BenchAlgorithmInfo> read_algorithm_parameters(
+    const std::filesystem::path& result_json, const std::vector<std::string>& algorithms) {
   std::vector<BenchAlgorithmInfo> out;
   try {
     const auto j = nlohmann::ordered_json::parse(read_file(result_json));
@@ -38,12 +38,14 @@ std::vector<BenchAlgorithmInfo> read_algorithm_parameters(const std::filesystem:
       a.name = optim::optimizer_display_name(id);
       a.options.emplace_back("population", json_scalar_text(opts.at("population")));
       if (opts.contains(id)) {
-        for (const auto& [k, v] : opts.at(id).items()) a.options.emplace_back(k, json_scalar_text(v));
+        for (const auto& [k, v] : opts.at(id).items())
+          a.options.emplace_back(k, json_scalar_text(v));
       }
       out.push_back(std::move(a));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(fmt::format("{}: error: request.algorithm_options: {}", result_json.string(), e.what()));
+    throw InputError(
+        fmt::format("{}: error: request.algorithm_options: {}", result_json.string(), e.what()));
   }
   return out;
 }
@@ -54,8 +56,9 @@ std::string join_path(const std::string& folder, const std::string& name) {
 
 }  // namespace
 
-ScenarioReport load_scenario_report(const std::filesystem::path& report_dir, const std::string& folder,
-                                    std::string title, int paper_figure) {
+ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
+                                    const std::string& folder, std::string title,
+                                    int paper_figure) {
   ScenarioReport s;
   s.id = folder;
   s.folder = folder;
@@ -68,7 +71,8 @@ ScenarioReport load_scenario_report(const std::filesystem::path& report_dir, con
   } catch (const InputError&) {
     // A result written by another version whose scenario format changed: show the YAML only.
   }
-  s.algorithm_parameters = read_algorithm_parameters(dir / "result.json", s.record.request.algorithms);
+  s.algorithm_parameters =
+      read_algorithm_parameters(dir / "result.json", s.record.request.algorithms);
   const bool ran = !s.record.result.runs.empty();
   for (const auto& name : {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv"}) {
     if (!ran && std::string(name) != "result.json") continue;
@@ -106,17 +110,19 @@ BenchReport load_bench_report(const std::filesystem::path& report_dir, const std
   const std::filesystem::path dir = report_dir / folder;
   b.summary = read_bench_summary(dir / "summary.json");
   b.rows = read_bench_tables(dir / "tables.csv");
-  for (const auto& name : {"tables.csv", "table2.md", "table4.md", "ablation.md", "runs.csv", "traces.csv",
-                           "summary.json"}) {
+  for (const auto& name : {"tables.csv", "table2.md", "table4.md", "ablation.md", "runs.csv",
+                           "traces.csv", "summary.json"}) {
     std::error_code ec;
-    if (std::filesystem::is_regular_file(dir / name, ec)) b.files.push_back(join_path(folder, name));
+    if (std::filesystem::is_regular_file(dir / name, ec))
+      b.files.push_back(join_path(folder, name));
   }
   if (!with_figures) return b;
   int number = 5;
   for (const auto& stem : bench_figure_names()) {
     // Stems are figNN_<function>_<range> in the paper's order (Figures 5–16).
     const auto first = stem.find('_'), last = stem.rfind('_');
-    const std::string function = stem.substr(first + 1, last - first - 1), range = stem.substr(last + 1);
+    const std::string function = stem.substr(first + 1, last - first - 1),
+                      range = stem.substr(last + 1);
     std::string bounds;
     for (const auto& r : b.rows) {
       if (r.function == function && r.range == range) {
@@ -128,10 +134,10 @@ BenchReport load_bench_report(const std::filesystem::path& report_dir, const std
       ++number;
       continue;
     }
-    b.figures.push_back(make_figure_ref(
-        report_dir, join_path(folder, stem + ".png"),
-        fmt::format("Figure {}: {}, {} range{}", number, function_display_name(function), range, bounds),
-        ""));
+    b.figures.push_back(make_figure_ref(report_dir, join_path(folder, stem + ".png"),
+                                        fmt::format("Figure {}: {}, {} range{}", number,
+                                                    function_display_name(function), range, bounds),
+                                        ""));
     ++number;
   }
   return b;
@@ -146,8 +152,9 @@ std::optional<std::pair<int, int>> png_size(const std::filesystem::path& file) {
   if (!std::equal(kSignature.begin(), kSignature.end(), b.begin())) return std::nullopt;
   if (b[12] != 'I' || b[13] != 'H' || b[14] != 'D' || b[15] != 'R') return std::nullopt;
   auto be32 = [&](int at) {
-    return static_cast<int>((static_cast<std::uint32_t>(b[at]) << 24) | (static_cast<std::uint32_t>(b[at + 1]) << 16) |
-                            (static_cast<std::uint32_t>(b[at + 2]) << 8) | static_cast<std::uint32_t>(b[at + 3]));
+    return static_cast<int>(
+        (static_cast<std::uint32_t>(b[at]) << 24) | (static_cast<std::uint32_t>(b[at + 1]) << 16) |
+        (static_cast<std::uint32_t>(b[at + 2]) << 8) | static_cast<std::uint32_t>(b[at + 3]));
   };
   const int w = be32(16), h = be32(20);
   if (w <= 0 || h <= 0) return std::nullopt;
@@ -168,7 +175,9 @@ FigureRef make_figure_ref(const std::filesystem::path& report_dir, const std::st
   return f;
 }
 
-std::string algorithm_display_name(const std::string& id) { return optim::optimizer_display_name(id); }
+std::string algorithm_display_name(const std::string& id) {
+  return optim::optimizer_display_name(id);
+}
 
 const BenchTableRow* find_table_row(const BenchReport& bench, const std::string& range,
                                     const std::string& function, const std::string& algorithm) {
@@ -178,7 +187,8 @@ const BenchTableRow* find_table_row(const BenchReport& bench, const std::string&
   return nullptr;
 }
 
-std::string variant_description(const BenchSummaryInfo& summary, const BenchAlgorithmInfo& variant) {
+std::string variant_description(const BenchSummaryInfo& summary,
+                                const BenchAlgorithmInfo& variant) {
   if (summary.algorithms.empty() || &summary.algorithms.front() == &variant ||
       summary.algorithms.front().label == variant.label) {
     return "the default AMFA";
@@ -208,7 +218,8 @@ std::vector<std::string> bench_functions(const BenchReport& bench) {
 }
 
 std::string function_display_name(const std::string& id) {
-  if (const auto f = optim::parse_test_function(id)) return std::string(optim::test_function_display_name(*f));
+  if (const auto f = optim::parse_test_function(id))
+    return std::string(optim::test_function_display_name(*f));
   return id;
 }
 

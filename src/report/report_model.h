@@ -17,23 +17,25 @@ namespace auvplan::report {
 
 /// One figure of the report.
 struct FigureRef {
-  std::string file;     // path relative to the report folder, '/'-separated ("paper-exp1/plan_view.png")
+  std::string
+      file;  // path relative to the report folder, '/'-separated ("paper-exp1/plan_view.png")
   std::string title;    // "Figure 17: terrain and path in 3D"
   std::string caption;  // one sentence on what it shows
   int width_px = 0;     // the PNG's size (from its header); 0 when the file is missing
   int height_px = 0;
-  bool exists = false;  // the file is there (a missing figure is shown as such, not as a broken image)
+  bool exists =
+      false;  // the file is there (a missing figure is shown as such, not as a broken image)
 };
 
 /// One planned scenario.
 struct ScenarioReport {
-  std::string id;        // folder name, also the page anchor ("paper-exp1")
-  std::string folder;    // result folder relative to the report folder ("paper-exp1")
-  std::string title;     // section heading ("Experiment 1 (paper Figure 17)" or the scenario name)
-  std::string description;   // the scenario's description, may be empty
-  std::string inputs_key;    // the reuse key of the folder (report_inputs.h)
-  bool reused = false;       // results taken from an earlier run rather than recomputed
-  PlanRecord record;         // the result folder's content
+  std::string id;      // folder name, also the page anchor ("paper-exp1")
+  std::string folder;  // result folder relative to the report folder ("paper-exp1")
+  std::string title;   // section heading ("Experiment 1 (paper Figure 17)" or the scenario name)
+  std::string description;  // the scenario's description, may be empty
+  std::string inputs_key;   // the reuse key of the folder (report_inputs.h)
+  bool reused = false;      // results taken from an earlier run rather than recomputed
+  PlanRecord record;        // the result folder's content
   std::optional<scenario::Scenario> scenario;  // the resolved scenario of result.json, parsed
                                                // (nullopt if it no longer parses)
   std::vector<BenchAlgorithmInfo> algorithm_parameters;  // the algorithms run, with their
@@ -44,10 +46,10 @@ struct ScenarioReport {
 
 /// One benchmark folder (the paper's experiment or the AMFA ablation).
 struct BenchReport {
-  std::string folder;          // relative to the report folder ("bench", "ablation")
-  std::string inputs_key;      // the reuse key of the folder
+  std::string folder;      // relative to the report folder ("bench", "ablation")
+  std::string inputs_key;  // the reuse key of the folder
   bool reused = false;
-  BenchSummaryInfo summary;    // settings and algorithms
+  BenchSummaryInfo summary;         // settings and algorithms
   std::vector<BenchTableRow> rows;  // tables.csv
   std::vector<FigureRef> figures;   // Figures 5–16 (empty for the ablation)
   std::vector<std::string> files;   // data files in the folder, relative to the report folder
@@ -55,11 +57,11 @@ struct BenchReport {
 
 /// The whole report.
 struct ReportModel {
-  std::string title;            // page title
-  bool paper = false;           // the paper's report (Tables 2 and 4, Figures 5–18, ablation)
-  std::string tool_version;     // auvplan version
-  std::string git_commit;       // commit the binary was built from
-  std::string command;          // the command that made the report, for the reader to re-run
+  std::string title;         // page title
+  bool paper = false;        // the paper's report (Tables 2 and 4, Figures 5–18, ablation)
+  std::string tool_version;  // auvplan version
+  std::string git_commit;    // commit the binary was built from
+  std::string command;       // the command that made the report, for the reader to re-run
   std::optional<BenchReport> bench;     // paper: Tables 2 and 4, Figures 5–16
   std::optional<BenchReport> ablation;  // paper: the AMFA ablation
   std::vector<ScenarioReport> scenarios;
@@ -69,8 +71,9 @@ struct ReportModel {
 /// parameters of result.json) and refers to its figures (plan_figure_names(), present or not).
 /// `paper_figure` > 0 names the paper figure its 3D view reproduces (17, 18). Throws InputError
 /// for an unreadable folder.
-ScenarioReport load_scenario_report(const std::filesystem::path& report_dir, const std::string& folder,
-                                    std::string title, int paper_figure = 0);
+ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
+                                    const std::string& folder, std::string title,
+                                    int paper_figure = 0);
 
 /// Reads the benchmark folder `report_dir`/`folder` (tables.csv, summary.json) and, when
 /// `with_figures`, refers to its Figures 5–16 (bench_figure_names()). Throws InputError for an

@@ -78,7 +78,8 @@ TEST(Progress, LinesModePrintsEveryTenthAndAFinalLine) {
 
 TEST(Progress, LinesModePrintsEveryStepOfShortWork) {
   Capture cap;
-  Progress p("plan", 3, {.style = ProgressStyle::kLines, .out = cap.file(), .clock = [] { return 0.0; }});
+  Progress p("plan", 3,
+             {.style = ProgressStyle::kLines, .out = cap.file(), .clock = [] { return 0.0; }});
   p.advance("amfa run 0");
   p.advance();
   p.advance("ga run 0");
@@ -113,7 +114,8 @@ TEST(Progress, BarRedrawsInPlaceAndEndsWithTheSummaryLine) {
 
 TEST(Progress, BarIsThrottledButShowsTheLastStep) {
   Capture cap;
-  Progress p("x", 1000, {.style = ProgressStyle::kBar, .out = cap.file(), .clock = [] { return 5.0; }});
+  Progress p("x", 1000,
+             {.style = ProgressStyle::kBar, .out = cap.file(), .clock = [] { return 5.0; }});
   for (int i = 0; i < 1000; ++i) p.advance();
   const std::string text = cap.text();
   std::size_t redraws = 0;
@@ -124,8 +126,9 @@ TEST(Progress, BarIsThrottledButShowsTheLastStep) {
 
 TEST(Progress, BarIsCutToTheWidth) {
   Capture cap;
-  Progress p("x", 2, {.style = ProgressStyle::kBar, .out = cap.file(), .width = 50,
-                      .clock = [] { return 0.0; }});
+  Progress p("x", 2, {.style = ProgressStyle::kBar, .out = cap.file(), .width = 50, .clock = [] {
+                        return 0.0;
+                      }});
   p.advance(std::string(200, 'd'));
   std::string text = cap.text();
   ASSERT_TRUE(text.starts_with("\r"));
@@ -136,7 +139,8 @@ TEST(Progress, BarIsCutToTheWidth) {
 TEST(Progress, DestructorEndsAnOpenBarLine) {
   Capture cap;
   {
-    Progress p("x", 2, {.style = ProgressStyle::kBar, .out = cap.file(), .clock = [] { return 0.0; }});
+    Progress p("x", 2,
+               {.style = ProgressStyle::kBar, .out = cap.file(), .clock = [] { return 0.0; }});
     p.advance();
   }
   EXPECT_TRUE(cap.text().ends_with("\n"));
@@ -174,7 +178,8 @@ TEST(Progress, AdvanceIsSafeFromManyThreads) {
 
 TEST(Progress, FinishTwiceAndAdvanceAfterFinishDoNothing) {
   Capture cap;
-  Progress p("x", 2, {.style = ProgressStyle::kLines, .out = cap.file(), .clock = [] { return 0.0; }});
+  Progress p("x", 2,
+             {.style = ProgressStyle::kLines, .out = cap.file(), .clock = [] { return 0.0; }});
   p.finish();
   p.finish();
   p.advance();

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Unit tests of the page pieces: escaping, links, Markdown tables, reuse keys, the bench readers.
+#include "report/page_html.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,7 +13,6 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "report/page_content.h"
-#include "report/page_html.h"
 #include "report/page_markdown.h"
 #include "report/report_bench_files.h"
 #include "report/report_inputs.h"
@@ -23,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& tag) {
-  const fs::path dir = fs::temp_directory_path() / ("auvplan-page-" + tag + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvplan-page-" + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -42,9 +44,12 @@ TEST(UrlPath, PercentEncodesAllButSafeCharactersAndKeepsSlashes) {
 
 TEST(MarkdownTable, MergesHeadingRowsAndLeavesRowspansEmpty) {
   PageTable t;
-  t.head = {{{.text = "Function", .rowspan = 2, .header = true}, {.text = "AMFA", .colspan = 2, .header = true}},
+  t.head = {{{.text = "Function", .rowspan = 2, .header = true},
+             {.text = "AMFA", .colspan = 2, .header = true}},
             {{.text = "ours", .header = true}, {.text = "paper", .header = true, .paper = true}}};
-  t.body = {{{.text = "Sphere", .rowspan = 2, .header = true}, {.text = "1e-3", .best = true}, {.text = "0", .paper = true}},
+  t.body = {{{.text = "Sphere", .rowspan = 2, .header = true},
+             {.text = "1e-3", .best = true},
+             {.text = "0", .paper = true}},
             {{.text = "a|b"}, {.text = "x", .href = "dir/f.png"}}};
   t.note = "A note.";
   EXPECT_EQ(markdown_table(t),
@@ -64,8 +69,12 @@ TEST(Thousands, GroupsDigits) {
 }
 
 ResultInputs sample_inputs() {
-  return {.kind = "plan", .source_file = "s.yaml", .source_sha256 = "abc", .settings = "runs=1\n",
-          .tool_version = "0.1.0", .git_commit = "deadbeef"};
+  return {.kind = "plan",
+          .source_file = "s.yaml",
+          .source_sha256 = "abc",
+          .settings = "runs=1\n",
+          .tool_version = "0.1.0",
+          .git_commit = "deadbeef"};
 }
 
 TEST(ResultInputs, KeyChangesWithEveryHashedFieldButNotTheFileName) {
@@ -73,8 +82,9 @@ TEST(ResultInputs, KeyChangesWithEveryHashedFieldButNotTheFileName) {
   ResultInputs b = a;
   b.source_file = "elsewhere/s.yaml";
   EXPECT_EQ(a.key(), b.key());
-  for (std::string ResultInputs::*field : {&ResultInputs::kind, &ResultInputs::source_sha256, &ResultInputs::settings,
-                                           &ResultInputs::tool_version, &ResultInputs::git_commit}) {
+  for (std::string ResultInputs::*field :
+       {&ResultInputs::kind, &ResultInputs::source_sha256, &ResultInputs::settings,
+        &ResultInputs::tool_version, &ResultInputs::git_commit}) {
     ResultInputs c = a;
     c.*field += "x";
     EXPECT_NE(a.key(), c.key());
@@ -121,16 +131,18 @@ TEST(ResultInputs, RoundTripAndReuseDecisions) {
 }
 
 constexpr const char* kTablesHeader =
-    "table,range,function,lower,upper,shifted,algorithm,runs,best,mean,median,std,worst,exact_zeros,"
+    "table,range,function,lower,upper,shifted,algorithm,runs,best,mean,median,std,worst,exact_"
+    "zeros,"
     "below_1e-8,paper_best,paper_mean,paper_std,paper_zero_runs\n";
 
 TEST(ReadBenchTables, ReadsRowsWithFullPrecisionAndPaperStrings) {
   const fs::path dir = fresh_dir("tables");
-  write_file_atomically(dir / "tables.csv",
-                        std::string(kTablesHeader) +
-                            "2,small,sphere,-5.12,5.12,0,amfa,30,0,5.58e-13,1e-13,1.73e-12,2.5e-12,22,30,0,5.58E-13,"
-                            "1.73E-12,22\n"
-                            "4,wide,ackley,-23.768,23.768,0,amfa-no-afs,10,inf,nan,1,2,3,0,0,,,,\n");
+  write_file_atomically(
+      dir / "tables.csv",
+      std::string(kTablesHeader) +
+          "2,small,sphere,-5.12,5.12,0,amfa,30,0,5.58e-13,1e-13,1.73e-12,2.5e-12,22,30,0,5.58E-13,"
+          "1.73E-12,22\n"
+          "4,wide,ackley,-23.768,23.768,0,amfa-no-afs,10,inf,nan,1,2,3,0,0,,,,\n");
   const auto rows = read_bench_tables(dir / "tables.csv");
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].table, 2);
@@ -148,12 +160,14 @@ TEST(ReadBenchTables, ReadsRowsWithFullPrecisionAndPaperStrings) {
 TEST(ReadBenchTables, NamesTheFileAndLineOfABadRow) {
   const fs::path dir = fresh_dir("badtables");
   const fs::path file = dir / "tables.csv";
-  write_file_atomically(file, std::string(kTablesHeader) + "2,small,sphere,-5.12,5.12,0,amfa,thirty,0,0,0,0,0,0,0,,,,\n");
+  write_file_atomically(file, std::string(kTablesHeader) +
+                                  "2,small,sphere,-5.12,5.12,0,amfa,thirty,0,0,0,0,0,0,0,,,,\n");
   try {
     read_bench_tables(file);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ":2: error: runs: expected an integer, got 'thirty'");
+    EXPECT_EQ(std::string(e.what()),
+              file.string() + ":2: error: runs: expected an integer, got 'thirty'");
   }
   write_file_atomically(file, "a,b\n");
   EXPECT_THROW(read_bench_tables(file), InputError);
@@ -180,7 +194,8 @@ TEST(ReadBenchSummary, KeepsTheOptionOrderAndNamesAMissingKey) {
   EXPECT_EQ(variant_description(s, s.algorithms[0]), "the default AMFA");
   EXPECT_EQ(variant_description(s, s.algorithms[1]), "autonomous_flight = false");
 
-  write_file_atomically(file, R"({"version": "0.1.0", "commit": "abc", "settings": {"dimension": 30}})");
+  write_file_atomically(file,
+                        R"({"version": "0.1.0", "commit": "abc", "settings": {"dimension": 30}})");
   try {
     read_bench_summary(file);
     FAIL() << "expected InputError";
@@ -194,8 +209,8 @@ TEST(ReadBenchSummary, KeepsTheOptionOrderAndNamesAMissingKey) {
 TEST(PngSize, ReadsTheHeaderAndRejectsOtherFiles) {
   const fs::path dir = fresh_dir("png");
   // The 8-byte signature, then an IHDR chunk header with width 640 and height 480.
-  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                               0, 0, 2, 0x80, 0, 0, 1, 0xe0};
+  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13,
+                               'I',  'H', 'D', 'R', 0,    0,    2,    0x80, 0, 0, 1, 0xe0};
   write_file_atomically(dir / "a.png", std::span<const unsigned char>(png, sizeof png));
   const auto size = png_size(dir / "a.png");
   ASSERT_TRUE(size);

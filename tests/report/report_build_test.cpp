@@ -2,6 +2,8 @@
 // End-to-end tests of build_report on the tiny scenario: every section is there, every link and
 // image resolves, the page is well-formed HTML, results are reused when (and only when) the
 // inputs are unchanged, and bad input writes nothing.
+#include "report/report_build.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,7 +18,6 @@
 #include "core/error.h"
 #include "render/image.h"
 #include "report/plan_hash.h"
-#include "report/report_build.h"
 #include "report/report_inputs.h"
 
 namespace auvplan::report {
@@ -27,7 +28,8 @@ namespace fs = std::filesystem;
 const fs::path kSource = AUVPLAN_SOURCE_DIR;
 
 fs::path fresh_dir(const std::string& tag) {
-  const fs::path dir = fs::temp_directory_path() / ("auvplan-report-" + tag + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvplan-report-" + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -117,7 +119,8 @@ std::string check_html(const fs::path& page, bool& ok) {
   const fs::path script = page.parent_path() / "check_html.py";
   const fs::path log = page.parent_path() / "check_html.log";
   write_file_atomically(script, std::string(kHtmlChecker));
-  const std::string cmd = "python3 '" + script.string() + "' '" + page.string() + "' > '" + log.string() + "' 2>&1";
+  const std::string cmd =
+      "python3 '" + script.string() + "' '" + page.string() + "' > '" + log.string() + "' 2>&1";
   ok = std::system(cmd.c_str()) == 0;
   std::string out = read_file(log);
   fs::remove(script);
@@ -130,7 +133,8 @@ std::string check_html(const fs::path& page, bool& ok) {
 std::set<std::string> local_targets(const std::string& html) {
   std::set<std::string> out;
   const std::regex attr(R"re((?:href|src)="([^"#][^"]*)")re");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator();
+       ++it) {
     out.insert((*it)[1].str());
   }
   return out;
@@ -140,7 +144,8 @@ class TinyReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     out_ = new fs::path(fresh_dir("tiny"));
-    outcome_ = new ReportOutcome(build_report(tiny_options(*out_, kSource / "scenarios/tiny-ridge.yaml")));
+    outcome_ =
+        new ReportOutcome(build_report(tiny_options(*out_, kSource / "scenarios/tiny-ridge.yaml")));
     html_ = new std::string(read_file(*out_ / "index.html"));
   }
   static void TearDownTestSuite() {
@@ -159,12 +164,31 @@ std::string* TinyReport::html_ = nullptr;
 
 TEST_F(TinyReport, PageHasEverySectionOfAScenario) {
   const std::string& h = *html_;
-  for (const char* needle :
-       {"<!DOCTYPE html>", "id=\"summary\"", "id=\"sc-tiny-ridge\"", "id=\"provenance\"", "<h3>Result</h3>",
-        "<h3>Settings</h3>", "Per-algorithm statistics over 1 run", "<h3>Figures</h3>", "Cost E = ω1·E_L + ω2·E_D",
-        "Length term E_L", "Danger term E_D", "Length, planning frame", "Length, real", "Minimum clearance",
-        "Scenario SHA-256", "Base seed", "Tool version", "Git commit", "Inputs key", "beta0 = 1",
-        "Terrain and path in 3D", "Plan view", "Depth profile", "Convergence", "tiny-ridge/result.json"}) {
+  for (const char* needle : {"<!DOCTYPE html>",
+                             "id=\"summary\"",
+                             "id=\"sc-tiny-ridge\"",
+                             "id=\"provenance\"",
+                             "<h3>Result</h3>",
+                             "<h3>Settings</h3>",
+                             "Per-algorithm statistics over 1 run",
+                             "<h3>Figures</h3>",
+                             "Cost E = ω1·E_L + ω2·E_D",
+                             "Length term E_L",
+                             "Danger term E_D",
+                             "Length, planning frame",
+                             "Length, real",
+                             "Minimum clearance",
+                             "Scenario SHA-256",
+                             "Base seed",
+                             "Tool version",
+                             "Git commit",
+                             "Inputs key",
+                             "beta0 = 1",
+                             "Terrain and path in 3D",
+                             "Plan view",
+                             "Depth profile",
+                             "Convergence",
+                             "tiny-ridge/result.json"}) {
     EXPECT_NE(h.find(needle), std::string::npos) << "missing: " << needle;
   }
   EXPECT_NE(h.find(sha256_file(kSource / "scenarios/tiny-ridge.yaml")), std::string::npos);
@@ -200,8 +224,9 @@ TEST_F(TinyReport, PageIsValidHtml) {
 TEST_F(TinyReport, CheckerRejectsBrokenPages) {
   // The checker must be able to fail: a page with a mis-nested tag and a dangling link.
   const fs::path bad = *out_ / "bad.html";
-  write_file_atomically(bad, std::string("<!DOCTYPE html><html><body><p><div>x</div></p><a href=\"nope.png\">n</a>"
-                                         "<b><i>y</b></i></body></html>"));
+  write_file_atomically(
+      bad, std::string("<!DOCTYPE html><html><body><p><div>x</div></p><a href=\"nope.png\">n</a>"
+                       "<b><i>y</b></i></body></html>"));
   bool ok = true;
   const std::string log = check_html(bad, ok);
   EXPECT_FALSE(ok);
@@ -213,7 +238,8 @@ TEST_F(TinyReport, CheckerRejectsBrokenPages) {
 
 TEST_F(TinyReport, FiguresCarryProvenanceInTextChunks) {
   const std::string png = read_file(*out_ / "tiny-ridge/terrain3d.png");
-  const auto text = render::read_png_text(std::span(reinterpret_cast<const std::uint8_t*>(png.data()), png.size()));
+  const auto text = render::read_png_text(
+      std::span(reinterpret_cast<const std::uint8_t*>(png.data()), png.size()));
   auto value = [&](const std::string& key) {
     for (const auto& [k, v] : text) {
       if (k == key) return v;
