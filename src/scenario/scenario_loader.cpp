@@ -502,7 +502,8 @@ void check_readable_file(const Context& ctx, const Value& v, const fs::path& res
   } else {
     reason = std::strerror(errno);
   }
-  ctx.fail(v, fmt::format("cannot read {}: {}", quote(resolved.string()), reason));
+  // The whole resolved path, never shortened: it is what the user has to go and fix.
+  ctx.fail(v, fmt::format("cannot read '{}': {}", printable(resolved.string()), reason));
 }
 
 terrain::SyntheticFeature read_feature(const Context& ctx, const Value& item) {
