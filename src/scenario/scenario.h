@@ -42,13 +42,48 @@ struct RenderSettings {
   bool show_contours = true;        // draw depth contours in plan views
 };
 
-/// Algorithm ids a scenario may name, in report order (the optimizer factory's ids).
-inline const std::vector<std::string>& algorithm_ids() {
+/// Optimizer ids a scenario may name, in report order (the optimizer factory's ids).
+inline const std::vector<std::string>& optimizer_ids() {
   static const std::vector<std::string> kIds = {"amfa", "fa", "pso", "ga"};
   return kIds;
 }
 
-/// Which optimizers to run on the path problem, with what budget.
+/// OMPL path planners a scenario may name, in report order (run by auvplan_peers; this is the one
+/// list, peers::ompl_planner_ids() returns it).
+inline const std::vector<std::string>& ompl_planner_ids() {
+  static const std::vector<std::string> kIds = {"ompl-rrtconnect", "ompl-rrtstar",
+                                                "ompl-informedrrtstar", "ompl-bitstar"};
+  return kIds;
+}
+
+/// Every id planner.algorithms accepts: optimizer_ids(), then ompl_planner_ids().
+inline const std::vector<std::string>& algorithm_ids() {
+  static const std::vector<std::string> kIds = [] {
+    std::vector<std::string> ids = optimizer_ids();
+    ids.insert(ids.end(), ompl_planner_ids().begin(), ompl_planner_ids().end());
+    return ids;
+  }();
+  return kIds;
+}
+
+/// Settings of the OMPL peers of a plan (planner.ompl; peers::peer_options() maps them onto
+/// peers::PeerPlanOptions). Plain values, so the scenario module needs no peers header.
+struct OmplSettings {
+  double time_limit_s = 1.0;             // wall-time budget of one OMPL run, seconds, in (0, 1e6]
+  std::string match_time_of;             // "" or an optimizer id of algorithms: OMPL run r gets
+                                         // the wall time that optimizer's run r took
+  std::uint64_t max_states_checked = 0;  // also stop after this many validity checks, in
+                                         // [0, 1e12]; 0 = no limit
+  bool simplify = false;                 // OMPL's PathSimplifier inside the budget
+  double simplify_share = 0.2;           // share of the budget kept for simplifying, in (0, 1)
+  double motion_step_m = 0.0;    // motion check spacing, planning-frame metres, >= 0; 0 = a tenth
+                                 // of the smaller grid spacing
+  double safety_margin_m = 1.0;  // extra clearance demanded of OMPL states, metres, >= 0
+  double range_m = 0.0;          // longest edge of RRT-Connect/RRT*/Informed RRT*, planning-frame
+                                 // metres, >= 0; 0 = OMPL's default
+};
+
+/// Which optimizers and planners to run on the path problem, with what budget.
 struct PlannerSettings {
   std::vector<std::string> algorithms = {"amfa"};  // ids from algorithm_ids(), unique, non-empty
   optim::AlgorithmOptions options;    // population and per-algorithm parameters (paper defaults)
@@ -56,6 +91,7 @@ struct PlannerSettings {
   int runs = 1;                       // independent runs per algorithm, in [1, 10000]
   std::uint64_t seed = 1;             // base seed; run r uses derive_seed(seed, r)
   bool use_improve = true;            // apply the excluding/contracting operators to candidates
+  OmplSettings ompl;                  // the OMPL planners of algorithms, if any
 };
 
 /// A whole scenario: the chart, the seabed, the endpoints and every planner and figure setting.

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scenario/option_spellings.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -379,6 +380,11 @@ class MapReader {
     const auto v = find(key);
     return v ? static_cast<int>(read_integer(ctx_, *v, lo, hi)) : fallback;
   }
+  std::int64_t integer64(std::string_view key, std::int64_t fallback, std::int64_t lo,
+                         std::int64_t hi) const {
+    const auto v = find(key);
+    return v ? read_integer(ctx_, *v, lo, hi) : fallback;
+  }
   std::uint64_t u64(std::string_view key, std::uint64_t fallback) const {
     const auto v = find(key);
     return v ? read_u64(ctx_, *v) : fallback;
@@ -426,16 +432,18 @@ using FeatureKind = terrain::SyntheticFeature::Kind;
 const EnumTable<FeatureKind> kFeatureKinds = {{"seamount", FeatureKind::kSeamount},
                                               {"ridge", FeatureKind::kRidge},
                                               {"canyon", FeatureKind::kCanyon}};
-const EnumTable<optim::AmfaStep> kAmfaSteps = {{"literal", optim::AmfaStep::kLiteral},
-                                               {"per_coordinate", optim::AmfaStep::kPerCoordinate},
-                                               {"root_d", optim::AmfaStep::kRootD},
-                                               {"fixed", optim::AmfaStep::kFixed}};
-const EnumTable<optim::AttractionSign> kAttractions = {
-    {"towards", optim::AttractionSign::kTowards}, {"literal", optim::AttractionSign::kLiteral}};
-const EnumTable<optim::DistanceMetric> kDistances = {
-    {"raw", optim::DistanceMetric::kRaw}, {"normalized", optim::DistanceMetric::kNormalized}};
-const EnumTable<optim::BrightestMove> kBrightestMoves = {
-    {"random_walk", optim::BrightestMove::kRandomWalk}, {"stay", optim::BrightestMove::kStay}};
+// The optimizer options' tables are shared with the result files (scenario/option_spellings.h).
+const EnumTable<optim::AmfaStep>& kAmfaSteps = option_spellings<optim::AmfaStep>();
+const EnumTable<optim::AttractionSign>& kAttractions = option_spellings<optim::AttractionSign>();
+const EnumTable<optim::DistanceMetric>& kDistances = option_spellings<optim::DistanceMetric>();
+const EnumTable<optim::BrightestMove>& kBrightestMoves = option_spellings<optim::BrightestMove>();
+const EnumTable<optim::FireflyEvaluation>& kEvaluations =
+    option_spellings<optim::FireflyEvaluation>();
+const EnumTable<optim::RepairMemory>& kRepairs = option_spellings<optim::RepairMemory>();
+const EnumTable<optim::PsoVelocityLimit>& kVelocityLimits =
+    option_spellings<optim::PsoVelocityLimit>();
+const EnumTable<optim::GaMutation>& kGaMutations = option_spellings<optim::GaMutation>();
+const EnumTable<optim::GaFitness>& kGaFitness = option_spellings<optim::GaFitness>();
 
 enum class SourceKind { kEtopo5, kFile, kSynthetic };
 const EnumTable<SourceKind> kSources = {{"etopo5", SourceKind::kEtopo5},
@@ -455,6 +463,8 @@ constexpr int kMaxRoutePoints = 1000;
 constexpr int kMaxPopulation = 100000;
 constexpr std::int64_t kMaxEvaluations = 10000000000;
 constexpr int kMaxFeatures = 1000;
+constexpr double kMaxOmplSeconds = 1e6;
+constexpr std::int64_t kMaxStatesChecked = 1000000000000;
 
 // ---------------------------------------------------------------------------------------------
 // Sections
@@ -667,7 +677,7 @@ void read_path(const MapReader& root, planning::PathOptions& path) {
 void read_algorithm_options(const MapReader& p, optim::AlgorithmOptions& options) {
   if (const auto a = p.section("amfa")) {
     a->allow({"beta0", "gamma_begin", "gamma_end", "alpha_begin", "alpha_end", "step", "attraction",
-              "distance", "autonomous_flight", "brightest"});
+              "distance", "autonomous_flight", "brightest", "evaluation", "repair"});
     auto& o = options.amfa;
     o.beta0 = a->number("beta0", o.beta0, above(0));
     o.gamma_begin = a->number("gamma_begin", o.gamma_begin, at_least(0));
@@ -679,31 +689,74 @@ void read_algorithm_options(const MapReader& p, optim::AlgorithmOptions& options
     o.distance = a->enumeration("distance", o.distance, kDistances);
     o.autonomous_flight = a->boolean("autonomous_flight", o.autonomous_flight);
     o.brightest = a->enumeration("brightest", o.brightest, kBrightestMoves);
+    o.evaluation = a->enumeration("evaluation", o.evaluation, kEvaluations);
+    o.repair = a->enumeration("repair", o.repair, kRepairs);
   }
   if (const auto f = p.section("fa")) {
-    f->allow({"beta0", "gamma", "alpha", "distance"});
+    f->allow({"beta0", "gamma", "alpha", "distance", "evaluation"});
     auto& o = options.fa;
     o.beta0 = f->number("beta0", o.beta0, above(0));
     o.gamma = f->number("gamma", o.gamma, at_least(0));
     o.alpha = f->number("alpha", o.alpha, at_least(0));
     o.distance = f->enumeration("distance", o.distance, kDistances);
+    o.evaluation = f->enumeration("evaluation", o.evaluation, kEvaluations);
   }
   if (const auto s = p.section("pso")) {
-    s->allow({"inertia", "cognitive", "social", "max_velocity_fraction"});
+    s->allow(
+        {"inertia", "cognitive", "social", "max_velocity_fraction", "velocity_limit", "repair"});
     auto& o = options.pso;
     o.inertia = s->number("inertia", o.inertia, closed(0, 1));
     o.cognitive = s->number("cognitive", o.cognitive, at_least(0));
     o.social = s->number("social", o.social, at_least(0));
     o.max_velocity_fraction = s->number("max_velocity_fraction", o.max_velocity_fraction, above(0));
+    o.velocity_limit = s->enumeration("velocity_limit", o.velocity_limit, kVelocityLimits);
+    o.repair = s->enumeration("repair", o.repair, kRepairs);
   }
   if (const auto g = p.section("ga")) {
-    g->allow({"bits_per_variable", "crossover_rate", "mutation_rate", "elitism"});
+    g->allow(
+        {"bits_per_variable", "crossover_rate", "mutation_rate", "mutation", "elitism", "fitness"});
     auto& o = options.ga;
     o.bits_per_variable = g->integer("bits_per_variable", o.bits_per_variable, 2, 52);
     o.crossover_rate = g->number("crossover_rate", o.crossover_rate, closed(0, 1));
     o.mutation_rate = g->number("mutation_rate", o.mutation_rate, closed(0, 1));
+    o.mutation = g->enumeration("mutation", o.mutation, kGaMutations);
     o.elitism = g->boolean("elitism", o.elitism);
+    o.fitness = g->enumeration("fitness", o.fitness, kGaFitness);
   }
+}
+
+OmplSettings read_ompl(const MapReader& p, const std::vector<std::string>& algorithms) {
+  OmplSettings o;
+  const auto m = p.section("ompl");
+  if (!m) return o;
+  m->allow({"time_limit_s", "match_time_of", "max_states_checked", "simplify", "simplify_share",
+            "motion_step_m", "safety_margin_m", "range_m"});
+  o.time_limit_s = m->number("time_limit_s", o.time_limit_s, left_open(0, kMaxOmplSeconds));
+  if (const auto v = m->find("match_time_of")) {
+    // "" (how the resolved scenario prints "no matching") or an optimizer that this plan runs.
+    o.match_time_of = read_string(m->ctx(), *v);
+    std::vector<std::string> listed;
+    for (const auto& id : algorithms) {
+      if (std::find(optimizer_ids().begin(), optimizer_ids().end(), id) != optimizer_ids().end()) {
+        listed.push_back(id);
+      }
+    }
+    if (!o.match_time_of.empty() &&
+        std::find(listed.begin(), listed.end(), o.match_time_of) == listed.end()) {
+      m->ctx().fail(*v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
+                                    listed.empty() ? "none listed" : join(listed),
+                                    quote(o.match_time_of)));
+    }
+  }
+  o.max_states_checked = static_cast<std::uint64_t>(
+      m->integer64("max_states_checked", static_cast<std::int64_t>(o.max_states_checked), 0,
+                   kMaxStatesChecked));
+  o.simplify = m->boolean("simplify", o.simplify);
+  o.simplify_share = m->number("simplify_share", o.simplify_share, open(0, 1));
+  o.motion_step_m = m->number("motion_step_m", o.motion_step_m, at_least(0));
+  o.safety_margin_m = m->number("safety_margin_m", o.safety_margin_m, closed(0, kMaxDepthM));
+  o.range_m = m->number("range_m", o.range_m, at_least(0));
+  return o;
 }
 
 std::vector<std::string> read_algorithms(const Context& ctx, const Value& v) {
@@ -731,7 +784,7 @@ PlannerSettings read_planner(const MapReader& root) {
   const auto p = root.section("planner");
   if (!p) return planner;
   p->allow({"algorithms", "population", "evaluations", "runs", "seed", "use_improve", "amfa", "fa",
-            "pso", "ga"});
+            "pso", "ga", "ompl"});
   if (const auto a = p->find("algorithms")) planner.algorithms = read_algorithms(p->ctx(), *a);
   auto& options = planner.options;
   options.population = p->integer("population", options.population, 2, kMaxPopulation);
@@ -745,6 +798,7 @@ PlannerSettings read_planner(const MapReader& root) {
   planner.seed = p->u64("seed", planner.seed);
   planner.use_improve = p->boolean("use_improve", planner.use_improve);
   read_algorithm_options(*p, options);
+  planner.ompl = read_ompl(*p, planner.algorithms);
   return planner;
 }
 
@@ -1043,21 +1097,38 @@ std::string to_yaml(const Scenario& s) {
   line("    distance: " + enum_name(kDistances, o.amfa.distance));
   line(fmt::format("    autonomous_flight: {}", yaml_bool(o.amfa.autonomous_flight)));
   line("    brightest: " + enum_name(kBrightestMoves, o.amfa.brightest));
+  line("    evaluation: " + enum_name(kEvaluations, o.amfa.evaluation));
+  line("    repair: " + enum_name(kRepairs, o.amfa.repair));
   line("  fa:");
   line("    beta0: " + num(o.fa.beta0));
   line("    gamma: " + num(o.fa.gamma));
   line("    alpha: " + num(o.fa.alpha));
   line("    distance: " + enum_name(kDistances, o.fa.distance));
+  line("    evaluation: " + enum_name(kEvaluations, o.fa.evaluation));
   line("  pso:");
   line("    inertia: " + num(o.pso.inertia));
   line("    cognitive: " + num(o.pso.cognitive));
   line("    social: " + num(o.pso.social));
   line("    max_velocity_fraction: " + num(o.pso.max_velocity_fraction));
+  line("    velocity_limit: " + enum_name(kVelocityLimits, o.pso.velocity_limit));
+  line("    repair: " + enum_name(kRepairs, o.pso.repair));
   line("  ga:");
   line(fmt::format("    bits_per_variable: {}", o.ga.bits_per_variable));
   line("    crossover_rate: " + num(o.ga.crossover_rate));
   line("    mutation_rate: " + num(o.ga.mutation_rate));
+  line("    mutation: " + enum_name(kGaMutations, o.ga.mutation));
   line(fmt::format("    elitism: {}", yaml_bool(o.ga.elitism)));
+  line("    fitness: " + enum_name(kGaFitness, o.ga.fitness));
+  const auto& om = pl.ompl;
+  line("  ompl:");
+  line("    time_limit_s: " + num(om.time_limit_s));
+  line("    match_time_of: " + yaml_string(om.match_time_of));
+  line(fmt::format("    max_states_checked: {}", om.max_states_checked));
+  line(fmt::format("    simplify: {}", yaml_bool(om.simplify)));
+  line("    simplify_share: " + num(om.simplify_share));
+  line("    motion_step_m: " + num(om.motion_step_m));
+  line("    safety_margin_m: " + num(om.safety_margin_m));
+  line("    range_m: " + num(om.range_m));
   const auto& r = s.render;
   line("render:");
   line(fmt::format("  width_px: {}", r.width_px));

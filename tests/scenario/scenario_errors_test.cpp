@@ -40,7 +40,7 @@ const std::vector<Case> kCases = {
     {"infinity", "7:27: error: frame.horizontal_compression: expected a finite number, got '.inf'"},
     {"unknown-key",
      "7:3: error: planner: unknown key 'populaton' (did you mean 'population'? valid keys: "
-     "algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga)"},
+     "algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
     {"unknown-key-top-level",
      "4:1: error: unknown key 'strat' (did you mean 'start'? valid keys: name, "
      "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
@@ -49,7 +49,7 @@ const std::vector<Case> kCases = {
      "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source)"},
     {"bad-enum",
      "7:22: error: planner.algorithms[1]: unknown value 'psoo' (expected one of: amfa, fa, pso, "
-     "ga)"},
+     "ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
     {"bad-enum-option",
      "8:11: error: planner.amfa.step: unknown value 'per-coordinate' (expected one of: "
      "literal, per_coordinate, root_d, fixed)"},
@@ -61,8 +61,8 @@ const std::vector<Case> kCases = {
     {"duplicate-algorithm",
      "7:27: error: planner.algorithms[2]: expected each algorithm once, got 'amfa' again"},
     {"empty-algorithms",
-     "7:15: error: planner.algorithms: expected a list of algorithm ids (amfa, fa, pso, ga), "
-     "got an empty sequence"},
+     "7:15: error: planner.algorithms: expected a list of algorithm ids (amfa, fa, pso, ga, "
+     "ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar), got an empty sequence"},
     {"syntax-error", "3:11: error: invalid YAML: end of map flow not found"},
     {"syntax-error-indentation", "4:3: error: invalid YAML: end of map not found"},
     {"empty",
@@ -109,6 +109,35 @@ const std::vector<Case> kCases = {
     {"deep-nesting",
      "6:1214: error: invalid YAML: collections nested too deeply (a scenario needs 4 levels)"},
     {"non-string-key", "6:1: error: expected a key name, got a mapping"},
+    {"bad-ga-mutation",
+     "9:15: error: planner.ga.mutation: unknown value 'per-variable' (expected one of: "
+     "per_variable, per_bit)"},
+    {"bad-pso-velocity-limit",
+     "8:25: error: planner.pso.velocity_limit: unknown value 'range' (expected one of: "
+     "magnitude, half_range)"},
+    {"bad-amfa-repair",
+     "8:13: error: planner.amfa.repair: expected one of: lamarckian, baldwinian, got a "
+     "sequence"},
+    {"bad-pso-repair",
+     "9:13: error: planner.pso.repair: unknown value 'true' (expected one of: lamarckian, "
+     "baldwinian)"},
+    {"bad-ompl-planner",
+     "7:22: error: planner.algorithms[1]: unknown value 'ompl-rrt' (expected one of: amfa, fa, "
+     "pso, ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
+    {"ompl-match-not-listed",
+     "9:20: error: planner.ompl.match_time_of: expected \"\" or an optimizer of "
+     "planner.algorithms (amfa), got 'ga'"},
+    {"ompl-unknown-key",
+     "8:10: error: planner.ompl: unknown key 'time_limit' (did you mean 'time_limit_s'? valid "
+     "keys: time_limit_s, match_time_of, max_states_checked, simplify, simplify_share, "
+     "motion_step_m, safety_margin_m, range_m)"},
+    {"ompl-zero-time-limit",
+     "9:19: error: planner.ompl.time_limit_s: expected a number in (0, 1000000], got 0"},
+    {"ompl-simplify-share",
+     "10:21: error: planner.ompl.simplify_share: expected a number in (0, 1), got 1"},
+    {"ompl-negative-states",
+     "9:25: error: planner.ompl.max_states_checked: expected an integer in [0, "
+     "1000000000000], got -1"},
 };
 
 class InvalidScenario : public ::testing::TestWithParam<Case> {};

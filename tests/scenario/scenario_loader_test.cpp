@@ -103,18 +103,34 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(oa.amfa.distance, ob.amfa.distance);
   EXPECT_EQ(oa.amfa.autonomous_flight, ob.amfa.autonomous_flight);
   EXPECT_EQ(oa.amfa.brightest, ob.amfa.brightest);
+  EXPECT_EQ(oa.amfa.evaluation, ob.amfa.evaluation);
+  EXPECT_EQ(oa.amfa.repair, ob.amfa.repair);
   EXPECT_EQ(oa.fa.beta0, ob.fa.beta0);
   EXPECT_EQ(oa.fa.gamma, ob.fa.gamma);
   EXPECT_EQ(oa.fa.alpha, ob.fa.alpha);
   EXPECT_EQ(oa.fa.distance, ob.fa.distance);
+  EXPECT_EQ(oa.fa.evaluation, ob.fa.evaluation);
   EXPECT_EQ(oa.pso.inertia, ob.pso.inertia);
   EXPECT_EQ(oa.pso.cognitive, ob.pso.cognitive);
   EXPECT_EQ(oa.pso.social, ob.pso.social);
   EXPECT_EQ(oa.pso.max_velocity_fraction, ob.pso.max_velocity_fraction);
+  EXPECT_EQ(oa.pso.velocity_limit, ob.pso.velocity_limit);
+  EXPECT_EQ(oa.pso.repair, ob.pso.repair);
   EXPECT_EQ(oa.ga.bits_per_variable, ob.ga.bits_per_variable);
   EXPECT_EQ(oa.ga.crossover_rate, ob.ga.crossover_rate);
   EXPECT_EQ(oa.ga.mutation_rate, ob.ga.mutation_rate);
+  EXPECT_EQ(oa.ga.mutation, ob.ga.mutation);
   EXPECT_EQ(oa.ga.elitism, ob.ga.elitism);
+  EXPECT_EQ(oa.ga.fitness, ob.ga.fitness);
+  const auto &ma = pa.ompl, &mb = pb.ompl;
+  EXPECT_EQ(ma.time_limit_s, mb.time_limit_s);
+  EXPECT_EQ(ma.match_time_of, mb.match_time_of);
+  EXPECT_EQ(ma.max_states_checked, mb.max_states_checked);
+  EXPECT_EQ(ma.simplify, mb.simplify);
+  EXPECT_EQ(ma.simplify_share, mb.simplify_share);
+  EXPECT_EQ(ma.motion_step_m, mb.motion_step_m);
+  EXPECT_EQ(ma.safety_margin_m, mb.safety_margin_m);
+  EXPECT_EQ(ma.range_m, mb.range_m);
   const auto &ra = a.render, &rb = b.render;
   EXPECT_EQ(ra.width_px, rb.width_px);
   EXPECT_EQ(ra.height_px, rb.height_px);
@@ -162,6 +178,11 @@ TEST(ScenarioLoader, MinimalScenarioTakesThePapersDefaults) {
   EXPECT_EQ(s.planner.options.amfa.gamma_end, 2.0);
   EXPECT_EQ(s.planner.options.amfa.alpha_begin, 2.0);
   EXPECT_EQ(s.planner.options.amfa.alpha_end, 0.8);
+  EXPECT_EQ(s.planner.options.amfa.repair, optim::RepairMemory::kLamarckian);
+  EXPECT_EQ(s.planner.options.pso.velocity_limit, optim::PsoVelocityLimit::kMagnitude);
+  EXPECT_EQ(s.planner.options.ga.mutation, optim::GaMutation::kPerVariable);
+  EXPECT_EQ(s.planner.ompl.time_limit_s, 1.0);
+  EXPECT_EQ(s.planner.ompl.match_time_of, "");
   EXPECT_EQ(s.render.colormap, "deep");
 }
 
@@ -187,7 +208,8 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.path.vehicle.max_depth_m, 3000.0);
   EXPECT_FALSE(s.path.operators.excluding);
   EXPECT_EQ(s.path.operators.contracting_sweeps, 3);
-  EXPECT_EQ(s.planner.algorithms, (std::vector<std::string>{"ga", "pso", "fa", "amfa"}));
+  EXPECT_EQ(s.planner.algorithms,
+            (std::vector<std::string>{"ga", "pso", "fa", "amfa", "ompl-rrtstar", "ompl-bitstar"}));
   EXPECT_EQ(s.planner.evaluations, 50000u);  // 5e4
   EXPECT_EQ(s.planner.seed, 2015u);
   EXPECT_FALSE(s.planner.use_improve);
@@ -198,6 +220,22 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.planner.options.pso.social, 2.05);
   EXPECT_EQ(s.planner.options.ga.bits_per_variable, 16);
   EXPECT_FALSE(s.planner.options.ga.elitism);
+  EXPECT_EQ(s.planner.options.amfa.evaluation, optim::FireflyEvaluation::kEachSweep);
+  EXPECT_EQ(s.planner.options.amfa.repair, optim::RepairMemory::kBaldwinian);
+  EXPECT_EQ(s.planner.options.fa.evaluation, optim::FireflyEvaluation::kEachSweep);
+  EXPECT_EQ(s.planner.options.pso.velocity_limit, optim::PsoVelocityLimit::kHalfRange);
+  EXPECT_EQ(s.planner.options.pso.repair, optim::RepairMemory::kBaldwinian);
+  EXPECT_EQ(s.planner.options.ga.mutation, optim::GaMutation::kPerBit);
+  EXPECT_EQ(s.planner.options.ga.fitness, optim::GaFitness::kInverse);
+  const OmplSettings& ompl = s.planner.ompl;
+  EXPECT_EQ(ompl.time_limit_s, 2.5);
+  EXPECT_EQ(ompl.match_time_of, "pso");
+  EXPECT_EQ(ompl.max_states_checked, 200000u);
+  EXPECT_TRUE(ompl.simplify);
+  EXPECT_EQ(ompl.simplify_share, 0.3);
+  EXPECT_EQ(ompl.motion_step_m, 4.0);
+  EXPECT_EQ(ompl.safety_margin_m, 2.0);
+  EXPECT_EQ(ompl.range_m, 50.0);
   EXPECT_EQ(s.render.camera.azimuth_deg, -45.0);
   EXPECT_EQ(s.render.colormap, "viridis");
   EXPECT_FALSE(s.render.show_contours);

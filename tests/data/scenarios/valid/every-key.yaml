@@ -23,7 +23,7 @@ cost: {length_weight: 0.3, danger_weight: 0.7, collision_cost: 1e6}
 vehicle: {min_clearance_m: 35.5, max_depth_m: 3000}
 operators: {excluding: false, contracting: false, resistance: 0.3, contracting_sweeps: 3}
 planner:
-  algorithms: [ga, pso, fa, amfa]
+  algorithms: [ga, pso, fa, amfa, ompl-rrtstar, ompl-bitstar]
   population: 25
   evaluations: 5e4
   runs: 30
@@ -40,9 +40,32 @@ planner:
     distance: normalized
     autonomous_flight: false
     brightest: stay
-  fa: {beta0: 2, gamma: 0.01, alpha: 0.25, distance: normalized}
-  pso: {inertia: 0.5, cognitive: 2, social: 2.05, max_velocity_fraction: 0.2}
-  ga: {bits_per_variable: 16, crossover_rate: 0.9, mutation_rate: 0.01, elitism: false}
+    evaluation: each_sweep
+    repair: baldwinian
+  fa: {beta0: 2, gamma: 0.01, alpha: 0.25, distance: normalized, evaluation: each_sweep}
+  pso:
+    inertia: 0.5
+    cognitive: 2
+    social: 2.05
+    max_velocity_fraction: 0.2
+    velocity_limit: half_range
+    repair: baldwinian
+  ga:
+    bits_per_variable: 16
+    crossover_rate: 0.9
+    mutation_rate: 0.01
+    mutation: per_bit
+    elitism: false
+    fitness: inverse
+  ompl:
+    time_limit_s: 2.5
+    match_time_of: pso
+    max_states_checked: 200000
+    simplify: true
+    simplify_share: 0.3
+    motion_step_m: 4
+    safety_margin_m: 2
+    range_m: 50
 render:
   width_px: 800
   height_px: 600
