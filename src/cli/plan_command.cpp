@@ -16,8 +16,6 @@
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/version.h"
-#include "optim/optimizer.h"
-#include "peers/peer_ids.h"
 #include "peers/peer_planner.h"
 #include "planning/planner.h"
 #include "report/figure_writers.h"
@@ -65,7 +63,9 @@ int run_plan_command(std::span<const std::string> args) {
       "seabed at fine resolution, and writes DIR/result.json (status, cost and its terms,\n"
       "lengths, clearance, parameters, provenance), DIR/summary.csv, the best path as\n"
       "DIR/path.csv and DIR/path.geojson, its convergence trace as DIR/trace.csv, the same\n"
-      "files for every run under DIR/runs/ALGO-NNN/, and the figures terrain3d.png,\n"
+      "files for every run under DIR/runs/ALGO-NNN/ (run folders of an earlier plan into DIR\n"
+      "that this one did not write are removed), every run's metrics as DIR/metrics.csv and\n"
+      "DIR/metrics.md, and the figures terrain3d.png,\n"
       "plan_view.png, depth_profile.png and convergence.png. Options override the scenario's planner\n"
       "settings. Progress goes to stderr, a summary to stdout. Results do not depend on "
       "--threads.\n"
@@ -99,11 +99,14 @@ int run_plan_command(std::span<const std::string> args) {
         .help = "objective evaluations per run (default: the scenario's)"},
        {.name = "ompl-time",
         .value_name = "SECONDS",
-        .help = "wall-time budget of each OMPL run (default 1)"},
+        .help = "wall-time budget of each OMPL run (default: the scenario's "
+                "planner.ompl.time_limit_s, 1)"},
        {.name = "ompl-match",
         .value_name = "ID",
-        .help = "give OMPL run r the wall time of optimizer ID's run r (equal-time comparison)"},
-       {.name = "ompl-simplify", .help = "apply OMPL's path simplifier to OMPL paths"},
+        .help = "give OMPL run r the wall time of optimizer ID's run r (equal-time comparison; "
+                "default: the scenario's planner.ompl.match_time_of)"},
+       {.name = "ompl-simplify",
+        .help = "apply OMPL's path simplifier to OMPL paths (planner.ompl.simplify: true)"},
        {.name = "no-figures",
         .help = "write results only; render later with 'auvplan render DIR'"}});
   const Args parsed = spec.parse(args, 1, 1);
@@ -117,13 +120,13 @@ int run_plan_command(std::span<const std::string> args) {
   // ---------------------------------
   scenario::Scenario sc = scenario::load_scenario(scenario_file);
   auto& planner = sc.planner;
-  std::vector<std::string> known_ids = optim::optimizer_ids();
-  for (const auto& id : peers::ompl_planner_ids()) known_ids.push_back(id);
-  planner.algorithms = parsed.get_list("algorithm", planner.algorithms, known_ids);
-  peers::PeerPlanOptions peer;
-  peer.ompl.time_limit_s = parsed.get_double("ompl-time", peer.ompl.time_limit_s);
-  peer.ompl.simplify = parsed.flag("ompl-simplify");
-  peer.match_time_of = parsed.get("ompl-match", "");
+  planner.algorithms = parsed.get_list("algorithm", planner.algorithms, scenario::algorithm_ids());
+  // The OMPL flags override the scenario's planner.ompl, so the resolved scenario in result.json
+  // holds what ran.
+  planner.ompl.time_limit_s = parsed.get_double("ompl-time", planner.ompl.time_limit_s);
+  if (parsed.flag("ompl-simplify")) planner.ompl.simplify = true;
+  planner.ompl.match_time_of = parsed.get("ompl-match", planner.ompl.match_time_of);
+  const peers::PeerPlanOptions peer = peers::peer_options(planner);
   planner.runs = static_cast<int>(parsed.get_int("runs", planner.runs, 1, 10000));
   planner.seed = parsed.get_u64("seed", planner.seed);
   planner.evaluations = parsed.get_u64("evaluations", planner.evaluations);
@@ -162,6 +165,7 @@ int run_plan_command(std::span<const std::string> args) {
   record.provenance.scenario_file = scenario_file;
   record.provenance.scenario_sha256 = report::sha256_file(scenario_file);
   record.provenance.scenario_yaml = scenario::to_yaml(sc);
+  record.ompl = planner.ompl;
   record.provenance.tool_version = std::string(version());
   record.provenance.git_commit = std::string(git_commit());
 

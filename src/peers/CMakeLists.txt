@@ -16,7 +16,7 @@ endif()
 
 auvplan_module(peers
   SOURCES metrics.cpp ompl_planners.cpp pagmo_optimizers.cpp peer_ids.cpp peer_planner.cpp
-  DEPS auvplan_core auvplan_optim auvplan_terrain auvplan_planning
+  DEPS auvplan_core auvplan_optim auvplan_terrain auvplan_planning auvplan_scenario
   PRIVATE_DEPS Pagmo::pagmo ${OMPL_LIBRARIES})
 # OMPL has no imported target in 1.5.2; SYSTEM keeps its headers out of our -Werror warnings.
 target_include_directories(auvplan_peers SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -4,14 +4,12 @@
 #include <algorithm>
 
 #include "optim/optimizer.h"
+#include "scenario/scenario.h"
 
 namespace auvplan::peers {
 
-const std::vector<std::string>& ompl_planner_ids() {
-  static const std::vector<std::string> ids{"ompl-rrtconnect", "ompl-rrtstar",
-                                            "ompl-informedrrtstar", "ompl-bitstar"};
-  return ids;
-}
+// The list lives in the scenario module, so that planner.algorithms accepts exactly these ids.
+const std::vector<std::string>& ompl_planner_ids() { return scenario::ompl_planner_ids(); }
 
 bool is_peer_planner(std::string_view id) {
   const auto& ids = ompl_planner_ids();

@@ -10,7 +10,7 @@
 namespace auvplan::peers {
 
 /// OMPL path planners, in report order: "ompl-rrtconnect", "ompl-rrtstar",
-/// "ompl-informedrrtstar", "ompl-bitstar".
+/// "ompl-informedrrtstar", "ompl-bitstar" (scenario::ompl_planner_ids(), the one list).
 const std::vector<std::string>& ompl_planner_ids();
 /// Whether `id` is one of ompl_planner_ids() (a planner `auvplan plan` runs through OMPL).
 bool is_peer_planner(std::string_view id);

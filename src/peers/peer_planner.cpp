@@ -35,6 +35,20 @@ planning::PlanRequest optimizer_part(const planning::PlanRequest& request) {
 
 void PeerPlanOptions::validate() const { ompl.validate(); }
 
+PeerPlanOptions peer_options(const scenario::PlannerSettings& planner) {
+  const scenario::OmplSettings& s = planner.ompl;
+  PeerPlanOptions o;
+  o.ompl.time_limit_s = s.time_limit_s;
+  o.ompl.max_states_checked = s.max_states_checked;
+  o.ompl.simplify = s.simplify;
+  o.ompl.simplify_share = s.simplify_share;
+  o.ompl.motion_step_m = s.motion_step_m;
+  o.ompl.safety_margin_m = s.safety_margin_m;
+  o.ompl.range_m = s.range_m;
+  o.match_time_of = s.match_time_of;
+  return o;
+}
+
 void validate_peer_request(const planning::PlanRequest& request, const PeerPlanOptions& options) {
   options.validate();
   if (request.algorithms.empty()) {

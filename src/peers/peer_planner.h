@@ -10,6 +10,7 @@
 
 #include "peers/ompl_planners.h"
 #include "planning/planner.h"
+#include "scenario/scenario.h"
 #include "terrain/terrain.h"
 
 namespace auvplan::peers {
@@ -23,6 +24,12 @@ struct PeerPlanOptions {
   /// Throws std::invalid_argument naming the field.
   void validate() const;
 };
+
+/// The peer options of a scenario's planner settings: planner.ompl field by field (time_limit_s,
+/// max_states_checked, simplify, simplify_share, motion_step_m, safety_margin_m, range_m) and
+/// match_time_of. Does not validate (the scenario loader has checked the ranges; a hand-built
+/// PlannerSettings is checked by validate_peer_request()).
+PeerPlanOptions peer_options(const scenario::PlannerSettings& planner);
 
 /// PlanRequest::validate() for a request whose algorithms may include ompl_planner_ids(), plus
 /// the peer options; match_time_of must name an optimizer of the request. Throws

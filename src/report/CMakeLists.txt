@@ -4,7 +4,8 @@
 file(GLOB report_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 if(report_sources)
   auvplan_module(report SOURCES ${report_sources}
-    DEPS auvplan_core auvplan_optim auvplan_terrain auvplan_planning auvplan_scenario auvplan_render
+    DEPS auvplan_core auvplan_optim auvplan_terrain auvplan_planning auvplan_scenario auvplan_peers
+         auvplan_render
     PRIVATE_DEPS nlohmann_json::nlohmann_json)
 else()
   add_library(auvplan_report INTERFACE)

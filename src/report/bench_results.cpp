@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/version.h"
 #include "optim/optimizer.h"
+#include "report/plan_algorithm_json.h"
 
 namespace auvplan::report {
 namespace detail {
@@ -66,56 +67,11 @@ std::vector<double> finals(const BenchData& d, std::size_t a, std::size_t p) {
   return v;
 }
 
-std::string_view step_id(optim::AmfaStep s) {
-  switch (s) {
-    case optim::AmfaStep::kLiteral: return "literal";
-    case optim::AmfaStep::kPerCoordinate: return "per_coordinate";
-    case optim::AmfaStep::kRootD: return "root_d";
-    case optim::AmfaStep::kFixed: return "fixed";
-  }
-  return "?";
-}
-std::string_view metric_id(optim::DistanceMetric m) {
-  return m == optim::DistanceMetric::kRaw ? "raw" : "normalized";
-}
-std::string_view evaluation_id(optim::FireflyEvaluation e) {
-  return e == optim::FireflyEvaluation::kEachMove ? "each_move" : "each_sweep";
-}
-
+// population and every field of the algorithm's options, as result.json records them
+// (plan_algorithm_json.h), so summary.json is enough to re-run a bench exactly.
 nlohmann::ordered_json options_json(const optim::AlgorithmEntry& a) {
-  const auto& o = a.options;
-  nlohmann::ordered_json j;
-  j["population"] = o.population;
-  if (a.id == "amfa") {
-    j["beta0"] = o.amfa.beta0;
-    j["gamma_begin"] = o.amfa.gamma_begin;
-    j["gamma_end"] = o.amfa.gamma_end;
-    j["alpha_begin"] = o.amfa.alpha_begin;
-    j["alpha_end"] = o.amfa.alpha_end;
-    j["step"] = step_id(o.amfa.step);
-    j["attraction"] = o.amfa.attraction == optim::AttractionSign::kTowards ? "towards" : "literal";
-    j["distance"] = metric_id(o.amfa.distance);
-    j["autonomous_flight"] = o.amfa.autonomous_flight;
-    j["brightest"] = o.amfa.brightest == optim::BrightestMove::kRandomWalk ? "random_walk" : "stay";
-    j["evaluation"] = evaluation_id(o.amfa.evaluation);
-  } else if (a.id == "fa") {
-    j["beta0"] = o.fa.beta0;
-    j["gamma"] = o.fa.gamma;
-    j["alpha"] = o.fa.alpha;
-    j["distance"] = metric_id(o.fa.distance);
-    j["evaluation"] = evaluation_id(o.fa.evaluation);
-  } else if (a.id == "pso") {
-    j["inertia"] = o.pso.inertia;
-    j["cognitive"] = o.pso.cognitive;
-    j["social"] = o.pso.social;
-    j["max_velocity_fraction"] = o.pso.max_velocity_fraction;
-  } else if (a.id == "ga") {
-    j["bits_per_variable"] = o.ga.bits_per_variable;
-    j["crossover_rate"] = o.ga.crossover_rate;
-    j["mutation_rate"] = o.ga.mutation_rate;
-    j["elitism"] = o.ga.elitism;
-    j["fitness"] = o.ga.fitness == optim::GaFitness::kWindowing ? "windowing" : "inverse";
-  }
+  nlohmann::ordered_json j = {{"population", a.options.population}};
+  j.update(algorithm_block_json(a.options, a.id));
   return j;
 }
 

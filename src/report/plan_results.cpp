@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
+#include <regex>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,56 +14,24 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "peers/metrics.h"
+#include "report/plan_algorithm_json.h"
+#include "scenario/scenario.h"
 
 namespace auvplan::report {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using Json = PlanJson;
 using planning::PlanStatus;
 
-// ---- enum ids (the scenario file's spelling) ----------------------------------------------------
-
-template <typename E>
-struct EnumName {
-  E value;
-  const char* id;
-};
-
-constexpr EnumName<optim::AmfaStep> kAmfaSteps[] = {
-    {optim::AmfaStep::kLiteral, "literal"},
-    {optim::AmfaStep::kPerCoordinate, "per_coordinate"},
-    {optim::AmfaStep::kRootD, "root_d"},
-    {optim::AmfaStep::kFixed, "fixed"},
-};
-constexpr EnumName<optim::AttractionSign> kAttractions[] = {
-    {optim::AttractionSign::kTowards, "towards"},
-    {optim::AttractionSign::kLiteral, "literal"},
-};
-constexpr EnumName<optim::DistanceMetric> kDistances[] = {
-    {optim::DistanceMetric::kRaw, "raw"},
-    {optim::DistanceMetric::kNormalized, "normalized"},
-};
-constexpr EnumName<optim::BrightestMove> kBrightest[] = {
-    {optim::BrightestMove::kRandomWalk, "random_walk"},
-    {optim::BrightestMove::kStay, "stay"},
-};
-constexpr EnumName<optim::FireflyEvaluation> kEvaluations[] = {
-    {optim::FireflyEvaluation::kEachMove, "each_move"},
-    {optim::FireflyEvaluation::kEachSweep, "each_sweep"},
-};
-constexpr EnumName<optim::GaFitness> kGaFitness[] = {
-    {optim::GaFitness::kWindowing, "windowing"},
-    {optim::GaFitness::kInverse, "inverse"},
-};
-
-template <typename E, std::size_t N>
-const char* enum_id(const EnumName<E> (&names)[N], E value) {
-  for (const auto& n : names)
-    if (n.value == value) return n.id;
-  return "unknown";
-}
-
 // ---- writing ------------------------------------------------------------------------------------
+
+bool uses_ompl(const std::vector<std::string>& algorithms) {
+  const auto& ids = scenario::ompl_planner_ids();
+  return std::any_of(algorithms.begin(), algorithms.end(), [&ids](const std::string& id) {
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+  });
+}
 
 // JSON has no NaN or infinity; nlohmann would write null, which the reader then rejects.
 double finite(double v) { return std::isfinite(v) ? v : 0.0; }
@@ -86,49 +56,6 @@ Json path_options_json(const planning::PathOptions& o) {
         {"contracting", o.operators.contracting},
         {"resistance", o.operators.resistance},
         {"contracting_sweeps", o.operators.contracting_sweeps}}}};
-}
-
-// Only the blocks of the algorithms that ran, so the file says what was used and nothing else.
-Json algorithm_options_json(const optim::AlgorithmOptions& o,
-                            const std::vector<std::string>& algorithms) {
-  Json j = {{"population", o.population}};
-  for (const auto& id : algorithms) {
-    if (id == "amfa") {
-      const auto& a = o.amfa;
-      j["amfa"] = {{"beta0", a.beta0},
-                   {"gamma_begin", a.gamma_begin},
-                   {"gamma_end", a.gamma_end},
-                   {"alpha_begin", a.alpha_begin},
-                   {"alpha_end", a.alpha_end},
-                   {"step", enum_id(kAmfaSteps, a.step)},
-                   {"attraction", enum_id(kAttractions, a.attraction)},
-                   {"distance", enum_id(kDistances, a.distance)},
-                   {"autonomous_flight", a.autonomous_flight},
-                   {"brightest", enum_id(kBrightest, a.brightest)},
-                   {"evaluation", enum_id(kEvaluations, a.evaluation)}};
-    } else if (id == "fa") {
-      const auto& f = o.fa;
-      j["fa"] = {{"beta0", f.beta0},
-                 {"gamma", f.gamma},
-                 {"alpha", f.alpha},
-                 {"distance", enum_id(kDistances, f.distance)},
-                 {"evaluation", enum_id(kEvaluations, f.evaluation)}};
-    } else if (id == "pso") {
-      const auto& p = o.pso;
-      j["pso"] = {{"inertia", p.inertia},
-                  {"cognitive", p.cognitive},
-                  {"social", p.social},
-                  {"max_velocity_fraction", p.max_velocity_fraction}};
-    } else if (id == "ga") {
-      const auto& g = o.ga;
-      j["ga"] = {{"bits_per_variable", g.bits_per_variable},
-                 {"crossover_rate", g.crossover_rate},
-                 {"mutation_rate", g.mutation_rate},
-                 {"elitism", g.elitism},
-                 {"fitness", enum_id(kGaFitness, g.fitness)}};
-    }
-  }
-  return j;
 }
 
 Json endpoint_json(const planning::EndpointCheck& e) {
@@ -191,79 +118,14 @@ Json summary_json(const planning::AlgorithmSummary& s) {
 
 // ---- reading ------------------------------------------------------------------------------------
 
-// Reads one JSON document, naming the file and the key path in every error.
-class JsonReader {
- public:
-  explicit JsonReader(std::filesystem::path file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError(fmt::format("{}: error: {}: {}", file_.string(), key, what));
-  }
-
-  const Json& member(const Json& parent, const std::string& key, const std::string& path) const {
-    const std::string full = path.empty() ? key : path + "." + key;
-    if (!parent.is_object()) fail(path.empty() ? "(top level)" : path, "expected an object");
-    auto it = parent.find(key);
-    if (it == parent.end()) fail(full, "missing");
-    return *it;
-  }
-  double number(const Json& parent, const std::string& key, const std::string& path) const {
-    const Json& v = member(parent, key, path);
-    if (!v.is_number()) fail(join(path, key), "expected a number, got " + v.dump());
-    return v.get<double>();
-  }
-  std::int64_t integer(const Json& parent, const std::string& key, const std::string& path) const {
-    const Json& v = member(parent, key, path);
-    if (!v.is_number_integer()) fail(join(path, key), "expected an integer, got " + v.dump());
-    return v.get<std::int64_t>();
-  }
-  std::uint64_t unsigned_integer(const Json& parent, const std::string& key,
-                                 const std::string& path) const {
-    const Json& v = member(parent, key, path);
-    if (!v.is_number_unsigned())
-      fail(join(path, key), "expected a non-negative integer, got " + v.dump());
-    return v.get<std::uint64_t>();
-  }
-  bool boolean(const Json& parent, const std::string& key, const std::string& path) const {
-    const Json& v = member(parent, key, path);
-    if (!v.is_boolean()) fail(join(path, key), "expected true or false, got " + v.dump());
-    return v.get<bool>();
-  }
-  std::string string(const Json& parent, const std::string& key, const std::string& path) const {
-    const Json& v = member(parent, key, path);
-    if (!v.is_string()) fail(join(path, key), "expected a string, got " + v.dump());
-    return v.get<std::string>();
-  }
-  const Json& array(const Json& parent, const std::string& key, const std::string& path) const {
-    const Json& v = member(parent, key, path);
-    if (!v.is_array()) fail(join(path, key), "expected an array");
-    return v;
-  }
-  template <typename E, std::size_t N>
-  E enumeration(const Json& parent, const std::string& key, const std::string& path,
-                const EnumName<E> (&names)[N]) const {
-    const std::string id = string(parent, key, path);
-    for (const auto& n : names)
-      if (id == n.id) return n.value;
-    fail(join(path, key), "unknown value '" + id + "'");
-  }
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-  const std::filesystem::path& file() const { return file_; }
-
- private:
-  std::filesystem::path file_;
-};
-
-GeoPoint read_geo(const JsonReader& r, const Json& j, const std::string& path) {
+GeoPoint read_geo(const PlanJsonReader& r, const Json& j, const std::string& path) {
   return {r.number(j, "lon_deg", path), r.number(j, "lat_deg", path), r.number(j, "depth_m", path)};
 }
-LocalPoint read_local(const JsonReader& r, const Json& j, const std::string& path) {
+LocalPoint read_local(const PlanJsonReader& r, const Json& j, const std::string& path) {
   return {r.number(j, "x", path), r.number(j, "y", path), r.number(j, "z", path)};
 }
 
-planning::PathOptions read_path_options(const JsonReader& r, const Json& j, const std::string& p) {
+planning::PathOptions read_path_options(const PlanJsonReader& r, const Json& j, const std::string& p) {
   planning::PathOptions o;
   o.route_points = static_cast<int>(r.integer(j, "route_points", p));
   const Json& c = r.member(j, "cost", p);
@@ -285,55 +147,7 @@ planning::PathOptions read_path_options(const JsonReader& r, const Json& j, cons
   return o;
 }
 
-optim::AlgorithmOptions read_algorithm_options(const JsonReader& r, const Json& j,
-                                               const std::string& p) {
-  optim::AlgorithmOptions o;
-  o.population = static_cast<int>(r.integer(j, "population", p));
-  if (j.contains("amfa")) {
-    const Json& a = j["amfa"];
-    const std::string ap = p + ".amfa";
-    o.amfa.beta0 = r.number(a, "beta0", ap);
-    o.amfa.gamma_begin = r.number(a, "gamma_begin", ap);
-    o.amfa.gamma_end = r.number(a, "gamma_end", ap);
-    o.amfa.alpha_begin = r.number(a, "alpha_begin", ap);
-    o.amfa.alpha_end = r.number(a, "alpha_end", ap);
-    o.amfa.step = r.enumeration(a, "step", ap, kAmfaSteps);
-    o.amfa.attraction = r.enumeration(a, "attraction", ap, kAttractions);
-    o.amfa.distance = r.enumeration(a, "distance", ap, kDistances);
-    o.amfa.autonomous_flight = r.boolean(a, "autonomous_flight", ap);
-    o.amfa.brightest = r.enumeration(a, "brightest", ap, kBrightest);
-    o.amfa.evaluation = r.enumeration(a, "evaluation", ap, kEvaluations);
-  }
-  if (j.contains("fa")) {
-    const Json& f = j["fa"];
-    const std::string fp = p + ".fa";
-    o.fa.beta0 = r.number(f, "beta0", fp);
-    o.fa.gamma = r.number(f, "gamma", fp);
-    o.fa.alpha = r.number(f, "alpha", fp);
-    o.fa.distance = r.enumeration(f, "distance", fp, kDistances);
-    o.fa.evaluation = r.enumeration(f, "evaluation", fp, kEvaluations);
-  }
-  if (j.contains("pso")) {
-    const Json& s = j["pso"];
-    const std::string sp = p + ".pso";
-    o.pso.inertia = r.number(s, "inertia", sp);
-    o.pso.cognitive = r.number(s, "cognitive", sp);
-    o.pso.social = r.number(s, "social", sp);
-    o.pso.max_velocity_fraction = r.number(s, "max_velocity_fraction", sp);
-  }
-  if (j.contains("ga")) {
-    const Json& g = j["ga"];
-    const std::string gp = p + ".ga";
-    o.ga.bits_per_variable = static_cast<int>(r.integer(g, "bits_per_variable", gp));
-    o.ga.crossover_rate = r.number(g, "crossover_rate", gp);
-    o.ga.mutation_rate = r.number(g, "mutation_rate", gp);
-    o.ga.elitism = r.boolean(g, "elitism", gp);
-    o.ga.fitness = r.enumeration(g, "fitness", gp, kGaFitness);
-  }
-  return o;
-}
-
-planning::PathCheck read_check(const JsonReader& r, const Json& j, const std::string& p) {
+planning::PathCheck read_check(const PlanJsonReader& r, const Json& j, const std::string& p) {
   planning::PathCheck c;
   c.collision_free = r.boolean(j, "collision_free", p);
   c.hits_seabed = r.boolean(j, "hits_seabed", p);
@@ -349,7 +163,7 @@ planning::PathCheck read_check(const JsonReader& r, const Json& j, const std::st
   return c;
 }
 
-planning::EndpointCheck read_endpoint(const JsonReader& r, const Json& j, const std::string& p) {
+planning::EndpointCheck read_endpoint(const PlanJsonReader& r, const Json& j, const std::string& p) {
   planning::EndpointCheck e;
   e.valid = r.boolean(j, "valid", p);
   e.local = read_local(r, j, p);
@@ -445,6 +259,38 @@ void read_trace_csv(const std::filesystem::path& file, planning::RunPlan& run) {
   }
 }
 
+// Removes the run folders of an earlier plan into the same folder that this one did not write
+// (runs/<algo>-NNN only: anything else under runs/ and the folder itself are left alone).
+void remove_stale_run_folders(const std::filesystem::path& dir, const planning::PlanResult& res) {
+  namespace fs = std::filesystem;
+  const fs::path runs = dir / "runs";
+  std::error_code ec;
+  if (!fs::is_directory(runs, ec)) return;
+  std::vector<std::string> written;
+  for (const auto& run : res.runs) {
+    written.push_back(fs::path(run_folder(run.algorithm, run.run)).filename().string());
+  }
+  static const std::regex kRunFolder("[a-z0-9][a-z0-9_-]*-[0-9]{3,}");
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(runs)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || entry.is_symlink() || !std::regex_match(name, kRunFolder)) {
+      continue;
+    }
+    if (std::find(written.begin(), written.end(), name) == written.end()) {
+      stale.push_back(entry.path());
+    }
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const auto& folder : stale) {
+    fs::remove_all(folder, ec);
+    if (ec) {
+      throw std::runtime_error(
+          fmt::format("{}: cannot remove a stale run folder: {}", folder.string(), ec.message()));
+    }
+  }
+}
+
 }  // namespace
 
 std::string run_folder(const std::string& algorithm, int run) {
@@ -476,6 +322,7 @@ std::string plan_result_json(const PlanRecord& record) {
                   {"check_step", q.check_step},
                   {"path", path_options_json(q.path)},
                   {"algorithm_options", algorithm_options_json(q.algorithm_options, q.algorithms)}};
+  if (uses_ompl(q.algorithms)) j["request"]["ompl"] = ompl_settings_json(record.ompl);
   j["frame"] = {{"horizontal_compression", res.horizontal_compression},
                 {"search_box",
                  {{"x_lo", res.box.x_lo},
@@ -581,10 +428,13 @@ void write_plan_results(const std::filesystem::path& dir, const PlanRecord& reco
     files.emplace_back(dir / "path.geojson", path_geojson(best));
     files.emplace_back(dir / "trace.csv", trace_csv(best));
     files.emplace_back(dir / "summary.csv", summary_csv(res));
+    files.emplace_back(dir / "metrics.csv", peers::metrics_csv(res));
+    files.emplace_back(dir / "metrics.md", peers::metrics_markdown(res));
   }
   // result.json last: a reader that finds it finds every file it names.
   files.emplace_back(dir / "result.json", plan_result_json(record));
   for (const auto& [path, text] : files) write_file_atomically(path, text);
+  remove_stale_run_folders(dir, res);
 }
 
 PlanRecord load_plan_results(const std::filesystem::path& dir) {
@@ -596,13 +446,13 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(fmt::format("{}: error: not valid JSON: {}", file.string(), e.what()));
   }
-  const JsonReader r(file);
+  const PlanJsonReader r(file);
   if (!j.is_object() || !j.contains("format") || j["format"] != "auvplan.plan") {
     r.fail("format", "expected \"auvplan.plan\" (not an auvplan plan result)");
   }
   const std::int64_t version = r.integer(j, "format_version", "");
-  if (version != kPlanFormatVersion) {
-    r.fail("format_version", fmt::format("expected {}, got {}", kPlanFormatVersion, version));
+  if (version != 1 && version != kPlanFormatVersion) {
+    r.fail("format_version", fmt::format("expected 1 or {}, got {}", kPlanFormatVersion, version));
   }
 
   PlanRecord rec;
@@ -632,8 +482,14 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
   q.use_improve = r.boolean(req, "use_improve", "request");
   q.check_step = r.number(req, "check_step", "request");
   q.path = read_path_options(r, r.member(req, "path", "request"), "request.path");
-  q.algorithm_options = read_algorithm_options(r, r.member(req, "algorithm_options", "request"),
-                                               "request.algorithm_options");
+  q.algorithm_options =
+      read_algorithm_options_json(r, r.member(req, "algorithm_options", "request"),
+                                  "request.algorithm_options", static_cast<int>(version));
+  if (req.contains("ompl")) {
+    rec.ompl = read_ompl_settings_json(r, req["ompl"], "request.ompl");
+  } else if (version >= 2 && uses_ompl(q.algorithms)) {
+    r.fail("request.ompl", "missing (the request runs OMPL planners)");
+  }
 
   auto& res = rec.result;
   res.status = [&] {

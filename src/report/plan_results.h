@@ -2,11 +2,14 @@
 // Result files of `auvplan plan`, written and read back (by `auvplan render`, the figure builder
 // and regression tests).
 //
-// Folder layout (format "auvplan.plan", version 1):
+// Folder layout (format "auvplan.plan", version 2):
 //
 //   DIR/result.json        everything: provenance, request, endpoint checks, per-algorithm summary,
 //                          every run's metrics (paths and traces live in the CSV files), timing
 //   DIR/summary.csv        one row per algorithm: runs, success rate, best/median/worst cost, …
+//   DIR/metrics.csv        one row per run: the shared metric set of peers/metrics.h (length,
+//                          clearances, turning, evaluations, wall seconds)
+//   DIR/metrics.md         the same per algorithm as a Markdown table (medians over runs)
 //   DIR/path.csv           the best run's path (also in its run folder)
 //   DIR/path.geojson       the best run's path as GeoJSON
 //   DIR/trace.csv          the best run's convergence trace
@@ -14,7 +17,17 @@
 //
 // With an invalid start or goal only result.json is written (status and message, no runs).
 // Every value is deterministic for a given scenario, seed and binary except the "timing" object of
-// result.json (wall-clock seconds and the thread count), which a comparison should ignore.
+// result.json (wall-clock seconds and the thread count) and the seconds columns of metrics.csv and
+// metrics.md, which a comparison should ignore (OMPL runs with a wall-time budget are
+// machine-dependent altogether: peers/ompl_planners.h).
+//
+// result.json's request records every input of the plan, so that it can be re-run exactly:
+// request.algorithm_options has population and one block per optimizer that ran with every field
+// of its options struct (report/plan_algorithm_json.h), and request.ompl, present when an OMPL
+// planner ran, the planner.ompl settings. Version 2 added amfa.repair, pso.velocity_limit,
+// pso.repair, ga.mutation and request.ompl; a version 1 file is still read, those fields taking
+// today's defaults (a version 1 file written before commit 027af89 ran GA with per-bit mutation,
+// which the file cannot tell; re-plan to get a complete record).
 //
 // path.csv: index,lon_deg,lat_deg,depth_m,x,y,z — start, route points, goal; x, y, z in the
 // planning frame (x east, y north, z up, metres; x and y divided by the horizontal compression).
@@ -28,6 +41,7 @@
 #include <string>
 
 #include "planning/planner.h"
+#include "scenario/scenario.h"
 
 namespace auvplan::report {
 
@@ -45,11 +59,13 @@ struct PlanProvenance {
 struct PlanRecord {
   PlanProvenance provenance;
   planning::PlanRequest request;
+  scenario::OmplSettings ompl;  // settings of the OMPL planners among request.algorithms, if any
   planning::PlanResult result;
 };
 
-/// Current result.json format version; load_plan_results() rejects others.
-inline constexpr int kPlanFormatVersion = 1;
+/// Current result.json format version; load_plan_results() reads this and version 1 and rejects
+/// others.
+inline constexpr int kPlanFormatVersion = 2;
 
 /// Run folder of run `run` of `algorithm`, relative to the result folder ("runs/amfa-003").
 std::string run_folder(const std::string& algorithm, int run);
@@ -65,8 +81,10 @@ std::string path_geojson(const planning::RunPlan& run);
 /// summary.csv text (one row per algorithm).
 std::string summary_csv(const planning::PlanResult& result);
 
-/// Writes the whole folder layout above into `dir` (created if missing), every file atomically.
-/// Throws std::runtime_error naming the file when one cannot be written.
+/// Writes the whole folder layout above into `dir` (created if missing), every file atomically, and
+/// then removes the run folders of an earlier plan into `dir` that this one did not write (folders
+/// runs/<algo>-<NNN> only; other files and folders are left alone). Throws std::runtime_error
+/// naming the file or folder when one cannot be written or removed.
 void write_plan_results(const std::filesystem::path& dir, const PlanRecord& record);
 
 /// Reads a folder written by write_plan_results(): result.json plus every run's path.csv and

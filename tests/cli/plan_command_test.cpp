@@ -37,8 +37,9 @@ TEST(PlanCommand, TinyRidgeWritesAFeasibleResultFolder) {
   EXPECT_NE(r.err.find("plan tiny-ridge: 1/1 (100%)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" amfa run 0: feasible, cost "), std::string::npos) << r.err;
   for (const char* f :
-       {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv",
-        "runs/amfa-000/path.csv", "runs/amfa-000/path.geojson", "runs/amfa-000/trace.csv"}) {
+       {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv", "path.geojson",
+        "trace.csv", "runs/amfa-000/path.csv", "runs/amfa-000/path.geojson",
+        "runs/amfa-000/trace.csv"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const auto j = result_json(dir);
@@ -168,6 +169,87 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(r.err, "auvplan plan: " + file.string() +
                        ": error: the output path exists and is not a folder\n");
   EXPECT_EQ(slurp(file), "x");
+  fs::remove_all(base);
+}
+
+// tiny-ridge with a planner section of the test's choosing.
+std::string tiny_ridge_with(const std::string& planner) {
+  std::string text = slurp("scenarios/tiny-ridge.yaml");
+  const std::size_t at = text.find("planner:\n");
+  const std::size_t end = text.find("render:\n");
+  return text.substr(0, at) + planner + text.substr(end);
+}
+
+TEST(PlanCommand, OmplSettingsComeFromTheScenarioAndFlagsOverrideThem) {
+  const fs::path base = make_temp_dir("plan-ompl");
+  const fs::path scenario = base / "peers.yaml";
+  // max_states_checked bounds each OMPL run, so the test does not wait for the time limit.
+  std::ofstream(scenario) << tiny_ridge_with(
+      "planner:\n"
+      "  algorithms: [amfa, ompl-rrtconnect]\n"
+      "  population: 12\n"
+      "  evaluations: 600\n"
+      "  ompl:\n"
+      "    time_limit_s: 5\n"
+      "    max_states_checked: 3000\n"
+      "    safety_margin_m: 2.5\n"
+      "    motion_step_m: 7\n");
+  const fs::path dir = base / "out";
+  const auto r = run_auvplan(
+      {"plan", scenario.string(), "-o", dir.string(), "--no-figures", "--ompl-simplify"});
+  ASSERT_LE(r.exit_code, 1) << r.err;
+  const auto j = result_json(dir);
+  const auto& ompl = j["request"]["ompl"];
+  EXPECT_EQ(ompl["time_limit_s"], 5.0);
+  EXPECT_EQ(ompl["max_states_checked"], 3000);
+  EXPECT_EQ(ompl["safety_margin_m"], 2.5);
+  EXPECT_EQ(ompl["motion_step_m"], 7.0);
+  EXPECT_TRUE(ompl["simplify"].get<bool>());  // --ompl-simplify
+  EXPECT_EQ(ompl["match_time_of"], "");
+  const std::string yaml = j["scenario"]["resolved_yaml"];
+  EXPECT_NE(yaml.find("  algorithms: [amfa, ompl-rrtconnect]\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("  ompl:\n    time_limit_s: 5\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("    simplify: true\n"), std::string::npos) << yaml;
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["runs"][1]["algorithm"], "ompl-rrtconnect");
+  EXPECT_GT(j["runs"][1]["evaluations"].get<int>(), 0);  // states checked
+  // metrics.csv and metrics.md cover both algorithms.
+  const std::string metrics = slurp(dir / "metrics.csv");
+  EXPECT_EQ(std::count(metrics.begin(), metrics.end(), '\n'), 3) << metrics;
+  EXPECT_NE(metrics.find("\nompl-rrtconnect,0,"), std::string::npos) << metrics;
+  EXPECT_NE(slurp(dir / "metrics.md").find("OMPL RRT-Connect"), std::string::npos);
+
+  // --ompl-time and --ompl-match override the file; the resolved scenario says so.
+  const auto again = run_auvplan({"plan", scenario.string(), "-o", dir.string(), "--no-figures",
+                                  "--ompl-time", "0.5", "--ompl-match", "amfa", "--runs", "1"});
+  ASSERT_LE(again.exit_code, 1) << again.err;
+  const auto k = result_json(dir);
+  EXPECT_EQ(k["request"]["ompl"]["time_limit_s"], 0.5);
+  EXPECT_EQ(k["request"]["ompl"]["match_time_of"], "amfa");
+  EXPECT_FALSE(k["request"]["ompl"]["simplify"].get<bool>());
+  const std::string yaml2 = k["scenario"]["resolved_yaml"];
+  EXPECT_NE(yaml2.find("    match_time_of: \"amfa\"\n"), std::string::npos) << yaml2;
+  fs::remove_all(base);
+}
+
+TEST(PlanCommand, ReplanningIntoTheSameFolderRemovesStaleRunFolders) {
+  const fs::path base = make_temp_dir("plan-stale");
+  const fs::path dir = base / "out";
+  ASSERT_LE(run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--no-figures",
+                         "--algorithm", "amfa,pso", "--runs", "3", "--evaluations", "300"})
+                .exit_code,
+            1);
+  ASSERT_TRUE(fs::exists(dir / "runs/pso-002"));
+  ASSERT_LE(run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--no-figures",
+                         "--runs", "2", "--evaluations", "300"})
+                .exit_code,
+            1);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir / "runs")) {
+    left.push_back(e.path().filename().string());
+  }
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"amfa-000", "amfa-001"}));
   fs::remove_all(base);
 }
 

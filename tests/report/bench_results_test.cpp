@@ -116,6 +116,10 @@ TEST(BenchResults, AblationTableAndSummaryJson) {
   EXPECT_EQ(j["settings"]["evaluations"], 100);
   EXPECT_EQ(j["algorithms"][1]["label"], "amfa-no-afs");
   EXPECT_EQ(j["algorithms"][0]["options"]["step"], "per_coordinate");
+  // Every option field, so summary.json alone lets a reader re-run the bench exactly.
+  EXPECT_EQ(j["algorithms"][0]["options"]["repair"], "lamarckian");
+  EXPECT_EQ(j["algorithms"][0]["options"]["evaluation"], "each_move");
+  EXPECT_EQ(j["algorithms"][0]["options"].size(), 13u);  // population + 12 AMFA fields
   EXPECT_EQ(j["cases"][1]["upper"], 100.0);
   EXPECT_EQ(j["files"][0], "runs.csv");
 }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "report/plan_algorithm_json.h"
 #include "report/plan_hash.h"
 
 namespace auvplan::report {
@@ -112,7 +114,8 @@ TEST(PlanResults, WriteThenReadRoundTripsEveryField) {
   const PlanRecord in = make_record();
   write_plan_results(dir, in);
   for (const char* f :
-       {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv",
+       {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv", "path.geojson",
+        "trace.csv",
         "runs/amfa-000/path.csv", "runs/amfa-001/trace.csv", "runs/pso-001/path.geojson"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
@@ -252,7 +255,7 @@ TEST(PlanResults, ReaderErrorsNameFileAndKey) {
   j = nlohmann::ordered_json::parse(good);
   j["format_version"] = 99;
   write_file_atomically(dir / "result.json", j.dump());
-  EXPECT_EQ(load_error(dir), json_path + ": error: format_version: expected 1, got 99");
+  EXPECT_EQ(load_error(dir), json_path + ": error: format_version: expected 1 or 2, got 99");
 
   write_file_atomically(dir / "result.json", std::string("{\"format\": \"other\"}"));
   EXPECT_EQ(load_error(dir),
@@ -272,6 +275,161 @@ TEST(PlanResults, ReaderErrorsNameFileAndKey) {
                                  ": error: cannot read: No such file or directory");
 
   EXPECT_EQ(load_error(dir / "nowhere").rfind((dir / "nowhere/result.json").string(), 0), 0u);
+  fs::remove_all(dir);
+}
+
+// Every field of every options struct, each set away from its default, survives the file.
+optim::AlgorithmOptions every_option_changed() {
+  optim::AlgorithmOptions o;
+  o.population = 17;
+  o.amfa = {0.5, 0.1, 0.2, 1.5, 0.05, optim::AmfaStep::kFixed, optim::AttractionSign::kLiteral,
+            optim::DistanceMetric::kNormalized, false, optim::BrightestMove::kStay,
+            optim::FireflyEvaluation::kEachSweep, optim::RepairMemory::kBaldwinian};
+  o.fa = {2.0, 0.01, 0.25, optim::DistanceMetric::kNormalized,
+          optim::FireflyEvaluation::kEachSweep};
+  o.pso = {0.5, 2.0, 2.05, 0.2, optim::PsoVelocityLimit::kHalfRange,
+           optim::RepairMemory::kBaldwinian};
+  o.ga = {16, 0.9, 0.01, optim::GaMutation::kPerBit, false, optim::GaFitness::kInverse};
+  return o;
+}
+
+TEST(PlanAlgorithmJson, EveryOptionFieldRoundTrips) {
+  const optim::AlgorithmOptions in = every_option_changed();
+  const PlanJson j = algorithm_options_json(in, {"ga", "pso", "fa", "amfa", "ompl-rrtstar"});
+  EXPECT_FALSE(j.contains("ompl-rrtstar"));  // no options of ours
+  EXPECT_EQ(j["amfa"]["repair"], "baldwinian");
+  EXPECT_EQ(j["pso"]["velocity_limit"], "half_range");
+  EXPECT_EQ(j["ga"]["mutation"], "per_bit");
+  // Fields in struct order, so a file reads like the scenario's planner.amfa.
+  EXPECT_EQ(j["amfa"].begin().key(), "beta0");
+  EXPECT_EQ(j["amfa"].size(), 12u);
+  EXPECT_EQ(j["fa"].size(), 5u);
+  EXPECT_EQ(j["pso"].size(), 6u);
+  EXPECT_EQ(j["ga"].size(), 6u);
+  const PlanJsonReader r("x.json");
+  const optim::AlgorithmOptions out =
+      read_algorithm_options_json(r, PlanJson::parse(j.dump()), "opts", kPlanFormatVersion);
+  EXPECT_EQ(algorithm_options_json(out, {"ga", "pso", "fa", "amfa"}).dump(), j.dump());
+  EXPECT_EQ(out.amfa.evaluation, optim::FireflyEvaluation::kEachSweep);
+  EXPECT_EQ(out.pso.repair, optim::RepairMemory::kBaldwinian);
+  EXPECT_EQ(out.ga.bits_per_variable, 16);
+}
+
+TEST(PlanAlgorithmJson, Version1FilesMayLackTheNewFieldsVersion2MayNot) {
+  PlanJson j = algorithm_options_json(every_option_changed(), {"amfa", "ga"});
+  j["amfa"].erase("repair");
+  j["ga"].erase("mutation");
+  const PlanJsonReader r("x.json");
+  const auto old = read_algorithm_options_json(r, j, "opts", 1);
+  EXPECT_EQ(old.amfa.repair, optim::RepairMemory::kLamarckian);  // today's default
+  EXPECT_EQ(old.ga.mutation, optim::GaMutation::kPerVariable);
+  EXPECT_EQ(old.ga.fitness, optim::GaFitness::kInverse);  // present: read
+  try {
+    (void)read_algorithm_options_json(r, j, "opts", 2);
+    FAIL() << "accepted a version 2 block without amfa.repair";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x.json: error: opts.amfa.repair: missing");
+  }
+  j = algorithm_options_json(every_option_changed(), {"pso"});
+  j["pso"]["velocity_limit"] = "range";
+  try {
+    (void)read_algorithm_options_json(r, j, "opts", 2);
+    FAIL() << "accepted an unknown velocity_limit";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "x.json: error: opts.pso.velocity_limit: unknown value 'range' (expected one of: "
+                 "magnitude, half_range)");
+  }
+}
+
+TEST(PlanResults, OmplSettingsAreRecordedWhenAPeerRan) {
+  const fs::path dir = fresh_dir("ompl");
+  PlanRecord rec = make_record();
+  write_plan_results(dir, rec);
+  EXPECT_FALSE(nlohmann::json::parse(read_file(dir / "result.json"))["request"].contains("ompl"));
+
+  rec.request.algorithms = {"amfa", "ompl-rrtstar"};
+  rec.result.runs[2].algorithm = rec.result.runs[3].algorithm = "ompl-rrtstar";
+  rec.result.summaries[1].algorithm = "ompl-rrtstar";
+  rec.ompl = {2.5, "amfa", 200000, true, 0.3, 4.0, 2.0, 50.0};
+  write_plan_results(dir, rec);
+  const auto j = nlohmann::ordered_json::parse(read_file(dir / "result.json"));
+  EXPECT_EQ(j["request"]["ompl"].dump(),
+            R"({"time_limit_s":2.5,"match_time_of":"amfa","max_states_checked":200000,)"
+            R"("simplify":true,"simplify_share":0.3,"motion_step_m":4.0,"safety_margin_m":2.0,)"
+            R"("range_m":50.0})");
+  const PlanRecord out = load_plan_results(dir);
+  EXPECT_EQ(out.ompl.time_limit_s, 2.5);
+  EXPECT_EQ(out.ompl.match_time_of, "amfa");
+  EXPECT_EQ(out.ompl.max_states_checked, 200000u);
+  EXPECT_TRUE(out.ompl.simplify);
+  EXPECT_EQ(out.ompl.simplify_share, 0.3);
+  EXPECT_EQ(out.ompl.motion_step_m, 4.0);
+  EXPECT_EQ(out.ompl.safety_margin_m, 2.0);
+  EXPECT_EQ(out.ompl.range_m, 50.0);
+
+  auto broken = j;
+  broken["request"].erase("ompl");
+  write_file_atomically(dir / "result.json", broken.dump());
+  EXPECT_EQ(load_error(dir), (dir / "result.json").string() +
+                                 ": error: request.ompl: missing (the request runs OMPL planners)");
+  fs::remove_all(dir);
+}
+
+TEST(PlanResults, Version1FileIsStillRead) {
+  const fs::path dir = fresh_dir("version1");
+  write_plan_results(dir, make_record());
+  auto j = nlohmann::ordered_json::parse(read_file(dir / "result.json"));
+  j["format_version"] = 1;
+  j["request"]["algorithm_options"]["amfa"].erase("repair");
+  j["request"]["algorithm_options"]["pso"].erase("velocity_limit");
+  j["request"]["algorithm_options"]["pso"].erase("repair");
+  write_file_atomically(dir / "result.json", j.dump());
+  const PlanRecord out = load_plan_results(dir);
+  EXPECT_EQ(out.request.algorithm_options.amfa.step, optim::AmfaStep::kRootD);
+  EXPECT_EQ(out.request.algorithm_options.pso.velocity_limit, optim::PsoVelocityLimit::kMagnitude);
+  fs::remove_all(dir);
+}
+
+TEST(PlanResults, MetricsFilesHoldOneRowPerRun) {
+  const fs::path dir = fresh_dir("metrics");
+  write_plan_results(dir, make_record());
+  const std::string csv = read_file(dir / "metrics.csv");
+  EXPECT_EQ(csv.rfind("algorithm,run,status,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 4 runs
+  EXPECT_NE(csv.find("\npso,1,infeasible,"), std::string::npos) << csv;
+  const std::string md = read_file(dir / "metrics.md");
+  EXPECT_NE(md.find("| AMFA"), std::string::npos) << md;
+  fs::remove_all(dir);
+}
+
+TEST(PlanResults, ReplanningRemovesOnlyStaleRunFolders) {
+  const fs::path dir = fresh_dir("stale");
+  PlanRecord big = make_record();
+  big.result.runs.push_back(make_run("ga", 0, 4.0));
+  big.result.runs.push_back(make_run("amfa", 1000, 5.0));  // 4 digits: runs/amfa-1000
+  write_plan_results(dir, big);
+  ASSERT_TRUE(fs::exists(dir / "runs/ga-000/path.csv"));
+  ASSERT_TRUE(fs::exists(dir / "runs/amfa-1000"));
+  // Not run folders: kept whatever the new plan writes.
+  fs::create_directories(dir / "runs/notes");
+  fs::create_directories(dir / "runs/amfa-12");  // two digits: not written by run_folder()
+  write_file_atomically(dir / "runs/pso-007.txt", std::string("a file, not a folder\n"));
+  write_file_atomically(dir / "keep.txt", std::string("mine\n"));
+
+  PlanRecord small = make_record();
+  small.result.runs.resize(3);  // amfa-000, amfa-001, pso-000
+  write_plan_results(dir, small);
+  EXPECT_TRUE(fs::exists(dir / "runs/amfa-000/path.csv"));
+  EXPECT_TRUE(fs::exists(dir / "runs/amfa-001/trace.csv"));
+  EXPECT_TRUE(fs::exists(dir / "runs/pso-000/path.geojson"));
+  EXPECT_FALSE(fs::exists(dir / "runs/pso-001"));
+  EXPECT_FALSE(fs::exists(dir / "runs/ga-000"));
+  EXPECT_FALSE(fs::exists(dir / "runs/amfa-1000"));
+  EXPECT_TRUE(fs::exists(dir / "runs/notes"));
+  EXPECT_TRUE(fs::exists(dir / "runs/amfa-12"));
+  EXPECT_TRUE(fs::exists(dir / "runs/pso-007.txt"));
+  EXPECT_TRUE(fs::exists(dir / "keep.txt"));
   fs::remove_all(dir);
 }
 
