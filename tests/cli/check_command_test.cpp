@@ -83,7 +83,7 @@ TEST(CheckCommand, InvalidScenarioExitsTwoWithTheMessageOnStderr) {
             "unknown key "
             "'populaton' (did you mean 'population'? valid keys: algorithms, population, "
             "evaluations, runs, "
-            "seed, use_improve, amfa, fa, pso, ga)\n");
+            "seed, use_improve, amfa, fa, pso, ga, ompl)\n");
 }
 
 TEST(CheckCommand, EveryFileIsCheckedEvenAfterAnInvalidOne) {
