@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scenario/option_spellings.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -409,6 +410,31 @@ TEST(ScenarioLoader, IntegerLimitsAndNotation) {
       error_of(kMinimal + "frame: {horizontal_compression: 1e999}\n"),
       "s.yaml:5:33: error: frame.horizontal_compression: expected a number in (0, 1000000], got "
       "'1e999'");
+}
+
+TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
+  // Only OMPL planners, no optimizer: valid; "" is how the resolved scenario says "no matching".
+  const Scenario s = parse_scenario(
+      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n",
+      "s.yaml", ".");
+  EXPECT_EQ(s.planner.algorithms, std::vector<std::string>{"ompl-bitstar"});
+  EXPECT_EQ(s.planner.ompl.match_time_of, "");
+  expect_round_trip(s);
+  EXPECT_EQ(error_of(kMinimal + "planner:\n  algorithms: [ompl-rrtstar]\n  ompl: {match_time_of: "
+                                "ompl-rrtstar}\n"),
+            "s.yaml:7:25: error: planner.ompl.match_time_of: expected \"\" or an optimizer of "
+            "planner.algorithms (none listed), got 'ompl-rrtstar'");
+  EXPECT_EQ(
+      error_of(kMinimal + "planner:\n  ompl: {safety_margin_m: -1}\n"),
+      "s.yaml:6:27: error: planner.ompl.safety_margin_m: expected a number in [0, 11000], got -1");
+  // Every spelling table agrees with the printer: each value prints and reads back.
+  for (const auto& [name, value] : option_spellings<optim::RepairMemory>()) {
+    Scenario t = s;
+    t.planner.options.pso.repair = value;
+    t.planner.options.amfa.repair = value;
+    EXPECT_NE(to_yaml(t).find("    repair: " + name + "\n"), std::string::npos) << name;
+    expect_round_trip(t);
+  }
 }
 
 TEST(ScenarioLoader, MessagesQuoteControlCharactersAndLongValues) {
