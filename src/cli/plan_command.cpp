@@ -22,6 +22,7 @@
 #include "report/plan_hash.h"
 #include "report/plan_results.h"
 #include "scenario/scenario_loader.h"
+#include "scenario/scenario_request.h"
 #include "terrain/load_terrain.h"
 
 namespace auvplan::cli {
@@ -143,17 +144,7 @@ int run_plan_command(std::span<const std::string> args) {
         fmt::format("{}: error: the output path exists and is not a folder", out_dir.string()));
   }
 
-  planning::PlanRequest request;
-  request.start = sc.start;
-  request.goal = sc.goal;
-  request.path = sc.path;
-  request.algorithms = planner.algorithms;
-  request.algorithm_options = planner.options;
-  request.max_evaluations = planner.evaluations;
-  request.runs = planner.runs;
-  request.seed = planner.seed;
-  request.threads = threads;
-  request.use_improve = planner.use_improve;
+  const planning::PlanRequest request = scenario::plan_request(sc, threads);
   try {
     peers::validate_peer_request(request, peer);
   } catch (const std::invalid_argument& e) {
