@@ -31,6 +31,8 @@ class PlanJsonReader {
   /// parent[key]; throws when parent is not an object or has no `key`. `path` is parent's path.
   const PlanJson& member(const PlanJson& parent, const std::string& key,
                          const std::string& path) const;
+  // parent[key] as the named type; each throws InputError naming "path.key" when the member is
+  // missing or of another JSON type (unsigned_integer also rejects negative numbers).
   double number(const PlanJson& parent, const std::string& key, const std::string& path) const;
   std::int64_t integer(const PlanJson& parent, const std::string& key,
                        const std::string& path) const;
