@@ -17,14 +17,19 @@ std::vector<std::pair<double, std::string>> ticks_for(const Axis3DOptions& a, do
     throw std::invalid_argument(fmt::format("axes box target_ticks must be >= 2, got {}", a.target_ticks));
   }
   std::vector<std::pair<double, std::string>> out;
+  auto label = [&](double v, double step, const std::string& automatic) {
+    if (a.step_format) return a.step_format(v, step);
+    return a.format ? a.format(v) : automatic;
+  };
   if (!a.ticks.empty()) {
     const double step = a.ticks.size() > 1 ? std::abs(a.ticks[1] - a.ticks[0]) : 1.0;
-    for (double v : a.ticks) out.emplace_back(v, a.format ? a.format(v) : format_number(v, step));
+    for (double v : a.ticks) out.emplace_back(v, label(v, step, format_number(v, step)));
     return out;
   }
   if (!(hi > lo)) return out;
+  const double step = linear_tick_step(lo, hi, a.target_ticks);
   for (const Tick& t : linear_ticks(lo, hi, a.target_ticks)) {
-    out.emplace_back(t.value, a.format ? a.format(t.value) : t.label);
+    out.emplace_back(t.value, label(t.value, step, t.label));
   }
   return out;
 }
@@ -77,7 +82,12 @@ void add_axes_box(Scene& scene, const Box3& b, const AxesBoxOptions& o) {
   if (!o.y.label.empty()) {
     scene.add_label({x_near + x_out * o.title_fraction * dx, 0.5 * (b.min.y + b.max.y), z0}, o.y.label, o.label_style);
   }
-  if (!o.z.label.empty()) {
+  if (!o.z.label.empty() && o.z_title_on_top) {
+    TextStyle st = o.label_style;
+    st.halign = HAlign::kCenter;
+    st.valign = VAlign::kBottom;
+    scene.add_label({x_vert, y_near, b.max.z}, o.z.label, st, {0.0, -1.6 * o.tick_style.size_px});
+  } else if (!o.z.label.empty()) {
     scene.add_label({x_vert + xv_out * o.title_fraction * dx, y_near, 0.5 * (b.min.z + b.max.z)},
                     o.z.label, o.label_style);
   }

@@ -15,6 +15,10 @@ struct Axis3DOptions {
   int target_ticks = 5;            ///< about this many ticks (nice 1-2-5 steps), >= 2
   std::vector<double> ticks{};     ///< explicit tick values (data units); empty = automatic
   std::function<std::string(double)> format{};  ///< tick label from a data value; null = number
+  /// Tick label from a data value and the tick step (automatic ticks: their nice step; explicit
+  /// ones: the gap between the first two), for labels with the decimals the step needs. Takes
+  /// precedence over `format`.
+  std::function<std::string(double value, double step)> step_format{};
 };
 
 /// Look of a 3D axes box.
@@ -31,6 +35,9 @@ struct AxesBoxOptions {
   double tick_fraction = 0.015;    ///< tick length, fraction of the box's horizontal size
   double label_fraction = 0.06;    ///< tick-label offset from the box, same unit
   double title_fraction = 0.17;    ///< axis-title offset from the box, same unit
+  /// Put the z title above the top end of the vertical edge, centred on it, instead of beside
+  /// its middle, where it meets the tick labels when the edge points away from the viewer.
+  bool z_title_on_top = false;
 };
 
 /// Adds a MATLAB-style axes box around `data_box` to the scene: the bottom rectangle and one

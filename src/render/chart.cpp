@@ -79,7 +79,14 @@ Range axis_range(const AxisOptions& axis, const std::vector<double>& values, con
 std::vector<Tick> make_ticks(const AxisOptions& axis, double lo, double hi, int target) {
   std::vector<Tick> ticks = axis.scale == AxisScale::kLog10 ? log_ticks(lo, hi, target)
                                                             : linear_ticks(lo, hi, target);
-  if (axis.format) {
+  if (axis.step_format) {
+    const double step = axis.scale == AxisScale::kLog10 ? 0.0 : linear_tick_step(lo, hi, target);
+    for (Tick& t : ticks) {
+      if (t.label.empty()) continue;
+      const double s = step > 0.0 ? step : std::pow(10.0, std::floor(std::log10(t.value) + 1e-9));
+      t.label = axis.step_format(t.value, s);
+    }
+  } else if (axis.format) {
     for (Tick& t : ticks) {
       if (!t.label.empty()) t.label = axis.format(t.value);
     }

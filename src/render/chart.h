@@ -24,6 +24,12 @@ struct AxisOptions {
   bool reversed = false;               ///< values grow right-to-left / top-to-bottom (depth)
   int target_ticks = 6;                ///< about this many labelled ticks, >= 2
   std::function<std::string(double)> format{};  ///< tick label text; null = automatic
+  /// Tick label text from the value and the tick step, so labels get the decimals that step
+  /// needs ("16.5°N" at 0.5° steps, "16°N" at 1°). When labels do not fit, the chart asks for
+  /// fewer, coarser ticks, and each set is labelled with its own step; on log axes the step is
+  /// the tick's own decade, 10^floor(log10 v). Takes precedence over `format`; null = `format`
+  /// or automatic.
+  std::function<std::string(double value, double step)> step_format{};
   bool grid = true;                    ///< light grid lines at major ticks
 };
 

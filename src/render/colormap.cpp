@@ -71,8 +71,39 @@ std::vector<Color> build_diverging() {
   return out;
 }
 
+// W. F. Haxby's bathymetry palette as GMT ships it (haxby.cpt): 32 constant-colour slices from
+// deep (dark blue) to high (white), written here as control points at the slice centres, so the
+// continuous map passes through every slice colour in order (0–255 sRGB).
+std::vector<Color> build_haxby() {
+  static constexpr unsigned char kSlices[32][3] = {
+      {10, 0, 121},    {40, 0, 150},    {20, 5, 175},    {0, 10, 200},    {0, 25, 212},
+      {0, 40, 224},    {26, 102, 240},  {13, 129, 248},  {25, 175, 255},  {50, 190, 255},
+      {68, 202, 255},  {97, 225, 240},  {106, 235, 225}, {124, 235, 174}, {138, 236, 174},
+      {172, 245, 168}, {205, 255, 162}, {223, 245, 141}, {240, 236, 121}, {247, 215, 104},
+      {255, 189, 87},  {255, 160, 69},  {244, 117, 75},  {238, 80, 78},   {255, 90, 90},
+      {255, 124, 124}, {255, 158, 158}, {245, 179, 174}, {255, 196, 196}, {255, 215, 215},
+      {255, 235, 235}, {255, 255, 255}};
+  std::vector<Color> out;
+  for (const auto& c : kSlices) out.push_back(Color::rgb8(c[0], c[1], c[2]));
+  return out;
+}
+
+// A linear grey ramp in sRGB. The ends stop short of black and white (0.12 and 0.95) so black
+// marks, dark contour lines and white casings stay visible on either end of a depth map.
+std::vector<Color> build_gray() {
+  std::vector<Color> out;
+  constexpr int kN = 64;
+  for (int i = 0; i < kN; ++i) {
+    const auto v = static_cast<float>(0.12 + (0.95 - 0.12) * i / (kN - 1));
+    out.push_back({v, v, v, 1.0f});
+  }
+  return out;
+}
+
 Colormap load_base(std::string_view id) {
   if (id == "diverging") return Colormap("diverging", build_diverging());
+  if (id == "haxby") return Colormap("haxby", build_haxby());
+  if (id == "gray") return Colormap("gray", build_gray());
   for (std::string_view known : kEmbedded) {
     if (known == id) {
       const std::string path = fmt::format("data/colormaps/{}.csv", id);
@@ -119,6 +150,8 @@ const Colormap& Colormap::named(std::string_view id) {
 std::vector<std::string> Colormap::names() {
   std::vector<std::string> out(kEmbedded.begin(), kEmbedded.end());
   out.emplace_back("diverging");
+  out.emplace_back("haxby");
+  out.emplace_back("gray");
   return out;
 }
 

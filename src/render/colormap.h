@@ -22,9 +22,11 @@ class Colormap {
   Colormap(std::string name, std::vector<Color> entries, Kind kind = Kind::kContinuous);
 
   /// An embedded map by id: "deep", "topo", "viridis", "cividis", "batlow", "thermal", "haline",
-  /// "ice", "okabe_ito", "tab10", or "diverging" (blue–white–red, built at run time by
-  /// interpolating in CIELAB between three anchors). A "_r" suffix gives the reversed map
-  /// ("ice_r"). Throws std::invalid_argument naming the known ids for an unknown one.
+  /// "ice", "okabe_ito", "tab10"; or one built in code: "diverging" (blue–white–red, by
+  /// interpolating in CIELAB between three anchors), "haxby" (W. F. Haxby's bathymetry palette
+  /// as GMT's haxby.cpt defines it: 32 slices, deep dark blue → high white, low end first) and
+  /// "gray" (a linear sRGB ramp from dark grey 0.12 to near-white 0.95). A "_r" suffix gives the
+  /// reversed map ("ice_r"). Throws std::invalid_argument naming the known ids for an unknown one.
   static const Colormap& named(std::string_view id);
   /// Ids accepted by named() (without "_r" variants), in a stable order.
   static std::vector<std::string> names();

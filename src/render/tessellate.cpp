@@ -330,7 +330,22 @@ void Tessellator2D::add_markers(const Canvas::MarkerCmd& cmd, DrawList2D& out) {
     std::vector<Vec2> shape;
     switch (s.shape) {
       case MarkerShape::kCircle:
-        if (edged) {
+        if (edged && s.fill.a < 1.0f) {
+          // A see-through fill (hollow markers) must not show an edge-coloured disc under it:
+          // the edge is a ring then.
+          if (s.fill.a > 0.0f && r > s.edge_width_px) add_disc(c, r - s.edge_width_px, s.fill, out);
+          const double ring = std::max(r - 0.5 * s.edge_width_px, 0.5 * s.edge_width_px);
+          constexpr int kSides = 48;
+          std::vector<Vec2> pts;
+          for (int k = 0; k < kSides; ++k) {
+            const double a = 2.0 * kPi * k / kSides;
+            pts.push_back({c.x + ring * std::cos(a), c.y + ring * std::sin(a)});
+          }
+          LineStyle ls;
+          ls.color = s.edge;
+          ls.width_px = s.edge_width_px;
+          add_stroke(pts, {}, ls, true, out);
+        } else if (edged) {
           add_disc(c, r, s.edge, out);
           if (r > s.edge_width_px) add_disc(c, r - s.edge_width_px, s.fill, out);
         } else {

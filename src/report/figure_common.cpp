@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "optim/optimizer.h"
 #include "render/ticks.h"
+#include "report/report_model.h"
 
 namespace auvplan::report {
 namespace {
@@ -56,29 +56,23 @@ Color algorithm_color(std::string_view id, std::size_t index) {
 }
 
 std::string algorithm_label(std::string_view id) {
-  // Variants keep their label, as the benchmark tables print them, so legend and table match.
-  return optim::optimizer_display_name(id);
+  // The names the report's tables use (OMPL planners included), so legend and table match;
+  // variants keep their label.
+  return algorithm_display_name(std::string(id));
 }
 
 render::Colormap depth_colormap(std::string_view id) {
-  if (id == "deep") return render::Colormap::named("deep");
-  // viridis and cividis run dark → light; shallow water is drawn light, as on nautical charts.
-  if (id == "viridis") return render::Colormap::named("viridis_r");
-  if (id == "cividis") return render::Colormap::named("cividis_r");
-  if (id == "haxby") return render::Colormap::named("batlow_r");
-  if (id == "gray") {
-    return render::Colormap("gray", {Color::hex(0xF2F2F2), Color::hex(0x303030)});
-  }
-  throw std::invalid_argument(
-      fmt::format("unknown colormap '{}' (expected one of: deep, viridis, cividis, haxby, gray)", id));
+  return render::Colormap::named(depth_colormap_render_id(id));
 }
 
 std::string depth_colormap_render_id(std::string_view id) {
+  // Index 0 is the shallow end. viridis, cividis and gray run dark → light and haxby deep →
+  // high, so they are reversed: shallow water is drawn light (warm for haxby), as on charts.
   if (id == "deep") return "deep";
   if (id == "viridis") return "viridis_r";
   if (id == "cividis") return "cividis_r";
-  if (id == "haxby") return "batlow_r";
-  if (id == "gray") return "";
+  if (id == "haxby") return "haxby_r";
+  if (id == "gray") return "gray_r";
   throw std::invalid_argument(
       fmt::format("unknown colormap '{}' (expected one of: deep, viridis, cividis, haxby, gray)", id));
 }
@@ -193,6 +187,74 @@ double draw_header(render::Canvas& canvas, const std::string& title, const std::
     y += canvas.measure_text(subtitle, ts.size_px).height() + 4.0 * scale;
   }
   return y;
+}
+
+render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max_width,
+                             const std::vector<LegendItem>& items, double scale, bool draw) {
+  const double font = 13.0 * scale;
+  const double row_h = canvas.measure_text("Ag", font).height();
+  const double line_gap = 6.0 * scale, item_gap = 18.0 * scale;
+  auto swatch_width = [&](const LegendItem& it) {
+    if (it.line || it.fill) return 28.0 * scale;
+    return it.marker ? std::max(12.0 * scale, it.marker->size_px) : 0.0;
+  };
+  double x = at.x, y = at.y, right = at.x;
+  bool row_used = false;
+  for (const LegendItem& it : items) {
+    const double sw = swatch_width(it);
+    const double w = sw + 6.0 * scale + canvas.measure_text(it.label, font).width;
+    if (row_used && x + w > at.x + max_width) {
+      x = at.x;
+      y += row_h + line_gap;
+    }
+    if (draw) {
+      const double mid = y + 0.5 * row_h;
+      if (it.fill) canvas.fill_rect({x, std::round(mid - 0.4 * font), sw, std::round(0.8 * font)}, *it.fill);
+      if (it.line) canvas.line({x, mid}, {x + sw, mid}, *it.line);
+      if (it.marker) canvas.marker({x + 0.5 * sw, mid}, *it.marker);
+      canvas.text({x + sw + 6.0 * scale, mid}, it.label,
+                  {.size_px = font, .color = Color::hex(0x222222), .valign = render::VAlign::kMiddle});
+    }
+    right = std::max(right, x + w);
+    x += w + item_gap;
+    row_used = true;
+  }
+  if (items.empty()) return {at.x, at.y, 0.0, 0.0};
+  return {at.x, at.y, right - at.x, y + row_h - at.y};
+}
+
+std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale,
+                                          std::optional<Color> primary_color) {
+  std::vector<LegendItem> items;
+  for (std::size_t k = 0; k < data.paths.size(); ++k) {
+    const FigurePath& p = data.paths[k];
+    if (p.label.empty()) continue;
+    const Color c = k == 0 && primary_color ? *primary_color : p.color;
+    const std::string label = k == 0 && data.paths.size() > 1 ? p.label + " (best)" : p.label;
+    items.push_back({.label = label,
+                     .line = render::LineStyle{.color = c, .width_px = (k == 0 ? 4.0 : 3.0) * scale,
+                                               .cap = render::LineCap::kRound}});
+  }
+  for (const auto& [label, color] : {std::pair{"Start", render::colors::kBlack}, std::pair{"Goal", render::colors::kRed}}) {
+    items.push_back({.label = label,
+                     .marker = render::MarkerStyle{.shape = render::MarkerShape::kCircle, .size_px = 11.0 * scale,
+                                                   .fill = color, .edge = Color::hex(0x666666),
+                                                   .edge_width_px = 0.8 * scale}});
+  }
+  return items;
+}
+
+std::vector<AlgorithmRuns> runs_by_algorithm(const std::vector<std::string>& algorithms,
+                                             const planning::PlanResult& result) {
+  std::vector<AlgorithmRuns> out;
+  for (std::size_t a = 0; a < algorithms.size(); ++a) {
+    AlgorithmRuns g{algorithms[a], algorithm_label(algorithms[a]), algorithm_color(algorithms[a], a), {}};
+    for (const planning::RunPlan& run : result.runs) {
+      if (run.algorithm == algorithms[a]) g.runs.push_back(&run);
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
 }
 
 void chunk_band(const std::vector<double>& x, const std::vector<double>& lower,

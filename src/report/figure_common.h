@@ -3,11 +3,13 @@
 // scale, and the plain inputs the plan figures take (paths in the planning frame, endpoints).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/geo.h"
+#include "planning/planner.h"
 #include "render/canvas.h"
 #include "render/colormap.h"
 
@@ -36,18 +38,17 @@ struct PathFigureData {
 /// stay apart for common colour-vision deficiencies and against the "deep" depth map.
 render::Color algorithm_color(std::string_view id, std::size_t index);
 
-/// Display name of an algorithm id or experiment label: "AMFA", "Basic FA", "PSO", "GA"; other
-/// labels ("amfa-literal-step") as written, the way the benchmark tables print them.
+/// Display name of an algorithm id or experiment label, as the report's tables print it
+/// (report::algorithm_display_name): "AMFA", "Basic FA", "PSO", "GA", "OMPL RRT*"; other labels
+/// ("amfa-literal-step") as written.
 std::string algorithm_label(std::string_view id);
 
 /// The depth colour map of a scenario's `render.colormap` id, oriented so that index 0 is the
-/// shallow end. "deep", "viridis" and "cividis" come from the render module, "gray" is built
-/// here (light shallow, dark deep), and "haxby" (the render module has no Haxby table) is
-/// approximated by Crameri's "batlow", a perceptual map of the same blue–green–yellow–red kind
-/// (deep blue, shallow pink). Throws std::invalid_argument naming the known ids for an unknown id.
+/// shallow end: render::Colormap::named(depth_colormap_render_id(id)). Throws
+/// std::invalid_argument naming the known ids for an unknown id.
 render::Colormap depth_colormap(std::string_view id);
-/// The render module's id of depth_colormap(id) ("deep", "viridis_r", …) for its colour bars, or
-/// an empty string when the map is built here ("gray").
+/// The render module's id of depth_colormap(id) ("deep", "viridis_r", "haxby_r", "gray_r" …),
+/// for its colour bars. Throws std::invalid_argument for an unknown id.
 std::string depth_colormap_render_id(std::string_view id);
 
 /// A colour bar of any colour map (the render module's draw_color_bar needs a named one): the
@@ -75,6 +76,40 @@ std::pair<int, int> grid_size_for(double width, double height, int max_nodes);
 /// left-aligned at the top of `canvas`; returns the y below them where the content may start.
 double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
                    double scale);
+
+/// One entry of a legend row: a line swatch, a marker, a filled box, or a line with a marker.
+struct LegendItem {
+  std::string label;                             // text beside the swatch
+  std::optional<render::LineStyle> line{};       // drawn as a short horizontal line
+  std::optional<render::MarkerStyle> marker{};   // drawn centred on the swatch
+  std::optional<render::Color> fill{};           // a filled box (areas such as the seabed)
+};
+
+/// Draws `items` left to right from `at` (top-left of the first row), wrapping onto further
+/// rows so no row is wider than `max_width` px; text 13·scale px. Legends outside the data
+/// area never hide data, which an in-plot legend box can. With `draw` false only measures.
+/// Returns the box the rows cover (zero height for no items).
+render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max_width,
+                             const std::vector<LegendItem>& items, double scale, bool draw = true);
+
+/// The legend of the plan figures: one line per labelled path in its colour (the primary first,
+/// marked "(best)" when there are several; `primary_color` overrides its colour, e.g. for a
+/// depth-coded line), then the start (black) and goal (red) discs.
+std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale,
+                                          std::optional<render::Color> primary_color = std::nullopt);
+
+/// The runs of one algorithm of a plan, with its id, display name and the colour the plan
+/// figures give it at its position in the request.
+struct AlgorithmRuns {
+  std::string id;                              // "amfa"
+  std::string label;                           // algorithm_label(id)
+  render::Color color;                         // algorithm_color(id, index)
+  std::vector<const planning::RunPlan*> runs;  // its runs in `result`, in run order
+};
+
+/// The runs of `result` grouped by the algorithms in `algorithms` (request order).
+std::vector<AlgorithmRuns> runs_by_algorithm(const std::vector<std::string>& algorithms,
+                                             const planning::PlanResult& result);
 
 /// Chart series arrays of a band between `lower` and `upper` over `x`, cut into pieces of
 /// `chunk` points separated by NaN (each piece repeats the previous one's last point, so they

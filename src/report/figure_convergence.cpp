@@ -134,9 +134,11 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     const std::string note = fmt::format("lines: median of {} runs; shaded: interquartile range", max_runs);
     subtitle = subtitle.empty() ? note : subtitle + "; " + note;
   }
+  const std::string floor_text =
+      render::format_power_of_ten(static_cast<int>(std::lround(std::log10(floor_value))));
   if (any_nonpositive) {
-    subtitle += fmt::format("{}values of 0 drawn at {}", subtitle.empty() ? "" : "; ",
-                            render::format_power_of_ten(static_cast<int>(std::lround(std::log10(floor_value)))));
+    subtitle += fmt::format("{}values of exactly 0 drawn on the dashed line at {}", subtitle.empty() ? "" : "; ",
+                            floor_text);
   }
   const double top = draw_header(canvas, options.title, subtitle, s);
 
@@ -151,7 +153,9 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   co.x.nice = false;
   co.y.label = options.y_label;
   co.y.scale = render::AxisScale::kLog10;
-  if (any_nonpositive) co.y.min = floor_value;
+  // Half a decade of room under the zero line, so a band that reaches it visibly ends there
+  // instead of running into the frame.
+  if (any_nonpositive) co.y.min = floor_value / std::pow(10.0, 0.5);
   // Labelled decades at a 1-2-5 stride (10⁰, 10⁻⁵, 10⁻¹⁰ …): log_ticks labels every
   // ceil(decades / (target − 1))-th decade, so the target is picked to give that stride.
   {
@@ -211,6 +215,15 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     }
     line.style = {.color = series[k].color, .width_px = 2.2 * s};
     chart.add_line(std::move(line));
+  }
+  if (any_nonpositive) {
+    // Zeros cannot sit on a log axis: the line they are drawn on is marked and named.
+    render::LineSeries zero;
+    zero.label = fmt::format("value 0 (exact optimum), drawn at {}", floor_text);
+    zero.x = {0.0, std::max(max_x, 1.0)};
+    zero.y = {floor_value, floor_value};
+    zero.style = {.color = Color::hex(0x555555), .width_px = 1.2 * s, .dash = {6.0 * s, 4.0 * s}};
+    chart.add_line(std::move(zero));
   }
   render::ChartLayout layout =
       chart.draw(canvas, {10.0 * s, top, options.width_px - 20.0 * s, options.height_px - top - 10.0 * s});

@@ -220,33 +220,54 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   }
   if (data.paths.size() == 1) subtitle += "; path coloured by its depth";
   if (data.paths.size() > 1) subtitle += "; best path of each algorithm";
-  const double top = draw_header(canvas, title, subtitle, s);
 
   const double lon_span = geo.lon_max_deg - geo.lon_min_deg, lat_span = geo.lat_max_deg - geo.lat_min_deg;
   const double x_per_deg = width / lon_span, y_per_deg = height / lat_span;
 
-  // Degree labels share the decimals of the axis' first-choice tick step (the chart's formatter
-  // sees only the value; when it thins ticks the coarser ones still read "16.0°N").
-  const double lon_step = render::linear_tick_step(geo.lon_min_deg, geo.lon_max_deg, 6);
-  const double lat_step = render::linear_tick_step(geo.lat_min_deg, geo.lat_max_deg, 6);
+  // The view: the region, grown to take in any path on or beyond its edge. Optimizers clamp
+  // route points to the search box, which is the region, so a path can run along the edge;
+  // drawn on the frame itself half its line would be cut off. Outside the region is grey.
+  double view_lon0 = geo.lon_min_deg, view_lon1 = geo.lon_max_deg;
+  double view_lat0 = geo.lat_min_deg, view_lat1 = geo.lat_max_deg;
+  bool on_edge = false;
+  {
+    const double tol = 0.004 * std::max(lon_span, lat_span);
+    for (const FigurePath& p : data.paths) {
+      for (const LocalPoint& q : p.points) {
+        const GeoPoint g = frame.geo_from_local(q);
+        on_edge = on_edge || g.lon_deg < geo.lon_min_deg + tol || g.lon_deg > geo.lon_max_deg - tol ||
+                  g.lat_deg < geo.lat_min_deg + tol || g.lat_deg > geo.lat_max_deg - tol;
+        view_lon0 = std::min(view_lon0, g.lon_deg);
+        view_lon1 = std::max(view_lon1, g.lon_deg);
+        view_lat0 = std::min(view_lat0, g.lat_deg);
+        view_lat1 = std::max(view_lat1, g.lat_deg);
+      }
+    }
+    if (on_edge) {
+      const double pad = 0.03 * std::max(view_lon1 - view_lon0, view_lat1 - view_lat0);
+      view_lon0 -= pad;
+      view_lon1 += pad;
+      view_lat0 -= pad;
+      view_lat1 += pad;
+      subtitle += "; grey: outside the map region (paths on its edge run along the search bound)";
+    }
+  }
+  const double top = draw_header(canvas, title, subtitle, s);
+
   render::ChartOptions co;
   co.tick_font_px = 13.0 * s;
   co.label_font_px = 14.0 * s;
   co.legend_font_px = 13.0 * s;
-  co.x = {.label = "Longitude", .min = geo.lon_min_deg, .max = geo.lon_max_deg, .nice = false,
-          .target_ticks = 6, .format = [=](double v) { return format_longitude(v, lon_step); },
-          .grid = false};
-  co.y = {.label = "Latitude", .min = geo.lat_min_deg, .max = geo.lat_max_deg, .nice = false,
-          .target_ticks = 6, .format = [=](double v) { return format_latitude(v, lat_step); },
-          .grid = false};
+  co.x = {.label = "Longitude", .min = view_lon0, .max = view_lon1, .nice = false, .target_ticks = 6,
+          .step_format = format_longitude, .grid = false};
+  co.y = {.label = "Latitude", .min = view_lat0, .max = view_lat1, .nice = false, .target_ticks = 6,
+          .step_format = format_latitude, .grid = false};
   co.aspect = y_per_deg / x_per_deg;  // true shape: a degree of latitude is longer than one of longitude
-  co.legend = render::LegendPlacement::kUpperRight;
-  const std::string bar_id = depth_colormap_render_id(options.colormap);
-  if (!bar_id.empty()) {
-    co.color_bar = render::ColorBarOptions{.colormap = bar_id, .min = shoalest, .max = deepest,
-                                           .min_at_top = true, .label = "Seabed depth (m)",
-                                           .width_px = 16.0 * s};
-  }
+  co.legend = render::LegendPlacement::kNone;  // a row under the title: a map has no empty corner
+  co.plot_background = Color::hex(0xD9D9D9);
+  co.color_bar = render::ColorBarOptions{.colormap = depth_colormap_render_id(options.colormap),
+                                         .min = shoalest, .max = deepest, .min_at_top = true,
+                                         .label = "Seabed depth (m)", .width_px = 16.0 * s};
   render::Chart chart(co);
   chart.add_raster({.image = raster, .x_min = geo.lon_min_deg, .x_max = geo.lon_max_deg,
                     .y_min = geo.lat_min_deg, .y_max = geo.lat_max_deg});
@@ -307,7 +328,6 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
     line.y = lat;
     line.style = style_of(k);
     if (k == 0) {
-      line.label = p.label.empty() ? "Path" : p.label;
       if (depth_coded) {
         path_lo = *std::min_element(depth.begin(), depth.end());
         path_hi = *std::max_element(depth.begin(), depth.end());
@@ -317,14 +337,15 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
         }
         for (double d : depth) line.colors.push_back(path_map.map(d, path_lo, path_hi));
         line.style.color = path_map.at(0.5);
-      } else {
-        line.label += " (best)";
       }
     }
     chart.add_line(std::move(line));
   }
-  for (std::size_t k = 1; k < data.paths.size(); ++k) {
-    if (!data.paths[k].label.empty()) chart.add_line({.label = data.paths[k].label, .style = style_of(k)});
+  if (on_edge) {
+    // The region's outline, so the edge the paths run along is visible against the grey.
+    chart.add_line({.x = {geo.lon_min_deg, geo.lon_max_deg, geo.lon_max_deg, geo.lon_min_deg, geo.lon_min_deg},
+                    .y = {geo.lat_min_deg, geo.lat_min_deg, geo.lat_max_deg, geo.lat_max_deg, geo.lat_min_deg},
+                    .style = {.color = Color::hex(0x555555), .width_px = 1.0 * s, .dash = {4.0 * s, 3.0 * s}}});
   }
   const GeoPoint start = frame.geo_from_local(data.start);
   const GeoPoint goal = frame.geo_from_local(data.goal);
@@ -339,26 +360,22 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
 
   const double margin = 10.0 * s;
   const double credit_h = data.credit.empty() ? 0.0 : canvas.measure_text("Ag", 11.0 * s).height() + 4.0 * s;
-  Rect area{margin, top, options.width_px - 2.0 * margin, options.height_px - top - margin - credit_h};
-  double own_bar_w = 0.0;
-  if (bar_id.empty()) own_bar_w = 90.0 * s;  // room for the gradient bar drawn here
-  area.width -= own_bar_w;
-  PlanViewFigure fig{std::move(canvas), {}};
+  const Rect legend_box =
+      draw_legend_row(canvas, {14.0 * s, top + 2.0 * s}, options.width_px - 28.0 * s,
+                      path_legend_items(data, s, depth_coded ? std::optional(path_map.at(0.5)) : std::nullopt), s);
+  const double chart_top = top + legend_box.height + 6.0 * s;
+  const Rect area{margin, chart_top, options.width_px - 2.0 * margin,
+                  options.height_px - chart_top - margin - credit_h};
+  PlanViewFigure fig{std::move(canvas), {}, legend_box};
   render::Canvas& cv = fig.canvas;
   fig.layout = chart.draw(cv, area);
   const render::ChartLayout& layout = fig.layout;
-  if (bar_id.empty()) {
-    const double bh = 0.6 * layout.plot.height;
-    draw_gradient_bar(cv, {layout.plot.right() + 20.0 * s, layout.plot.center().y - 0.5 * bh, 16.0 * s, bh},
-                      cmap, shoalest, deepest, "Seabed depth (m)", true, s);
-  }
 
   // Map furniture inside the plot: contour labels, scale bar (bottom left), north arrow (top
   // left), the path-depth key (bottom right). Each reserves its box first so labels avoid them.
   std::vector<Rect> taken;
-  if (layout.legend_box) taken.push_back(*layout.legend_box);
   const Rect plot = layout.plot;
-  const double km_across = width * compression / 1000.0;
+  const double km_across = (view_lon1 - view_lon0) * x_per_deg * compression / 1000.0;
   const double px_per_km = plot.width / km_across;
   const Vec2 bar_origin{plot.left() + 18.0 * s, plot.bottom() - 16.0 * s};
   const Rect scale_box = render::draw_scale_bar(cv, bar_origin, px_per_km, "km", 170.0 * s, 12.0 * s);

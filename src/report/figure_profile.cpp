@@ -116,7 +116,10 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   }
   // Room below the deepest seabed so the fill reads as rock, rounded to a whole tick.
   co.y.max = render::nice_bounds(0.0, deepest * 1.08 + 1.0, 6).second;
-  co.legend = render::LegendPlacement::kAuto;
+  // The legend goes in a row above the plot: inside, every corner holds the seabed fill, the
+  // path or an endpoint marker on some profile.
+  co.legend = render::LegendPlacement::kNone;
+  std::vector<LegendItem> legend;
   render::Chart chart(co);
 
   // Seabed: the profile closed along the bottom of the axis.
@@ -124,6 +127,7 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   seabed.label = "Seabed";
   seabed.color = Color::hex(0x9C8A6E);
   chunk_fill_to(p.along_km, p.seabed_depth_m, *co.y.max, 32, &seabed.x, &seabed.y);
+  legend.push_back({.label = seabed.label, .fill = seabed.color});
   chart.add_polygon(std::move(seabed));
 
   if (data.min_clearance_m > 0.0) {
@@ -135,6 +139,7 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
     lower.reserve(p.seabed_depth_m.size());
     for (double d : p.seabed_depth_m) lower.push_back(std::max(0.0, d - data.min_clearance_m));
     chunk_band(p.along_km, lower, p.seabed_depth_m, 32, &band.x, &band.lower, &band.upper);
+    legend.push_back({.label = band.label, .fill = band.color});
     chart.add_band(std::move(band));
   }
 
@@ -143,6 +148,7 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   line.x = p.along_km;
   line.y = p.path_depth_m;
   line.style = {.color = primary.color, .width_px = 2.4 * s, .cap = render::LineCap::kRound};
+  legend.push_back({.label = line.label, .line = line.style});
   chart.add_line(std::move(line));
 
   // Route points as small markers on the line: where the optimizer's decision variables are.
@@ -154,7 +160,10 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   vertices.label = "Route points";
   vertices.style = {.shape = render::MarkerShape::kCircle, .size_px = 5.0 * s, .fill = render::colors::kWhite,
                     .edge = primary.color, .edge_width_px = 1.3 * s};
-  if (!vertices.x.empty()) chart.add_scatter(std::move(vertices));
+  if (!vertices.x.empty()) {
+    legend.push_back({.label = vertices.label, .marker = vertices.style});
+    chart.add_scatter(std::move(vertices));
+  }
 
   render::ScatterSeries start;
   start.label = "Start";
@@ -162,6 +171,7 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   start.y = {-primary.points.front().z};
   start.style = {.shape = render::MarkerShape::kCircle, .size_px = 11.0 * s, .fill = render::colors::kBlack,
                  .edge = render::colors::kWhite, .edge_width_px = 1.2 * s};
+  legend.push_back({.label = start.label, .marker = start.style});
   chart.add_scatter(std::move(start));
   render::ScatterSeries goal;
   goal.label = "Goal";
@@ -169,12 +179,29 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   goal.y = {-primary.points.back().z};
   goal.style = {.shape = render::MarkerShape::kCircle, .size_px = 11.0 * s, .fill = render::colors::kRed,
                 .edge = render::colors::kWhite, .edge_width_px = 1.2 * s};
+  legend.push_back({.label = goal.label, .marker = goal.style});
   chart.add_scatter(std::move(goal));
 
-  const render::Rect area{10.0 * s, header_bottom, options.width_px - 20.0 * s,
-                          options.height_px - header_bottom - 10.0 * s};
+  // A column beside the plot (profiles are wide), or a row above it when the column would be
+  // taller than the plot area (small images).
+  const render::Rect column = draw_legend_row(canvas, {0.0, 0.0}, 0.0, legend, s, false);
+  const double full_h = options.height_px - header_bottom - 10.0 * s;
+  const bool as_column = column.height <= full_h - 40.0 * s && column.width < 0.35 * options.width_px;
+  double chart_top = header_bottom;
+  double chart_w = options.width_px - 20.0 * s;
+  if (as_column) {
+    chart_w -= column.width + 14.0 * s;
+  } else {
+    fig.legend_box = draw_legend_row(canvas, {14.0 * s, header_bottom + 2.0 * s}, options.width_px - 28.0 * s,
+                                     legend, s);
+    chart_top += fig.legend_box.height + 4.0 * s;
+  }
+  const render::Rect area{10.0 * s, chart_top, chart_w, options.height_px - chart_top - 10.0 * s};
   fig.layout = chart.draw(canvas, area);
   const render::ChartLayout& layout = fig.layout;
+  if (as_column) {
+    fig.legend_box = draw_legend_row(canvas, {area.right() + 14.0 * s, layout.plot.top()}, 0.0, legend, s);
+  }
 
   // Minimum clearance: a bracket from the path down to the seabed and its value beside it.
   const double x = p.min_clearance_along_km;

@@ -129,36 +129,6 @@ void check_size(int v, const char* name) {
   }
 }
 
-// A legend row: a swatch and a label per entry, left to right from `at`. Returns its height.
-struct LegendItem {
-  std::string label;
-  Color color;
-  bool disc;  // a disc (marker) instead of a line
-};
-
-double draw_legend_row(render::Canvas& canvas, Vec2 at, const std::vector<LegendItem>& items, double s) {
-  const double font = 13.0 * s;
-  const render::TextMetrics m = canvas.measure_text("Ag", font);
-  const double mid = at.y + 0.5 * m.height();
-  double x = at.x;
-  for (const LegendItem& it : items) {
-    if (it.disc) {
-      canvas.marker({x + 7.0 * s, mid}, {.shape = render::MarkerShape::kCircle, .size_px = 11.0 * s,
-                                         .fill = it.color, .edge = Color::hex(0x666666),
-                                         .edge_width_px = 0.8 * s});
-      x += 18.0 * s;
-    } else {
-      canvas.line({x, mid}, {x + 28.0 * s, mid},
-                  {.color = it.color, .width_px = 4.0 * s, .cap = render::LineCap::kRound});
-      x += 34.0 * s;
-    }
-    canvas.text({x, mid}, it.label,
-                {.size_px = font, .color = Color::hex(0x222222), .valign = render::VAlign::kMiddle});
-    x += canvas.measure_text(it.label, font).width + 18.0 * s;
-  }
-  return m.height();
-}
-
 }  // namespace
 
 void Terrain3dOptions::validate() const {
@@ -320,18 +290,14 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
     subtitle += fmt::format("; contours every {} m", render::format_number(contour_interval, contour_interval));
   }
   double y = draw_header(canvas, title, subtitle, s);
-  std::vector<LegendItem> legend;
-  for (const FigurePath& p : data.paths) {
-    if (!p.label.empty()) legend.push_back({p.label, p.color, false});
-  }
-  legend.push_back({"Start", render::colors::kBlack, true});
-  legend.push_back({"Goal", render::colors::kRed, true});
-  y += draw_legend_row(canvas, {14.0 * s, y + 2.0 * s}, legend, s) + 6.0 * s;
-
   const double margin = 14.0 * s;
+  y += draw_legend_row(canvas, {margin, y + 2.0 * s}, options.width_px - 2.0 * margin,
+                       path_legend_items(data, s), s)
+           .height +
+       8.0 * s;
+
   const double credit_h = data.credit.empty() ? 0.0 : canvas.measure_text("Ag", 11.0 * s).height() + 4.0 * s;
-  const std::string bar_id = depth_colormap_render_id(options.colormap);
-  render::ColorBarOptions bar{.colormap = bar_id.empty() ? "deep" : bar_id,
+  render::ColorBarOptions bar{.colormap = depth_colormap_render_id(options.colormap),
                               .min = shoalest, .max = deepest_seabed, .min_at_top = true,
                               .label = "Seabed depth (m)", .width_px = 16.0 * s};
   const double tick_px = 12.5 * s, label_px = 14.0 * s;
@@ -369,7 +335,7 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
       show_depth_axis = false;
       axes.z.ticks = {1e300};
     }
-    axes.z.format = [=](double z) { return render::format_number(std::abs(z), depth_step); };
+    axes.z.step_format = [](double z, double step) { return render::format_number(std::abs(z), step); };
 
     // Where the nearest corner holds a longitude and a latitude tick, their labels can meet
     // (views along the box diagonal): then the latitude one goes.
@@ -393,15 +359,9 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
       if (bx && by && bx->inset(-3.0 * s).overlaps(*by)) axes.y.ticks.erase(lat_corner);
     }
   }
+  if (show_depth_axis) axes.z.label = "Depth (m)";
+  axes.z_title_on_top = true;
   render::add_axes_box(*scene, box, axes);
-  // The depth title goes above the vertical edge: beside it, it would meet the tick labels when
-  // the edge points away from the viewer.
-  if (show_depth_axis) {
-    scene->add_label({x_vert, y_near, 0.0}, "Depth (m)",
-                     {.size_px = axes.label_style.size_px, .color = axes.label_style.color,
-                      .halign = render::HAlign::kCenter, .valign = render::VAlign::kBottom},
-                     {0.0, -1.6 * axes.tick_style.size_px});
-  }
 
   // Fit the box, then re-centre and shrink until its labels are inside the viewport too.
   scene->fit_camera(aspect, 0.02);
@@ -439,11 +399,7 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   const double bar_x = std::clamp(drawn.right() + 30.0 * s, viewport.right() - 0.25 * viewport.width,
                                   options.width_px - margin - bar_w);
   const Rect bar_rect{bar_x, viewport.center().y - 0.5 * bar_h, bar.width_px, bar_h};
-  if (bar_id.empty()) {
-    draw_gradient_bar(canvas, bar_rect, cmap, shoalest, deepest_seabed, bar.label, true, s);
-  } else {
-    render::draw_color_bar(canvas, bar_rect, bar, tick_px, label_px);
-  }
+  render::draw_color_bar(canvas, bar_rect, bar, tick_px, label_px);
   if (!data.credit.empty()) {
     canvas.text({options.width_px - margin, options.height_px - margin}, data.credit,
                 {.size_px = 11.0 * s, .color = Color::hex(0x777777), .halign = render::HAlign::kRight,

@@ -17,11 +17,14 @@
 #include "core/error.h"
 #include "core/version.h"
 #include "optim/benchmark_functions.h"
+#include "peers/peer_ids.h"
 #include "render/image.h"
 #include "report/figure_common.h"
+#include "report/figure_length_time.h"
 #include "report/figure_plan_view.h"
 #include "report/figure_profile.h"
 #include "report/figure_terrain3d.h"
+#include "report/plan_algorithm_json.h"
 #include "scenario/scenario_loader.h"
 
 namespace auvplan::report {
@@ -97,6 +100,25 @@ std::vector<std::string> write_all(const fs::path& dir, std::vector<PendingPng>&
   return names;
 }
 
+// Each algorithm's parameters as compact JSON, from the same writer result.json uses
+// (plan_algorithm_json.h), so the PNG and the result file never disagree: population and the
+// optimizer's block, or the OMPL settings for an OMPL planner.
+std::vector<std::pair<std::string, std::string>> algorithm_parameters(const PlanRecord& record) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& id : record.request.algorithms) {
+    PlanJson p = PlanJson::object();
+    if (peers::is_peer_planner(id)) {
+      p = ompl_settings_json(record.ompl);
+    } else {
+      const PlanJson block = algorithm_block_json(record.request.algorithm_options, id);
+      if (!block.empty()) p["population"] = record.request.algorithm_options.population;
+      for (const auto& [k, v] : block.items()) p[k] = v;
+    }
+    out.emplace_back(id, p.dump());
+  }
+  return out;
+}
+
 std::vector<render::PngText> common_text(const std::string& title) {
   return {{"Title", ascii(title)},
           {"Software", ascii(fmt::format("auvplan {} ({})", version(), git_commit()))}};
@@ -114,6 +136,11 @@ void FigureWriteOptions::validate() const {
 
 const std::vector<std::string>& plan_figure_names() {
   static const std::vector<std::string> kNames = {"terrain3d", "plan_view", "depth_profile", "convergence"};
+  return kNames;
+}
+
+const std::vector<std::string>& timing_figure_names() {
+  static const std::vector<std::string> kNames = {"length_time"};
   return kNames;
 }
 
@@ -145,23 +172,27 @@ PathFigureData plan_figure_data(const PlanRecord& record, const std::string& cre
   d.goal = res.goal.local;
   d.min_clearance_m = record.request.path.vehicle.min_clearance_m;
   d.credit = credit;
-  auto add = [&](const planning::RunPlan& run, std::size_t index) {
+  // Colours by the algorithm's place in the request, as in the convergence and timing figures
+  // (not by the order the paths are drawn in, which puts the best first).
+  auto add = [&](const planning::RunPlan& run) {
+    const auto& ids = record.request.algorithms;
+    const auto at = static_cast<std::size_t>(std::find(ids.begin(), ids.end(), run.algorithm) - ids.begin());
     FigurePath p;
     p.label = algorithm_label(run.algorithm);
-    p.color = algorithm_color(run.algorithm, index);
+    p.color = algorithm_color(run.algorithm, at);
     p.points = run.path;
     if (p.points.size() >= 2) d.paths.push_back(std::move(p));
   };
   std::optional<std::string> primary;
   if (res.best && *res.best < res.runs.size()) {
-    add(res.runs[*res.best], 0);
+    add(res.runs[*res.best]);
     primary = res.runs[*res.best].algorithm;
   }
   for (std::size_t a = 0; a < res.summaries.size(); ++a) {
     const planning::AlgorithmSummary& s = res.summaries[a];
     if (primary && s.algorithm == *primary) continue;
     for (const planning::RunPlan& run : res.runs) {
-      if (run.algorithm == s.algorithm && run.run == s.best_run) add(run, a);
+      if (run.algorithm == s.algorithm && run.run == s.best_run) add(run);
     }
   }
   return d;
@@ -169,15 +200,11 @@ PathFigureData plan_figure_data(const PlanRecord& record, const std::string& cre
 
 std::vector<ConvergenceSeries> plan_convergence_series(const PlanRecord& record) {
   std::vector<ConvergenceSeries> out;
-  const auto& algorithms = record.request.algorithms;
-  for (std::size_t a = 0; a < algorithms.size(); ++a) {
-    ConvergenceSeries s;
-    s.label = algorithm_label(algorithms[a]);
-    s.color = algorithm_color(algorithms[a], a);
-    for (const planning::RunPlan& run : record.result.runs) {
-      if (run.algorithm != algorithms[a]) continue;
-      s.runs.push_back(run.trace);
-      s.end_evaluations = std::max(s.end_evaluations, run.evaluations);
+  for (const AlgorithmRuns& g : runs_by_algorithm(record.request.algorithms, record.result)) {
+    ConvergenceSeries s{g.label, g.color, {}, 0};
+    for (const planning::RunPlan* run : g.runs) {
+      s.runs.push_back(run->trace);
+      s.end_evaluations = std::max(s.end_evaluations, run->evaluations);
     }
     if (!s.runs.empty()) out.push_back(std::move(s));
   }
@@ -190,7 +217,9 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const Pl
                                             const FigureWriteOptions& options,
                                             render::Renderer* renderer) {
   options.validate();
-  check_only(options, plan_figure_names());
+  std::vector<std::string> known = plan_figure_names();
+  known.insert(known.end(), timing_figure_names().begin(), timing_figure_names().end());
+  check_only(options, known);
   const int w = options.width_px > 0 ? options.width_px : settings.width_px;
   const int h = options.height_px > 0 ? options.height_px : settings.height_px;
   // The credit names the data, which the resolved scenario in the record holds; the figures are
@@ -209,12 +238,14 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const Pl
   const PlanProvenance& pv = record.provenance;
   std::string algorithms;
   for (const std::string& a : record.request.algorithms) algorithms += (algorithms.empty() ? "" : ",") + a;
+  const std::vector<std::pair<std::string, std::string>> params = algorithm_parameters(record);
   auto text_for = [&](const std::string& title) {
     auto t = common_text(title);
     t.emplace_back("auvplan:scenario", ascii(pv.scenario_name));
     t.emplace_back("auvplan:scenario_sha256", ascii(pv.scenario_sha256));
     t.emplace_back("auvplan:seed", std::to_string(record.request.seed));
     t.emplace_back("auvplan:algorithms", ascii(algorithms));
+    for (const auto& [id, json] : params) t.emplace_back(ascii("auvplan:params:" + id), ascii(json));
     t.emplace_back("auvplan:result_version", ascii(pv.tool_version));
     t.emplace_back("auvplan:result_commit", ascii(pv.git_commit));
     return t;
@@ -249,7 +280,9 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const Pl
   if (have_paths && wanted(options, "depth_profile")) {
     ProfileFigureOptions o;
     o.width_px = w;
-    o.height_px = std::max(16, h / 2);
+    // Half the height, but not under 200 px (or H): below that, a title, a legend row and
+    // the axis labels leave no room for the profile itself.
+    o.height_px = std::max({16, h / 2, std::min(h, 200)});
     ProfileFigure fig = profile_figure(terrain, data, o);
     pending.push_back(
         {"depth_profile.png", renderer->render(fig.canvas), text_for(pv.scenario_name + ": depth profile")});
@@ -268,6 +301,17 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const Pl
     o.y_label = "Best path cost E (eq. 6)";
     ConvergenceFigure fig = convergence_figure(series, o);
     pending.push_back({"convergence.png", renderer->render(fig.canvas), text_for(o.title)});
+  }
+  const bool named = std::find(options.only.begin(), options.only.end(), "length_time") != options.only.end();
+  if (!record.result.runs.empty() && (named || (options.timing_figures && options.only.empty()))) {
+    LengthTimeOptions o;
+    o.width_px = w;
+    o.height_px = std::max(16, h * 3 / 4);
+    o.title = length_time_title(record);
+    o.subtitle = fmt::format("{} runs per algorithm, {} evaluations per run, seed {}", record.request.runs,
+                             record.request.max_evaluations, record.request.seed);
+    LengthTimeFigure fig = length_time_figure(plan_length_time_series(record), straight_line_km(record), o);
+    pending.push_back({"length_time.png", renderer->render(fig.canvas), text_for(o.title)});
   }
   return write_all(result_dir, pending);
 }
@@ -393,12 +437,18 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
                ? summary[key].get<std::string>()
                : std::string();
   };
-  // Legend names of the algorithm labels ("AMFA (literal eq. 3)") as the bench wrote them.
+  // Legend names of the algorithm labels ("AMFA (literal eq. 3)") as the bench wrote them, and
+  // each label's parameters (compact JSON) for the provenance chunks.
   std::map<std::string, std::string> names;
+  std::vector<std::pair<std::string, std::string>> params;
   if (summary.is_object() && summary.contains("algorithms") && summary["algorithms"].is_array()) {
     for (const auto& a : summary["algorithms"]) {
       if (a.is_object() && a.contains("label") && a.contains("name") && a["label"].is_string() && a["name"].is_string()) {
         names[algorithm_label(a["label"].get<std::string>())] = a["name"].get<std::string>();
+      }
+      if (a.is_object() && a.contains("label") && a["label"].is_string() && a.contains("options") &&
+          a["options"].is_object()) {
+        params.emplace_back(a["label"].get<std::string>(), a["options"].dump());
       }
     }
   }
@@ -464,6 +514,7 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
     text.emplace_back("auvplan:range", set.range);
     if (!seed.empty()) text.emplace_back("auvplan:seed", seed);
     text.emplace_back("auvplan:algorithms", algorithms);
+    for (const auto& [label, json] : params) text.emplace_back(ascii("auvplan:params:" + label), ascii(json));
     if (!str_of("version").empty()) text.emplace_back("auvplan:result_version", ascii(str_of("version")));
     if (!str_of("commit").empty()) text.emplace_back("auvplan:result_commit", ascii(str_of("commit")));
     pending.push_back({stem + ".png", renderer->render(fig.canvas), std::move(text)});

@@ -23,12 +23,20 @@ struct FigureWriteOptions {
   int width_px = 0;                 // image width, pixels, 0 or [16, 16384]; 0 = the scenario's
                                     // render.width_px for plans, 1200 for benchmark figures
   int height_px = 0;                // image height, pixels, as width_px (bench default 800)
+  bool timing_figures = false;      // plans: also write timing_figure_names() (wall-clock
+                                    // based, not deterministic); a stem named in `only` is
+                                    // written either way
   /// Throws std::invalid_argument naming the field ("figures.width_px must be …").
   void validate() const;
 };
 
 /// Stems of the plan figures, in writing order: terrain3d, plan_view, depth_profile, convergence.
 const std::vector<std::string>& plan_figure_names();
+
+/// Stems of the plan figures drawn from wall-clock times: {"length_time"} (path length against
+/// run time, figure_length_time.h). Their pixels change from run to run, so they are kept out of
+/// plan_figure_names() and the golden comparison; see FigureWriteOptions::timing_figures.
+const std::vector<std::string>& timing_figure_names();
 
 /// Stems of the benchmark figures in the paper's order: fig05_sphere_small … fig10_zakharov_small
 /// (Figures 5–10, small ranges), fig11_sphere_wide … fig16_zakharov_wide (Figures 11–16).
@@ -46,9 +54,14 @@ std::string bathymetry_credit(const terrain::BathymetrySource& source);
 
 /// Renders the plan figures of `record` over `terrain` (the seabed the plan used) with the
 /// scenario's `settings` (camera, exaggeration, colour map, contours, size) and writes them into
-/// `result_dir` as STEM.png: terrain3d (W×H), plan_view (W×H), depth_profile (W × H/2) and
-/// convergence (W × 3H/4). With an invalid start or goal (no runs) only terrain3d and plan_view
-/// are written. Every image is rendered before the first file is written. Uses `renderer` when
+/// `result_dir` as STEM.png: terrain3d (W×H), plan_view (W×H), depth_profile (W × H/2, but at
+/// least min(H, 200) px tall) and
+/// convergence (W × 3H/4), plus length_time (W × 3H/4) when options.timing_figures is set or
+/// options.only names it. With an invalid start or goal (no runs) only terrain3d and plan_view
+/// are written. Each PNG carries provenance tEXt chunks: title, software version and commit,
+/// scenario name and SHA-256, seed, algorithms, result version and commit, and one
+/// "auvplan:params:ID" chunk per algorithm with its parameters as compact JSON (as recorded in
+/// result.json's request.algorithm_options, population included; "{}" when none are recorded). Every image is rendered before the first file is written. Uses `renderer` when
 /// given (one Renderer for all figures), else makes one. Returns the file names written, in
 /// order. Throws std::invalid_argument for bad options or an unknown stem in options.only,
 /// std::runtime_error when rendering or writing fails.

@@ -90,7 +90,27 @@ TEST(RenderCommand, OnlyAndSize) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(pngs(dir), ElementsAre("depth_profile.png", "plan_view.png"));
   EXPECT_EQ(png_size(dir / "plan_view.png"), std::make_pair(320, 300));
-  EXPECT_EQ(png_size(dir / "depth_profile.png"), std::make_pair(320, 150));
+  EXPECT_EQ(png_size(dir / "depth_profile.png"), std::make_pair(320, 200));  // H/2, at least 200
+}
+
+TEST(RenderCommand, TimingFiguresOnlyWithTheFlag) {
+  const fs::path& dir = plan_dir();
+  remove_pngs(dir);
+  CliResult r = run_auvplan({"render", dir.string(), "--timing-figures"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(pngs(dir), ElementsAre("convergence.png", "depth_profile.png", "length_time.png", "plan_view.png",
+                                     "terrain3d.png"));
+  EXPECT_THAT(r.out, HasSubstr((dir / "length_time.png").string()));
+  EXPECT_EQ(png_size(dir / "length_time.png"), std::make_pair(640, 360));
+  // Without the flag it is neither written nor replaced; named in --only it is written alone.
+  fs::remove(dir / "length_time.png");
+  ASSERT_EQ(run_auvplan({"render", dir.string()}).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "length_time.png"));
+  remove_pngs(dir);
+  r = run_auvplan({"render", dir.string(), "--only", "length_time"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(pngs(dir), ElementsAre("length_time.png"));
+  EXPECT_THAT(run_auvplan({"render", "--help"}).out, HasSubstr("--timing-figures"));
 }
 
 TEST(RenderCommand, BadOptionsExitTwoAndWriteNothing) {
@@ -99,7 +119,7 @@ TEST(RenderCommand, BadOptionsExitTwoAndWriteNothing) {
   CliResult r = run_auvplan({"render", dir.string(), "--only", "terrain"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--only: unknown value 'terrain' (expected one of: terrain3d, plan_view, "
-                               "depth_profile, convergence)"));
+                               "depth_profile, convergence, length_time)"));
   r = run_auvplan({"render", dir.string(), "--width", "8"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--width: expected an integer in [16, 16384], got 8"));

@@ -128,6 +128,30 @@ TEST(PlanViewFigure, FlatSeabedIsOneColour) {
   EXPECT_LE(channel_distance(ref, depth_colormap("deep").at(0.5)), 2);
 }
 
+TEST(PlanViewFigure, APathOnTheRegionEdgeIsDrawnWholeInsideTheFrame) {
+  const Seamount s;
+  PlanViewOptions o;
+  o.width_px = 640;
+  o.height_px = 480;
+  const GeoBox& geo = s.terrain.frame().box();
+  // Inside the region: the view is the region, and the legend sits above the map.
+  const PlanViewFigure inside = plan_view_figure(s.terrain, s.data, o);
+  EXPECT_DOUBLE_EQ(inside.layout.y_max, geo.lat_max_deg);
+  EXPECT_DOUBLE_EQ(inside.layout.x_min, geo.lon_min_deg);
+  EXPECT_GT(inside.legend_box.height, 0.0);
+  EXPECT_LE(inside.legend_box.bottom(), inside.layout.plot.top());
+  // A route point clamped to the north edge (as optimizers do at the search bound): the view
+  // grows so the line, casing included, stays inside the frame.
+  PathFigureData d = s.data;
+  const terrain::Rect r = s.terrain.region();
+  d.paths[0].points[4].y = r.y_max;
+  const PlanViewFigure edge = plan_view_figure(s.terrain, d, o);
+  const GeoPoint top = s.terrain.frame().geo_from_local(d.paths[0].points[4]);
+  EXPECT_NEAR(top.lat_deg, geo.lat_max_deg, 1e-9);
+  EXPECT_GT(edge.layout.y_max, geo.lat_max_deg);
+  EXPECT_GT(edge.layout.y_to_px(top.lat_deg) - edge.layout.plot.top(), 8.0);
+}
+
 TEST(PlanViewFigure, EndpointsAreBlackAndRed) {
   const Seamount s;
   PlanViewOptions o;
@@ -147,7 +171,7 @@ TEST(PlanViewFigure, EndpointsAreBlackAndRed) {
 TEST(ProfileFigure, SeabedFillLiesBelowThePath) {
   const Seamount s;
   ProfileFigureOptions o;
-  o.width_px = 640;
+  o.width_px = 960;
   o.height_px = 320;
   const ProfileFigure fig = profile_figure(s.terrain, s.data, o);
   const render::Image img = testing::renderer().render(fig.canvas);
@@ -155,16 +179,17 @@ TEST(ProfileFigure, SeabedFillLiesBelowThePath) {
   const DepthProfile& p = fig.profile;
   ASSERT_GT(p.min_clearance_m, 100.0);
   int checked = 0;
-  for (std::size_t i = 0; i < p.along_km.size(); i += 37) {
+  // The legend lies beside or above the plot, not on the data.
+  EXPECT_GT(fig.legend_box.height, 0.0);
+  EXPECT_FALSE(fig.legend_box.overlaps(fig.layout.plot));
+  for (std::size_t i = 0; i < p.along_km.size(); i += 17) {
     const double x = fig.layout.x_to_px(p.along_km[i]);
     const double y_path = fig.layout.y_to_px(p.path_depth_m[i]);
     const double y_bed = fig.layout.y_to_px(p.seabed_depth_m[i]);
     if (x < fig.layout.plot.left() + 30 || x > fig.layout.plot.right() - 30) continue;
     ASSERT_LT(y_path + 8.0, y_bed);
     const double y_water = 0.5 * (y_path + y_bed) - 0.25 * (y_bed - y_path);
-    // The legend and the minimum-clearance label sit in the water: look beside them.
-    const auto& legend = fig.layout.legend_box;
-    if (legend && legend->inset(-4.0).contains({x, y_water})) continue;
+    // The minimum-clearance label sits in the water: look beside it.
     if (std::abs(x - fig.layout.x_to_px(p.min_clearance_along_km)) < 150.0) continue;
     // Below the seabed line: rock colour. Between the path and the clearance band: not rock.
     EXPECT_LE(channel_distance(img.color_at(static_cast<int>(x), static_cast<int>(y_bed + 6.0)), seabed), 3);
@@ -201,7 +226,10 @@ TEST(ConvergenceFigure, LogAxisHasTicksAtPowersOfTen) {
 TEST(ConvergenceFigure, ZerosSitAtTheFloor) {
   ConvergenceSeries a{"GA", algorithm_color("ga", 0), {{{1, 50.0}, {10, 0.5}, {20, 0.0}}}, 30};
   const ConvergenceFigure fig = convergence_figure({a}, {});
-  EXPECT_DOUBLE_EQ(fig.layout.y_min, 0.01);  // a decade below the smallest positive value, 0.5
+  // Zeros are drawn on a line a decade below the smallest positive value (0.5), and the axis
+  // goes half a decade further, so the zero line (and a band ending on it) is clear of the frame.
+  EXPECT_NEAR(fig.layout.y_min, 0.01 / std::sqrt(10.0), 1e-12);
+  EXPECT_LT(fig.layout.y_to_px(0.01), fig.layout.plot.bottom() - 10.0);
   EXPECT_THROW(convergence_figure({}, {}), std::invalid_argument);
   ConvergenceSeries empty{"FA", algorithm_color("fa", 0), {{}}, 0};
   EXPECT_THROW(convergence_figure({empty}, {}), std::invalid_argument);

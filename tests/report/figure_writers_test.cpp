@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -109,7 +111,8 @@ TEST(BenchFigures, WritesOnePngPerFunctionAndRangeWithProvenance) {
   write_file_atomically(dir / "traces.csv", std::string(kTraces));
   write_file_atomically(dir / "summary.json",
                         std::string(R"({"version": "9.9.9", "commit": "abc1234", "settings": {"dimension": 30,
-                        "runs": 2, "seed": 77, "population": 40}})"));
+                        "runs": 2, "seed": 77, "population": 40},
+                        "algorithms": [{"label": "amfa", "name": "AMFA", "options": {"population": 40, "beta0": 1.0}}]})"));
   FigureWriteOptions o;
   o.width_px = 400;
   o.height_px = 300;
@@ -121,6 +124,7 @@ TEST(BenchFigures, WritesOnePngPerFunctionAndRangeWithProvenance) {
   EXPECT_EQ(text_chunk(png, "auvplan:result_version"), "9.9.9");
   EXPECT_EQ(text_chunk(png, "auvplan:result_commit"), "abc1234");
   EXPECT_EQ(text_chunk(png, "auvplan:function"), "sphere");
+  EXPECT_EQ(text_chunk(png, "auvplan:params:amfa"), R"({"beta0":1.0,"population":40})");
   EXPECT_THAT(text_chunk(png, "Software"), ::testing::StartsWith("auvplan "));
   const render::Image img = render::read_png(png);
   EXPECT_EQ(img.width(), 400);
@@ -184,6 +188,39 @@ PlanRecord seamount_record(const terrain::Terrain& t) {
   return rec;
 }
 
+TEST(PlanFigures, TimingFiguresOnlyWhenAskedFor) {
+  EXPECT_THAT(timing_figure_names(), ::testing::ElementsAre("length_time"));
+  for (const std::string& n : timing_figure_names()) {
+    EXPECT_EQ(std::count(plan_figure_names().begin(), plan_figure_names().end(), n), 0) << n;
+  }
+  const auto t = testing::make_terrain([](double x, double y) {
+    return -1500.0 + 900.0 * std::exp(-(x * x + y * y) / (2.0 * 3000.0 * 3000.0));
+  });
+  PlanRecord rec = seamount_record(t);
+  rec.result.runs[0].seconds = 0.25;
+  rec.result.runs[1].seconds = 0.0004;
+  scenario::RenderSettings settings;
+  settings.width_px = 400;
+  settings.height_px = 300;
+  const fs::path dir = fresh_dir("plan_timing");
+  FigureWriteOptions o;
+  o.timing_figures = true;
+  EXPECT_THAT(write_plan_figures(dir, rec, t, settings, o, &testing::renderer()),
+              ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png", "convergence.png",
+                                     "length_time.png"));
+  EXPECT_EQ(render::read_png(dir / "length_time.png").height(), 225);
+  EXPECT_EQ(text_chunk(dir / "length_time.png", "auvplan:seed"), "5");
+  // Named in `only`, it is written without the flag; with the flag and another name, it is not.
+  o = {};
+  o.only = {"length_time"};
+  EXPECT_THAT(write_plan_figures(dir, rec, t, settings, o, &testing::renderer()),
+              ::testing::ElementsAre("length_time.png"));
+  o.timing_figures = true;
+  o.only = {"convergence"};
+  EXPECT_THAT(write_plan_figures(dir, rec, t, settings, o, &testing::renderer()),
+              ::testing::ElementsAre("convergence.png"));
+}
+
 TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
   const auto t = testing::make_terrain([](double x, double y) {
     return -1500.0 + 900.0 * std::exp(-(x * x + y * y) / (2.0 * 3000.0 * 3000.0));
@@ -201,12 +238,19 @@ TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
   settings.height_px = 300;
   const auto names = write_plan_figures(dir, rec, t, settings, {}, &testing::renderer());
   EXPECT_THAT(names, ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png", "convergence.png"));
-  EXPECT_EQ(render::read_png(dir / "depth_profile.png").height(), 150);
+  EXPECT_EQ(render::read_png(dir / "depth_profile.png").height(), 200);  // H/2 = 150 is too flat
   EXPECT_EQ(render::read_png(dir / "convergence.png").height(), 225);
   EXPECT_EQ(text_chunk(dir / "terrain3d.png", "auvplan:scenario_sha256"), std::string(64, 'a'));
   EXPECT_EQ(text_chunk(dir / "terrain3d.png", "auvplan:algorithms"), "amfa,pso");
   EXPECT_EQ(text_chunk(dir / "plan_view.png", "auvplan:seed"), "5");
   EXPECT_EQ(text_chunk(dir / "convergence.png", "auvplan:result_commit"), "feedbee");
+  // Each algorithm's parameters, as result.json records them, in every figure.
+  const std::string amfa = text_chunk(dir / "plan_view.png", "auvplan:params:amfa");
+  EXPECT_THAT(amfa, ::testing::HasSubstr("\"beta0\":1.0"));
+  EXPECT_THAT(amfa, ::testing::HasSubstr("\"population\":"));
+  EXPECT_THAT(text_chunk(dir / "terrain3d.png", "auvplan:params:pso"), ::testing::HasSubstr("\"inertia\":"));
+  // The wall-clock figure is not written unless asked for.
+  EXPECT_FALSE(fs::exists(dir / "length_time.png"));
 
   // No runs (invalid start): only the two map figures.
   PlanRecord invalid = rec;
