@@ -183,8 +183,26 @@ double draw_header(render::Canvas& canvas, const std::string& title, const std::
   if (!subtitle.empty()) {
     const render::TextStyle ts{.size_px = 13.0 * scale, .color = Color::hex(0x555555),
                                .valign = render::VAlign::kTop};
-    canvas.text({margin, y}, subtitle, ts);
-    y += canvas.measure_text(subtitle, ts.size_px).height() + 4.0 * scale;
+    // Wrapped at spaces onto further lines rather than cut off at the image edge.
+    const double max_w = canvas.width() - 2.0 * margin;
+    std::vector<std::string> lines{""};
+    std::size_t pos = 0;
+    while (pos <= subtitle.size()) {
+      std::size_t end = subtitle.find(' ', pos);
+      if (end == std::string::npos) end = subtitle.size();
+      const std::string word = subtitle.substr(pos, end - pos);
+      const std::string joined = lines.back().empty() ? word : lines.back() + " " + word;
+      if (!lines.back().empty() && canvas.measure_text(joined, ts.size_px).width > max_w) {
+        lines.push_back(word);
+      } else {
+        lines.back() = joined;
+      }
+      pos = end + 1;
+    }
+    for (const std::string& line : lines) {
+      canvas.text({margin, y}, line, ts);
+      y += canvas.measure_text(line, ts.size_px).height() + 4.0 * scale;
+    }
   }
   return y;
 }

@@ -72,8 +72,9 @@ double figure_scale(int width_px, int height_px);
 /// the aspect ratio (each side >= 2). Precondition: w, h > 0, max_nodes >= 2.
 std::pair<int, int> grid_size_for(double width, double height, int max_nodes);
 
-/// Draws a figure's title (bold-looking 17·scale px) and an optional subtitle (13·scale px, grey)
-/// left-aligned at the top of `canvas`; returns the y below them where the content may start.
+/// Draws a figure's title (bold-looking 17·scale px) and an optional subtitle (13·scale px, grey,
+/// wrapped at spaces onto further lines when wider than the canvas) left-aligned at the top of
+/// `canvas`; returns the y below them where the content may start.
 double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
                    double scale);
 

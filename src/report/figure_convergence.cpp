@@ -136,10 +136,6 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   }
   const std::string floor_text =
       render::format_power_of_ten(static_cast<int>(std::lround(std::log10(floor_value))));
-  if (any_nonpositive) {
-    subtitle += fmt::format("{}values of exactly 0 drawn on the dashed line at {}", subtitle.empty() ? "" : "; ",
-                            floor_text);
-  }
   const double top = draw_header(canvas, options.title, subtitle, s);
 
   render::ChartOptions co;
@@ -172,7 +168,10 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     for (int k = 0; decades > 8 * stride; ++k) stride = (k % 3 == 1) ? stride * 5 / 2 : stride * 2;
     co.y.target_ticks = (decades + stride - 1) / stride + 1;
   }
-  co.legend = render::LegendPlacement::kAuto;
+  // The legend goes in a row above the plot: the bands fill most of a convergence plot, and
+  // the zero line runs along its floor.
+  co.legend = render::LegendPlacement::kNone;
+  std::vector<LegendItem> legend;
   render::Chart chart(co);
 
   for (std::size_t k = 0; k < series.size(); ++k) {
@@ -214,6 +213,7 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
       line.y = med;
     }
     line.style = {.color = series[k].color, .width_px = 2.2 * s};
+    legend.push_back({.label = line.label, .line = line.style});
     chart.add_line(std::move(line));
   }
   if (any_nonpositive) {
@@ -223,10 +223,14 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     zero.x = {0.0, std::max(max_x, 1.0)};
     zero.y = {floor_value, floor_value};
     zero.style = {.color = Color::hex(0x555555), .width_px = 1.2 * s, .dash = {6.0 * s, 4.0 * s}};
+    legend.push_back({.label = zero.label, .line = zero.style});
     chart.add_line(std::move(zero));
   }
-  render::ChartLayout layout =
-      chart.draw(canvas, {10.0 * s, top, options.width_px - 20.0 * s, options.height_px - top - 10.0 * s});
+  const double chart_top =
+      top + draw_legend_row(canvas, {14.0 * s, top + 2.0 * s}, options.width_px - 28.0 * s, legend, s).height +
+      4.0 * s;
+  render::ChartLayout layout = chart.draw(
+      canvas, {10.0 * s, chart_top, options.width_px - 20.0 * s, options.height_px - chart_top - 10.0 * s});
   return {std::move(canvas), std::move(layout)};
 }
 

@@ -61,9 +61,10 @@ struct ConvergenceFigure {
 
 /// Best value against evaluations, log10 y axis with ticks at powers of ten, linear x axis; one
 /// line per series (a stair line through the median when a series has several runs, with its
-/// interquartile range shaded), a legend. Values <= 0 (exact optima) cannot sit on a log axis:
-/// they are drawn at the axis floor, one decade below the smallest positive value, and a note
-/// says so. Throws std::invalid_argument for bad options, no series, or no trace points at all.
+/// interquartile range shaded), a legend row above the plot. Values <= 0 (exact optima) cannot
+/// sit on a log axis: they are drawn on a dashed line one decade below the smallest positive
+/// value, named in the legend, with half a decade of axis below it (a band reaching 0 ends on
+/// that line, not at the frame). Throws std::invalid_argument for bad options, no series, or no trace points at all.
 ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& series,
                                   const ConvergenceFigureOptions& options = {});
 

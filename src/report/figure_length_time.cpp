@@ -37,6 +37,14 @@ render::MarkerStyle marker_style(const LengthTimeSeries& s, bool feasible, doubl
           .edge_width_px = 2.0 * scale};
 }
 
+// A time tick in the unit that keeps it a plain number: "200 µs", "5 ms", "0.5 s" → "500 ms",
+// "2 s"; `step` (the tick's decade on a log axis) sets the decimals.
+std::string format_seconds(double v, double step) {
+  if (v < 1e-3 * (1.0 - 1e-9)) return render::format_number(v * 1e6, step * 1e6) + " \u00B5s";
+  if (v < 1.0 * (1.0 - 1e-9)) return render::format_number(v * 1e3, step * 1e3) + " ms";
+  return render::format_number(v, step) + " s";
+}
+
 }  // namespace
 
 void LengthTimeOptions::validate() const {
@@ -97,8 +105,8 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
   co.tick_font_px = 13.0 * s;
   co.label_font_px = 14.0 * s;
   co.legend_font_px = 13.0 * s;
-  co.x = {.label = "Wall time per run (s, log scale)", .scale = render::AxisScale::kLog10, .min = x_lo,
-          .max = x_hi, .nice = false};
+  co.x = {.label = "Wall time per run (log scale)", .scale = render::AxisScale::kLog10, .min = x_lo,
+          .max = x_hi, .nice = false, .step_format = format_seconds};
   // Linear length axis from the data and the straight line, padded so no marker sits on the frame.
   const auto [y_lo, y_hi] = render::nice_bounds(std::max(0.0, l_lo - 0.06 * (l_hi - l_lo + 1e-9)),
                                                 l_hi + 0.06 * (l_hi - l_lo + 1e-9), 6);

@@ -48,12 +48,13 @@ struct LengthTimeFigure {
   std::vector<LengthTimePoint> points;  // every drawn marker, in series and run order
 };
 
-/// Wall time per run (log10 x axis, seconds) against real path length (y, km): one colour and
-/// marker shape per series, feasible runs filled, infeasible runs hollow (the legend says so),
-/// the straight-line distance `straight_km` as a labelled dashed horizontal line, the legend in
-/// a row above the plot. Run times below 1 µs (the resolution of result.json) are drawn at 1 µs
-/// and the subtitle says how many. Throws std::invalid_argument for bad options, no runs at all,
-/// arrays of different lengths, or a non-finite or negative length, time or `straight_km`.
+/// Wall time per run (log10 x axis, ticks labelled in µs, ms or s) against real path length (y,
+/// km): one colour and marker shape per series, feasible runs filled, infeasible runs hollow (the
+/// legend says so), the straight-line distance `straight_km` as a labelled dashed horizontal line,
+/// the legend in a row above the plot. Run times below 1 µs (the resolution of result.json) are
+/// drawn at 1 µs and the subtitle says how many. Throws std::invalid_argument for bad options, no
+/// runs at all, arrays of different lengths, or a non-finite or negative length, time or
+/// `straight_km`.
 LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series, double straight_km,
                                     const LengthTimeOptions& options = {});
 

@@ -249,7 +249,7 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
       view_lon1 += pad;
       view_lat0 -= pad;
       view_lat1 += pad;
-      subtitle += "; grey: outside the map region (paths on its edge run along the search bound)";
+      subtitle += "; grey: outside the region, whose edge bounds the search";
     }
   }
   const double top = draw_header(canvas, title, subtitle, s);

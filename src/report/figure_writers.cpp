@@ -201,6 +201,9 @@ PathFigureData plan_figure_data(const PlanRecord& record, const std::string& cre
 std::vector<ConvergenceSeries> plan_convergence_series(const PlanRecord& record) {
   std::vector<ConvergenceSeries> out;
   for (const AlgorithmRuns& g : runs_by_algorithm(record.request.algorithms, record.result)) {
+    // OMPL planners count checked states, not cost evaluations: on one axis with the
+    // optimizers' budgets (hundreds of thousands against thousands) they would flatten them.
+    if (peers::is_peer_planner(g.id)) continue;
     ConvergenceSeries s{g.label, g.color, {}, 0};
     for (const planning::RunPlan* run : g.runs) {
       s.runs.push_back(run->trace);
@@ -298,6 +301,9 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const Pl
     o.height_px = std::max(16, h * 3 / 4);
     o.title = fmt::format("{}: convergence of the path cost", pv.scenario_name);
     o.subtitle = fmt::format("{} evaluations per run, seed {}", record.request.max_evaluations, record.request.seed);
+    const bool peers_left_out = std::any_of(record.request.algorithms.begin(), record.request.algorithms.end(),
+                                            [](const std::string& id) { return peers::is_peer_planner(id); });
+    if (peers_left_out) o.subtitle += "; OMPL planners not shown (they count states checked, not evaluations)";
     o.y_label = "Best path cost E (eq. 6)";
     ConvergenceFigure fig = convergence_figure(series, o);
     pending.push_back({"convergence.png", renderer->render(fig.canvas), text_for(o.title)});

@@ -46,7 +46,8 @@ const std::vector<std::string>& bench_figure_names();
 /// every other algorithm; endpoints from the endpoint checks; title, clearance and `credit`.
 PathFigureData plan_figure_data(const PlanRecord& record, const std::string& credit = {});
 
-/// One convergence series per algorithm of a plan record (every run's improvement trace).
+/// One convergence series per optimizer of a plan record (every run's improvement trace); OMPL
+/// planners are left out, as their traces count states checked rather than cost evaluations.
 std::vector<ConvergenceSeries> plan_convergence_series(const PlanRecord& record);
 
 /// A data credit line for a bathymetry source ("Bathymetry: ETOPO5 (NOAA NGDC 1988)").

@@ -57,6 +57,12 @@ TEST(LengthTimeFigure, MarkersSitAtTheirTimeAndLength) {
   EXPECT_EQ(fig.layout.x_scale, render::AxisScale::kLog10);
   EXPECT_DOUBLE_EQ(fig.layout.x_min, 0.0002);  // a factor of two beyond the extreme times
   EXPECT_DOUBLE_EQ(fig.layout.x_max, 0.5);
+  std::vector<std::string> labels;
+  for (const auto& t : fig.layout.x_ticks) {
+    if (!t.label.empty()) labels.push_back(t.label);
+  }
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "1 ms"), labels.end());  // times in their unit
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "100 ms"), labels.end());
   // The straight line (10 km) is inside the length axis, below every run.
   EXPECT_LE(fig.layout.y_min, 10.0);
   EXPECT_GT(fig.layout.y_to_px(10.0), low->px.y);

@@ -188,6 +188,23 @@ PlanRecord seamount_record(const terrain::Terrain& t) {
   return rec;
 }
 
+TEST(PlanFigures, ConvergenceLeavesOutOmplPlanners) {
+  const auto t = testing::flat_terrain(1500.0);
+  PlanRecord rec = seamount_record(t);
+  rec.request.algorithms = {"amfa", "ompl-rrtstar"};
+  rec.result.runs[1].algorithm = "ompl-rrtstar";
+  rec.result.runs[1].trace = {{1, 4000.0}, {480000, 2500.0}};  // states checked, not evaluations
+  const auto series = plan_convergence_series(rec);
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series[0].label, "AMFA");
+  // The plan view still shows the OMPL path, under the report's name for it, in the colour of
+  // its place in the request (the same as in the timing figure).
+  const PathFigureData d = plan_figure_data(rec);
+  ASSERT_EQ(d.paths.size(), 2u);
+  EXPECT_EQ(d.paths[0].label, "OMPL RRT*");
+  EXPECT_EQ(d.paths[0].color, algorithm_color("ompl-rrtstar", 1));
+}
+
 TEST(PlanFigures, TimingFiguresOnlyWhenAskedFor) {
   EXPECT_THAT(timing_figure_names(), ::testing::ElementsAre("length_time"));
   for (const std::string& n : timing_figure_names()) {
