@@ -446,7 +446,11 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
   if (!o.y.label.empty()) {
     double ytick_w = 0.0;
     for (const Rect& b : l.y_label_boxes) ytick_w = std::max(ytick_w, b.width);
-    const TextStyle st{.size_px = o.label_font_px, .color = o.text_color, .halign = HAlign::kCenter,
+    // A label longer than the plot is tall would reach past it (into a legend or title above):
+    // it gets a smaller font instead, down to 60 %.
+    const double natural = canvas.measure_text(o.y.label, o.label_font_px).width;
+    const double fit = natural > p.height ? std::max(0.6, p.height / natural) : 1.0;
+    const TextStyle st{.size_px = o.label_font_px * fit, .color = o.text_color, .halign = HAlign::kCenter,
                        .valign = VAlign::kBottom, .rotation_deg = 90.0};
     const Vec2 at{p.left() - kTickLen - kTickGap - ytick_w - 6.0, p.center().y};
     canvas.text(at, o.y.label, st);

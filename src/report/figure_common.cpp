@@ -173,24 +173,16 @@ std::pair<int, int> grid_size_for(double width, double height, int max_nodes) {
 double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
                    double scale) {
   const double margin = 14.0 * scale;
+  const double max_w = canvas.width() - 2.0 * margin;
   double y = margin;
-  if (!title.empty()) {
-    const render::TextStyle ts{.size_px = 18.0 * scale, .color = Color::hex(0x111111),
-                               .valign = render::VAlign::kTop};
-    canvas.text({margin, y}, title, ts);
-    y += canvas.measure_text(title, ts.size_px).height() + 4.0 * scale;
-  }
-  if (!subtitle.empty()) {
-    const render::TextStyle ts{.size_px = 13.0 * scale, .color = Color::hex(0x555555),
-                               .valign = render::VAlign::kTop};
-    // Wrapped at spaces onto further lines rather than cut off at the image edge.
-    const double max_w = canvas.width() - 2.0 * margin;
+  // Title and subtitle wrap at spaces onto further lines rather than run off the image.
+  auto draw_wrapped = [&](const std::string& text, const render::TextStyle& ts) {
     std::vector<std::string> lines{""};
     std::size_t pos = 0;
-    while (pos <= subtitle.size()) {
-      std::size_t end = subtitle.find(' ', pos);
-      if (end == std::string::npos) end = subtitle.size();
-      const std::string word = subtitle.substr(pos, end - pos);
+    while (pos <= text.size()) {
+      std::size_t end = text.find(' ', pos);
+      if (end == std::string::npos) end = text.size();
+      const std::string word = text.substr(pos, end - pos);
       const std::string joined = lines.back().empty() ? word : lines.back() + " " + word;
       if (!lines.back().empty() && canvas.measure_text(joined, ts.size_px).width > max_w) {
         lines.push_back(word);
@@ -203,6 +195,12 @@ double draw_header(render::Canvas& canvas, const std::string& title, const std::
       canvas.text({margin, y}, line, ts);
       y += canvas.measure_text(line, ts.size_px).height() + 4.0 * scale;
     }
+  };
+  if (!title.empty()) {
+    draw_wrapped(title, {.size_px = 18.0 * scale, .color = Color::hex(0x111111), .valign = render::VAlign::kTop});
+  }
+  if (!subtitle.empty()) {
+    draw_wrapped(subtitle, {.size_px = 13.0 * scale, .color = Color::hex(0x555555), .valign = render::VAlign::kTop});
   }
   return y;
 }
@@ -213,7 +211,7 @@ render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max
   const double row_h = canvas.measure_text("Ag", font).height();
   const double line_gap = 6.0 * scale, item_gap = 18.0 * scale;
   auto swatch_width = [&](const LegendItem& it) {
-    if (it.line || it.fill) return 28.0 * scale;
+    if (it.line || it.fill || it.gradient) return 28.0 * scale;
     return it.marker ? std::max(12.0 * scale, it.marker->size_px) : 0.0;
   };
   double x = at.x, y = at.y, right = at.x;
@@ -229,6 +227,12 @@ render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max
       const double mid = y + 0.5 * row_h;
       if (it.fill) canvas.fill_rect({x, std::round(mid - 0.4 * font), sw, std::round(0.8 * font)}, *it.fill);
       if (it.line) canvas.line({x, mid}, {x + sw, mid}, *it.line);
+      if (it.gradient) {
+        const render::Rect r{x, std::round(mid - 0.3 * font), sw, std::round(0.6 * font)};
+        canvas.image(r, it.gradient, render::ImageFilter::kLinear);
+        canvas.stroke_rect({r.x - 0.5, r.y - 0.5, r.width + 1.0, r.height + 1.0},
+                           {.color = Color::hex(0x666666), .width_px = 1.0});
+      }
       if (it.marker) canvas.marker({x + 0.5 * sw, mid}, *it.marker);
       canvas.text({x + sw + 6.0 * scale, mid}, it.label,
                   {.size_px = font, .color = Color::hex(0x222222), .valign = render::VAlign::kMiddle});
@@ -241,13 +245,12 @@ render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max
   return {at.x, at.y, right - at.x, y + row_h - at.y};
 }
 
-std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale,
-                                          std::optional<Color> primary_color) {
+std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale) {
   std::vector<LegendItem> items;
   for (std::size_t k = 0; k < data.paths.size(); ++k) {
     const FigurePath& p = data.paths[k];
     if (p.label.empty()) continue;
-    const Color c = k == 0 && primary_color ? *primary_color : p.color;
+    const Color c = p.color;
     const std::string label = k == 0 && data.paths.size() > 1 ? p.label + " (best)" : p.label;
     items.push_back({.label = label,
                      .line = render::LineStyle{.color = c, .width_px = (k == 0 ? 4.0 : 3.0) * scale,

@@ -3,6 +3,7 @@
 // scale, and the plain inputs the plan figures take (paths in the planning frame, endpoints).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,18 +73,21 @@ double figure_scale(int width_px, int height_px);
 /// the aspect ratio (each side >= 2). Precondition: w, h > 0, max_nodes >= 2.
 std::pair<int, int> grid_size_for(double width, double height, int max_nodes);
 
-/// Draws a figure's title (bold-looking 17·scale px) and an optional subtitle (13·scale px, grey,
-/// wrapped at spaces onto further lines when wider than the canvas) left-aligned at the top of
+/// Draws a figure's title (18·scale px) and an optional subtitle (13·scale px, grey), each
+/// wrapped at spaces onto further lines when wider than the canvas, left-aligned at the top of
 /// `canvas`; returns the y below them where the content may start.
 double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
                    double scale);
 
-/// One entry of a legend row: a line swatch, a marker, a filled box, or a line with a marker.
+/// One entry of a legend row: a line swatch, a marker, a filled box, a colour ramp, or a line
+/// with a marker.
 struct LegendItem {
   std::string label;                             // text beside the swatch
   std::optional<render::LineStyle> line{};       // drawn as a short horizontal line
   std::optional<render::MarkerStyle> marker{};   // drawn centred on the swatch
   std::optional<render::Color> fill{};           // a filled box (areas such as the seabed)
+  std::shared_ptr<const render::Image> gradient{};  // a colour ramp, left to right (a line
+                                                    // coloured by value)
 };
 
 /// Draws `items` left to right from `at` (top-left of the first row), wrapping onto further
@@ -94,10 +98,8 @@ render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max
                              const std::vector<LegendItem>& items, double scale, bool draw = true);
 
 /// The legend of the plan figures: one line per labelled path in its colour (the primary first,
-/// marked "(best)" when there are several; `primary_color` overrides its colour, e.g. for a
-/// depth-coded line), then the start (black) and goal (red) discs.
-std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale,
-                                          std::optional<render::Color> primary_color = std::nullopt);
+/// marked "(best)" when there are several), then the start (black) and goal (red) discs.
+std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale);
 
 /// The runs of one algorithm of a plan, with its id, display name and the colour the plan
 /// figures give it at its position in the request.

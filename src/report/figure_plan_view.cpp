@@ -360,9 +360,20 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
 
   const double margin = 10.0 * s;
   const double credit_h = data.credit.empty() ? 0.0 : canvas.measure_text("Ag", 11.0 * s).height() + 4.0 * s;
+  std::vector<LegendItem> legend = path_legend_items(data, s);
+  if (depth_coded && !legend.empty() && legend.front().line) {
+    // The depth key of a depth-coded path is its legend entry: a ramp, shallow end left. In the
+    // map it would cover the seabed (and on small maps the scale bar).
+    auto ramp = std::make_shared<render::Image>(64, 1);
+    for (int i = 0; i < 64; ++i) ramp->set(i, 0, path_map.at(i / 63.0));
+    legend.front().line.reset();
+    legend.front().gradient = ramp;
+    legend.front().label = fmt::format("{}, coloured by its depth: {:.0f} m (left) to {:.0f} m (right)",
+                                       data.paths.front().label.empty() ? "Path" : data.paths.front().label,
+                                       path_lo, path_hi);
+  }
   const Rect legend_box =
-      draw_legend_row(canvas, {14.0 * s, top + 2.0 * s}, options.width_px - 28.0 * s,
-                      path_legend_items(data, s, depth_coded ? std::optional(path_map.at(0.5)) : std::nullopt), s);
+      draw_legend_row(canvas, {14.0 * s, top + 2.0 * s}, options.width_px - 28.0 * s, legend, s);
   const double chart_top = top + legend_box.height + 6.0 * s;
   const Rect area{margin, chart_top, options.width_px - 2.0 * margin,
                   options.height_px - chart_top - margin - credit_h};
@@ -378,7 +389,8 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   const double km_across = (view_lon1 - view_lon0) * x_per_deg * compression / 1000.0;
   const double px_per_km = plot.width / km_across;
   const Vec2 bar_origin{plot.left() + 18.0 * s, plot.bottom() - 16.0 * s};
-  const Rect scale_box = render::draw_scale_bar(cv, bar_origin, px_per_km, "km", 170.0 * s, 12.0 * s);
+  const Rect scale_box =
+      render::draw_scale_bar(cv, bar_origin, px_per_km, "km", std::min(170.0 * s, 0.45 * plot.width), 12.0 * s);
   taken.push_back(scale_box);
 
   const double arrow_h = 34.0 * s;
@@ -394,14 +406,6 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
            .valign = render::VAlign::kTop});
   taken.push_back(arrow_box);
 
-  if (depth_coded) {
-    const double kw = 150.0 * s, kh = 10.0 * s;
-    const Rect key{plot.right() - kw - 22.0 * s, plot.bottom() - kh - 30.0 * s, kw, kh};
-    const Rect backing{key.x - 12.0 * s, key.y - 24.0 * s, kw + 24.0 * s, kh + 48.0 * s};
-    cv.fill_rect(backing, Color{1.0f, 1.0f, 1.0f, 0.8f});
-    draw_gradient_bar(cv, key, path_map, path_lo, path_hi, "Path depth (m)", true, s);
-    taken.push_back(backing);
-  }
   // Paths and endpoint markers stay clear of labels.
   for (const FigurePath& p : data.paths) {
     Vec2 last{-1e300, -1e300};

@@ -95,6 +95,9 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   if (data.min_clearance_m > 0.0) {
     subtitle += fmt::format("; required clearance {} m", render::format_number(data.min_clearance_m, 0.1));
   }
+  // Said here as well as at its bracket: on a small plot there may be no clear spot for the
+  // label, which then is left out rather than drawn over the data.
+  subtitle += fmt::format("; minimum clearance {:.1f} m at {:.1f} km", p.min_clearance_m, p.min_clearance_along_km);
   const double header_bottom = draw_header(canvas, title, subtitle, s);
   render::ChartOptions co;
   co.tick_font_px = 13.0 * s;
@@ -214,7 +217,7 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   canvas.line({top.x - tick, top.y}, {top.x + tick, top.y}, bracket);
   canvas.line({bottom.x - tick, bottom.y}, {bottom.x + tick, bottom.y}, bracket);
   canvas.pop_clip();
-  const std::string text = fmt::format("Minimum clearance {:.1f} m at {:.1f} km", p.min_clearance_m, x);
+  const std::string text = fmt::format("Minimum clearance {:.1f} m", p.min_clearance_m);
   const double font = 13.0 * s;
   const render::TextStyle ts{.size_px = font, .color = Color::hex(0x222222),
                              .halign = render::HAlign::kCenter, .valign = render::VAlign::kMiddle};
@@ -260,10 +263,12 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
                          tm.width + 8.0 * s, tm.height() + 6.0 * s};
   // Leader from the box edge nearest the bracket.
   const render::Vec2 from{std::clamp(mid.x, box.left(), box.right()), std::clamp(mid.y, box.top(), box.bottom())};
-  canvas.line(from, mid, {.color = Color::hex(0x555555), .width_px = 1.0 * s});
-  canvas.fill_rect(box, Color::hex(0xFFFFFF, 0.9f));
-  canvas.stroke_rect(box, {.color = Color::hex(0x888888), .width_px = 0.8 * s});
-  canvas.text(anchor, text, ts);
+  if (found) {
+    canvas.line(from, mid, {.color = Color::hex(0x555555), .width_px = 1.0 * s});
+    canvas.fill_rect(box, Color::hex(0xFFFFFF, 0.9f));
+    canvas.stroke_rect(box, {.color = Color::hex(0x888888), .width_px = 0.8 * s});
+    canvas.text(anchor, text, ts);
+  }
   return fig;
 }
 

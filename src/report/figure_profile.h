@@ -51,7 +51,8 @@ struct ProfileFigure {
 
 /// The depth profile of data.paths[0] (the primary path): along-track distance (km) on x, depth
 /// (m, increasing downwards) on y; the seabed filled, the band closer than data.min_clearance_m to
-/// it shaded, start and goal marked, the minimum clearance annotated with its value and position,
+/// it shaded, start and goal marked, the minimum clearance given in the subtitle and bracketed
+/// in the plot (with its value beside the bracket where that covers no data),
 /// the legend in a column right of the plot (or a row above it when the column does not fit).
 /// Only the primary path is drawn: another path lies over a different seabed. Throws std::invalid_argument for bad options or when
 /// data.paths is empty or its first path has fewer than 2 points.

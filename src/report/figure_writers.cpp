@@ -283,9 +283,9 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const Pl
   if (have_paths && wanted(options, "depth_profile")) {
     ProfileFigureOptions o;
     o.width_px = w;
-    // Half the height, but not under 200 px (or H): below that, a title, a legend row and
+    // Half the height, but not under 240 px (or H): below that, a title, a legend row and
     // the axis labels leave no room for the profile itself.
-    o.height_px = std::max({16, h / 2, std::min(h, 200)});
+    o.height_px = std::max({16, h / 2, std::min(h, 240)});
     ProfileFigure fig = profile_figure(terrain, data, o);
     pending.push_back(
         {"depth_profile.png", renderer->render(fig.canvas), text_for(pv.scenario_name + ": depth profile")});

@@ -56,7 +56,7 @@ std::string bathymetry_credit(const terrain::BathymetrySource& source);
 /// Renders the plan figures of `record` over `terrain` (the seabed the plan used) with the
 /// scenario's `settings` (camera, exaggeration, colour map, contours, size) and writes them into
 /// `result_dir` as STEM.png: terrain3d (W×H), plan_view (W×H), depth_profile (W × H/2, but at
-/// least min(H, 200) px tall) and
+/// least min(H, 240) px tall) and
 /// convergence (W × 3H/4), plus length_time (W × 3H/4) when options.timing_figures is set or
 /// options.only names it. With an invalid start or goal (no runs) only terrain3d and plan_view
 /// are written. Each PNG carries provenance tEXt chunks: title, software version and commit,

@@ -90,7 +90,7 @@ TEST(RenderCommand, OnlyAndSize) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(pngs(dir), ElementsAre("depth_profile.png", "plan_view.png"));
   EXPECT_EQ(png_size(dir / "plan_view.png"), std::make_pair(320, 300));
-  EXPECT_EQ(png_size(dir / "depth_profile.png"), std::make_pair(320, 200));  // H/2, at least 200
+  EXPECT_EQ(png_size(dir / "depth_profile.png"), std::make_pair(320, 240));  // H/2, at least 240
 }
 
 TEST(RenderCommand, TimingFiguresOnlyWithTheFlag) {

@@ -255,7 +255,7 @@ TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
   settings.height_px = 300;
   const auto names = write_plan_figures(dir, rec, t, settings, {}, &testing::renderer());
   EXPECT_THAT(names, ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png", "convergence.png"));
-  EXPECT_EQ(render::read_png(dir / "depth_profile.png").height(), 200);  // H/2 = 150 is too flat
+  EXPECT_EQ(render::read_png(dir / "depth_profile.png").height(), 240);  // H/2 = 150 is too flat
   EXPECT_EQ(render::read_png(dir / "convergence.png").height(), 225);
   EXPECT_EQ(text_chunk(dir / "terrain3d.png", "auvplan:scenario_sha256"), std::string(64, 'a'));
   EXPECT_EQ(text_chunk(dir / "terrain3d.png", "auvplan:algorithms"), "amfa,pso");
