@@ -27,13 +27,17 @@ namespace {
 const CommandSpec& bench_spec() {
   static const CommandSpec spec(
       "bench", "auvplan bench [options]",
-      "Runs AMFA, basic FA, PSO and GA on the paper's six test functions (Liu et al. 2015, section 5.1)\n"
-      "and writes runs.csv, traces.csv, tables.csv, table2.md, table4.md and summary.json with the\n"
+      "Runs AMFA, basic FA, PSO and GA on the paper's six test functions (Liu et al. 2015, section "
+      "5.1)\n"
+      "and writes runs.csv, traces.csv, tables.csv, table2.md, table4.md and summary.json with "
+      "the\n"
       "paper's values beside ours, and one convergence figure per function and range (the paper's\n"
-      "Figures 5-16: fig05_sphere_small.png ... fig16_zakharov_wide.png). Results are identical for\n"
+      "Figures 5-16: fig05_sphere_small.png ... fig16_zakharov_wide.png). Results are identical "
+      "for\n"
       "any --threads.",
       {
-          {"functions", 0, "LIST", "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
+          {"functions", 0, "LIST",
+           "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
           {"ranges", 0, "LIST", "small (Table 1), wide (Table 3) or both (default: small,wide)"},
           {"algorithms", 0, "LIST", "comma-separated: amfa,fa,pso,ga (default: all)"},
           {"runs", 0, "N", "independent runs per algorithm and function (default: 30)"},
@@ -45,32 +49,14 @@ const CommandSpec& bench_spec() {
           {"shift", 0, "", "move every optimum to a random point inside the range (CEC style)"},
           {"ablation", 0, "", "run AMFA and its variants instead of the four algorithms"},
           {"pagmo", 0, "LIST",
-           "also run pagmo2 algorithms as extra columns (a different implementation, docs/peers.md): "
+           "also run pagmo2 algorithms as extra columns (a different implementation, "
+           "docs/peers.md): "
            "pagmo-pso,pagmo-sga,pagmo-de,pagmo-cmaes (default: none)"},
           {"output", 'o', "DIR", "output folder (default: reports/bench)"},
-          {"no-figures", 0, "", "write tables and traces only; render later with 'auvplan render DIR'"},
+          {"no-figures", 0, "",
+           "write tables and traces only; render later with 'auvplan render DIR'"},
       });
   return spec;
-}
-
-// The ablation: each variant changes one ingredient of the default AMFA (docs/algorithms.md).
-std::vector<optim::AlgorithmEntry> ablation_variants(const optim::AlgorithmOptions& base) {
-  std::vector<optim::AlgorithmEntry> out;
-  auto add = [&](const std::string& label, auto edit) {
-    optim::AlgorithmOptions o = base;
-    edit(o.amfa);
-    out.push_back({label, "amfa", o});
-  };
-  add("amfa", [](optim::AmfaOptions&) {});
-  add("amfa-no-afs", [](optim::AmfaOptions& a) { a.autonomous_flight = false; });
-  add("amfa-literal-sign", [](optim::AmfaOptions& a) { a.attraction = optim::AttractionSign::kLiteral; });
-  add("amfa-fixed-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kFixed; });
-  add("amfa-literal-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kLiteral; });
-  add("amfa-root-d-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kRootD; });
-  add("amfa-normalized-distance", [](optim::AmfaOptions& a) { a.distance = optim::DistanceMetric::kNormalized; });
-  add("amfa-brightest-stay", [](optim::AmfaOptions& a) { a.brightest = optim::BrightestMove::kStay; });
-  add("amfa-each-sweep", [](optim::AmfaOptions& a) { a.evaluation = optim::FireflyEvaluation::kEachSweep; });
-  return out;
 }
 
 }  // namespace
@@ -84,16 +70,19 @@ int run_bench_command(std::span<const std::string> words) {
   }
 
   std::vector<std::string> function_ids;
-  for (const auto f : optim::all_test_functions()) function_ids.emplace_back(optim::test_function_id(f));
+  for (const auto f : optim::all_test_functions())
+    function_ids.emplace_back(optim::test_function_id(f));
   const auto functions = args.get_list("functions", function_ids, function_ids);
   const auto ranges = args.get_list("ranges", {"small", "wide"}, {"small", "wide"});
   const bool ablation = args.flag("ablation");
   if (ablation && args.has("algorithms")) {
     throw UsageError("--ablation runs the AMFA variants; it cannot be combined with --algorithms");
   }
-  const auto algorithms = args.get_list("algorithms", optim::optimizer_ids(), optim::optimizer_ids());
+  const auto algorithms =
+      args.get_list("algorithms", optim::optimizer_ids(), optim::optimizer_ids());
   const auto runs = static_cast<int>(args.get_int("runs", 30, 1, 100000));
-  const auto evaluations = static_cast<std::uint64_t>(args.get_int("evaluations", 60000, 1, 1'000'000'000'000));
+  const auto evaluations =
+      static_cast<std::uint64_t>(args.get_int("evaluations", 60000, 1, 1'000'000'000'000));
   const auto dimension = static_cast<std::size_t>(args.get_int("dimension", 30, 2, 100000));
   const auto population = static_cast<int>(args.get_int("population", 40, 2, 1000000));
   const std::uint64_t seed = args.get_u64("seed", 1);
@@ -109,7 +98,8 @@ int run_bench_command(std::span<const std::string> words) {
   }
   const std::filesystem::path out_dir = args.get("output", "reports/bench");
   if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir)) {
-    throw InputError(fmt::format("{}: error: output path exists and is not a folder", out_dir.string()));
+    throw InputError(
+        fmt::format("{}: error: output path exists and is not a folder", out_dir.string()));
   }
 
   optim::AlgorithmOptions base;
@@ -119,7 +109,7 @@ int run_bench_command(std::span<const std::string> words) {
   data.shifted = shifted;
   data.ablation = ablation;
   if (ablation) {
-    data.spec.algorithms = ablation_variants(base);
+    data.spec.algorithms = optim::amfa_ablation_variants(base);
   } else {
     for (const auto& id : algorithms) data.spec.algorithms.push_back({id, id, base});
   }
@@ -142,21 +132,25 @@ int run_bench_command(std::span<const std::string> words) {
   data.spec.threads = threads;
 
   const std::size_t groups = data.spec.algorithms.size() * data.spec.problems.size();
-  std::fprintf(stderr, "bench: %zu algorithms x %zu functions x %d runs x %llu evaluations, D=%zu, %u threads%s\n",
-               data.spec.algorithms.size(), data.spec.problems.size(), runs,
-               static_cast<unsigned long long>(evaluations), dimension, resolve_thread_count(threads),
-               shifted ? ", shifted optima" : "");
+  std::fprintf(
+      stderr,
+      "bench: %zu algorithms x %zu functions x %d runs x %llu evaluations, D=%zu, %u threads%s\n",
+      data.spec.algorithms.size(), data.spec.problems.size(), runs,
+      static_cast<unsigned long long>(evaluations), dimension, resolve_thread_count(threads),
+      shifted ? ", shifted optima" : "");
   std::map<std::size_t, int> done_per_group;
   std::size_t groups_done = 0;
   const auto start = std::chrono::steady_clock::now();
-  data.records = optim::run_experiment(data.spec, [&](const optim::RunRecord& rec, std::size_t, std::size_t) {
-    const std::size_t group = rec.algorithm * data.spec.problems.size() + rec.problem;
-    if (++done_per_group[group] < runs) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "[%zu/%zu] %s %s done (%.1f s)\n", ++groups_done, groups,
-                 data.spec.algorithms[rec.algorithm].label.c_str(), data.spec.problems[rec.problem].key.c_str(),
-                 elapsed);
-  });
+  data.records =
+      optim::run_experiment(data.spec, [&](const optim::RunRecord& rec, std::size_t, std::size_t) {
+        const std::size_t group = rec.algorithm * data.spec.problems.size() + rec.problem;
+        if (++done_per_group[group] < runs) return;
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "[%zu/%zu] %s %s done (%.1f s)\n", ++groups_done, groups,
+                     data.spec.algorithms[rec.algorithm].label.c_str(),
+                     data.spec.problems[rec.problem].key.c_str(), elapsed);
+      });
   if (!pagmo.empty()) {
     // Extra columns after ours, labelled as pagmo2's so nobody reads them as our PSO or GA.
     auto extra = peers::run_pagmo_experiment(data.spec, pagmo, population);
@@ -168,7 +162,8 @@ int run_bench_command(std::span<const std::string> words) {
     std::fprintf(stderr, "bench: pagmo2 %zu algorithms done (%.1f s)\n", pagmo.size(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const auto files = report::write_bench_outputs(out_dir, data);
   std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);

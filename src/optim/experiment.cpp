@@ -15,10 +15,13 @@
 
 namespace auvplan::optim {
 
-std::vector<RunRecord> run_experiment(const ExperimentSpec& spec, const ExperimentProgress& progress) {
-  if (spec.algorithms.empty()) throw std::invalid_argument("experiment.algorithms must not be empty");
+std::vector<RunRecord> run_experiment(const ExperimentSpec& spec,
+                                      const ExperimentProgress& progress) {
+  if (spec.algorithms.empty())
+    throw std::invalid_argument("experiment.algorithms must not be empty");
   if (spec.problems.empty()) throw std::invalid_argument("experiment.problems must not be empty");
-  if (spec.runs < 1) throw std::invalid_argument(fmt::format("experiment.runs must be >= 1, got {}", spec.runs));
+  if (spec.runs < 1)
+    throw std::invalid_argument(fmt::format("experiment.runs must be >= 1, got {}", spec.runs));
   if (spec.settings.max_evaluations == 0) {
     throw std::invalid_argument("experiment.max_evaluations must be >= 1, got 0");
   }
@@ -29,12 +32,14 @@ std::vector<RunRecord> run_experiment(const ExperimentSpec& spec, const Experime
   std::vector<std::unique_ptr<Optimizer>> optimizers;
   for (const auto& a : spec.algorithms) {
     if (!labels.insert(a.label).second) {
-      throw std::invalid_argument(fmt::format("experiment.algorithms: duplicate label '{}'", a.label));
+      throw std::invalid_argument(
+          fmt::format("experiment.algorithms: duplicate label '{}'", a.label));
     }
     optimizers.push_back(make_optimizer(a.id, a.options));
   }
   for (const auto& p : spec.problems) {
-    if (!p.problem) throw std::invalid_argument(fmt::format("experiment.problems: '{}' is null", p.key));
+    if (!p.problem)
+      throw std::invalid_argument(fmt::format("experiment.problems: '{}' is null", p.key));
   }
 
   const std::size_t runs = static_cast<std::size_t>(spec.runs);
@@ -47,9 +52,11 @@ std::vector<RunRecord> run_experiment(const ExperimentSpec& spec, const Experime
     rec.algorithm = job / (spec.problems.size() * runs);
     rec.problem = (job / runs) % spec.problems.size();
     rec.run = static_cast<int>(job % runs);
-    rec.seed = stream_seed(spec.seed, spec.problems[rec.problem].key, static_cast<std::uint64_t>(rec.run));
+    rec.seed =
+        stream_seed(spec.seed, spec.problems[rec.problem].key, static_cast<std::uint64_t>(rec.run));
     Rng rng(rec.seed);
-    RunResult result = optimizers[rec.algorithm]->minimize(*spec.problems[rec.problem].problem, spec.settings, rng);
+    RunResult result = optimizers[rec.algorithm]->minimize(*spec.problems[rec.problem].problem,
+                                                           spec.settings, rng);
     rec.best_value = result.best_value;
     rec.evaluations = result.evaluations;
     rec.trace = sample_trace(result.improvements, spec.checkpoints);
@@ -76,8 +83,8 @@ std::vector<std::uint64_t> trace_checkpoints(std::uint64_t budget, int per_decad
     }
   }
   for (int k = 1; k <= linear; ++k) {
-    points.insert(std::max<std::uint64_t>(1, budget * static_cast<std::uint64_t>(k) /
-                                                 static_cast<std::uint64_t>(linear)));
+    points.insert(std::max<std::uint64_t>(
+        1, budget * static_cast<std::uint64_t>(k) / static_cast<std::uint64_t>(linear)));
   }
   points.insert(budget);
   return {points.begin(), points.end()};
@@ -106,6 +113,25 @@ RunStatistics summarize(std::span<const double> values, double threshold) {
     if (v < threshold) ++s.below_threshold;
   }
   return s;
+}
+
+std::vector<AlgorithmEntry> amfa_ablation_variants(const AlgorithmOptions& base) {
+  std::vector<AlgorithmEntry> out;
+  auto add = [&](const std::string& label, auto edit) {
+    AlgorithmOptions o = base;
+    edit(o.amfa);
+    out.push_back({label, "amfa", o});
+  };
+  add("amfa", [](AmfaOptions&) {});
+  add("amfa-no-afs", [](AmfaOptions& a) { a.autonomous_flight = false; });
+  add("amfa-literal-sign", [](AmfaOptions& a) { a.attraction = AttractionSign::kLiteral; });
+  add("amfa-fixed-step", [](AmfaOptions& a) { a.step = AmfaStep::kFixed; });
+  add("amfa-literal-step", [](AmfaOptions& a) { a.step = AmfaStep::kLiteral; });
+  add("amfa-root-d-step", [](AmfaOptions& a) { a.step = AmfaStep::kRootD; });
+  add("amfa-normalized-distance", [](AmfaOptions& a) { a.distance = DistanceMetric::kNormalized; });
+  add("amfa-brightest-stay", [](AmfaOptions& a) { a.brightest = BrightestMove::kStay; });
+  add("amfa-each-sweep", [](AmfaOptions& a) { a.evaluation = FireflyEvaluation::kEachSweep; });
+  return out;
 }
 
 }  // namespace auvplan::optim

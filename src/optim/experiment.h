@@ -24,6 +24,12 @@ struct AlgorithmEntry {
   AlgorithmOptions options;
 };
 
+/// The AMFA ablation (docs/algorithms.md): the default AMFA of `base`, labelled "amfa", then one
+/// variant per ingredient the paper leaves open, each changing only that ingredient
+/// ("amfa-no-afs", "amfa-literal-sign", …). `auvplan bench --ablation` and the paper report both
+/// run this list, so their tables agree.
+std::vector<AlgorithmEntry> amfa_ablation_variants(const AlgorithmOptions& base);
+
 /// One problem of an experiment. `key` names its random streams ("sphere/small"): run r on it uses
 /// Rng(stream_seed(seed, key, r)) for every algorithm, so all algorithms start run r from the same
 /// initial population (common random numbers), and a result does not depend on which other problems

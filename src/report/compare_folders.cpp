@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "report/page_html.h"
 
 namespace auvplan::report {
 namespace {
@@ -99,44 +100,6 @@ void check_folder(const fs::path& dir, const char* role) {
 std::vector<uint8_t> read_bytes(const fs::path& p) {
   const std::string s = read_file(p);
   return {s.begin(), s.end()};
-}
-
-std::string percent_encode(const std::string& path) {
-  std::string out;
-  for (unsigned char c : path) {
-    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == '/') {
-      out += static_cast<char>(c);
-    } else {
-      out += fmt::format("%{:02X}", c);
-    }
-  }
-  return out;
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // Status as the table shows it: failures in capitals so they stand out in a log.
@@ -442,7 +405,7 @@ std::string compare_summary_json(const CompareReport& report) {
 std::string compare_html(const CompareReport& report, const fs::path& out_dir) {
   const fs::path out_abs = normalized(out_dir);
   auto link = [&](const fs::path& file) {
-    return percent_encode(normalized(file).lexically_relative(out_abs).generic_string());
+    return url_path(normalized(file).lexically_relative(out_abs).generic_string());
   };
   const std::set<std::string> blessed(report.updated.begin(), report.updated.end());
   std::string h;
@@ -497,7 +460,7 @@ code { background: #f4f4f4; padding: 0 0.2em; }
       const std::string name =
           f.status == EntryStatus::kPass
               ? html_escape(f.name)
-              : fmt::format("<a href=\"#{}\">{}</a>", percent_encode(f.name), html_escape(f.name));
+              : fmt::format("<a href=\"#{}\">{}</a>", url_path(f.name), html_escape(f.name));
       if (f.status == EntryStatus::kMissing || f.status == EntryStatus::kExtra) {
         h += fmt::format(
             "<tr><td>{}</td><td class=\"{}\">{}</td><td "
@@ -546,7 +509,7 @@ code { background: #f4f4f4; padding: 0 0.2em; }
     h += fmt::format(
         "<h3 id=\"{}\">{} <span class=\"{}\">{}</span></h3>\n<div "
         "class=\"panes\">\n",
-        percent_encode(f.name), html_escape(f.name), to_string(f.status), to_string(f.status));
+        url_path(f.name), html_escape(f.name), to_string(f.status), to_string(f.status));
     auto pane = [&](const std::string& caption, const std::string& src) {
       h += fmt::format(
           "<figure><img src=\"{}\" alt=\"{}\" "
@@ -556,13 +519,13 @@ code { background: #f4f4f4; padding: 0 0.2em; }
     if (f.status != EntryStatus::kExtra) {
       // A blessed golden is overwritten after this page is written: show the copy kept beside it.
       if (blessed.count(f.name)) {
-        pane("golden (replaced by new)", percent_encode(replaced_file_name(f.name)));
+        pane("golden (replaced by new)", url_path(replaced_file_name(f.name)));
       } else {
         pane("golden", link(report.golden_dir / f.name));
       }
     }
     if (f.status != EntryStatus::kMissing) pane("new", link(report.new_dir / f.name));
-    if (!f.diff_file.empty()) pane("diff", percent_encode(f.diff_file));
+    if (!f.diff_file.empty()) pane("diff", url_path(f.diff_file));
     h += "</div>\n";
   }
   h += "</body>\n</html>\n";

@@ -12,13 +12,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> small_bench(const std::string& dir, const std::string& threads) {
   return {"bench", "--functions", "sphere,rastrigin", "--ranges", "small", "--runs", "3", "--evaluations",
           "500", "--dimension", "5", "--population", "10", "--threads", threads, "-o", dir};

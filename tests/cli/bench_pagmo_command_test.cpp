@@ -14,13 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> pagmo_bench(const std::string& dir, const std::string& threads) {
   return {"bench",        "--functions", "sphere,rastrigin",
           "--ranges",     "small",       "--algorithms",

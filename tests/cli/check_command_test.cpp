@@ -21,13 +21,6 @@ std::set<std::string> listing(const fs::path& dir) {
   return names;
 }
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(CheckCommand, ValidScenarioPrintsTheResolvedScenario) {
   const auto r = run_auvplan({"check", "tests/data/scenarios/valid/minimal.yaml"});
   EXPECT_EQ(r.exit_code, 0) << r.err;

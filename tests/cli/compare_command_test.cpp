@@ -22,13 +22,6 @@ using ::testing::Not;
 
 const fs::path kData = fs::path(AUVPLAN_SOURCE_DIR) / "tests" / "data" / "compare";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;

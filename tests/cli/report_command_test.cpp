@@ -14,13 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(ReportCommand, WritesThePageThenReusesTheResults) {
   const std::string dir = make_temp_dir("report");
   const std::string out = dir + "/r";

@@ -12,16 +12,12 @@
 #include <stdexcept>
 
 namespace auvplan::testing {
-namespace {
-
-std::string slurp(const std::string& path) {
+std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 std::string make_temp_dir(const std::string& tag) {
   std::string pattern = (std::filesystem::temp_directory_path() / ("auvplan-" + tag + "-XXXXXX")).string();

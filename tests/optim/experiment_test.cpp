@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "optim/benchmark_functions.h"
@@ -148,6 +150,34 @@ TEST(Summarize, PaperTermsAndZeroCounts) {
   const double ss = 2 * m * m + (1e-9 - m) * (1e-9 - m) + (3 - m) * (3 - m) + (1 - m) * (1 - m);
   EXPECT_DOUBLE_EQ(s.std, std::sqrt(ss / 4.0));
   EXPECT_EQ(summarize(std::vector<double>{2.0}).std, 0.0);
+}
+
+TEST(Experiment, EveryAblationVariantChangesTheResultOfTheDefaultAmfa) {
+  AlgorithmOptions base;
+  base.population = 8;
+  ExperimentSpec spec;
+  spec.algorithms = amfa_ablation_variants(base);
+  ASSERT_GE(spec.algorithms.size(), 2u);
+  EXPECT_EQ(spec.algorithms.front().label, "amfa");
+  std::set<std::string> labels;
+  for (const auto& a : spec.algorithms) {
+    EXPECT_EQ(a.id, "amfa");
+    EXPECT_EQ(a.options.population, base.population) << a.label;
+    EXPECT_TRUE(labels.insert(a.label).second) << "duplicate label " << a.label;
+  }
+  spec.problems = {entry(TestFunction::kRastrigin, RangeSet::kSmall)};
+  spec.runs = 1;
+  spec.seed = 5;
+  spec.settings.max_evaluations = 600;
+  spec.checkpoints = trace_checkpoints(600, 5, 7);
+  spec.threads = 1;
+  const auto records = run_experiment(spec);
+  ASSERT_EQ(records.size(), spec.algorithms.size());
+  // Same initial population (common random numbers), so only the changed ingredient can make a
+  // variant end elsewhere: a variant that reproduces the default bit for bit changes nothing.
+  for (std::size_t k = 1; k < records.size(); ++k) {
+    EXPECT_NE(records[k].best_value, records[0].best_value) << spec.algorithms[k].label;
+  }
 }
 
 }  // namespace
