@@ -97,29 +97,24 @@ std::string metrics_csv(const planning::PlanResult& result) {
   return out;
 }
 
-std::string metrics_markdown(const planning::PlanResult& result) {
-  std::vector<std::string> order;
+std::vector<MetricsSummary> summarize_metrics(const planning::PlanResult& result) {
+  std::vector<MetricsSummary> out;
   for (const auto& run : result.runs) {
-    if (std::find(order.begin(), order.end(), run.algorithm) == order.end()) {
-      order.push_back(run.algorithm);
-    }
+    const bool seen = std::any_of(out.begin(), out.end(), [&](const MetricsSummary& s) {
+      return s.algorithm == run.algorithm;
+    });
+    if (!seen) out.push_back({.algorithm = run.algorithm});
   }
-  std::string out =
-      "| algorithm | runs | feasible | best length (km) | median length (km) | median length "
-      "(planning m) | median min clearance (m) | median mean clearance (m) | median turning (rad) "
-      "| median evaluations / states checked | median wall time (s) |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& id : order) {
+  for (auto& s : out) {
     std::vector<double> km, planning_m, min_c, mean_c, turning, evals, secs;
-    int runs = 0, feasible = 0;
-    double best_km = std::numeric_limits<double>::infinity();
+    s.best_feasible_length_km = std::numeric_limits<double>::infinity();
     for (const auto& run : result.runs) {
-      if (run.algorithm != id) continue;
+      if (run.algorithm != s.algorithm) continue;
       const PathMetrics m = path_metrics(run);
-      ++runs;
+      ++s.runs;
       if (m.feasible) {
-        ++feasible;
-        best_km = std::min(best_km, m.length_km);
+        ++s.feasible_runs;
+        s.best_feasible_length_km = std::min(s.best_feasible_length_km, m.length_km);
       }
       km.push_back(m.length_km);
       planning_m.push_back(m.length_planning_m);
@@ -129,12 +124,31 @@ std::string metrics_markdown(const planning::PlanResult& result) {
       evals.push_back(static_cast<double>(m.evaluations));
       secs.push_back(m.seconds);
     }
-    const std::string best = feasible > 0 ? fmt::format("{:.3f}", best_km) : "–";
+    s.median_length_km = planning::median(km);
+    s.median_length_planning_m = planning::median(planning_m);
+    s.median_min_clearance_m = planning::median(min_c);
+    s.median_mean_clearance_m = planning::median(mean_c);
+    s.median_turning_rad = planning::median(turning);
+    s.median_evaluations = planning::median(evals);
+    s.median_seconds = planning::median(secs);
+  }
+  return out;
+}
+
+std::string metrics_markdown(const planning::PlanResult& result) {
+  std::string out =
+      "| algorithm | runs | feasible | best length (km) | median length (km) | median length "
+      "(planning m) | median min clearance (m) | median mean clearance (m) | median turning (rad) "
+      "| median evaluations / states checked | median wall time (s) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : summarize_metrics(result)) {
+    const std::string best =
+        s.feasible_runs > 0 ? fmt::format("{:.3f}", s.best_feasible_length_km) : "–";
     out += fmt::format(
         "| {} | {} | {} | {} | {:.3f} | {:.1f} | {:.1f} | {:.1f} | {:.3f} | {:.0f} | {:.3f} |\n",
-        algorithm_display_name(id), runs, feasible, best, planning::median(km),
-        planning::median(planning_m), planning::median(min_c), planning::median(mean_c),
-        planning::median(turning), planning::median(evals), planning::median(secs));
+        algorithm_display_name(s.algorithm), s.runs, s.feasible_runs, best, s.median_length_km,
+        s.median_length_planning_m, s.median_min_clearance_m, s.median_mean_clearance_m,
+        s.median_turning_rad, s.median_evaluations, s.median_seconds);
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/geo.h"
 #include "planning/path_problem.h"
@@ -44,6 +45,25 @@ PathMetrics path_metrics(const planning::RunPlan& run);
 /// a peer's path (any number of vertices) is costed like ours. Precondition: path.size() >= 2.
 planning::CostTerms polyline_cost(const planning::PathProblem& problem,
                                   std::span<const LocalPoint> path);
+
+/// The metrics of one algorithm over its runs: counts, the shortest feasible real length and the
+/// median over runs of every metric (feasible or not, as the runs came out).
+struct MetricsSummary {
+  std::string algorithm;                 // id ("amfa", "ompl-rrtstar")
+  int runs = 0;                          // runs of this algorithm
+  int feasible_runs = 0;                 // runs that passed the final check
+  double best_feasible_length_km = 0.0;  // shortest feasible real length; +inf when none is
+  double median_length_km = 0.0;
+  double median_length_planning_m = 0.0;
+  double median_min_clearance_m = 0.0;
+  double median_mean_clearance_m = 0.0;
+  double median_turning_rad = 0.0;
+  double median_evaluations = 0.0;  // objective evaluations or states checked
+  double median_seconds = 0.0;      // wall time (machine-dependent)
+};
+
+/// One MetricsSummary per algorithm, in the order the algorithms first appear in result.runs.
+std::vector<MetricsSummary> summarize_metrics(const planning::PlanResult& result);
 
 /// metrics.csv: one row per run, header
 /// algorithm,run,status,length_planning_m,length_km,min_clearance_m,mean_clearance_m,turning_rad,

@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <variant>
 
 #include "optim/optimizer.h"
+#include "peers/metrics.h"
+#include "peers/peer_ids.h"
 #include "report/bench_results.h"
 
 namespace auvplan::report {
@@ -311,9 +314,8 @@ PageFacts scenario_result_facts(const ScenarioReport& s) {
     if (!res.goal.valid) f.emplace_back("Goal", res.goal.reason);
     return f;
   }
-  f.emplace_back("Best run",
-                 fmt::format("{} run {} (seed {})", optim::optimizer_display_name(b->algorithm),
-                             b->run, b->seed));
+  f.emplace_back("Best run", fmt::format("{} run {} (seed {})",
+                                         algorithm_display_name(b->algorithm), b->run, b->seed));
   f.emplace_back("Cost E = ω1·E_L + ω2·E_D", format_cost(b->cost.total));
   f.emplace_back("Length term E_L (planning m)", format_cost(b->cost.length));
   f.emplace_back("Danger term E_D",
@@ -377,8 +379,7 @@ PageFacts scenario_settings_facts(const ScenarioReport& s) {
                         q.path.operators.contracting_sweeps == 1 ? "" : "s")
           : "off");
   std::string algs;
-  for (const auto& a : q.algorithms)
-    algs += (algs.empty() ? "" : ", ") + optim::optimizer_display_name(a);
+  for (const auto& a : q.algorithms) algs += (algs.empty() ? "" : ", ") + algorithm_display_name(a);
   f.emplace_back("Algorithms", algs);
   f.emplace_back("Population", std::to_string(q.algorithm_options.population));
   f.emplace_back("Evaluations per run", thousands(q.max_evaluations));
@@ -396,7 +397,7 @@ PageTable algorithm_statistics_table(const ScenarioReport& s) {
   std::vector<std::size_t> cols = {3, 4, 6};
   std::vector<std::vector<double>> values(3);
   for (const auto& a : s.record.result.summaries) {
-    t.body.push_back({head(optim::optimizer_display_name(a.algorithm)), num(std::to_string(a.runs)),
+    t.body.push_back({head(algorithm_display_name(a.algorithm)), num(std::to_string(a.runs)),
                       num(fmt::format("{} ({:.0f}%)", a.feasible_runs, 100.0 * a.success_rate)),
                       num(format_cost(a.best_cost)), num(format_cost(a.median_cost)),
                       num(format_cost(a.worst_cost)), num(format_cost(a.mean_cost)),
@@ -421,6 +422,92 @@ PageTable algorithm_statistics_table(const ScenarioReport& s) {
   return t;
 }
 
+PageTable shared_metrics_table(const ScenarioReport& s) {
+  PageTable t;
+  t.head = {{head("Algorithm"), head("Runs"), head("Feasible"), head("Shortest feasible (km)"),
+             head("Median length (km)"), head("Median min clearance (m)"),
+             head("Median mean clearance (m)"), head("Median turning (rad)"),
+             head("Median evaluations / states checked"), head("Median wall time (s)")}};
+  const auto summaries = peers::summarize_metrics(s.record.result);
+  std::vector<double> shortest, median_km, turning;
+  for (const auto& m : summaries) {
+    t.body.push_back(
+        {head(algorithm_display_name(m.algorithm)), num(std::to_string(m.runs)),
+         num(std::to_string(m.feasible_runs)),
+         num(m.feasible_runs > 0 ? format_km(m.best_feasible_length_km) : "–"),
+         num(format_km(m.median_length_km)), num(format_m(m.median_min_clearance_m)),
+         num(format_m(m.median_mean_clearance_m)), num(fmt::format("{:.2f}", m.median_turning_rad)),
+         num(thousands(static_cast<std::uint64_t>(std::llround(m.median_evaluations)))),
+         num(fmt::format("{:.3f}", m.median_seconds))});
+    shortest.push_back(m.best_feasible_length_km);
+    median_km.push_back(m.median_length_km);
+    turning.push_back(m.median_turning_rad);
+  }
+  if (t.body.size() > 1) {
+    const std::pair<std::size_t, const std::vector<double>*> best_columns[] = {
+        {3, &shortest}, {4, &median_km}, {7, &turning}};
+    for (const auto& [col, values] : best_columns) {
+      const double best = *std::min_element(values->begin(), values->end());
+      if (!std::isfinite(best)) continue;
+      for (std::size_t r = 0; r < t.body.size(); ++r) {
+        if ((*values)[r] == best) t.body[r][col].best = true;
+      }
+    }
+  }
+  t.note =
+      "The metric set every algorithm is measured on (peers/metrics.h), from each run's path and "
+      "final check: lengths in real km, clearance above the seabed, turning = sum of turning "
+      "angles "
+      "at the path's vertices (planning frame). Wall times depend on the machine and its load. "
+      "Bold: shortest lengths and smoothest paths.";
+  return t;
+}
+
+std::optional<PeerComparison> peer_comparison(const ScenarioReport& s) {
+  const auto summaries = peers::summarize_metrics(s.record.result);
+  const peers::MetricsSummary* amfa = nullptr;
+  const peers::MetricsSummary* best_peer = nullptr;
+  for (const auto& m : summaries) {
+    if (m.algorithm == "amfa") amfa = &m;
+    if (peers::is_peer_planner(m.algorithm) && m.feasible_runs * 2 > m.runs &&
+        (best_peer == nullptr || m.median_length_km < best_peer->median_length_km)) {
+      best_peer = &m;
+    }
+  }
+  if (amfa == nullptr || best_peer == nullptr) return std::nullopt;
+  return PeerComparison{.amfa_median_km = amfa->median_length_km,
+                        .amfa_median_seconds = amfa->median_seconds,
+                        .peer = best_peer->algorithm,
+                        .peer_median_km = best_peer->median_length_km,
+                        .peer_median_seconds = best_peer->median_seconds,
+                        .ratio = amfa->median_length_km / best_peer->median_length_km};
+}
+
+PageTable peers_summary_table(const ReportModel& model) {
+  PageTable t;
+  t.head = {{head("Scenario"), head("AMFA median length (km)"), head("AMFA median time (s)"),
+             head("Best OMPL planner"), head("Its median length (km)"), head("Its median time (s)"),
+             head("AMFA / best OMPL length")}};
+  for (const auto& s : model.scenarios) {
+    const auto c = peer_comparison(s);
+    if (!c) continue;
+    t.body.push_back({{.text = s.title, .href = "#sc-" + s.id, .header = true},
+                      num(format_km(c->amfa_median_km)),
+                      num(fmt::format("{:.3f}", c->amfa_median_seconds)),
+                      text(algorithm_display_name(c->peer)),
+                      num(format_km(c->peer_median_km)),
+                      num(fmt::format("{:.3f}", c->peer_median_seconds)),
+                      {.text = fmt::format("{:.3f}", c->ratio),
+                       .numeric = true,
+                       .css = c->ratio <= 1.0 ? "ok" : "bad"}});
+  }
+  t.note =
+      "Medians over each algorithm's runs. Best OMPL planner: the OMPL planner with the shortest "
+      "median real length among those whose runs were mostly feasible. A ratio above 1 means "
+      "AMFA's paths are longer.";
+  return t;
+}
+
 PageTable runs_table(const ScenarioReport& s) {
   PageTable t;
   t.head = {{head("Algorithm"), head("Run"), head("Seed"), head("Status"), head("Cost E"),
@@ -428,7 +515,7 @@ PageTable runs_table(const ScenarioReport& s) {
   for (const auto& r : s.record.result.runs) {
     const auto [status, css] = status_badge(r.status);
     const std::string folder = s.folder + "/" + run_folder(r.algorithm, r.run);
-    t.body.push_back({text(optim::optimizer_display_name(r.algorithm)),
+    t.body.push_back({text(algorithm_display_name(r.algorithm)),
                       num(std::to_string(r.run)),
                       num(std::to_string(r.seed)),
                       {.text = status, .css = css},

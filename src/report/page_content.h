@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,6 +68,40 @@ PageFacts scenario_settings_facts(const ScenarioReport& s);
 
 /// Per-algorithm statistics over the runs (one row per algorithm).
 PageTable algorithm_statistics_table(const ScenarioReport& s);
+
+/// The metric set shared by every algorithm, ours and the peers' (peers/metrics.h): one row per
+/// algorithm with runs, feasible runs, shortest feasible and median real length, median minimum
+/// and mean clearance, median turning, median evaluations or states checked, median wall time.
+PageTable shared_metrics_table(const ScenarioReport& s);
+
+/// AMFA against the best OMPL planner of one scenario, on medians over runs.
+struct PeerComparison {
+  double amfa_median_km = 0.0;
+  double amfa_median_seconds = 0.0;
+  std::string peer;  // id of the OMPL planner with the shortest median length ("ompl-bitstar")
+  double peer_median_km = 0.0;
+  double peer_median_seconds = 0.0;
+  double ratio = 0.0;  // amfa_median_km / peer_median_km
+};
+
+/// The comparison when the scenario ran AMFA and at least one OMPL planner whose runs were mostly
+/// (more than half) feasible; nullopt otherwise.
+std::optional<PeerComparison> peer_comparison(const ScenarioReport& s);
+
+/// The peers section's introduction and its caveat on wall-time budgets (page and summary).
+inline constexpr const char* kPeersLede =
+    "The standard alternatives on exactly the same work: OMPL's sampling planners plan on the "
+    "same seabed model with the same obstacle test (clearance and maximum depth), and every path "
+    "goes through the same final dense check. Each scenario's section lists the shared metrics of "
+    "every algorithm and plots path length against wall time for every run.";
+inline constexpr const char* kPeersCaveat =
+    "OMPL planners stop at a wall-time budget (here, where the scenario says so, AMFA's own wall "
+    "time on the same run: equal time), so their results depend on the machine, its load and "
+    "OMPL's process-wide seed sequence; AMFA, FA, PSO and GA are budgeted in evaluations and give "
+    "the same path for a seed on every machine.";
+
+/// The peers section's table: one row per scenario with a peer_comparison().
+PageTable peers_summary_table(const ReportModel& model);
 
 /// Per-run results (algorithm, run, seed, status, cost, length, clearance, evaluations).
 PageTable runs_table(const ScenarioReport& s);

@@ -216,6 +216,9 @@ void write_scenario(Html& h, const ScenarioReport& s) {
     stats.caption = fmt::format("Per-algorithm statistics over {} run{}", s.record.request.runs,
                                 s.record.request.runs == 1 ? "" : "s");
     write_table(h, stats);
+    PageTable metrics = shared_metrics_table(s);
+    metrics.caption = "Shared metrics (the same for every algorithm, ours and the peers')";
+    write_table(h, metrics);
   }
   h.element("h3", "Figures");
   write_figures(h, s.figures, true);
@@ -313,6 +316,8 @@ std::string render_html_page(const ReportModel& m) {
     toc("convergence", "Figures 5–16: convergence");
   }
   if (m.ablation) toc("ablation", "AMFA ablation");
+  const PageTable peers = peers_summary_table(m);
+  if (!peers.body.empty()) toc("peers", "Peers: AMFA against OMPL");
   for (const auto& s : m.scenarios) toc(fmt::format("sc-{}", s.id), s.title);
   toc("provenance", "Provenance");
   h.raw("</ol>\n</nav>\n<main>\n");
@@ -379,6 +384,14 @@ std::string render_html_page(const ReportModel& m) {
     for (const std::string range : {"small", "wide"}) write_table(h, ablation_table(a, range));
     h.element("h3", "Data files");
     write_file_list(h, a.files);
+    h.raw("</section>\n\n");
+  }
+
+  if (!peers.body.empty()) {
+    h.raw("<section id=\"peers\">\n<h2>Peers: AMFA against OMPL planners</h2>\n");
+    h.element("p", kPeersLede, "class=\"lede\"");
+    write_table(h, peers);
+    h.element("p", kPeersCaveat, "class=\"note\"");
     h.raw("</section>\n\n");
   }
 

@@ -151,6 +151,12 @@ std::string render_markdown_summary(const ReportModel& m) {
       out += markdown_table(ablation_table(*m.ablation, range));
     file_links(out, m.ablation->files);
   }
+  if (const PageTable peers = peers_summary_table(m); !peers.body.empty()) {
+    out += "## Peers: AMFA against OMPL planners\n\n";
+    out += std::string(kPeersLede) + "\n\n";
+    out += markdown_table(peers);
+    out += std::string(kPeersCaveat) + "\n\n";
+  }
   for (const auto& s : m.scenarios) {
     // The summary table links to "#sc-<id>"; Markdown viewers make their own heading anchors.
     out += fmt::format("<a id=\"sc-{}\"></a>\n\n## {}\n\n", s.id, s.title);
@@ -163,6 +169,8 @@ std::string render_markdown_summary(const ReportModel& m) {
       out += fmt::format("### Per-algorithm statistics over {} run{}\n\n", s.record.request.runs,
                          s.record.request.runs == 1 ? "" : "s");
       out += markdown_table(algorithm_statistics_table(s));
+      out += "### Shared metrics\n\n";
+      out += markdown_table(shared_metrics_table(s));
     }
     out += "### Figures\n\n";
     figure_links(out, s.figures);

@@ -18,6 +18,7 @@
 #include "optim/benchmark_functions.h"
 #include "optim/experiment.h"
 #include "optim/optimizer.h"
+#include "peers/peer_planner.h"
 #include "planning/planner.h"
 #include "render/renderer.h"
 #include "report/bench_results.h"
@@ -28,6 +29,7 @@
 #include "report/plan_results.h"
 #include "report/report_inputs.h"
 #include "scenario/scenario_loader.h"
+#include "scenario/scenario_request.h"
 #include "terrain/load_terrain.h"
 
 namespace auvplan::report {
@@ -47,6 +49,7 @@ struct PlanJob {
   std::string file;      // the scenario file as given
   scenario::Scenario scenario;
   planning::PlanRequest request;
+  peers::PeerPlanOptions peer_options;  // how OMPL planners among request.algorithms run
   PlanProvenance provenance;
   ResultInputs inputs;
 };
@@ -58,31 +61,6 @@ struct BenchJob {
   ResultInputs inputs;
   bool figures = true;  // write Figures 5–16 (the ablation has none)
 };
-
-// The ablation's variants: each changes one ingredient of the default AMFA. Kept identical to
-// `auvplan bench --ablation` (src/cli/bench_command.cpp), so both give the same table.
-std::vector<optim::AlgorithmEntry> ablation_variants(const optim::AlgorithmOptions& base) {
-  std::vector<optim::AlgorithmEntry> out;
-  auto add = [&](const std::string& label, auto edit) {
-    optim::AlgorithmOptions o = base;
-    edit(o.amfa);
-    out.push_back({label, "amfa", o});
-  };
-  add("amfa", [](optim::AmfaOptions&) {});
-  add("amfa-no-afs", [](optim::AmfaOptions& a) { a.autonomous_flight = false; });
-  add("amfa-literal-sign",
-      [](optim::AmfaOptions& a) { a.attraction = optim::AttractionSign::kLiteral; });
-  add("amfa-fixed-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kFixed; });
-  add("amfa-literal-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kLiteral; });
-  add("amfa-root-d-step", [](optim::AmfaOptions& a) { a.step = optim::AmfaStep::kRootD; });
-  add("amfa-normalized-distance",
-      [](optim::AmfaOptions& a) { a.distance = optim::DistanceMetric::kNormalized; });
-  add("amfa-brightest-stay",
-      [](optim::AmfaOptions& a) { a.brightest = optim::BrightestMove::kStay; });
-  add("amfa-each-sweep",
-      [](optim::AmfaOptions& a) { a.evaluation = optim::FireflyEvaluation::kEachSweep; });
-  return out;
-}
 
 // The paper's protocol (section 5.1): six functions, both range sets, D = 30, population 40,
 // 60,000 evaluations, seed 1, as `auvplan bench` runs it by default.
@@ -99,7 +77,7 @@ BenchJob make_bench_job(const std::string& folder, bool ablation, int runs, unsi
   d.ablation = ablation;
   const optim::AlgorithmOptions base;  // population 40 and the paper's parameters
   if (ablation) {
-    d.spec.algorithms = ablation_variants(base);
+    d.spec.algorithms = optim::amfa_ablation_variants(base);
   } else {
     for (const auto& id : optim::optimizer_ids()) d.spec.algorithms.push_back({id, id, base});
   }
@@ -149,31 +127,27 @@ std::string bathymetry_identity(const terrain::BathymetrySource& source) {
                      ec ? 0 : mtime.time_since_epoch().count());
 }
 
+// `paper`: the settings of the paper's experiments replace the scenario's algorithms and OMPL
+// settings; nullptr keeps the scenario's.
 PlanJob make_plan_job(const fs::path& file, const std::string& title, int paper_figure,
-                      const std::vector<std::string>* algorithms, int runs, unsigned threads) {
+                      const PaperReportSettings* paper, int runs, unsigned threads) {
   PlanJob job;
   job.file = file.string();
   job.scenario = scenario::load_scenario(file);
   auto& sc = job.scenario;
-  if (algorithms != nullptr) sc.planner.algorithms = *algorithms;
+  if (paper != nullptr) {
+    sc.planner.algorithms = paper->plan_algorithms;
+    sc.planner.ompl = paper->plan_ompl;
+  }
   if (runs > 0) sc.planner.runs = runs;
   job.folder = scenario_folder_name(sc.name);
   job.title = title.empty() ? sc.name : title;
   job.paper_figure = paper_figure;
 
-  auto& q = job.request;
-  q.start = sc.start;
-  q.goal = sc.goal;
-  q.path = sc.path;
-  q.algorithms = sc.planner.algorithms;
-  q.algorithm_options = sc.planner.options;
-  q.max_evaluations = sc.planner.evaluations;
-  q.runs = sc.planner.runs;
-  q.seed = sc.planner.seed;
-  q.threads = threads;
-  q.use_improve = sc.planner.use_improve;
+  job.request = scenario::plan_request(sc, threads);
+  job.peer_options = peers::peer_options(sc.planner);
   try {
-    q.validate();
+    peers::validate_peer_request(job.request, job.peer_options);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{}: error: {}", job.file, e.what()));
   }
@@ -268,7 +242,7 @@ class Builder {
       for (const auto& [file, title] : experiments) {
         plan_jobs_.push_back(make_plan_job(o_.paper_scenario_dir / file,
                                            fmt::format("{} (paper Figure {})", title, figure),
-                                           figure, &ps.plan_algorithms, plan_runs, o_.threads));
+                                           figure, &ps, plan_runs, o_.threads));
         ++figure;
       }
     }
@@ -381,17 +355,20 @@ class Builder {
       PlanRecord fresh;
       fresh.provenance = job.provenance;
       fresh.request = job.request;
-      fresh.result = planning::plan_path(
-          seabed, job.request, [&](const planning::RunPlan& r, std::size_t, std::size_t) {
-            progress.advance(fmt::format("{} run {}: {}, cost {}", r.algorithm, r.run,
-                                         planning::to_string(r.status),
-                                         format_cost_short(r.cost.total)));
-          });
+      fresh.ompl = job.scenario.planner.ompl;
+      fresh.result = peers::plan_with_peers(
+                         seabed, job.request, job.peer_options,
+                         [&](const planning::RunPlan& r, std::size_t, std::size_t) {
+                           progress.advance(fmt::format("{} run {}: {}, cost {}", r.algorithm,
+                                                        r.run, planning::to_string(r.status),
+                                                        format_cost_short(r.cost.total)));
+                         })
+                         .result;
       progress.finish(
           fmt::format("{}: {}", planning::to_string(fresh.result.status), fresh.result.message));
       write_plan_results(dir, fresh);
-      for (const auto& f :
-           {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv"}) {
+      for (const auto& f : {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv",
+                            "path.geojson", "trace.csv"}) {
         std::error_code ec;
         if (fs::is_regular_file(dir / f, ec))
           outcome_.written.push_back(with_folder(job.folder, f));

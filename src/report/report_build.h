@@ -17,6 +17,7 @@
 
 #include "core/progress.h"
 #include "report/report_model.h"
+#include "scenario/scenario.h"
 
 namespace auvplan::report {
 
@@ -26,7 +27,11 @@ struct PaperReportSettings {
   int ablation_runs = 10;  // runs per AMFA variant and function of the ablation (fewer than the
                            // tables' 30 to keep the paper report within its time budget)
   int plan_runs = 5;       // runs per algorithm of each path-planning experiment
-  std::vector<std::string> plan_algorithms = {"amfa", "fa", "pso", "ga"};  // compared on the paths
+  // Compared on the paths: the paper's four, then the OMPL peers at AMFA's wall time (simplified).
+  std::vector<std::string> plan_algorithms = {
+      "amfa",        "fa", "pso", "ga", "ompl-rrtconnect", "ompl-rrtstar", "ompl-informedrrtstar",
+      "ompl-bitstar"};
+  scenario::OmplSettings plan_ompl = {.match_time_of = "amfa", .simplify = true};
 };
 
 /// What to report.

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "report/report_model.h"
+#include "peers/peer_ids.h"
 
 #include <fmt/format.h>
 
@@ -12,6 +13,7 @@
 #include "core/error.h"
 #include "optim/benchmark_functions.h"
 #include "optim/optimizer.h"
+#include "peers/peer_ids.h"
 #include "report/figure_writers.h"
 #include "scenario/scenario_loader.h"
 
@@ -176,7 +178,7 @@ FigureRef make_figure_ref(const std::filesystem::path& report_dir, const std::st
 }
 
 std::string algorithm_display_name(const std::string& id) {
-  return optim::optimizer_display_name(id);
+  return peers::algorithm_display_name(id);
 }
 
 const BenchTableRow* find_table_row(const BenchReport& bench, const std::string& range,

@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -192,8 +196,10 @@ TEST_F(TinyReport, PageHasEverySectionOfAScenario) {
     EXPECT_NE(h.find(needle), std::string::npos) << "missing: " << needle;
   }
   EXPECT_NE(h.find(sha256_file(kSource / "scenarios/tiny-ridge.yaml")), std::string::npos);
-  // Not the paper report: no benchmark sections.
+  // Not the paper report: no benchmark sections; no OMPL planner: no peers section.
   EXPECT_EQ(h.find("id=\"table2\""), std::string::npos);
+  EXPECT_EQ(h.find("id=\"peers\""), std::string::npos);
+  EXPECT_NE(h.find("Shared metrics"), std::string::npos);
   EXPECT_EQ(h.find("<script"), std::string::npos);
 }
 
@@ -336,6 +342,68 @@ TEST(ReportInput, BadInputWritesNothing) {
 
   o.scenarios.clear();
   EXPECT_THROW(build_report(o), UsageError);
+  fs::remove_all(work);
+}
+
+// A scenario with OMPL peers: the page gains the peers section and every scenario section the
+// shared metrics; the ratio shown is AMFA's median length over the best OMPL planner's, recomputed
+// here from the result files' runs.
+TEST(ReportPeers, PeersSectionComparesAmfaWithTheBestOmplPlanner) {
+  const fs::path out = fresh_dir("peers");
+  const fs::path work = fresh_dir("peers-src");
+  fs::create_directories(work);
+  std::string yaml = read_file(kSource / "scenarios/tiny-ridge.yaml");
+  const std::string from = "algorithms: [amfa]";
+  ASSERT_NE(yaml.find(from), std::string::npos);
+  yaml.replace(yaml.find(from), from.size(),
+               "algorithms: [amfa, ompl-rrtconnect, ompl-rrtstar]\n  runs: 3\n"
+               "  ompl: {match_time_of: amfa, simplify: true}");
+  write_file_atomically(work / "tiny-peers.yaml", yaml);
+  const ReportOutcome outcome = build_report(tiny_options(out, work / "tiny-peers.yaml"));
+  const std::string html = read_file(out / "index.html");
+  for (const char* needle : {"id=\"peers\"", "Peers: AMFA against OMPL planners",
+                             "Shared metrics", "OMPL RRT-Connect", "OMPL RRT*",
+                             "Median evaluations / states checked", "wall-time budget"}) {
+    EXPECT_NE(html.find(needle), std::string::npos) << "missing: " << needle;
+  }
+  EXPECT_TRUE(fs::is_regular_file(out / "tiny-ridge" / "metrics.csv"));
+
+  ASSERT_EQ(outcome.model.scenarios.size(), 1u);
+  const auto& runs = outcome.model.scenarios[0].record.result.runs;
+  ASSERT_EQ(runs.size(), 9u);
+  auto median_km = [&](const std::string& id) {
+    std::vector<double> km;
+    for (const auto& r : runs)
+      if (r.algorithm == id) km.push_back(r.length_km);
+    std::sort(km.begin(), km.end());
+    return km.size() % 2 == 1 ? km[km.size() / 2]
+                              : 0.5 * (km[km.size() / 2 - 1] + km[km.size() / 2]);
+  };
+  auto mostly_feasible = [&](const std::string& id) {
+    int n = 0, ok = 0;
+    for (const auto& r : runs) {
+      if (r.algorithm != id) continue;
+      ++n;
+      ok += r.status == planning::PlanStatus::kFeasible;
+    }
+    return 2 * ok > n;
+  };
+  double best_peer = std::numeric_limits<double>::infinity();
+  for (const char* id : {"ompl-rrtconnect", "ompl-rrtstar"}) {
+    if (mostly_feasible(id)) best_peer = std::min(best_peer, median_km(id));
+  }
+  ASSERT_TRUE(std::isfinite(best_peer)) << "no OMPL planner was mostly feasible";
+  const std::string ratio = fmt::format("{:.3f}", median_km("amfa") / best_peer);
+  const auto peers_at = html.find("id=\"peers\"");
+  const auto peers_end = html.find("</section>", peers_at);
+  EXPECT_NE(html.substr(peers_at, peers_end - peers_at).find(">" + ratio + "<"),
+            std::string::npos)
+      << "ratio " << ratio;
+
+  bool ok = false;
+  const std::string log = check_html(out / "index.html", ok);
+  EXPECT_TRUE(ok) << log;
+  fs::remove_all(out);
   fs::remove_all(work);
 }
 
