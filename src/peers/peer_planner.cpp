@@ -13,14 +13,6 @@
 namespace auvplan::peers {
 namespace {
 
-// planning/planner.cpp's order of runs: feasible first, then lower cost, then earlier.
-bool better_run(const planning::RunPlan& a, const planning::RunPlan& b) {
-  const bool fa = a.status == planning::PlanStatus::kFeasible;
-  const bool fb = b.status == planning::PlanStatus::kFeasible;
-  if (fa != fb) return fa;
-  return a.cost.total < b.cost.total;
-}
-
 // The request without its peer ids (PlanRequest::validate and plan_path know only optimizers).
 planning::PlanRequest optimizer_part(const planning::PlanRequest& request) {
   planning::PlanRequest sub = request;
@@ -75,38 +67,6 @@ void validate_peer_request(const planning::PlanRequest& request, const PeerPlanO
           "match_time_of must name an optimizer of the request, got '{}'", options.match_time_of));
     }
   }
-}
-
-planning::AlgorithmSummary summarize_runs(const std::string& algorithm,
-                                          std::span<const planning::RunPlan> runs) {
-  planning::AlgorithmSummary s;
-  s.algorithm = algorithm;
-  s.runs = static_cast<int>(runs.size());
-  if (runs.empty()) return s;
-  std::vector<double> costs, lengths, clearances;
-  double total_cost = 0.0, total_seconds = 0.0;
-  std::size_t best = 0;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const planning::RunPlan& r = runs[i];
-    if (r.status == planning::PlanStatus::kFeasible) ++s.feasible_runs;
-    costs.push_back(r.cost.total);
-    lengths.push_back(r.length_km);
-    clearances.push_back(r.check.min_clearance_m);
-    total_cost += r.cost.total;
-    total_seconds += r.seconds;
-    if (better_run(r, runs[best])) best = i;
-  }
-  s.success_rate = static_cast<double>(s.feasible_runs) / static_cast<double>(s.runs);
-  s.best_cost = *std::min_element(costs.begin(), costs.end());
-  s.worst_cost = *std::max_element(costs.begin(), costs.end());
-  s.median_cost = planning::median(costs);
-  s.mean_cost = total_cost / static_cast<double>(s.runs);
-  s.best_run = runs[best].run;
-  s.best_length_km = runs[best].length_km;
-  s.median_length_km = planning::median(lengths);
-  s.median_min_clearance_m = planning::median(clearances);
-  s.mean_seconds = total_seconds / static_cast<double>(s.runs);
-  return s;
 }
 
 PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
@@ -197,12 +157,12 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
         if (run.algorithm == id) result.runs.push_back(run);
       }
     }
-    result.summaries.push_back(summarize_runs(
+    result.summaries.push_back(planning::summarize_runs(
         id, std::span<const planning::RunPlan>(result.runs).subspan(first, runs_per_algorithm)));
   }
   std::size_t best = 0;
   for (std::size_t i = 1; i < result.runs.size(); ++i) {
-    if (better_run(result.runs[i], result.runs[best])) best = i;
+    if (planning::better_run(result.runs[i], result.runs[best])) best = i;
   }
   result.best = best;
   const planning::RunPlan& b = result.runs[best];

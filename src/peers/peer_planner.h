@@ -62,9 +62,4 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
                                const planning::PlanRequest& request, const PeerPlanOptions& options,
                                const planning::PlanProgress& progress = {});
 
-/// Summary of one algorithm's runs by planning::plan_path's rules (success rate, best, median and
-/// worst cost, best and median length, median min clearance, mean wall time).
-planning::AlgorithmSummary summarize_runs(const std::string& algorithm,
-                                          std::span<const planning::RunPlan> runs);
-
 }  // namespace auvplan::peers

@@ -15,16 +15,14 @@
 #include "optim/optimizer.h"
 
 namespace auvplan::planning {
-namespace {
 
-// Run a is better than run b: feasible first, then lower cost, then earlier (stable tie-break).
 bool better_run(const RunPlan& a, const RunPlan& b) {
   const bool fa = a.status == PlanStatus::kFeasible, fb = b.status == PlanStatus::kFeasible;
   if (fa != fb) return fa;
   return a.cost.total < b.cost.total;
 }
 
-AlgorithmSummary summarise(const std::string& algorithm, std::span<const RunPlan> runs) {
+AlgorithmSummary summarize_runs(const std::string& algorithm, std::span<const RunPlan> runs) {
   AlgorithmSummary s;
   s.algorithm = algorithm;
   s.runs = static_cast<int>(runs.size());
@@ -54,8 +52,6 @@ AlgorithmSummary summarise(const std::string& algorithm, std::span<const RunPlan
   s.mean_seconds = total_seconds / static_cast<double>(s.runs);
   return s;
 }
-
-}  // namespace
 
 std::string_view to_string(PlanStatus status) {
   switch (status) {
@@ -215,7 +211,7 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   });
 
   for (std::size_t a = 0; a < optimizers.size(); ++a) {
-    result.summaries.push_back(summarise(
+    result.summaries.push_back(summarize_runs(
         request.algorithms[a],
         std::span<const RunPlan>(result.runs).subspan(a * runs_per_algorithm, runs_per_algorithm)));
   }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -121,6 +122,15 @@ using PlanProgress = std::function<void(const RunPlan& run, std::size_t done, st
 /// Rng(derive_seed(seed, r)), so results are the same for any thread count.
 PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request,
                      const PlanProgress& progress = {});
+
+/// Run a is better than run b: feasible first, then lower cost E (a tie keeps b, so the earlier
+/// run wins when runs are scanned in order).
+bool better_run(const RunPlan& a, const RunPlan& b);
+
+/// Summary of one algorithm's runs: success rate, best/median/worst/mean cost, the best run (by
+/// better_run()) and its length, median length and minimum clearance, mean wall time. Every
+/// planner, ours and the peers', is summarised by this one rule.
+AlgorithmSummary summarize_runs(const std::string& algorithm, std::span<const RunPlan> runs);
 
 /// Median of `values` (mean of the two middle ones for an even count); 0 for none.
 double median(std::vector<double> values);

@@ -181,6 +181,39 @@ TEST(Planner, SummaryStatisticsAndBestRun) {
   EXPECT_EQ(r.status, r.runs[*r.best].status);
 }
 
+TEST(Planner, SummarizeRunsPutsFeasibleRunsFirst) {
+  auto run = [](int index, bool feasible, double cost, double km) {
+    RunPlan r;
+    r.run = index;
+    r.status = feasible ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
+    r.cost.total = cost;
+    r.length_km = km;
+    r.check.min_clearance_m = 10.0 * index;
+    r.seconds = 1.0;
+    return r;
+  };
+  // The cheapest run is infeasible: the best run is the cheapest feasible one.
+  const std::vector<RunPlan> runs = {run(0, true, 5.0, 50.0), run(1, false, 1.0, 10.0),
+                                     run(2, true, 3.0, 30.0), run(3, true, 3.0, 31.0)};
+  const AlgorithmSummary s = summarize_runs("pso", runs);
+  EXPECT_EQ(s.algorithm, "pso");
+  EXPECT_EQ(s.runs, 4);
+  EXPECT_EQ(s.feasible_runs, 3);
+  EXPECT_DOUBLE_EQ(s.success_rate, 0.75);
+  EXPECT_EQ(s.best_run, 2);  // ties keep the earlier run
+  EXPECT_DOUBLE_EQ(s.best_length_km, 30.0);
+  EXPECT_DOUBLE_EQ(s.best_cost, 1.0);
+  EXPECT_DOUBLE_EQ(s.worst_cost, 5.0);
+  EXPECT_DOUBLE_EQ(s.median_cost, 3.0);
+  EXPECT_DOUBLE_EQ(s.mean_cost, 3.0);
+  EXPECT_DOUBLE_EQ(s.median_length_km, 30.5);
+  EXPECT_DOUBLE_EQ(s.median_min_clearance_m, 15.0);
+  EXPECT_DOUBLE_EQ(s.mean_seconds, 1.0);
+  EXPECT_TRUE(better_run(runs[2], runs[1]));
+  EXPECT_FALSE(better_run(runs[3], runs[2]));
+  EXPECT_EQ(summarize_runs("amfa", {}).runs, 0);
+}
+
 TEST(Planner, MedianOfOddEvenAndEmpty) {
   EXPECT_DOUBLE_EQ(median({3.0, 1.0, 2.0}), 2.0);
   EXPECT_DOUBLE_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
