@@ -52,14 +52,6 @@ render::Colormap depth_colormap(std::string_view id);
 /// for its colour bars. Throws std::invalid_argument for an unknown id.
 std::string depth_colormap_render_id(std::string_view id);
 
-/// A colour bar of any colour map (the render module's draw_color_bar needs a named one): the
-/// gradient fills `bar` (vertical when taller than wide, low value at the top when `low_first`,
-/// else at the bottom; horizontal: low at the left), ticks and labels on the right or below,
-/// `label` beside or above. Returns the box covered by the bar and its text.
-render::Rect draw_gradient_bar(render::Canvas& canvas, const render::Rect& bar,
-                               const render::Colormap& map, double lo, double hi,
-                               const std::string& label, bool low_first, double scale);
-
 /// "111.5°E" / "0.25°W" for a longitude; `step_deg` decides the decimals (as render::format_number).
 std::string format_longitude(double lon_deg, double step_deg);
 /// "16.5°N" / "3°S" for a latitude.

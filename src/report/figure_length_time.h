@@ -15,17 +15,17 @@ namespace auvplan::report {
 
 /// The runs of one algorithm.
 struct LengthTimeSeries {
-  std::string label;                   // legend text ("AMFA")
-  render::Color color;                 // marker colour
+  std::string label;    // legend text ("AMFA")
+  render::Color color;  // marker colour
   render::MarkerShape shape = render::MarkerShape::kCircle;
-  std::vector<double> seconds{};       // wall time of each run, seconds
-  std::vector<double> length_km{};     // real path length of each run, kilometres
-  std::vector<bool> feasible{};        // whether each run passed the final check
+  std::vector<double> seconds{};    // wall time of each run, seconds
+  std::vector<double> length_km{};  // real path length of each run, kilometres
+  std::vector<bool> feasible{};     // whether each run passed the final check
 };
 
 /// Options of the length–time figure.
 struct LengthTimeOptions {
-  int width_px = 1600;     // image size, pixels, each in [16, 16384]
+  int width_px = 1600;  // image size, pixels, each in [16, 16384]
   int height_px = 900;
   std::string title{};     // e.g. "tiny-ridge: path length against run time"
   std::string subtitle{};  // smaller second line
@@ -44,7 +44,7 @@ struct LengthTimePoint {
 /// A built length–time figure.
 struct LengthTimeFigure {
   render::Canvas canvas;
-  render::ChartLayout layout;          // x = seconds (log10), y = kilometres
+  render::ChartLayout layout;           // x = seconds (log10), y = kilometres
   std::vector<LengthTimePoint> points;  // every drawn marker, in series and run order
 };
 

@@ -43,9 +43,13 @@ TEST(Chart, StepFormatGetsTheStepOfTheTicksDrawn) {
   // told their (larger) step.
   auto labels = [](int width) {
     Canvas canvas(width, 200);
-    Chart chart({.x = {.min = 10.0, .max = 11.0, .nice = false, .target_ticks = 11,
+    Chart chart({.x = {.min = 10.0,
+                       .max = 11.0,
+                       .nice = false,
+                       .target_ticks = 11,
                        .step_format = [](double v, double step) {
-                         return fmt::format("{}|{}", format_number(v, step), format_number(step, step));
+                         return fmt::format("{}|{}", format_number(v, step),
+                                            format_number(step, step));
                        }}});
     chart.add_line({.x = {10.0, 11.0}, .y = {0.0, 1.0}});
     std::vector<std::string> out;
@@ -66,8 +70,11 @@ TEST(Chart, StepFormatGetsTheStepOfTheTicksDrawn) {
 TEST(Canvas, HollowCircleMarkersShowWhatIsUnderThem) {
   Canvas canvas(64, 64);
   canvas.fill_rect(canvas.bounds(), colors::kWhite);
-  canvas.marker({32.0, 32.0}, {.shape = MarkerShape::kCircle, .size_px = 30.0, .fill = colors::kTransparent,
-                               .edge = Color::hex(0xCC0000), .edge_width_px = 4.0});
+  canvas.marker({32.0, 32.0}, {.shape = MarkerShape::kCircle,
+                               .size_px = 30.0,
+                               .fill = colors::kTransparent,
+                               .edge = Color::hex(0xCC0000),
+                               .edge_width_px = 4.0});
   const Image img = testing::render(canvas);
   EXPECT_EQ(img.color_at(32, 32), colors::kWhite);  // the inside is the background
   const Color ring = img.color_at(32, 32 - 13);     // 2 px inside the outer edge
@@ -79,10 +86,11 @@ TEST(Axes3D, ZTitleOnTopSitsAboveTheVerticalEdge) {
   Scene scene;
   scene.camera.azimuth_deg = 210.0;
   const Box3 box{{0, 0, -2}, {7, 7, 0}};
-  add_axes_box(scene, box,
-               {.z = {.label = "Depth (m)",
-                      .step_format = [](double z, double step) { return format_number(std::abs(z), step); }},
-                .z_title_on_top = true});
+  add_axes_box(
+      scene, box,
+      {.z = {.label = "Depth (m)",
+             .step_format = [](double z, double step) { return format_number(std::abs(z), step); }},
+       .z_title_on_top = true});
   bool found = false;
   for (const auto& l : scene.labels()) {
     if (l.text == "Depth (m)") {

@@ -16,13 +16,18 @@ namespace {
 using render::Color;
 
 std::vector<LengthTimeSeries> two_series() {
-  LengthTimeSeries amfa{.label = "AMFA", .color = algorithm_color("amfa", 0),
+  LengthTimeSeries amfa{.label = "AMFA",
+                        .color = algorithm_color("amfa", 0),
                         .shape = render::MarkerShape::kCircle,
-                        .seconds = {0.21, 0.18, 0.25}, .length_km = {12.0, 14.5, 11.0},
+                        .seconds = {0.21, 0.18, 0.25},
+                        .length_km = {12.0, 14.5, 11.0},
                         .feasible = {true, true, false}};
-  LengthTimeSeries rrt{.label = "OMPL RRT-Connect", .color = algorithm_color("ompl-rrtconnect", 1),
+  LengthTimeSeries rrt{.label = "OMPL RRT-Connect",
+                       .color = algorithm_color("ompl-rrtconnect", 1),
                        .shape = render::MarkerShape::kSquare,
-                       .seconds = {0.0004, 0.0007}, .length_km = {19.0, 16.0}, .feasible = {true, true}};
+                       .seconds = {0.0004, 0.0007},
+                       .length_km = {19.0, 16.0},
+                       .feasible = {true, true}};
   return {amfa, rrt};
 }
 
@@ -91,8 +96,10 @@ TEST(LengthTimeFigure, InfeasibleRunsAreHollowAndLookDifferent) {
 
 TEST(LengthTimeFigure, SameInputSameBytes) {
   const auto series = two_series();
-  const render::Image a = testing::renderer().render(length_time_figure(series, 10.0, small()).canvas);
-  const render::Image b = testing::renderer().render(length_time_figure(series, 10.0, small()).canvas);
+  const render::Image a =
+      testing::renderer().render(length_time_figure(series, 10.0, small()).canvas);
+  const render::Image b =
+      testing::renderer().render(length_time_figure(series, 10.0, small()).canvas);
   EXPECT_EQ(render::encode_png(a), render::encode_png(b));
 }
 
@@ -147,7 +154,8 @@ TEST(LengthTimeSeries, FromAPlanRecord) {
   EXPECT_NE(series[0].color, series[1].color);
   EXPECT_DOUBLE_EQ(straight_line_km(rec), 5.0);
   EXPECT_EQ(length_time_title(rec), "ridge: path length against run time");
-  EXPECT_NE(length_time_caption(rec).find("not part of the golden-image comparison"), std::string::npos);
+  EXPECT_NE(length_time_caption(rec).find("not part of the golden-image comparison"),
+            std::string::npos);
 }
 
 }  // namespace
