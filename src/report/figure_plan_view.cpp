@@ -295,8 +295,7 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
 
   // One path: coloured by its own depth. Several (a comparison): each in its algorithm's colour,
   // as in the other figures, since a depth-coded line beside coloured ones reads as another
-  // algorithm. Secondary paths are drawn first, the primary on top; the legend lists the primary
-  // first, then the others in order (legend-only entries without points).
+  // algorithm. The legend lists the primary first, then the others in order.
   auto geo_line = [&](const FigurePath& p, std::vector<double>& lon, std::vector<double>& lat,
                       std::vector<double>& depth) {
     for (const LocalPoint& q : p.points) {
@@ -310,17 +309,20 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   const render::Colormap path_map = path_depth_colormap();
   double path_lo = 0.0, path_hi = 0.0;
   auto style_of = [&](std::size_t k) {
-    return render::LineStyle{.color = data.paths[k].color, .width_px = (k == 0 ? 3.6 : 2.4) * s,
+    return render::LineStyle{.color = data.paths[k].color, .width_px = (k == 0 ? (depth_coded ? 3.6 : 5.5) : 2.0) * s,
                              .cap = render::LineCap::kRound};
   };
-  for (std::size_t k = data.paths.size(); k-- > 0;) {
+  // The primary is drawn first and widest, the others thinner on top of it: where two paths
+  // coincide (near-straight paths of different algorithms often do) both stay visible.
+  for (std::size_t k = 0; k < data.paths.size(); ++k) {
     const FigurePath& p = data.paths[k];
     std::vector<double> lon, lat, depth;
     geo_line(p, lon, lat, depth);
     render::LineSeries casing;
     casing.x = lon;
     casing.y = lat;
-    casing.style = {.color = Color{1.0f, 1.0f, 1.0f, 0.9f}, .width_px = (k == 0 ? 6.5 : 5.0) * s,
+    casing.style = {.color = Color{1.0f, 1.0f, 1.0f, 0.9f},
+                    .width_px = (k == 0 ? (depth_coded ? 6.5 : 8.0) : 3.0) * s,
                     .cap = render::LineCap::kRound};
     chart.add_line(std::move(casing));
     render::LineSeries line;
