@@ -184,9 +184,14 @@ std::vector<std::string> missing_figures(const fs::path& dir,
   return out;
 }
 
+// Every figure of a plan folder in the report, the timing figure included (a report is a review
+// of one machine's run; the golden comparison uses `auvplan plan`'s deterministic four).
 std::vector<std::string> expected_plan_figures(const PlanRecord& record) {
-  if (!record.result.runs.empty()) return plan_figure_names();
-  return {"terrain3d", "plan_view"};  // no runs: there is no path to profile or converge
+  if (record.result.runs.empty())
+    return {"terrain3d", "plan_view"};  // no runs: there is no path to profile or converge
+  std::vector<std::string> names = plan_figure_names();
+  names.insert(names.end(), timing_figure_names().begin(), timing_figure_names().end());
+  return names;
 }
 
 std::string with_folder(const std::string& folder, const std::string& name) {
@@ -387,6 +392,7 @@ class Builder {
       Progress progress(fmt::format("figures {}", job.folder), 0, progress_options());
       log(fmt::format("figures {}: rendering {}", job.folder, missing.size()));
       FigureWriteOptions fo;
+      fo.timing_figures = true;
       if (missing.size() != expected.size()) fo.only = missing;
       const auto names = write_plan_figures(dir, *record, load_seabed().get(), job.scenario.render,
                                             fo, &renderer());

@@ -14,6 +14,7 @@
 #include "optim/benchmark_functions.h"
 #include "optim/optimizer.h"
 #include "peers/peer_ids.h"
+#include "report/figure_length_time.h"
 #include "report/figure_writers.h"
 #include "scenario/scenario_loader.h"
 
@@ -76,12 +77,15 @@ ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
   s.algorithm_parameters =
       read_algorithm_parameters(dir / "result.json", s.record.request.algorithms);
   const bool ran = !s.record.result.runs.empty();
-  for (const auto& name : {"result.json", "summary.csv", "path.csv", "path.geojson", "trace.csv"}) {
+  for (const auto& name : {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv",
+                            "path.geojson", "trace.csv"}) {
     if (!ran && std::string(name) != "result.json") continue;
     s.files.push_back(join_path(folder, name));
   }
   const std::string paper = paper_figure > 0 ? fmt::format(" (paper Figure {})", paper_figure) : "";
-  for (const auto& stem : plan_figure_names()) {
+  std::vector<std::string> stems = plan_figure_names();
+  if (ran) stems.insert(stems.end(), timing_figure_names().begin(), timing_figure_names().end());
+  for (const auto& stem : stems) {
     std::string t, caption;
     if (stem == "terrain3d") {
       t = "Terrain and path in 3D" + paper;
@@ -95,6 +99,9 @@ ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
     } else if (stem == "convergence") {
       t = "Convergence";
       caption = "Best path cost against evaluations, median and interquartile band over runs.";
+    } else if (stem == "length_time") {
+      t = "Path length against wall time";
+      caption = length_time_caption(s.record);
     } else {
       t = stem;
     }

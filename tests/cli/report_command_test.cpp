@@ -23,7 +23,7 @@ TEST(ReportCommand, WritesThePageThenReusesTheResults) {
   EXPECT_NE(first.out.find("report: wrote " + out + "/index.html and " + out + "/report.md"),
             std::string::npos)
       << first.out;
-  EXPECT_NE(first.out.find("computed no earlier results, 4 figures"), std::string::npos)
+  EXPECT_NE(first.out.find("computed no earlier results, 5 figures"), std::string::npos)
       << first.out;
   EXPECT_NE(first.out.find("report: done in"), std::string::npos);
   // Progress goes to stderr as plain lines (stderr is not a terminal here).

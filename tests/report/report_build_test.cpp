@@ -262,7 +262,7 @@ TEST_F(TinyReport, OutcomeListsTheStep) {
   ASSERT_EQ(outcome_->steps.size(), 1u);
   EXPECT_EQ(outcome_->steps[0].kind, "plan");
   EXPECT_FALSE(outcome_->steps[0].reused);
-  EXPECT_EQ(outcome_->steps[0].figures_written, 4);
+  EXPECT_EQ(outcome_->steps[0].figures_written, 5);  // the four plan figures and length_time
   EXPECT_TRUE(fs::is_regular_file(*out_ / "tiny-ridge" / kInputsFileName));
 }
 
