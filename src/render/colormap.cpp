@@ -71,18 +71,18 @@ std::vector<Color> build_diverging() {
   return out;
 }
 
-// W. F. Haxby's bathymetry palette as GMT ships it (haxby.cpt): 32 constant-colour slices from
-// deep (dark blue) to high (white), written here as control points at the slice centres, so the
-// continuous map passes through every slice colour in order (0–255 sRGB).
+// W. F. Haxby's palette as GMT 6.4 ships it (share/cpt/gmt/haxby.cpt, LGPL-3+): a continuous table
+// of 31 equal intervals whose 32 node colours (0–255 sRGB) are these, from deep (dark blue) to
+// high (near white); evenly spaced control points reproduce the table exactly.
 std::vector<Color> build_haxby() {
   static constexpr unsigned char kSlices[32][3] = {
       {10, 0, 121},    {40, 0, 150},    {20, 5, 175},    {0, 10, 200},    {0, 25, 212},
       {0, 40, 224},    {26, 102, 240},  {13, 129, 248},  {25, 175, 255},  {50, 190, 255},
-      {68, 202, 255},  {97, 225, 240},  {106, 235, 225}, {124, 235, 174}, {138, 236, 174},
+      {68, 202, 255},  {97, 225, 240},  {106, 235, 225}, {124, 235, 200}, {138, 236, 174},
       {172, 245, 168}, {205, 255, 162}, {223, 245, 141}, {240, 236, 121}, {247, 215, 104},
       {255, 189, 87},  {255, 160, 69},  {244, 117, 75},  {238, 80, 78},   {255, 90, 90},
       {255, 124, 124}, {255, 158, 158}, {245, 179, 174}, {255, 196, 196}, {255, 215, 215},
-      {255, 235, 235}, {255, 255, 255}};
+      {255, 235, 235}, {255, 254, 253}};
   std::vector<Color> out;
   for (const auto& c : kSlices) out.push_back(Color::rgb8(c[0], c[1], c[2]));
   return out;

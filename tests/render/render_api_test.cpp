@@ -19,8 +19,10 @@ TEST(Colormap, HaxbyRunsFromDeepBlueToWhiteThroughGreenAndYellow) {
   const Colormap& h = Colormap::named("haxby");
   ASSERT_EQ(h.size(), 32U);
   EXPECT_EQ(h.at(0.0), Color::rgb8(10, 0, 121));  // deepest slice: dark blue
-  EXPECT_EQ(h.at(1.0), Color::rgb8(255, 255, 255));
-  // Slice 16 (middle) is green and slice 20 orange: every slice colour is a control point.
+  EXPECT_EQ(h.at(1.0), Color::rgb8(255, 254, 253));  // the table's last node, near white
+  // Node colours of GMT 6.4's haxby.cpt: node 13 is the blue-green 124/235/200, node 16 (middle)
+  // green, node 20 orange; every node colour is a control point.
+  EXPECT_EQ(h.entries()[13], Color::rgb8(124, 235, 200));
   EXPECT_EQ(h.entries()[16], Color::rgb8(205, 255, 162));
   EXPECT_EQ(h.entries()[20], Color::rgb8(255, 189, 87));
   EXPECT_EQ(Colormap::named("haxby_r").at(0.0), h.at(1.0));
