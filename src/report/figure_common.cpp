@@ -29,7 +29,6 @@ constexpr Color kPalette[] = {
     Color::hex(0x8C510A),  // brown
     Color::hex(0x222222),  // near black
     Color::hex(0xF0027F),  // magenta
-    Color::hex(0x1B9E77),  // teal
     Color::hex(0x808000),  // olive
     Color::hex(0x888888),  // grey
     Color::hex(0x1F3A93),  // navy
@@ -52,6 +51,11 @@ Color algorithm_color(std::string_view id, std::size_t index) {
   if (id == "fa") return kPalette[1];
   if (id == "pso") return kPalette[2];
   if (id == "ga") return kPalette[3];
+  // The OMPL peers get fixed colours too, none close to our four (a report shows all eight).
+  if (id == "ompl-rrtconnect") return Color::hex(0x222222);
+  if (id == "ompl-rrtstar") return Color::hex(0xF0027F);
+  if (id == "ompl-informedrrtstar") return Color::hex(0x6A3D9A);
+  if (id == "ompl-bitstar") return Color::hex(0x8C510A);
   return kPalette[4 + index % (kPaletteSize - 4)];
 }
 

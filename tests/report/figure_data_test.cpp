@@ -15,7 +15,8 @@ namespace auvplan::report {
 namespace {
 
 terrain::ElevationGrid cone(int n) {
-  terrain::ElevationGrid g{.nx = n, .ny = n, .x0 = -1.0, .y0 = -1.0, .dx = 2.0 / (n - 1), .dy = 2.0 / (n - 1), .z = {}};
+  terrain::ElevationGrid g{
+      .nx = n, .ny = n, .x0 = -1.0, .y0 = -1.0, .dx = 2.0 / (n - 1), .dy = 2.0 / (n - 1), .z = {}};
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) g.z.push_back(std::hypot(g.x0 + i * g.dx, g.y0 + j * g.dy));
   }
@@ -47,7 +48,12 @@ TEST(ContourLines, PlaneGivesOneOpenStraightLine) {
 }
 
 TEST(ContourLines, FlatGridHasNoLinesAndLevelsSkipTheEnds) {
-  terrain::ElevationGrid g{.nx = 5, .ny = 5, .x0 = 0.0, .y0 = 0.0, .dx = 1.0, .dy = 1.0,
+  terrain::ElevationGrid g{.nx = 5,
+                           .ny = 5,
+                           .x0 = 0.0,
+                           .y0 = 0.0,
+                           .dx = 1.0,
+                           .dy = 1.0,
                            .z = std::vector<double>(25, 7.0)};
   const std::vector<double> levels{5.0, 10.0};
   EXPECT_TRUE(contour_lines(g, levels).empty());
@@ -79,7 +85,8 @@ TEST(DepthProfile, FlatSeabedStraightPathInTrueKilometres) {
 TEST(DepthProfile, CompressionIsUndone) {
   const auto t = testing::make_terrain([](double, double) { return -800.0; }, 100.0);
   const terrain::Rect r = t.region();
-  const std::vector<LocalPoint> path{{r.x_min, r.y_min, -100.0}, {r.x_min + 30.0, r.y_min + 40.0, -100.0}};
+  const std::vector<LocalPoint> path{{r.x_min, r.y_min, -100.0},
+                                     {r.x_min + 30.0, r.y_min + 40.0, -100.0}};
   EXPECT_NEAR(depth_profile(t, path).length_km, 5.0, 1e-9);  // 50 planning units × 100 m
 }
 
@@ -136,6 +143,22 @@ TEST(FigureLabels, DegreesAndAlgorithms) {
   EXPECT_EQ(algorithm_label("amfa-no-afs"), "amfa-no-afs");
   EXPECT_NE(algorithm_color("amfa", 0), algorithm_color("pso", 0));
   EXPECT_NE(algorithm_color("amfa-literal", 0), algorithm_color("amfa-no-afs", 1));
+}
+
+// The paper report draws all eight algorithms in one figure: no two may look alike (distance in
+// sRGB over 0.25 of the cube's side; PSO's bluish green and a teal once differed by 0.1).
+TEST(FigureLabels, EveryAlgorithmOfThePaperReportHasItsOwnColour) {
+  const std::vector<std::string> ids = {
+      "amfa",        "fa", "pso", "ga", "ompl-rrtconnect", "ompl-rrtstar", "ompl-informedrrtstar",
+      "ompl-bitstar"};
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const render::Color a = algorithm_color(ids[i], i), b = algorithm_color(ids[j], j);
+      const double d = std::sqrt(double(a.r - b.r) * (a.r - b.r) + double(a.g - b.g) * (a.g - b.g) +
+                                 double(a.b - b.b) * (a.b - b.b));
+      EXPECT_GT(d, 0.25) << ids[i] << " and " << ids[j];
+    }
+  }
 }
 
 TEST(FigureLabels, ColormapsAndIntervals) {
