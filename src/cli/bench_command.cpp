@@ -152,13 +152,7 @@ int run_bench_command(std::span<const std::string> words) {
                      data.spec.problems[rec.problem].key.c_str(), elapsed);
       });
   if (!pagmo.empty()) {
-    // Extra columns after ours, labelled as pagmo2's so nobody reads them as our PSO or GA.
-    auto extra = peers::run_pagmo_experiment(data.spec, pagmo, population);
-    for (auto& a : extra.algorithms) {
-      a.label = peers::algorithm_display_name(a.id);
-      data.spec.algorithms.push_back(std::move(a));
-    }
-    data.records.insert(data.records.end(), extra.records.begin(), extra.records.end());
+    report::append_pagmo_columns(data, pagmo, population);
     std::fprintf(stderr, "bench: pagmo2 %zu algorithms done (%.1f s)\n", pagmo.size(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }

@@ -93,7 +93,7 @@ int run_report_command(std::span<const std::string> args) {
                                  dir, dir, outcome.written.size());
   for (const auto& s : outcome.steps) {
     text += fmt::format(
-        "  {:<9} {:<22} {:<8} {}{}, {}\n", s.kind, s.folder, s.reused ? "reused" : "computed",
+        "  {:<11} {:<22} {:<8} {}{}, {}\n", s.kind, s.folder, s.reused ? "reused" : "computed",
         s.reason,
         s.figures_written > 0 ? fmt::format(", {} figures", s.figures_written) : std::string(),
         format_duration(s.seconds));

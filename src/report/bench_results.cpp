@@ -12,6 +12,8 @@
 #include "core/atomic_file.h"
 #include "core/version.h"
 #include "optim/optimizer.h"
+#include "peers/pagmo_optimizers.h"
+#include "peers/peer_ids.h"
 #include "report/plan_algorithm_json.h"
 
 namespace auvplan::report {
@@ -57,13 +59,16 @@ std::string exact(double v) {
   return fmt::format("{:.17g}", v);
 }
 
-std::string case_function(const BenchCase& c) { return std::string(optim::test_function_id(c.function)); }
+std::string case_function(const BenchCase& c) {
+  return std::string(optim::test_function_id(c.function));
+}
 std::string case_range(const BenchCase& c) { return std::string(optim::range_set_id(c.range)); }
 
 // Final values of (algorithm a, problem p) over all runs.
 std::vector<double> finals(const BenchData& d, std::size_t a, std::size_t p) {
   std::vector<double> v;
-  for (int r = 0; r < d.spec.runs; ++r) v.push_back(d.records[optim::record_index(d.spec, a, p, r)].best_value);
+  for (int r = 0; r < d.spec.runs; ++r)
+    v.push_back(d.records[optim::record_index(d.spec, a, p, r)].best_value);
   return v;
 }
 
@@ -112,8 +117,9 @@ std::string bench_runs_csv(const BenchData& d) {
   std::string out = "algorithm,function,range,shifted,run,seed,evaluations,best\n";
   for (const RunRecord& r : d.records) {
     const BenchCase& c = d.cases[r.problem];
-    out += fmt::format("{},{},{},{},{},{},{},{}\n", d.spec.algorithms[r.algorithm].label, case_function(c),
-                       case_range(c), d.shifted ? 1 : 0, r.run, r.seed, r.evaluations, exact(r.best_value));
+    out += fmt::format("{},{},{},{},{},{},{},{}\n", d.spec.algorithms[r.algorithm].label,
+                       case_function(c), case_range(c), d.shifted ? 1 : 0, r.run, r.seed,
+                       r.evaluations, exact(r.best_value));
   }
   return out;
 }
@@ -122,16 +128,18 @@ std::string bench_traces_csv(const BenchData& d) {
   std::string out = "algorithm,function,range,run,evaluations,best\n";
   for (const RunRecord& r : d.records) {
     const BenchCase& c = d.cases[r.problem];
-    const std::string head =
-        fmt::format("{},{},{},{},", d.spec.algorithms[r.algorithm].label, case_function(c), case_range(c), r.run);
-    for (const auto& t : r.trace) out += fmt::format("{}{},{}\n", head, t.evaluations, exact(t.best));
+    const std::string head = fmt::format("{},{},{},{},", d.spec.algorithms[r.algorithm].label,
+                                         case_function(c), case_range(c), r.run);
+    for (const auto& t : r.trace)
+      out += fmt::format("{}{},{}\n", head, t.evaluations, exact(t.best));
   }
   return out;
 }
 
 std::string bench_tables_csv(const BenchData& d) {
   std::string out =
-      "table,range,function,lower,upper,shifted,algorithm,runs,best,mean,median,std,worst,exact_zeros,"
+      "table,range,function,lower,upper,shifted,algorithm,runs,best,mean,median,std,worst,exact_"
+      "zeros,"
       "below_1e-8,paper_best,paper_mean,paper_std,paper_zero_runs\n";
   for (std::size_t p = 0; p < d.cases.size(); ++p) {
     const BenchCase& c = d.cases[p];
@@ -145,9 +153,10 @@ std::string bench_tables_csv(const BenchData& d) {
       };
       out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                          c.range == RangeSet::kSmall ? 2 : 4, case_range(c), case_function(c),
-                         exact(c.bounds.lower), exact(c.bounds.upper), d.shifted ? 1 : 0, alg.label, s.runs,
-                         exact(s.best), exact(s.mean), exact(s.median), exact(s.std), exact(s.worst), s.exact_zeros,
-                         s.below_threshold, paper("best"), paper("mean"), paper("std"), paper("zero_runs"));
+                         exact(c.bounds.lower), exact(c.bounds.upper), d.shifted ? 1 : 0, alg.label,
+                         s.runs, exact(s.best), exact(s.mean), exact(s.median), exact(s.std),
+                         exact(s.worst), s.exact_zeros, s.below_threshold, paper("best"),
+                         paper("mean"), paper("std"), paper("zero_runs"));
     }
   }
   return out;
@@ -157,13 +166,15 @@ std::string bench_table_markdown(const BenchData& d, RangeSet range) {
   const bool small = range == RangeSet::kSmall;
   std::string out = fmt::format(
       "# Table {}: results in the {} ranges (Table {})\n\n"
-      "D = {}, population {}, {} evaluations, {} runs, seed {}{}. Ours: best, mean and sample STD of "
+      "D = {}, population {}, {} evaluations, {} runs, seed {}{}. Ours: best, mean and sample STD "
+      "of "
       "the {} final best values; \"0\" = runs ending exactly at 0.0, \"< 1e-8\" = runs below 1e-8. "
       "Paper: Liu et al. 2015 as printed{}.\n\n",
-      small ? 2 : 4, small ? "small" : "wide", small ? 1 : 3, d.dimension, d.spec.algorithms[0].options.population,
-      d.spec.settings.max_evaluations, d.spec.runs, d.spec.seed,
-      d.shifted ? ", optima shifted to a random point per function (not the paper's setting)" : "", d.spec.runs,
-      d.shifted ? " (for the unshifted functions)" : "");
+      small ? 2 : 4, small ? "small" : "wide", small ? 1 : 3, d.dimension,
+      d.spec.algorithms[0].options.population, d.spec.settings.max_evaluations, d.spec.runs,
+      d.spec.seed,
+      d.shifted ? ", optima shifted to a random point per function (not the paper's setting)" : "",
+      d.spec.runs, d.shifted ? " (for the unshifted functions)" : "");
   std::string header = "| Function | Term |", rule = "|---|---|";
   for (const auto& a : d.spec.algorithms) {
     header += fmt::format(" {} |", algorithm_title(a));
@@ -174,33 +185,48 @@ std::string bench_table_markdown(const BenchData& d, RangeSet range) {
     }
   }
   out += fmt::format("{}\n{}\n", header, rule);
-  const std::vector<std::pair<std::string, std::string>> terms = {
-      {"Best", "best"}, {"Mean", "mean"}, {"STD", "std"}, {"\"0\" times", "zero_runs"}, {"< 1e-8", ""}};
+  const std::vector<std::pair<std::string, std::string>> terms = {{"Best", "best"},
+                                                                  {"Mean", "mean"},
+                                                                  {"STD", "std"},
+                                                                  {"\"0\" times", "zero_runs"},
+                                                                  {"< 1e-8", ""}};
   for (std::size_t p = 0; p < d.cases.size(); ++p) {
     const BenchCase& c = d.cases[p];
     if (c.range != range) continue;
     std::vector<optim::RunStatistics> stats;
-    for (std::size_t a = 0; a < d.spec.algorithms.size(); ++a) stats.push_back(optim::summarize(finals(d, a, p)));
+    for (std::size_t a = 0; a < d.spec.algorithms.size(); ++a)
+      stats.push_back(optim::summarize(finals(d, a, p)));
     for (std::size_t t = 0; t < terms.size(); ++t) {
-      std::string row = t == 0 ? fmt::format("| {} [{}, {}] | {} |", optim::test_function_display_name(c.function),
+      std::string row = t == 0 ? fmt::format("| {} [{}, {}] | {} |",
+                                             optim::test_function_display_name(c.function),
                                              c.bounds.lower, c.bounds.upper, terms[t].first)
                                : fmt::format("| | {} |", terms[t].first);
       for (std::size_t a = 0; a < d.spec.algorithms.size(); ++a) {
         const auto& s = stats[a];
         std::string ours;
         switch (t) {
-          case 0: ours = format_table_value(s.best); break;
-          case 1: ours = format_table_value(s.mean); break;
-          case 2: ours = format_table_value(s.std); break;
-          case 3: ours = std::to_string(s.exact_zeros); break;
-          default: ours = std::to_string(s.below_threshold); break;
+          case 0:
+            ours = format_table_value(s.best);
+            break;
+          case 1:
+            ours = format_table_value(s.mean);
+            break;
+          case 2:
+            ours = format_table_value(s.std);
+            break;
+          case 3:
+            ours = std::to_string(s.exact_zeros);
+            break;
+          default:
+            ours = std::to_string(s.below_threshold);
+            break;
         }
         row += fmt::format(" {} |", ours);
         const auto& alg = d.spec.algorithms[a];
         if (alg.label == alg.id) {
-          const auto pv = terms[t].second.empty()
-                              ? std::optional<std::string>("—")
-                              : paper_value(case_range(c), case_function(c), terms[t].second, alg.id);
+          const auto pv = terms[t].second.empty() ? std::optional<std::string>("—")
+                                                  : paper_value(case_range(c), case_function(c),
+                                                                terms[t].second, alg.id);
           row += fmt::format(" {} |", pv.value_or("—"));
         }
       }
@@ -212,10 +238,11 @@ std::string bench_table_markdown(const BenchData& d, RangeSet range) {
 
 std::string bench_ablation_markdown(const BenchData& d) {
   std::string out = fmt::format(
-      "# AMFA ablation\n\nD = {}, population {}, {} evaluations, {} runs, seed {}{}. Each cell: mean of "
+      "# AMFA ablation\n\nD = {}, population {}, {} evaluations, {} runs, seed {}{}. Each cell: "
+      "mean of "
       "the final best values (runs below 1e-8 in brackets).\n\n",
-      d.dimension, d.spec.algorithms[0].options.population, d.spec.settings.max_evaluations, d.spec.runs,
-      d.spec.seed, d.shifted ? ", shifted optima" : "");
+      d.dimension, d.spec.algorithms[0].options.population, d.spec.settings.max_evaluations,
+      d.spec.runs, d.spec.seed, d.shifted ? ", shifted optima" : "");
   std::string header = "| Function | Range |", rule = "|---|---|";
   for (const auto& a : d.spec.algorithms) {
     header += fmt::format(" {} |", a.label);
@@ -224,7 +251,8 @@ std::string bench_ablation_markdown(const BenchData& d) {
   out += fmt::format("{}\n{}\n", header, rule);
   for (std::size_t p = 0; p < d.cases.size(); ++p) {
     const BenchCase& c = d.cases[p];
-    std::string row = fmt::format("| {} | {} |", optim::test_function_display_name(c.function), case_range(c));
+    std::string row =
+        fmt::format("| {} | {} |", optim::test_function_display_name(c.function), case_range(c));
     for (std::size_t a = 0; a < d.spec.algorithms.size(); ++a) {
       const auto s = optim::summarize(finals(d, a, p));
       row += fmt::format(" {} ({}) |", format_table_value(s.mean), s.below_threshold);
@@ -248,19 +276,25 @@ std::string bench_summary_json(const BenchData& d, const std::vector<std::string
   s["seed"] = d.spec.seed;
   s["shifted"] = d.shifted;
   s["ablation"] = d.ablation;
-  s["run_seed"] = "derive_seed(seed ^ fnv1a64(\"<function>/<range>\"), run): shared by all algorithms";
+  s["run_seed"] =
+      "derive_seed(seed ^ fnv1a64(\"<function>/<range>\"), run): shared by all algorithms";
   s["success_threshold"] = 1e-8;
   s["std"] = "sample (n - 1)";
   s["checkpoints"] = d.spec.checkpoints;
   j["settings"] = s;
   auto& algs = j["algorithms"] = nlohmann::ordered_json::array();
   for (const auto& a : d.spec.algorithms) {
-    algs.push_back({{"label", a.label}, {"id", a.id}, {"name", algorithm_title(a)}, {"options", options_json(a)}});
+    algs.push_back({{"label", a.label},
+                    {"id", a.id},
+                    {"name", algorithm_title(a)},
+                    {"options", options_json(a)}});
   }
   auto& cases = j["cases"] = nlohmann::ordered_json::array();
   for (const auto& c : d.cases) {
-    nlohmann::ordered_json cj = {{"function", case_function(c)}, {"range", case_range(c)},
-                                 {"lower", c.bounds.lower}, {"upper", c.bounds.upper}};
+    nlohmann::ordered_json cj = {{"function", case_function(c)},
+                                 {"range", case_range(c)},
+                                 {"lower", c.bounds.lower},
+                                 {"upper", c.bounds.upper}};
     if (!c.shift.empty()) cj["shift"] = c.shift;
     cases.push_back(cj);
   }
@@ -276,7 +310,9 @@ std::vector<std::string> write_bench_outputs(const std::filesystem::path& dir, c
   for (const RangeSet r : {RangeSet::kSmall, RangeSet::kWide}) {
     bool any = false;
     for (const auto& c : d.cases) any = any || c.range == r;
-    if (any) outputs.emplace_back(r == RangeSet::kSmall ? "table2.md" : "table4.md", bench_table_markdown(d, r));
+    if (any)
+      outputs.emplace_back(r == RangeSet::kSmall ? "table2.md" : "table4.md",
+                           bench_table_markdown(d, r));
   }
   if (d.ablation) outputs.emplace_back("ablation.md", bench_ablation_markdown(d));
   std::vector<std::string> names;
@@ -285,6 +321,17 @@ std::vector<std::string> write_bench_outputs(const std::filesystem::path& dir, c
   outputs.emplace_back("summary.json", bench_summary_json(d, names));
   for (const auto& [name, text] : outputs) write_file_atomically(dir / name, text);
   return names;
+}
+
+void append_pagmo_columns(BenchData& data, const std::vector<std::string>& pagmo_ids,
+                          int population) {
+  if (pagmo_ids.empty()) return;
+  auto extra = peers::run_pagmo_experiment(data.spec, pagmo_ids, population);
+  for (auto& a : extra.algorithms) {
+    a.label = peers::algorithm_display_name(a.id);
+    data.spec.algorithms.push_back(std::move(a));
+  }
+  data.records.insert(data.records.end(), extra.records.begin(), extra.records.end());
 }
 
 }  // namespace auvplan::report

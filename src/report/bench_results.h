@@ -33,16 +33,23 @@ struct BenchData {
   bool ablation = false;
 };
 
+/// Runs pagmo2's algorithms `pagmo_ids` (peers::pagmo_algorithm_ids()) with `population`
+/// individuals on data.spec's problems with its budget, runs and seeds, and appends them to `data`
+/// as extra columns after ours, labelled as pagmo2's ("pagmo2 PSO (different implementation)") so
+/// nobody reads them as our PSO or GA. Throws std::invalid_argument for an unknown id.
+void append_pagmo_columns(BenchData& data, const std::vector<std::string>& pagmo_ids,
+                          int population);
+
 /// A value as the tables print it: "0" for exactly zero, otherwise two decimals and a full
 /// exponent ("3.20e-11", "1.50e+04"), never rounded to 0; "inf" / "nan" as such.
 std::string format_table_value(double v);
 
 /// One row of the paper's Tables 2 and 4 (values as printed; see data/liu2015-tables-2-4.csv).
 struct PaperRow {
-  int table = 0;             // 2 or 4
-  std::string range_set;     // "small" | "wide"
-  std::string function;      // "sphere" …
-  std::string term;          // "best" | "mean" | "std" | "zero_runs"
+  int table = 0;          // 2 or 4
+  std::string range_set;  // "small" | "wide"
+  std::string function;   // "sphere" …
+  std::string term;       // "best" | "mean" | "std" | "zero_runs"
   std::string amfa, fa, pso, ga;
 };
 
@@ -69,6 +76,7 @@ std::string bench_ablation_markdown(const BenchData& data);
 std::string bench_summary_json(const BenchData& data, const std::vector<std::string>& files);
 
 /// Writes every output file into `dir` (atomically, one by one) and returns their names.
-std::vector<std::string> write_bench_outputs(const std::filesystem::path& dir, const BenchData& data);
+std::vector<std::string> write_bench_outputs(const std::filesystem::path& dir,
+                                             const BenchData& data);
 
 }  // namespace auvplan::report

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <variant>
@@ -235,32 +236,39 @@ PageTable paper_table(const BenchReport& bench, const std::string& range) {
   return t;
 }
 
-PageTable ablation_table(const BenchReport& ablation, const std::string& range) {
+namespace {
+
+// One row per algorithm of `bench` (its label, or its display name with `display_names`, then
+// `describe(algorithm)`), one column per function
+// with the mean final value and the runs below 1e-8; the lowest mean of each column in bold.
+PageTable means_table(const BenchReport& bench, const std::string& range, std::string id,
+                      const std::string& row_heading, const std::string& describe_heading,
+                      const std::function<std::string(const BenchAlgorithmInfo&)>& describe,
+                      bool display_names) {
   PageTable t;
-  t.id = fmt::format("ablation-{}", range);
-  const auto& algs = ablation.summary.algorithms;
-  const auto functions = bench_functions(ablation);
-  std::vector<PageCell> h = {head("Variant"), head("Changes")};
+  t.id = std::move(id);
+  const auto& algs = bench.summary.algorithms;
+  const auto functions = bench_functions(bench);
+  std::vector<PageCell> h = {head(row_heading), head(describe_heading)};
   for (const auto& fn : functions) {
     const BenchTableRow* any = nullptr;
-    for (const auto& a : algs) any = any ? any : find_table_row(ablation, range, fn, a.label);
+    for (const auto& a : algs) any = any ? any : find_table_row(bench, range, fn, a.label);
     h.push_back(
         head(any ? fmt::format("{} [{}, {}]", function_display_name(fn), any->lower, any->upper)
                  : function_display_name(fn)));
   }
   t.head = {h};
-  // Column-wise best: per function, the variant with the lowest mean.
   std::vector<double> best(functions.size(), std::numeric_limits<double>::infinity());
   for (std::size_t f = 0; f < functions.size(); ++f) {
     for (const auto& a : algs) {
-      if (const auto* r = find_table_row(ablation, range, functions[f], a.label))
+      if (const auto* r = find_table_row(bench, range, functions[f], a.label))
         best[f] = std::min(best[f], r->mean);
     }
   }
   for (const auto& a : algs) {
-    std::vector<PageCell> row = {head(a.label), text(variant_description(ablation.summary, a))};
+    std::vector<PageCell> row = {head(display_names ? a.name : a.label), text(describe(a))};
     for (std::size_t f = 0; f < functions.size(); ++f) {
-      const BenchTableRow* r = find_table_row(ablation, range, functions[f], a.label);
+      const BenchTableRow* r = find_table_row(bench, range, functions[f], a.label);
       PageCell c =
           num(r ? fmt::format("{} ({})", format_table_value(r->mean), r->below_threshold) : "—");
       c.best = r != nullptr && r->mean == best[f];
@@ -268,13 +276,32 @@ PageTable ablation_table(const BenchReport& ablation, const std::string& range) 
     }
     t.body.push_back(std::move(row));
   }
-  const auto& s = ablation.summary;
+  const auto& s = bench.summary;
   t.note = fmt::format(
       "{} ranges. Mean of the final best values over {} runs of {} evaluations (D = {}, population "
-      "{}, seed {}); "
-      "in brackets the runs that ended below 1e-8. Bold: lowest mean of the column.",
+      "{}, seed {}); in brackets the runs that ended below 1e-8. Bold: lowest mean of the column.",
       range == "small" ? "Small" : "Wide", s.runs, thousands(s.evaluations), s.dimension,
       s.population, s.seed);
+  return t;
+}
+
+}  // namespace
+
+PageTable ablation_table(const BenchReport& ablation, const std::string& range) {
+  return means_table(
+      ablation, range, fmt::format("ablation-{}", range), "Variant", "Changes",
+      [&](const BenchAlgorithmInfo& a) { return variant_description(ablation.summary, a); }, false);
+}
+
+PageTable pagmo_table(const BenchReport& bench, const std::string& range) {
+  PageTable t = means_table(
+      bench, range, fmt::format("pagmo-{}", range), "Algorithm", "Implementation",
+      [](const BenchAlgorithmInfo& a) {
+        return peers::is_pagmo_algorithm(a.id) ? std::string("pagmo2 2.18")
+                                               : std::string("auvplan (this tool)");
+      },
+      true);
+  t.caption = fmt::format("Our PSO and GA beside pagmo2's algorithms, {} ranges", range);
   return t;
 }
 

@@ -53,6 +53,10 @@ PageTable paper_table(const BenchReport& bench, const std::string& range);
 /// each column in bold.
 PageTable ablation_table(const BenchReport& ablation, const std::string& range);
 
+/// The pagmo2 cross-check in one range set: our PSO and GA and pagmo2's algorithms, one row each
+/// with its implementation, one column per function as ablation_table() has them.
+PageTable pagmo_table(const BenchReport& bench, const std::string& range);
+
 /// Benchmark settings (dimension, population, evaluations, runs, seed, shift).
 PageFacts bench_settings_facts(const BenchReport& bench);
 
@@ -99,6 +103,14 @@ inline constexpr const char* kPeersCaveat =
     "time on the same run: equal time), so their results depend on the machine, its load and "
     "OMPL's process-wide seed sequence; AMFA, FA, PSO and GA are budgeted in evaluations and give "
     "the same path for a seed on every machine.";
+
+inline constexpr const char* kPagmoLede =
+    "A cross-check of our PSO and GA against a trusted library: pagmo2's PSO, SGA, DE and CMA-ES "
+    "on "
+    "the same six functions, ranges, dimension, population, evaluation budget and initial "
+    "populations (a different implementation, labelled as such). The report runs few runs to stay "
+    "within its time budget; `auvplan bench --algorithms pso,ga --pagmo "
+    "pagmo-pso,pagmo-sga,pagmo-de,pagmo-cmaes` runs the paper's 30 (docs/peers.md).";
 
 /// The peers section's table: one row per scenario with a peer_comparison().
 PageTable peers_summary_table(const ReportModel& model);

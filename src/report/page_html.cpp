@@ -317,7 +317,8 @@ std::string render_html_page(const ReportModel& m) {
   }
   if (m.ablation) toc("ablation", "AMFA ablation");
   const PageTable peers = peers_summary_table(m);
-  if (!peers.body.empty()) toc("peers", "Peers: AMFA against OMPL");
+  const bool has_peers = !peers.body.empty() || m.pagmo_bench.has_value();
+  if (has_peers) toc("peers", "Peers: OMPL and pagmo2");
   for (const auto& s : m.scenarios) toc(fmt::format("sc-{}", s.id), s.title);
   toc("provenance", "Provenance");
   h.raw("</ol>\n</nav>\n<main>\n");
@@ -387,11 +388,20 @@ std::string render_html_page(const ReportModel& m) {
     h.raw("</section>\n\n");
   }
 
-  if (!peers.body.empty()) {
-    h.raw("<section id=\"peers\">\n<h2>Peers: AMFA against OMPL planners</h2>\n");
-    h.element("p", kPeersLede, "class=\"lede\"");
-    write_table(h, peers);
-    h.element("p", kPeersCaveat, "class=\"note\"");
+  if (has_peers) {
+    h.raw("<section id=\"peers\">\n<h2>Peers: OMPL planners and pagmo2 optimizers</h2>\n");
+    if (!peers.body.empty()) {
+      h.element("p", kPeersLede, "class=\"lede\"");
+      write_table(h, peers);
+      h.element("p", kPeersCaveat, "class=\"note\"");
+    }
+    if (m.pagmo_bench) {
+      h.element("p", kPagmoLede, "class=\"lede\"");
+      for (const std::string range : {"small", "wide"})
+        write_table(h, pagmo_table(*m.pagmo_bench, range));
+      h.element("h3", "Data files");
+      write_file_list(h, m.pagmo_bench->files);
+    }
     h.raw("</section>\n\n");
   }
 

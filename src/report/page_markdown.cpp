@@ -151,11 +151,20 @@ std::string render_markdown_summary(const ReportModel& m) {
       out += markdown_table(ablation_table(*m.ablation, range));
     file_links(out, m.ablation->files);
   }
-  if (const PageTable peers = peers_summary_table(m); !peers.body.empty()) {
-    out += "## Peers: AMFA against OMPL planners\n\n";
-    out += std::string(kPeersLede) + "\n\n";
-    out += markdown_table(peers);
-    out += std::string(kPeersCaveat) + "\n\n";
+  const PageTable peers = peers_summary_table(m);
+  if (!peers.body.empty() || m.pagmo_bench) {
+    out += "## Peers: OMPL planners and pagmo2 optimizers\n\n";
+    if (!peers.body.empty()) {
+      out += std::string(kPeersLede) + "\n\n";
+      out += markdown_table(peers);
+      out += std::string(kPeersCaveat) + "\n\n";
+    }
+    if (m.pagmo_bench) {
+      out += std::string(kPagmoLede) + "\n\n";
+      for (const std::string range : {"small", "wide"})
+        out += markdown_table(pagmo_table(*m.pagmo_bench, range));
+      file_links(out, m.pagmo_bench->files);
+    }
   }
   for (const auto& s : m.scenarios) {
     // The summary table links to "#sc-<id>"; Markdown viewers make their own heading anchors.

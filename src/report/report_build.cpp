@@ -2,6 +2,7 @@
 #include "report/report_build.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <chrono>
@@ -58,19 +59,28 @@ struct PlanJob {
 struct BenchJob {
   std::string folder;
   BenchData data;
+  std::vector<std::string> pagmo;  // pagmo2 columns appended after ours (the peers cross-check)
   ResultInputs inputs;
-  bool figures = true;  // write Figures 5–16 (the ablation has none)
+  bool figures = true;  // write Figures 5–16 (only the paper's tables have them)
 };
 
+// The benchmark experiments of the paper report (folder name = kind).
+enum class BenchKind { kTables, kAblation, kPagmo };
+
 // The paper's protocol (section 5.1): six functions, both range sets, D = 30, population 40,
-// 60,000 evaluations, seed 1, as `auvplan bench` runs it by default.
-BenchJob make_bench_job(const std::string& folder, bool ablation, int runs, unsigned threads) {
+// 60,000 evaluations, seed 1, as `auvplan bench` runs it by default. kTables runs the four
+// algorithms, kAblation the AMFA variants, kPagmo our PSO and GA beside pagmo2's `pagmo` ids.
+BenchJob make_bench_job(BenchKind kind, int runs, unsigned threads,
+                        const std::vector<std::string>& pagmo = {}) {
+  const bool ablation = kind == BenchKind::kAblation;
+  const std::string folder =
+      kind == BenchKind::kTables ? "bench" : (ablation ? "ablation" : "peers-bench");
   constexpr std::size_t kDimension = 30;
   constexpr std::uint64_t kEvaluations = 60000;
   constexpr std::uint64_t kSeed = 1;
   BenchJob job;
   job.folder = folder;
-  job.figures = !ablation;
+  job.figures = kind == BenchKind::kTables;
   BenchData& d = job.data;
   d.dimension = kDimension;
   d.shifted = false;
@@ -78,6 +88,9 @@ BenchJob make_bench_job(const std::string& folder, bool ablation, int runs, unsi
   const optim::AlgorithmOptions base;  // population 40 and the paper's parameters
   if (ablation) {
     d.spec.algorithms = optim::amfa_ablation_variants(base);
+  } else if (kind == BenchKind::kPagmo) {
+    for (const char* id : {"pso", "ga"}) d.spec.algorithms.push_back({id, id, base});
+    job.pagmo = pagmo;
   } else {
     for (const auto& id : optim::optimizer_ids()) d.spec.algorithms.push_back({id, id, base});
   }
@@ -105,8 +118,9 @@ BenchJob make_bench_job(const std::string& folder, bool ablation, int runs, unsi
                   kDimension, base.population, kEvaluations, runs, kSeed);
   for (const auto& a : d.spec.algorithms)
     settings += fmt::format("algorithm {} = {}\n", a.label, a.id);
+  for (const auto& id : job.pagmo) settings += fmt::format("pagmo {}\n", id);
   for (const auto& p : d.spec.problems) settings += fmt::format("problem {}\n", p.key);
-  job.inputs = {.kind = ablation ? "ablation" : "bench",
+  job.inputs = {.kind = folder,
                 .source_file = {},
                 .source_sha256 = {},
                 .settings = settings,
@@ -238,8 +252,13 @@ class Builder {
       const auto& ps = o_.paper_settings;
       const int bench_runs = o_.runs > 0 ? o_.runs : ps.bench_runs;
       const int ablation_runs = o_.runs > 0 ? o_.runs : ps.ablation_runs;
-      bench_jobs_.push_back(make_bench_job("bench", false, bench_runs, o_.threads));
-      bench_jobs_.push_back(make_bench_job("ablation", true, ablation_runs, o_.threads));
+      const int pagmo_runs = o_.runs > 0 ? o_.runs : ps.pagmo_runs;
+      bench_jobs_.push_back(make_bench_job(BenchKind::kTables, bench_runs, o_.threads));
+      bench_jobs_.push_back(make_bench_job(BenchKind::kAblation, ablation_runs, o_.threads));
+      if (!ps.pagmo_algorithms.empty()) {
+        bench_jobs_.push_back(
+            make_bench_job(BenchKind::kPagmo, pagmo_runs, o_.threads, ps.pagmo_algorithms));
+      }
       const int plan_runs = o_.runs > 0 ? o_.runs : ps.plan_runs;
       const std::pair<const char*, const char*> experiments[] = {
           {"paper-exp1.yaml", "Experiment 1"}, {"paper-exp2.yaml", "Experiment 2"}};
@@ -297,6 +316,11 @@ class Builder {
                                          job.data.spec.problems[r.problem].key));
           });
       progress.finish(fmt::format("{} runs", total));
+      if (!job.pagmo.empty()) {
+        log(fmt::format("{}: pagmo2 {}", job.inputs.kind, fmt::join(job.pagmo, ", ")));
+        append_pagmo_columns(job.data, job.pagmo,
+                             job.data.spec.algorithms.front().options.population);
+      }
       for (const auto& f : write_bench_outputs(dir, job.data))
         outcome_.written.push_back(with_folder(job.folder, f));
     }
@@ -422,7 +446,13 @@ class Builder {
       BenchReport b = load_bench_report(o_.output_dir, job.folder, job.figures);
       b.inputs_key = job.inputs.key();
       b.reused = step_reused(job.folder);
-      (job.inputs.kind == "ablation" ? m.ablation : m.bench) = std::move(b);
+      if (job.inputs.kind == "ablation") {
+        m.ablation = std::move(b);
+      } else if (job.inputs.kind == "peers-bench") {
+        m.pagmo_bench = std::move(b);
+      } else {
+        m.bench = std::move(b);
+      }
     }
     for (const auto& job : plan_jobs_) {
       ScenarioReport s =

@@ -7,6 +7,7 @@
 //   DIR/index.html, DIR/report.md     the page and its Markdown summary
 //   DIR/bench/                        --paper: `auvplan bench` outputs and Figures 5–16
 //   DIR/ablation/                     --paper: `auvplan bench --ablation` outputs
+//   DIR/peers-bench/                  --paper: our PSO and GA beside pagmo2's four (bench --pagmo)
 //   DIR/<scenario name>/              a plan result folder (report/plan_results.h) and its figures
 // Every result folder also holds report-inputs.json (report/report_inputs.h), written last.
 #pragma once
@@ -27,6 +28,11 @@ struct PaperReportSettings {
   int ablation_runs = 10;  // runs per AMFA variant and function of the ablation (fewer than the
                            // tables' 30 to keep the paper report within its time budget)
   int plan_runs = 5;       // runs per algorithm of each path-planning experiment
+  int pagmo_runs = 3;      // runs per algorithm and function of the pagmo2 cross-check: pagmo2's
+                           // CMA-ES costs ~0.2 s per run, so 30 runs would take minutes
+                           // (docs/peers.md has the 30-run comparison and its command)
+  std::vector<std::string> pagmo_algorithms = {
+      "pagmo-pso", "pagmo-sga", "pagmo-de", "pagmo-cmaes"};  // beside our PSO and GA; empty = none
   // Compared on the paths: the paper's four, then the OMPL peers at AMFA's wall time (simplified).
   std::vector<std::string> plan_algorithms = {
       "amfa",        "fa", "pso", "ga", "ompl-rrtconnect", "ompl-rrtstar", "ompl-informedrrtstar",

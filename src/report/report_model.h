@@ -64,6 +64,7 @@ struct ReportModel {
   std::string command;       // the command that made the report, for the reader to re-run
   std::optional<BenchReport> bench;     // paper: Tables 2 and 4, Figures 5–16
   std::optional<BenchReport> ablation;  // paper: the AMFA ablation
+  std::optional<BenchReport> pagmo_bench;  // paper: our PSO and GA beside pagmo2's algorithms
   std::vector<ScenarioReport> scenarios;
 };
 

@@ -361,7 +361,7 @@ TEST(ReportPeers, PeersSectionComparesAmfaWithTheBestOmplPlanner) {
   write_file_atomically(work / "tiny-peers.yaml", yaml);
   const ReportOutcome outcome = build_report(tiny_options(out, work / "tiny-peers.yaml"));
   const std::string html = read_file(out / "index.html");
-  for (const char* needle : {"id=\"peers\"", "Peers: AMFA against OMPL planners",
+  for (const char* needle : {"id=\"peers\"", "Peers: OMPL planners and pagmo2 optimizers",
                              "Shared metrics", "OMPL RRT-Connect", "OMPL RRT*",
                              "Median evaluations / states checked", "wall-time budget"}) {
     EXPECT_NE(html.find(needle), std::string::npos) << "missing: " << needle;
@@ -405,6 +405,46 @@ TEST(ReportPeers, PeersSectionComparesAmfaWithTheBestOmplPlanner) {
   EXPECT_TRUE(ok) << log;
   fs::remove_all(out);
   fs::remove_all(work);
+}
+
+// The paper report with one run of everything: every section the issue lists is on the page,
+// every referenced file exists, and the page is valid HTML.
+TEST(ReportPaper, OneRunOfEverythingHasEverySection) {
+  const fs::path out = fresh_dir("paper");
+  ReportOptions o;
+  o.paper = true;
+  o.paper_scenario_dir = kSource / "scenarios";
+  o.paper_settings.bench_runs = 1;
+  o.paper_settings.ablation_runs = 1;
+  o.paper_settings.plan_runs = 1;
+  o.paper_settings.pagmo_runs = 1;
+  o.output_dir = out;
+  o.threads = 2;
+  o.progress = {.style = ProgressStyle::kSilent, .out = nullptr};
+  o.command = "auvplan report --paper";
+  const ReportOutcome outcome = build_report(o);
+  const std::string html = read_file(out / "index.html");
+  for (const char* needle :
+       {"id=\"table2\"", "id=\"table4\"", "id=\"convergence\"", "id=\"ablation\"",
+        "id=\"peers\"", "id=\"pagmo-small\"", "id=\"pagmo-wide\"", "id=\"sc-paper-exp1\"",
+        "id=\"sc-paper-exp2\"", "pagmo2 CMA-ES (different implementation)",
+        "pagmo2 2.18", "OMPL Informed RRT*", "OMPL BIT*",
+        "AMFA / best OMPL length", "Path length against wall time"}) {
+    EXPECT_NE(html.find(needle), std::string::npos) << "missing: " << needle;
+  }
+  ASSERT_TRUE(outcome.model.bench && outcome.model.ablation && outcome.model.pagmo_bench);
+  EXPECT_EQ(outcome.model.bench->figures.size(), 12u);
+  // Our PSO and GA, then pagmo2's four.
+  ASSERT_EQ(outcome.model.pagmo_bench->summary.algorithms.size(), 6u);
+  EXPECT_EQ(outcome.model.pagmo_bench->summary.algorithms[2].id, "pagmo-pso");
+  for (const auto& s : outcome.model.scenarios) {
+    EXPECT_EQ(s.record.result.runs.size(), 8u) << s.id;  // four optimizers, four OMPL planners
+    for (const auto& f : s.figures) EXPECT_TRUE(f.exists) << f.file;
+  }
+  bool ok = false;
+  const std::string log = check_html(out / "index.html", ok);
+  EXPECT_TRUE(ok) << log;
+  fs::remove_all(out);
 }
 
 TEST(ScenarioFolderName, KeepsSafeCharactersOnly) {
