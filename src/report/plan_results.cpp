@@ -291,6 +291,22 @@ void remove_stale_run_folders(const std::filesystem::path& dir, const planning::
   }
 }
 
+// With no run (invalid start or goal), the files that only a run gives — the best path, its trace,
+// the summaries and the figures drawn from runs — must not survive from an earlier plan into the
+// same folder, where they would pass for this plan's.
+void remove_stale_run_outputs(const std::filesystem::path& dir) {
+  for (const char* name : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
+                           "metrics.md", "depth_profile.png", "convergence.png",
+                           "length_time.png"}) {
+    std::error_code ec;
+    std::filesystem::remove(dir / name, ec);
+    if (ec) {
+      throw std::runtime_error(fmt::format("{}: cannot remove a stale file: {}",
+                                           (dir / name).string(), ec.message()));
+    }
+  }
+}
+
 }  // namespace
 
 std::string run_folder(const std::string& algorithm, int run) {
@@ -435,6 +451,7 @@ void write_plan_results(const std::filesystem::path& dir, const PlanRecord& reco
   files.emplace_back(dir / "result.json", plan_result_json(record));
   for (const auto& [path, text] : files) write_file_atomically(path, text);
   remove_stale_run_folders(dir, res);
+  if (!res.best) remove_stale_run_outputs(dir);
 }
 
 PlanRecord load_plan_results(const std::filesystem::path& dir) {

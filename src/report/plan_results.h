@@ -83,7 +83,9 @@ std::string summary_csv(const planning::PlanResult& result);
 
 /// Writes the whole folder layout above into `dir` (created if missing), every file atomically, and
 /// then removes the run folders of an earlier plan into `dir` that this one did not write (folders
-/// runs/<algo>-<NNN> only; other files and folders are left alone). Throws std::runtime_error
+/// runs/<algo>-<NNN> only; other files and folders are left alone); with no run (invalid start or
+/// goal) also an earlier plan's best-path, trace, summary and metrics files and its
+/// depth_profile, convergence and length_time figures. Throws std::runtime_error
 /// naming the file or folder when one cannot be written or removed.
 void write_plan_results(const std::filesystem::path& dir, const PlanRecord& record);
 

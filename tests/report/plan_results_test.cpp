@@ -433,6 +433,30 @@ TEST(PlanResults, ReplanningRemovesOnlyStaleRunFolders) {
   fs::remove_all(dir);
 }
 
+TEST(PlanResults, AnInvalidEndpointRemovesAnEarlierPlansRunOutputs) {
+  const fs::path dir = fresh_dir("stale-top");
+  write_plan_results(dir, make_record());
+  ASSERT_TRUE(fs::exists(dir / "path.csv"));
+  ASSERT_TRUE(fs::exists(dir / "metrics.csv"));
+  for (const char* png : {"terrain3d.png", "depth_profile.png", "convergence.png"})
+    write_file_atomically(dir / png, std::string("png\n"));
+
+  PlanRecord invalid = make_record();
+  invalid.result.runs.clear();
+  invalid.result.summaries.clear();
+  invalid.result.best.reset();
+  invalid.result.status = planning::PlanStatus::kInvalidStart;
+  write_plan_results(dir, invalid);
+  EXPECT_TRUE(fs::exists(dir / "result.json"));
+  for (const char* gone : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
+                           "metrics.md", "depth_profile.png", "convergence.png", "runs/amfa-000"}) {
+    EXPECT_FALSE(fs::exists(dir / gone)) << gone;
+  }
+  EXPECT_TRUE(fs::exists(dir / "terrain3d.png"));  // the maps exist without runs: rewritten later
+  EXPECT_EQ(load_plan_results(dir).result.status, planning::PlanStatus::kInvalidStart);
+  fs::remove_all(dir);
+}
+
 TEST(Sha256, KnownVectors) {
   // FIPS 180-4 examples and the empty message.
   EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
