@@ -106,6 +106,29 @@ std::pair<int, int> grid_size_for(double width, double height, int max_nodes) {
   return {std::max(2, n), max_nodes};
 }
 
+SeabedRaster resample_seabed(const terrain::Terrain& terrain, int max_nodes) {
+  const terrain::Rect region = terrain.region();
+  const auto [nx, ny] =
+      grid_size_for(region.x_max - region.x_min, region.y_max - region.y_min, max_nodes);
+  SeabedRaster out{.grid = terrain::resample(terrain, region, nx, ny),
+                   .shoalest_m = 1e300,
+                   .deepest_m = -1e300};
+  for (const double z : out.grid.z) {
+    out.shoalest_m = std::min(out.shoalest_m, -z);
+    out.deepest_m = std::max(out.deepest_m, -z);
+  }
+  return out;
+}
+
+void require_drawable_paths(const std::vector<FigurePath>& paths, const std::string& figure) {
+  for (const FigurePath& p : paths) {
+    if (p.points.size() < 2) {
+      throw std::invalid_argument(fmt::format("{}: path '{}' has {} points, needs >= 2", figure,
+                                              p.label, p.points.size()));
+    }
+  }
+}
+
 double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
                    double scale) {
   const double margin = 14.0 * scale;

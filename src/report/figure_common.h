@@ -13,6 +13,7 @@
 #include "planning/planner.h"
 #include "render/canvas.h"
 #include "render/colormap.h"
+#include "terrain/terrain.h"
 
 namespace auvplan::report {
 
@@ -64,6 +65,19 @@ double figure_scale(int width_px, int height_px);
 /// The largest n × m resampling grid of a w × h rectangle with max(n, m) = `max_nodes`, keeping
 /// the aspect ratio (each side >= 2). Precondition: w, h > 0, max_nodes >= 2.
 std::pair<int, int> grid_size_for(double width, double height, int max_nodes);
+
+/// The seabed a map figure draws: the one surface model resampled over the terrain's region on the
+/// largest grid with max(nx, ny) = `max_nodes` (grid_size_for), and its depth range.
+struct SeabedRaster {
+  terrain::ElevationGrid grid;  // elevations (up positive), planning-frame metres
+  double shoalest_m = 0.0;      // smallest depth (negative above the sea surface), metres
+  double deepest_m = 0.0;       // largest depth, metres
+};
+SeabedRaster resample_seabed(const terrain::Terrain& terrain, int max_nodes);
+
+/// Throws std::invalid_argument "FIGURE: path 'LABEL' has N points, needs >= 2" for the first path
+/// of `paths` with fewer than two points.
+void require_drawable_paths(const std::vector<FigurePath>& paths, const std::string& figure);
 
 /// Draws a figure's title (18·scale px) and an optional subtitle (13·scale px, grey), each
 /// wrapped at spaces onto further lines when wider than the canvas, left-aligned at the top of

@@ -159,11 +159,7 @@ void PlanViewOptions::validate() const {
 PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigureData& data,
                                 const PlanViewOptions& options) {
   options.validate();
-  for (const FigurePath& p : data.paths) {
-    if (p.points.size() < 2) {
-      throw std::invalid_argument(fmt::format("plan view: path '{}' has {} points, needs >= 2", p.label, p.points.size()));
-    }
-  }
+  require_drawable_paths(data.paths, "plan view");
   const double s = figure_scale(options.width_px, options.height_px);
   const LocalFrame& frame = terrain.frame();
   const GeoBox& geo = frame.box();
@@ -171,13 +167,10 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   const terrain::Rect region = terrain.region();
   const double width = region.x_max - region.x_min, height = region.y_max - region.y_min;
 
-  const auto [nx, ny] = grid_size_for(width, height, options.raster_nodes);
-  const terrain::ElevationGrid grid = terrain::resample(terrain, region, nx, ny);
-  double shoalest = 1e300, deepest = -1e300;
-  for (double z : grid.z) {
-    shoalest = std::min(shoalest, -z);
-    deepest = std::max(deepest, -z);
-  }
+  const SeabedRaster seabed = resample_seabed(terrain, options.raster_nodes);
+  const terrain::ElevationGrid& grid = seabed.grid;
+  const int nx = grid.nx, ny = grid.ny;
+  const double shoalest = seabed.shoalest_m, deepest = seabed.deepest_m;
 
   // Depth raster, row 0 at the north edge, optionally hill-shaded with slopes exaggerated enough
   // to show the relief (true slopes of a 9 km grid are a few percent at most).

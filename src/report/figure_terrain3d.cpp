@@ -160,11 +160,7 @@ void Terrain3dOptions::validate() const {
 Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigureData& data,
                                  const Terrain3dOptions& options) {
   options.validate();
-  for (const FigurePath& p : data.paths) {
-    if (p.points.size() < 2) {
-      throw std::invalid_argument(fmt::format("terrain3d: path '{}' has {} points, needs >= 2", p.label, p.points.size()));
-    }
-  }
+  require_drawable_paths(data.paths, "terrain3d");
   const double s = figure_scale(options.width_px, options.height_px);
   const LocalFrame& frame = terrain.frame();
   const GeoBox& geo = frame.box();
@@ -173,13 +169,9 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   const double width = region.x_max - region.x_min, height = region.y_max - region.y_min;
 
   // The planner's surface, resampled finer than the data grid.
-  const auto [nx, ny] = grid_size_for(width, height, options.surface_nodes);
-  const terrain::ElevationGrid grid = terrain::resample(terrain, region, nx, ny);
-  double shoalest = 1e300, deepest_seabed = -1e300;
-  for (double z : grid.z) {
-    shoalest = std::min(shoalest, -z);
-    deepest_seabed = std::max(deepest_seabed, -z);
-  }
+  const SeabedRaster seabed = resample_seabed(terrain, options.surface_nodes);
+  const terrain::ElevationGrid& grid = seabed.grid;
+  const double shoalest = seabed.shoalest_m, deepest_seabed = seabed.deepest_m;
   double deepest = deepest_seabed;
   for (const FigurePath& p : data.paths) {
     for (const LocalPoint& q : p.points) deepest = std::max(deepest, -q.z);
