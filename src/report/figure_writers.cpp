@@ -25,6 +25,7 @@
 #include "report/figure_profile.h"
 #include "report/figure_terrain3d.h"
 #include "report/plan_algorithm_json.h"
+#include "report/report_bench_files.h"
 #include "scenario/scenario_loader.h"
 
 namespace auvplan::report {
@@ -327,16 +328,11 @@ std::vector<BenchTraceSet> load_bench_traces(const fs::path& traces_csv) {
   const std::string file = traces_csv.string();
   // (function, range) → label → run → trace, with labels kept in order of first appearance.
   std::map<std::pair<int, int>, std::vector<std::pair<std::string, std::map<long, std::vector<optim::TracePoint>>>>> groups;
-  std::size_t pos = 0;
-  int line_no = 0;
+  const std::vector<std::string> lines = text_lines(text);
   bool header_seen = false;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  for (std::size_t index = 0; index < lines.size(); ++index) {
+    const std::string& line = lines[index];
+    const int line_no = static_cast<int>(index) + 1;
     if (!header_seen) {
       if (line != "algorithm,function,range,run,evaluations,best") {
         throw InputError(fmt::format("{}:{}: error: expected the header 'algorithm,function,range,run,evaluations,best', got '{}'",
@@ -346,14 +342,7 @@ std::vector<BenchTraceSet> load_bench_traces(const fs::path& traces_csv) {
       continue;
     }
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::size_t a = 0;
-    while (true) {
-      const std::size_t c = line.find(',', a);
-      f.push_back(line.substr(a, c == std::string::npos ? std::string::npos : c - a));
-      if (c == std::string::npos) break;
-      a = c + 1;
-    }
+    const std::vector<std::string> f = split_csv(line);
     if (f.size() != 6) {
       throw InputError(fmt::format("{}:{}: error: expected 6 fields, got {}", file, line_no, f.size()));
     }

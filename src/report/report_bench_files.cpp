@@ -17,19 +17,6 @@ constexpr const char* kTablesHeader =
     "table,range,function,lower,upper,shifted,algorithm,runs,best,mean,median,std,worst,"
     "exact_zeros,below_1e-8,paper_best,paper_mean,paper_std,paper_zero_runs";
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(
-        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 // strtod accepts "inf"/"nan", which the bench writer prints for such values.
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -52,19 +39,42 @@ std::string scalar_text(const nlohmann::ordered_json& v) {
 
 }  // namespace
 
-std::vector<BenchTableRow> read_bench_tables(const std::filesystem::path& tables_csv) {
-  const std::string text = read_file(tables_csv);
-  const std::string path = tables_csv.string();
-  std::vector<BenchTableRow> rows;
+std::vector<std::string> text_lines(const std::string& text) {
+  std::vector<std::string> lines;
   std::size_t pos = 0;
-  int line_no = 0;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
     std::string line = text.substr(pos, end - pos);
     pos = end + 1;
-    ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(
+        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+
+std::vector<BenchTableRow> read_bench_tables(const std::filesystem::path& tables_csv) {
+  const std::string text = read_file(tables_csv);
+  const std::string path = tables_csv.string();
+  std::vector<BenchTableRow> rows;
+  const std::vector<std::string> lines = text_lines(text);
+  for (std::size_t index = 0; index < lines.size(); ++index) {
+    const std::string& line = lines[index];
+    const int line_no = static_cast<int>(index) + 1;
     if (line_no == 1) {
       if (line != kTablesHeader) {
         throw InputError(
@@ -103,7 +113,7 @@ std::vector<BenchTableRow> read_bench_tables(const std::filesystem::path& tables
     r.paper_zero_runs = f[18];
     rows.push_back(std::move(r));
   }
-  if (line_no == 0) throw InputError(fmt::format("{}: error: empty file", path));
+  if (lines.empty()) throw InputError(fmt::format("{}: error: empty file", path));
   return rows;
 }
 

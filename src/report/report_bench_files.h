@@ -11,6 +11,13 @@
 
 namespace auvplan::report {
 
+/// The lines of a text file, without their "\n" or "\r\n"; a final newline ends the last line
+/// rather than starting an empty one. The bench CSV readers number errors by index + 1.
+std::vector<std::string> text_lines(const std::string& text);
+
+/// The comma-separated fields of one CSV line (the bench files quote nothing).
+std::vector<std::string> split_csv(const std::string& line);
+
 /// One row of tables.csv: our statistics of one algorithm label on one (function, range), and the
 /// paper's printed values (empty strings when the paper has none, e.g. for ablation labels).
 struct BenchTableRow {
