@@ -1,5 +1,6 @@
 # One library per module; the link lists enforce the layering in ARCHITECTURE.md:
-#   core -> optim -> terrain -> planning -> scenario -> report -> cli ; render -> core only.
+#   core -> optim -> terrain -> planning -> scenario -> peers -> results -> figures -> report -> app
+#   -> cli;  render -> core;  compare -> core, render.
 add_subdirectory(core)
 add_subdirectory(optim)
 add_subdirectory(terrain)
@@ -7,5 +8,9 @@ add_subdirectory(planning)
 add_subdirectory(scenario)
 add_subdirectory(render)
 add_subdirectory(peers)
+add_subdirectory(results)
+add_subdirectory(figures)
 add_subdirectory(report)
+add_subdirectory(compare)
+add_subdirectory(app)
 add_subdirectory(cli)

@@ -12,14 +12,13 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "app/run_bench.h"
 #include "core/parallel.h"
+#include "figures/writers.h"
 #include "optim/benchmark_functions.h"
-#include "optim/experiment.h"
 #include "optim/optimizer.h"
-#include "peers/pagmo_optimizers.h"
 #include "peers/peer_ids.h"
-#include "report/bench_results.h"
-#include "report/figure_writers.h"
+#include "results/bench_results.h"
 
 namespace auvplan::cli {
 namespace {
@@ -69,101 +68,67 @@ int run_bench_command(std::span<const std::string> words) {
     return 0;
   }
 
+  app::BenchSettings settings;
   std::vector<std::string> function_ids;
   for (const auto f : optim::all_test_functions())
     function_ids.emplace_back(optim::test_function_id(f));
-  const auto functions = args.get_list("functions", function_ids, function_ids);
-  const auto ranges = args.get_list("ranges", {"small", "wide"}, {"small", "wide"});
-  const bool ablation = args.flag("ablation");
-  if (ablation && args.has("algorithms")) {
+  settings.functions = args.get_list("functions", function_ids, function_ids);
+  settings.ranges = args.get_list("ranges", {"small", "wide"}, {"small", "wide"});
+  settings.ablation = args.flag("ablation");
+  if (settings.ablation && args.has("algorithms")) {
     throw UsageError("--ablation runs the AMFA variants; it cannot be combined with --algorithms");
   }
-  const auto algorithms =
+  settings.algorithms =
       args.get_list("algorithms", optim::optimizer_ids(), optim::optimizer_ids());
-  const auto runs = static_cast<int>(args.get_int("runs", 30, 1, 100000));
-  const auto evaluations =
+  settings.runs = static_cast<int>(args.get_int("runs", 30, 1, 100000));
+  settings.evaluations =
       static_cast<std::uint64_t>(args.get_int("evaluations", 60000, 1, 1'000'000'000'000));
-  const auto dimension = static_cast<std::size_t>(args.get_int("dimension", 30, 2, 100000));
-  const auto population = static_cast<int>(args.get_int("population", 40, 2, 1000000));
-  const std::uint64_t seed = args.get_u64("seed", 1);
-  const auto threads = static_cast<unsigned>(args.get_int("threads", 0, 0, 4096));
-  const bool shifted = args.flag("shift");
-  const auto pagmo = args.get_list("pagmo", {}, peers::pagmo_algorithm_ids());
-  for (const auto& id : pagmo) {
-    try {
-      peers::PagmoSettings{.max_evaluations = evaluations, .population = population}.validate(id);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(fmt::format("--pagmo: {}", e.what()));
-    }
-  }
+  settings.dimension = static_cast<std::size_t>(args.get_int("dimension", 30, 2, 100000));
+  settings.population = static_cast<int>(args.get_int("population", 40, 2, 1000000));
+  settings.seed = args.get_u64("seed", 1);
+  settings.threads = static_cast<unsigned>(args.get_int("threads", 0, 0, 4096));
+  settings.shifted = args.flag("shift");
+  settings.pagmo = args.get_list("pagmo", {}, peers::pagmo_algorithm_ids());
+  app::BenchJob job = app::make_bench(settings);
   const std::filesystem::path out_dir = args.get("output", "reports/bench");
   if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir)) {
     throw InputError(
         fmt::format("{}: error: output path exists and is not a folder", out_dir.string()));
   }
 
-  optim::AlgorithmOptions base;
-  base.population = population;
-  report::BenchData data;
-  data.dimension = dimension;
-  data.shifted = shifted;
-  data.ablation = ablation;
-  if (ablation) {
-    data.spec.algorithms = optim::amfa_ablation_variants(base);
-  } else {
-    for (const auto& id : algorithms) data.spec.algorithms.push_back({id, id, base});
-  }
-  // Paper order: every function in the small ranges, then in the wide ones.
-  for (const auto& r : ranges) {
-    const optim::RangeSet range = *optim::parse_range_set(r);
-    for (const auto& f : functions) {
-      const optim::TestFunction fn = *optim::parse_test_function(f);
-      auto problem = std::make_shared<optim::BenchmarkFunction>(
-          optim::BenchmarkFunction::paper(fn, range, dimension, shifted, seed));
-      data.cases.push_back({fn, range, optim::paper_range(fn, range), problem->shift()});
-      data.spec.problems.push_back({f + "/" + r, std::move(problem)});
-    }
-  }
-  data.spec.runs = runs;
-  data.spec.seed = seed;
-  data.spec.settings = {.max_evaluations = evaluations, .use_improve = false};
-  data.spec.checkpoints = optim::trace_checkpoints(evaluations);
-  data.spec.keep_best_points = false;
-  data.spec.threads = threads;
-
+  results::BenchData& data = job.data;
+  const int runs = settings.runs;
   const std::size_t groups = data.spec.algorithms.size() * data.spec.problems.size();
   std::fprintf(
       stderr,
       "bench: %zu algorithms x %zu functions x %d runs x %llu evaluations, D=%zu, %u threads%s\n",
       data.spec.algorithms.size(), data.spec.problems.size(), runs,
-      static_cast<unsigned long long>(evaluations), dimension, resolve_thread_count(threads),
-      shifted ? ", shifted optima" : "");
+      static_cast<unsigned long long>(settings.evaluations), settings.dimension,
+      resolve_thread_count(settings.threads), settings.shifted ? ", shifted optima" : "");
   std::map<std::size_t, int> done_per_group;
   std::size_t groups_done = 0;
   const auto start = std::chrono::steady_clock::now();
-  data.records =
-      optim::run_experiment(data.spec, [&](const optim::RunRecord& rec, std::size_t, std::size_t) {
-        const std::size_t group = rec.algorithm * data.spec.problems.size() + rec.problem;
-        if (++done_per_group[group] < runs) return;
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::fprintf(stderr, "[%zu/%zu] %s %s done (%.1f s)\n", ++groups_done, groups,
-                     data.spec.algorithms[rec.algorithm].label.c_str(),
-                     data.spec.problems[rec.problem].key.c_str(), elapsed);
-      });
-  if (!pagmo.empty()) {
-    report::append_pagmo_columns(data, pagmo, population);
-    std::fprintf(stderr, "bench: pagmo2 %zu algorithms done (%.1f s)\n", pagmo.size(),
+  app::run_bench(job, [&](const optim::RunRecord& rec, std::size_t, std::size_t) {
+    const std::size_t group = rec.algorithm * data.spec.problems.size() + rec.problem;
+    if (++done_per_group[group] < runs) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "[%zu/%zu] %s %s done (%.1f s)\n", ++groups_done, groups,
+                 data.spec.algorithms[rec.algorithm].label.c_str(),
+                 data.spec.problems[rec.problem].key.c_str(), elapsed);
+  });
+  if (!job.pagmo.empty()) {
+    std::fprintf(stderr, "bench: pagmo2 %zu algorithms done (%.1f s)\n", job.pagmo.size(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const auto files = report::write_bench_outputs(out_dir, data);
+  const auto files = results::write_bench_outputs(out_dir, data);
   std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);
   for (const auto& f : files) std::printf("wrote %s\n", (out_dir / f).string().c_str());
   if (!args.flag("no-figures")) {
-    for (const auto& f : report::write_bench_figures(out_dir)) {
+    for (const auto& f : figures::write_bench_figures(out_dir)) {
       std::printf("wrote %s\n", (out_dir / f).string().c_str());
     }
   }

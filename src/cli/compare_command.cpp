@@ -13,7 +13,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
-#include "report/compare_folders.h"
+#include "compare/folders.h"
 
 namespace auvplan::cli {
 namespace {
@@ -84,7 +84,7 @@ bool same_folder(const fs::path& a, const fs::path& b) {
 }  // namespace
 
 int run_compare_command(std::span<const std::string> args) {
-  const report::CompareOptions defaults;
+  const compare::CompareOptions defaults;
   const auto& di = defaults.image;
   const CommandSpec spec(
       "compare", "auvplan compare GOLDEN_DIR NEW_DIR [options]",
@@ -201,7 +201,7 @@ int run_compare_command(std::span<const std::string> args) {
                                  out_dir.string()));
   }
 
-  report::CompareOptions options;
+  compare::CompareOptions options;
   auto& im = options.image;
   im.pixel_threshold =
       static_cast<int>(parsed.get_int("pixel-threshold", im.pixel_threshold, 0, 254));
@@ -224,16 +224,16 @@ int run_compare_command(std::span<const std::string> args) {
   options.exclude.push_back(out_dir);
 
   // Everything is read and every name checked before anything is written.
-  report::CompareReport result = report::compare_folders(golden_dir, new_dir, options);
+  compare::CompareReport result = compare::compare_folders(golden_dir, new_dir, options);
   std::vector<std::string> selected;
-  if (update.requested) selected = report::select_for_update(result, update.names);
+  if (update.requested) selected = compare::select_for_update(result, update.names);
   result.updated = selected;
-  report::write_compare_outputs(result, out_dir);
-  std::string text = report::compare_table(result, max_changes);
+  compare::write_compare_outputs(result, out_dir);
+  std::string text = compare::compare_table(result, max_changes);
   if (update.requested) {
-    report::CompareReport copy = result;
+    compare::CompareReport copy = result;
     copy.updated.clear();
-    report::update_golden(copy, selected);
+    compare::update_golden(copy, selected);
     if (selected.empty())
       text +=
           "update: nothing to copy (every entry passes; name files to "
@@ -243,7 +243,7 @@ int run_compare_command(std::span<const std::string> args) {
                           (new_dir / name).string());
     }
     for (const auto& f : result.figures) {
-      if (f.status == report::EntryStatus::kMissing) {
+      if (f.status == compare::EntryStatus::kMissing) {
         text += fmt::format(
             "not removed: {} has no counterpart in {} (delete "
             "it by hand to bless that)\n",
@@ -257,9 +257,9 @@ int run_compare_command(std::span<const std::string> args) {
   const std::set<std::string> blessed(selected.begin(), selected.end());
   int remaining = 0;
   for (const auto& f : result.figures)
-    remaining += f.status != report::EntryStatus::kPass && !blessed.count(f.name);
+    remaining += f.status != compare::EntryStatus::kPass && !blessed.count(f.name);
   for (const auto& r : result.results)
-    remaining += r.status != report::EntryStatus::kPass && !blessed.count(r.name);
+    remaining += r.status != compare::EntryStatus::kPass && !blessed.count(r.name);
   return remaining == 0 ? 0 : 1;
 }
 

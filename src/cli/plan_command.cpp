@@ -16,41 +16,18 @@
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/version.h"
-#include "peers/peer_planner.h"
-#include "planning/planner.h"
-#include "report/figure_writers.h"
-#include "report/plan_hash.h"
-#include "report/plan_results.h"
-#include "scenario/scenario_loader.h"
-#include "scenario/scenario_request.h"
-#include "terrain/load_terrain.h"
+#include "app/run_plan.h"
+#include "results/plan_results.h"
+#include "scenario/scenario.h"
 
 namespace auvplan::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A scenario name as a folder name: anything but [A-Za-z0-9._-] becomes '-'.
-std::string folder_name(const std::string& name) {
-  std::string out;
-  for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '_' || c == '-';
-    out.push_back(ok ? c : '-');
-  }
-  if (out.empty() || out == "." || out == "..") out = "scenario";
-  return out;
-}
-
 void progress_line(const std::string& line) {
   std::fprintf(stderr, "plan: %s\n", line.c_str());
   std::fflush(stderr);
-}
-
-std::string run_line(const planning::RunPlan& r) {
-  return fmt::format("{} run {}: {}, cost {:.6g}, {:.3f} km, min clearance {:.1f} m, {:.2f} s",
-                     r.algorithm, r.run, planning::to_string(r.status), r.cost.total, r.length_km,
-                     r.check.min_clearance_m, r.seconds);
 }
 
 }  // namespace
@@ -119,52 +96,32 @@ int run_plan_command(std::span<const std::string> args) {
 
   // --- all input is read and validated before anything is written
   // ---------------------------------
-  scenario::Scenario sc = scenario::load_scenario(scenario_file);
-  auto& planner = sc.planner;
-  planner.algorithms = parsed.get_list("algorithm", planner.algorithms, scenario::algorithm_ids());
-  // The OMPL flags override the scenario's planner.ompl, so the resolved scenario in result.json
-  // holds what ran.
-  planner.ompl.time_limit_s = parsed.get_double("ompl-time", planner.ompl.time_limit_s);
-  if (parsed.flag("ompl-simplify")) planner.ompl.simplify = true;
-  planner.ompl.match_time_of = parsed.get("ompl-match", planner.ompl.match_time_of);
-  const peers::PeerPlanOptions peer = peers::peer_options(planner);
-  planner.runs = static_cast<int>(parsed.get_int("runs", planner.runs, 1, 10000));
-  planner.seed = parsed.get_u64("seed", planner.seed);
-  planner.evaluations = parsed.get_u64("evaluations", planner.evaluations);
+  app::PlanOverrides overrides;
+  if (parsed.has("algorithm"))
+    overrides.algorithms = parsed.get_list("algorithm", {}, scenario::algorithm_ids());
+  if (parsed.has("ompl-time")) overrides.ompl_time_limit_s = parsed.get_double("ompl-time", 0.0);
+  overrides.ompl_simplify = parsed.flag("ompl-simplify");
+  if (parsed.has("ompl-match")) overrides.ompl_match_time_of = parsed.get("ompl-match", "");
+  if (parsed.has("runs")) overrides.runs = static_cast<int>(parsed.get_int("runs", 0, 1, 10000));
+  if (parsed.has("seed")) overrides.seed = parsed.get_u64("seed", 0);
+  if (parsed.has("evaluations")) overrides.evaluations = parsed.get_u64("evaluations", 0);
   const auto threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
-  if (planner.evaluations < static_cast<std::uint64_t>(planner.options.population)) {
-    throw UsageError(fmt::format("--evaluations: expected at least the population ({}), got {}",
-                                 planner.options.population, planner.evaluations));
-  }
-  const fs::path out_dir = parsed.has("output") ? fs::path(parsed.get("output", ""))
-                                                : fs::path("reports") / folder_name(sc.name);
+  const app::PlanJob job = app::prepare_plan(scenario_file, overrides, threads);
+  const scenario::Scenario& sc = job.scenario;
+  const planning::PlanRequest& request = job.request;
+  const fs::path out_dir = parsed.has("output")
+                               ? fs::path(parsed.get("output", ""))
+                               : fs::path("reports") / results::scenario_folder_name(sc.name);
   if (out_dir.empty()) throw UsageError("--output: expected a folder, got ''");
   if (fs::exists(out_dir) && !fs::is_directory(out_dir)) {
     throw InputError(
         fmt::format("{}: error: the output path exists and is not a folder", out_dir.string()));
   }
 
-  const planning::PlanRequest request = scenario::plan_request(sc, threads);
-  try {
-    peers::validate_peer_request(request, peer);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("{}: error: {}", scenario_file, e.what()));
-  }
-
-  report::PlanRecord record;
-  record.provenance.scenario_name = sc.name;
-  record.provenance.scenario_file = scenario_file;
-  record.provenance.scenario_sha256 = report::sha256_file(scenario_file);
-  record.provenance.scenario_yaml = scenario::to_yaml(sc);
-  record.ompl = planner.ompl;
-  record.provenance.tool_version = std::string(version());
-  record.provenance.git_commit = std::string(git_commit());
-
   progress_line(fmt::format("scenario {} ({})", sc.name, scenario_file));
   terrain::GridInfo info;
   const auto t0 = std::chrono::steady_clock::now();
-  const terrain::Terrain terrain =
-      terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, &info);
+  const terrain::Terrain terrain = app::load_plan_terrain(job, &info);
   for (const auto& w : info.warnings) std::fprintf(stderr, "%s\n", w.c_str());
   progress_line(fmt::format(
       "terrain {} x {} nodes, seabed {:.0f} to {:.0f} m deep, loaded in {:.2f} s{}",
@@ -177,20 +134,13 @@ int run_plan_command(std::span<const std::string> args) {
       std::min<std::size_t>(resolve_thread_count(threads),
                             request.algorithms.size() * static_cast<std::size_t>(request.runs))));
 
-  // --- plan
-  // ----------------------------------------------------------------------------------------
-  Progress progress("plan " + sc.name,
-                    request.algorithms.size() * static_cast<std::size_t>(request.runs));
-  record.result = peers::plan_with_peers(terrain, request, peer,
-                                         [&progress](const planning::RunPlan& r, std::size_t,
-                                                     std::size_t) { progress.advance(run_line(r)); })
-                      .result;
-  progress.finish(planning::to_string(record.result.status));
-  record.request = request;
-  report::write_plan_results(out_dir, record);
-  if (!parsed.flag("no-figures")) {
-    const auto t_fig = std::chrono::steady_clock::now();
-    const auto written = report::write_plan_figures(out_dir, record, terrain, sc.render);
+  // --- plan, then write
+  // ----------------------------------------------------------------------------
+  const results::PlanRecord record = app::run_plan(job, terrain);
+  const auto t_fig = std::chrono::steady_clock::now();
+  const bool figures = !parsed.flag("no-figures");
+  const auto written = app::write_plan_outputs(out_dir, record, terrain, sc.render, figures);
+  if (figures) {
     progress_line(fmt::format(
         "figures {} in {:.2f} s", fmt::join(written, ", "),
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fig).count()));

@@ -9,7 +9,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/progress.h"
-#include "report/report_build.h"
+#include "app/build_report.h"
 
 namespace auvplan::cli {
 namespace {
@@ -74,7 +74,7 @@ int run_report_command(std::span<const std::string> args) {
     return 0;
   }
 
-  report::ReportOptions options;
+  app::ReportOptions options;
   for (const auto& s : parsed.positionals()) options.scenarios.emplace_back(s);
   options.paper = parsed.flag("paper");
   options.output_dir = parsed.get("output", options.paper ? "reports/paper" : "reports/report");
@@ -84,7 +84,7 @@ int run_report_command(std::span<const std::string> args) {
   options.progress = {.style = ProgressStyle::kAuto, .out = stderr};
   options.command = command_line(args);
 
-  const report::ReportOutcome outcome = report::build_report(options);
+  const app::ReportOutcome outcome = app::build_report(options);
 
   // --- summary on stdout
   // ---------------------------------------------------------------------------

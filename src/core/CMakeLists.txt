@@ -1,12 +1,17 @@
-# Git commit for provenance; re-read at configure time (setup.sh configures on every run).
-execute_process(COMMAND git describe --always --dirty --abbrev=10
-                WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE AUVPLAN_GIT_COMMIT
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT AUVPLAN_GIT_COMMIT)
-  set(AUVPLAN_GIT_COMMIT unknown)
-endif()
-configure_file(version.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/version.cpp" @ONLY)
+# version.cpp carries the git commit for provenance. It is regenerated at every build by
+# cmake/write_version.cmake (rewritten only when the commit changes), so an incremental build after
+# a commit reports the new commit.
+set(version_cpp "${CMAKE_CURRENT_BINARY_DIR}/version.cpp")
+add_custom_target(auvplan_version
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+          "-DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/version.cpp.in" "-DOUTPUT=${version_cpp}"
+          "-DPROJECT_VERSION=${PROJECT_VERSION}" -P "${PROJECT_SOURCE_DIR}/cmake/write_version.cmake"
+  BYPRODUCTS "${version_cpp}"
+  COMMENT "Reading the git commit"
+  VERBATIM)
 
 auvplan_module(core
-  SOURCES atomic_file.cpp geo.cpp parallel.cpp progress.cpp rng.cpp "${CMAKE_CURRENT_BINARY_DIR}/version.cpp"
+  SOURCES atomic_file.cpp csv.cpp geo.cpp html.cpp parallel.cpp progress.cpp rng.cpp sha256.cpp
+          "${version_cpp}"
   DEPS Eigen3::Eigen fmt::fmt Threads::Threads)
+add_dependencies(auvplan_core auvplan_version)

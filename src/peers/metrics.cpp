@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/csv.h"
 #include "peers/peer_ids.h"
 
 namespace auvplan::peers {
@@ -90,7 +91,7 @@ std::string metrics_csv(const planning::PlanResult& result) {
   for (const auto& run : result.runs) {
     const PathMetrics m = path_metrics(run);
     out +=
-        fmt::format("{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.6f}\n", run.algorithm,
+        fmt::format("{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.6f}\n", csv::quote(run.algorithm),
                     run.run, planning::to_string(run.status), m.length_planning_m, m.length_km,
                     m.min_clearance_m, m.mean_clearance_m, m.turning_rad, m.evaluations, m.seconds);
   }

@@ -24,6 +24,8 @@ auvplan_module(render
   SOURCES axes3d.cpp canvas.cpp chart.cpp colormap.cpp font.cpp image.cpp scene.cpp stb_impl.cpp
           tessellate.cpp ticks.cpp osmesa/backend.cpp osmesa/context.cpp osmesa/gl_objects.cpp
           "${render_resources_cpp}"
+  PRIVATE_HEADERS osmesa/context.h osmesa/gl.h osmesa/gl_objects.h resources.h stb_wrappers.h
+                  tessellate.h
   DEPS auvplan_core
   PRIVATE_DEPS PkgConfig::OSMESA glm::glm)
 target_include_directories(auvplan_render SYSTEM PRIVATE "${STB_INCLUDE_DIR}")

@@ -13,7 +13,7 @@
 #include "optim/optimizer.h"
 #include "peers/metrics.h"
 #include "peers/peer_ids.h"
-#include "report/bench_results.h"
+#include "results/bench_results.h"
 
 namespace auvplan::report {
 namespace {
@@ -60,7 +60,7 @@ std::string bathymetry_text(const terrain::BathymetrySource& b) {
                      syn.resolution, syn.resolution);
 }
 
-std::string options_text(const BenchAlgorithmInfo& a) {
+std::string options_text(const results::BenchAlgorithmInfo& a) {
   std::string out;
   for (const auto& [k, v] : a.options) {
     if (!out.empty()) out += ", ";
@@ -164,7 +164,7 @@ PageTable paper_table(const BenchReport& bench, const std::string& range) {
   const Term terms[] = {
       {"Best", false}, {"Mean", false}, {"STD", false}, {"\"0\" times", true}, {"< 1e-8", true}};
   for (const auto& fn : bench_functions(bench)) {
-    const BenchTableRow* any = nullptr;
+    const results::BenchTableRow* any = nullptr;
     for (const auto& a : algs) any = any ? any : find_table_row(bench, range, fn, a.label);
     if (!any) continue;
     for (int ti = 0; ti < 5; ++ti) {
@@ -177,24 +177,24 @@ PageTable paper_table(const BenchReport& bench, const std::string& range) {
       std::vector<std::size_t> cols;
       std::vector<double> values;
       for (const auto& a : algs) {
-        const BenchTableRow* r = find_table_row(bench, range, fn, a.label);
+        const results::BenchTableRow* r = find_table_row(bench, range, fn, a.label);
         std::string ours = "—", paper = "—";
         double v = std::nan("");
         if (r) {
           switch (ti) {
             case 0:
               v = r->best;
-              ours = format_table_value(v);
+              ours = results::format_table_value(v);
               paper = r->paper_best;
               break;
             case 1:
               v = r->mean;
-              ours = format_table_value(v);
+              ours = results::format_table_value(v);
               paper = r->paper_mean;
               break;
             case 2:
               v = r->std;
-              ours = format_table_value(v);
+              ours = results::format_table_value(v);
               paper = r->paper_std;
               break;
             case 3:
@@ -243,7 +243,7 @@ namespace {
 // with the mean final value and the runs below 1e-8; the lowest mean of each column in bold.
 PageTable means_table(const BenchReport& bench, const std::string& range, std::string id,
                       const std::string& row_heading, const std::string& describe_heading,
-                      const std::function<std::string(const BenchAlgorithmInfo&)>& describe,
+                      const std::function<std::string(const results::BenchAlgorithmInfo&)>& describe,
                       bool display_names) {
   PageTable t;
   t.id = std::move(id);
@@ -251,7 +251,7 @@ PageTable means_table(const BenchReport& bench, const std::string& range, std::s
   const auto functions = bench_functions(bench);
   std::vector<PageCell> h = {head(row_heading), head(describe_heading)};
   for (const auto& fn : functions) {
-    const BenchTableRow* any = nullptr;
+    const results::BenchTableRow* any = nullptr;
     for (const auto& a : algs) any = any ? any : find_table_row(bench, range, fn, a.label);
     h.push_back(
         head(any ? fmt::format("{} [{}, {}]", function_display_name(fn), any->lower, any->upper)
@@ -268,9 +268,9 @@ PageTable means_table(const BenchReport& bench, const std::string& range, std::s
   for (const auto& a : algs) {
     std::vector<PageCell> row = {head(display_names ? a.name : a.label), text(describe(a))};
     for (std::size_t f = 0; f < functions.size(); ++f) {
-      const BenchTableRow* r = find_table_row(bench, range, functions[f], a.label);
+      const results::BenchTableRow* r = find_table_row(bench, range, functions[f], a.label);
       PageCell c =
-          num(r ? fmt::format("{} ({})", format_table_value(r->mean), r->below_threshold) : "—");
+          num(r ? fmt::format("{} ({})", results::format_table_value(r->mean), r->below_threshold) : "—");
       c.best = r != nullptr && r->mean == best[f];
       row.push_back(std::move(c));
     }
@@ -290,13 +290,13 @@ PageTable means_table(const BenchReport& bench, const std::string& range, std::s
 PageTable ablation_table(const BenchReport& ablation, const std::string& range) {
   return means_table(
       ablation, range, fmt::format("ablation-{}", range), "Variant", "Changes",
-      [&](const BenchAlgorithmInfo& a) { return variant_description(ablation.summary, a); }, false);
+      [&](const results::BenchAlgorithmInfo& a) { return variant_description(ablation.summary, a); }, false);
 }
 
 PageTable pagmo_table(const BenchReport& bench, const std::string& range) {
   PageTable t = means_table(
       bench, range, fmt::format("pagmo-{}", range), "Algorithm", "Implementation",
-      [](const BenchAlgorithmInfo& a) {
+      [](const results::BenchAlgorithmInfo& a) {
         return peers::is_pagmo_algorithm(a.id) ? std::string("pagmo2 2.18")
                                                : std::string("auvplan (this tool)");
       },
@@ -541,7 +541,7 @@ PageTable runs_table(const ScenarioReport& s) {
              head("Length (km)"), head("Min clearance (m)"), head("Evaluations"), head("Files")}};
   for (const auto& r : s.record.result.runs) {
     const auto [status, css] = status_badge(r.status);
-    const std::string folder = s.folder + "/" + run_folder(r.algorithm, r.run);
+    const std::string folder = s.folder + "/" + results::run_folder(r.algorithm, r.run);
     t.body.push_back({text(algorithm_display_name(r.algorithm)),
                       num(std::to_string(r.run)),
                       num(std::to_string(r.seed)),

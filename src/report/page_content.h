@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "report/report_model.h"
+#include "report/model.h"
 
 namespace auvplan::report {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "report/page_content.h"
-#include "report/report_model.h"
+#include "report/model.h"
 
 namespace auvplan::report {
 

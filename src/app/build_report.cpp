@@ -1,0 +1,395 @@
+// SPDX-License-Identifier: MIT
+#include "app/build_report.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <system_error>
+
+#include "app/run_bench.h"
+#include "app/run_plan.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/version.h"
+#include "figures/writers.h"
+#include "render/renderer.h"
+#include "report/page_html.h"
+#include "report/page_markdown.h"
+#include "results/bench_results.h"
+#include "results/plan_results.h"
+#include "results/result_inputs.h"
+
+namespace auvplan::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One scenario to plan, fully resolved and validated, and where it goes in the report.
+struct ReportPlan {
+  std::string folder;
+  std::string title;
+  int paper_figure = 0;  // 17 or 18 for the paper's experiments
+  PlanJob job;
+};
+
+// One benchmark experiment (the paper's tables, the ablation or the pagmo2 cross-check).
+struct ReportBench {
+  std::string folder;
+  BenchJob job;
+  results::ResultInputs inputs;
+  bool figures = true;  // write Figures 5–16 (only the paper's tables have them)
+};
+
+// The benchmark experiments of the paper report (folder name = kind).
+enum class BenchKind { kTables, kAblation, kPagmo };
+
+// The paper's protocol (section 5.1), as `auvplan bench` runs it by default (BenchSettings'
+// defaults): kTables runs the four algorithms, kAblation the AMFA variants, kPagmo our PSO and GA
+// beside pagmo2's `pagmo` ids.
+ReportBench make_report_bench(BenchKind kind, int runs, unsigned threads,
+                              const std::vector<std::string>& pagmo = {}) {
+  BenchSettings settings{.runs = runs, .threads = threads};
+  if (kind == BenchKind::kAblation) settings.ablation = true;
+  if (kind == BenchKind::kPagmo) {
+    settings.algorithms = {"pso", "ga"};
+    settings.pagmo = pagmo;
+  }
+  ReportBench b;
+  b.folder = kind == BenchKind::kTables ? "bench"
+                                         : (kind == BenchKind::kAblation ? "ablation" : "peers-bench");
+  b.figures = kind == BenchKind::kTables;
+  b.job = make_bench(settings);
+  // Everything that changes a result; the algorithm options are the tool's defaults, which the
+  // tool version and commit pin down.
+  b.inputs = {.kind = b.folder,
+              .source_file = {},
+              .source_sha256 = {},
+              .settings = bench_settings_text(b.job),
+              .tool_version = std::string(version()),
+              .git_commit = std::string(git_commit())};
+  return b;
+}
+
+// `paper`: the settings of the paper's experiments replace the scenario's algorithms and OMPL
+// settings; nullptr keeps the scenario's.
+ReportPlan make_report_plan(const fs::path& file, const std::string& title, int paper_figure,
+                            const PaperReportSettings* paper, int runs, unsigned threads) {
+  PlanOverrides overrides;
+  if (paper != nullptr) {
+    overrides.algorithms = paper->plan_algorithms;
+    overrides.ompl = paper->plan_ompl;
+  }
+  if (runs > 0) overrides.runs = runs;
+  ReportPlan plan;
+  plan.job = prepare_plan(file, overrides, threads);
+  plan.folder = results::scenario_folder_name(plan.job.scenario.name);
+  plan.title = title.empty() ? plan.job.scenario.name : title;
+  plan.paper_figure = paper_figure;
+  return plan;
+}
+
+std::vector<std::string> bench_result_files() {
+  return {"runs.csv", "traces.csv", "tables.csv", "summary.json"};
+}
+
+// Figures of `names` missing from `dir`.
+std::vector<std::string> missing_figures(const fs::path& dir,
+                                         const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const auto& n : names) {
+    std::error_code ec;
+    if (!fs::is_regular_file(dir / (n + ".png"), ec)) out.push_back(n);
+  }
+  return out;
+}
+
+// Every figure of a plan folder in the report, the timing figure included (a report is a review
+// of one machine's run; the golden comparison uses `auvplan plan`'s deterministic four).
+std::vector<std::string> expected_plan_figures(const results::PlanRecord& record) {
+  if (record.result.runs.empty())
+    return {"terrain3d", "plan_view"};  // no runs: there is no path to profile or converge
+  std::vector<std::string> names = figures::plan_figure_names();
+  names.insert(names.end(), figures::timing_figure_names().begin(), figures::timing_figure_names().end());
+  return names;
+}
+
+std::string with_folder(const std::string& folder, const std::string& name) {
+  return folder + "/" + name;
+}
+
+class Builder {
+ public:
+  explicit Builder(const ReportOptions& options) : o_(options) {}
+
+  ReportOutcome run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    prepare();  // reads and validates every input; writes nothing
+    std::error_code ec;
+    fs::create_directories(o_.output_dir, ec);
+    if (ec)
+      throw std::runtime_error(fmt::format("{}: cannot create the report folder: {}",
+                                           o_.output_dir.string(), ec.message()));
+
+    for (auto& job : bench_jobs_) run_bench(job);
+    for (auto& job : plan_jobs_) run_plan(job);
+
+    ReportOutcome& out = outcome_;
+    out.model = gather();
+    write_page("index.html", report::render_html_page(out.model));
+    write_page("report.md", report::render_markdown_summary(out.model));
+    out.seconds = seconds_since(t0);
+    return std::move(out);
+  }
+
+ private:
+  void log(const std::string& line) {
+    if (o_.progress.style == ProgressStyle::kSilent || o_.progress.out == nullptr) return;
+    std::fputs((line + "\n").c_str(), o_.progress.out);
+    std::fflush(o_.progress.out);
+  }
+
+  void prepare() {
+    if (fs::exists(o_.output_dir) && !fs::is_directory(o_.output_dir)) {
+      throw InputError(fmt::format("{}: error: the output path exists and is not a folder",
+                                   o_.output_dir.string()));
+    }
+    if (o_.paper) {
+      const auto& ps = o_.paper_settings;
+      const int bench_runs = o_.runs > 0 ? o_.runs : ps.bench_runs;
+      const int ablation_runs = o_.runs > 0 ? o_.runs : ps.ablation_runs;
+      const int pagmo_runs = o_.runs > 0 ? o_.runs : ps.pagmo_runs;
+      bench_jobs_.push_back(make_report_bench(BenchKind::kTables, bench_runs, o_.threads));
+      bench_jobs_.push_back(make_report_bench(BenchKind::kAblation, ablation_runs, o_.threads));
+      if (!ps.pagmo_algorithms.empty()) {
+        bench_jobs_.push_back(
+            make_report_bench(BenchKind::kPagmo, pagmo_runs, o_.threads, ps.pagmo_algorithms));
+      }
+      const int plan_runs = o_.runs > 0 ? o_.runs : ps.plan_runs;
+      const std::pair<const char*, const char*> experiments[] = {
+          {"paper-exp1.yaml", "Experiment 1"}, {"paper-exp2.yaml", "Experiment 2"}};
+      int figure = 17;
+      for (const auto& [file, title] : experiments) {
+        plan_jobs_.push_back(make_report_plan(o_.paper_scenario_dir / file,
+                                           fmt::format("{} (paper Figure {})", title, figure),
+                                           figure, &ps, plan_runs, o_.threads));
+        ++figure;
+      }
+    }
+    for (const auto& file : o_.scenarios) {
+      plan_jobs_.push_back(make_report_plan(file, "", 0, nullptr, o_.runs, o_.threads));
+    }
+    std::map<std::string, std::string> seen = {{"index.html", "the page"},
+                                               {"report.md", "the summary"}};
+    for (const auto& b : bench_jobs_) seen[b.folder] = "the benchmark";
+    for (const auto& j : plan_jobs_) {
+      const auto [it, fresh] = seen.emplace(j.folder, j.job.scenario_file);
+      if (!fresh) {
+        throw InputError(
+            fmt::format("{}: error: name: '{}' gives the report folder '{}', already used by {}",
+                        j.job.scenario_file, j.job.scenario.name, j.folder, it->second));
+      }
+    }
+  }
+
+  render::Renderer& renderer() {
+    if (!renderer_) renderer_.emplace();
+    return *renderer_;
+  }
+
+  ProgressOptions progress_options() const { return o_.progress; }
+
+  void run_bench(ReportBench& bench) {
+    BenchJob& job = bench.job;
+    const auto t0 = std::chrono::steady_clock::now();
+    const fs::path dir = o_.output_dir / bench.folder;
+    ReportStep step{.kind = bench.inputs.kind, .folder = bench.folder};
+    const std::string blocker =
+        o_.force ? "--force" : results::reuse_blocker(dir, bench.inputs, bench_result_files());
+    if (blocker.empty()) {
+      step.reused = true;
+      step.reason = "inputs unchanged";
+      log(fmt::format("{}: reusing {} (inputs unchanged)", bench.inputs.kind, dir.string()));
+    } else {
+      step.reason = blocker;
+      log(fmt::format("{}: running into {} ({})", bench.inputs.kind, dir.string(), blocker));
+      results::remove_result_inputs(dir);
+      const std::size_t total = job.data.spec.algorithms.size() * job.data.spec.problems.size() *
+                                static_cast<std::size_t>(job.data.spec.runs);
+      Progress progress(bench.inputs.kind, total, progress_options());
+      if (!job.pagmo.empty())
+        log(fmt::format("{}: then pagmo2 {}", bench.inputs.kind, fmt::join(job.pagmo, ", ")));
+      app::run_bench(job, [&](const optim::RunRecord& r, std::size_t, std::size_t) {
+        progress.advance(fmt::format("{} {}", job.data.spec.algorithms[r.algorithm].label,
+                                     job.data.spec.problems[r.problem].key));
+      });
+      progress.finish(fmt::format("{} runs", total));
+      for (const auto& f : results::write_bench_outputs(dir, job.data))
+        outcome_.written.push_back(with_folder(bench.folder, f));
+    }
+    if (bench.figures) {
+      // Without new results only missing figures are drawn; new results redraw them all.
+      const auto missing =
+          blocker.empty() ? missing_figures(dir, figures::bench_figure_names()) : figures::bench_figure_names();
+      if (!missing.empty()) {
+        Progress progress(fmt::format("figures {}", bench.folder), 0, progress_options());
+        log(fmt::format("figures {}: rendering {}", bench.folder, missing.size()));
+        figures::FigureWriteOptions fo;
+        if (missing.size() != figures::bench_figure_names().size()) fo.only = missing;
+        const auto names = figures::write_bench_figures(dir, fo, &renderer());
+        for (const auto& n : names) outcome_.written.push_back(with_folder(bench.folder, n));
+        step.figures_written = static_cast<int>(names.size());
+        progress.finish(fmt::format("{} figures", names.size()));
+      }
+    }
+    if (!blocker.empty()) {
+      results::write_result_inputs(dir, bench.inputs);
+      outcome_.written.push_back(with_folder(bench.folder, results::kInputsFileName));
+    }
+    step.seconds = seconds_since(t0);
+    outcome_.steps.push_back(step);
+  }
+
+  void run_plan(ReportPlan& plan) {
+    const PlanJob& job = plan.job;
+    const auto t0 = std::chrono::steady_clock::now();
+    const fs::path dir = o_.output_dir / plan.folder;
+    ReportStep step{.kind = "plan", .folder = plan.folder};
+    const std::string blocker =
+        o_.force ? "--force" : results::reuse_blocker(dir, job.inputs, {"result.json"});
+    std::optional<results::PlanRecord> record;
+    if (blocker.empty()) {
+      try {
+        record = results::load_plan_results(dir);
+      } catch (const InputError& e) {
+        log(fmt::format("plan {}: cannot reuse {}: {}", job.scenario.name, dir.string(), e.what()));
+      }
+    }
+    std::optional<terrain::Terrain> terrain;
+    auto load_seabed = [&] {
+      if (!terrain)
+        terrain.emplace(load_plan_terrain(job));
+      return std::cref(*terrain);
+    };
+    if (record) {
+      step.reused = true;
+      step.reason = "inputs unchanged";
+      log(fmt::format("plan {}: reusing {} (inputs unchanged)", job.scenario.name, dir.string()));
+    } else {
+      step.reason = blocker.empty() ? "unreadable results" : blocker;
+      log(fmt::format("plan {}: planning into {} ({})", job.scenario.name, dir.string(),
+                      step.reason));
+      results::remove_result_inputs(dir);
+      const auto& seabed = load_seabed().get();
+      results::PlanRecord fresh = app::run_plan(job, seabed, progress_options());
+      results::write_plan_results(dir, fresh);
+      for (const auto& f : {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv",
+                            "path.geojson", "trace.csv"}) {
+        std::error_code ec;
+        if (fs::is_regular_file(dir / f, ec))
+          outcome_.written.push_back(with_folder(plan.folder, f));
+      }
+      for (const auto& r : fresh.result.runs) {
+        const std::string rf = results::run_folder(r.algorithm, r.run);
+        for (const auto& f : {"path.csv", "path.geojson", "trace.csv"}) {
+          outcome_.written.push_back(with_folder(plan.folder, rf + "/" + f));
+        }
+      }
+      record = std::move(fresh);
+    }
+    const auto expected = expected_plan_figures(*record);
+    const auto missing = step.reused ? missing_figures(dir, expected) : expected;
+    if (!missing.empty()) {
+      Progress progress(fmt::format("figures {}", plan.folder), 0, progress_options());
+      log(fmt::format("figures {}: rendering {}", plan.folder, missing.size()));
+      figures::FigureWriteOptions fo;
+      fo.timing_figures = true;
+      if (missing.size() != expected.size()) fo.only = missing;
+      const auto names = figures::write_plan_figures(dir, *record, load_seabed().get(), job.scenario.render,
+                                            fo, &renderer());
+      for (const auto& n : names) outcome_.written.push_back(with_folder(plan.folder, n));
+      step.figures_written = static_cast<int>(names.size());
+      progress.finish(fmt::format("{} figures", names.size()));
+    }
+    if (!step.reused) {
+      results::write_result_inputs(dir, job.inputs);
+      outcome_.written.push_back(with_folder(plan.folder, results::kInputsFileName));
+    }
+    step.seconds = seconds_since(t0);
+    outcome_.steps.push_back(step);
+  }
+
+  report::ReportModel gather() const {
+    report::ReportModel m;
+    m.paper = o_.paper;
+    m.title =
+        o_.paper ? "Liu et al. 2015 reproduced: AMFA for 3D AUV path planning" : "auvplan report";
+    m.tool_version = std::string(version());
+    m.git_commit = std::string(git_commit());
+    m.command = o_.command;
+    for (const auto& job : bench_jobs_) {
+      report::BenchReport b = report::load_bench_report(o_.output_dir, job.folder, job.figures);
+      b.inputs_key = job.inputs.key();
+      b.reused = step_reused(job.folder);
+      if (job.inputs.kind == "ablation") {
+        m.ablation = std::move(b);
+      } else if (job.inputs.kind == "peers-bench") {
+        m.pagmo_bench = std::move(b);
+      } else {
+        m.bench = std::move(b);
+      }
+    }
+    for (const auto& job : plan_jobs_) {
+      report::ScenarioReport s =
+          report::load_scenario_report(o_.output_dir, job.folder, job.title, job.paper_figure);
+      s.description = job.job.scenario.description;
+      s.inputs_key = job.job.inputs.key();
+      s.reused = step_reused(job.folder);
+      m.scenarios.push_back(std::move(s));
+    }
+    return m;
+  }
+
+  bool step_reused(const std::string& folder) const {
+    for (const auto& s : outcome_.steps) {
+      if (s.folder == folder) return s.reused;
+    }
+    return false;
+  }
+
+  void write_page(const std::string& name, const std::string& text) {
+    write_file_atomically(o_.output_dir / name, text);
+    outcome_.written.push_back(name);
+  }
+
+  const ReportOptions& o_;
+  std::vector<ReportBench> bench_jobs_;
+  std::vector<ReportPlan> plan_jobs_;
+  std::optional<render::Renderer> renderer_;
+  ReportOutcome outcome_;
+};
+
+}  // namespace
+
+void ReportOptions::validate() const {
+  if (scenarios.empty() && !paper) throw UsageError("expected at least one SCENARIO, or --paper");
+  if (output_dir.empty()) throw UsageError("--output: expected a folder, got ''");
+  if (runs < 0) throw UsageError(fmt::format("--runs: expected a positive integer, got {}", runs));
+}
+
+ReportOutcome build_report(const ReportOptions& options) {
+  options.validate();
+  return Builder(options).run();
+}
+
+}  // namespace auvplan::app

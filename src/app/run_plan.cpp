@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include "app/run_plan.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <system_error>
+
+#include "core/error.h"
+#include "core/sha256.h"
+#include "core/version.h"
+#include "scenario/scenario_loader.h"
+#include "scenario/scenario_request.h"
+
+namespace auvplan::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+void apply(const PlanOverrides& o, scenario::PlannerSettings& planner) {
+  if (o.algorithms) planner.algorithms = *o.algorithms;
+  if (o.ompl) planner.ompl = *o.ompl;
+  if (o.ompl_time_limit_s) planner.ompl.time_limit_s = *o.ompl_time_limit_s;
+  if (o.ompl_simplify) planner.ompl.simplify = true;
+  if (o.ompl_match_time_of) planner.ompl.match_time_of = *o.ompl_match_time_of;
+  if (o.runs) planner.runs = *o.runs;
+  if (o.seed) planner.seed = *o.seed;
+  if (o.evaluations) {
+    if (*o.evaluations < static_cast<std::uint64_t>(planner.options.population)) {
+      throw UsageError(fmt::format("--evaluations: expected at least the population ({}), got {}",
+                                   planner.options.population, *o.evaluations));
+    }
+    planner.evaluations = *o.evaluations;
+  }
+}
+
+// A bathymetry file is identified by path, size and modification time: hashing a GEBCO grid of
+// several gigabytes for every report would cost more than the planning.
+std::string bathymetry_identity(const terrain::BathymetrySource& source) {
+  const auto* g = std::get_if<terrain::GridFileSource>(&source);
+  if (g == nullptr) return {};
+  std::error_code ec;
+  const auto size = fs::file_size(g->path, ec);
+  const auto mtime = fs::last_write_time(g->path, ec);
+  return fmt::format("bathymetry file {} size {} mtime {}\n", g->path.string(), ec ? 0 : size,
+                     ec ? 0 : mtime.time_since_epoch().count());
+}
+
+}  // namespace
+
+PlanJob prepare_plan(const fs::path& scenario_file, const PlanOverrides& overrides,
+                     unsigned threads) {
+  PlanJob job;
+  job.scenario_file = scenario_file.string();
+  job.scenario = scenario::load_scenario(scenario_file);
+  scenario::Scenario& sc = job.scenario;
+  apply(overrides, sc.planner);
+  job.peer_options = peers::peer_options(sc.planner);
+  job.request = scenario::plan_request(sc, threads);
+  try {
+    peers::validate_peer_request(job.request, job.peer_options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{}: error: {}", job.scenario_file, e.what()));
+  }
+
+  results::PlanProvenance& p = job.provenance;
+  p.scenario_name = sc.name;
+  p.scenario_file = job.scenario_file;
+  p.scenario_sha256 = sha256_file(scenario_file);
+  p.scenario_yaml = scenario::to_yaml(sc);
+  p.tool_version = std::string(version());
+  p.git_commit = std::string(git_commit());
+  job.inputs = {.kind = "plan",
+                .source_file = job.scenario_file,
+                .source_sha256 = p.scenario_sha256,
+                .settings = p.scenario_yaml + bathymetry_identity(sc.bathymetry),
+                .tool_version = p.tool_version,
+                .git_commit = p.git_commit};
+  return job;
+}
+
+terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info) {
+  const scenario::Scenario& sc = job.scenario;
+  return terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, info);
+}
+
+std::string describe_run(const planning::RunPlan& r) {
+  return fmt::format("{} run {}: {}, cost {:.6g}, {:.3f} km, min clearance {:.1f} m, {:.2f} s",
+                     r.algorithm, r.run, planning::to_string(r.status), r.cost.total, r.length_km,
+                     r.check.min_clearance_m, r.seconds);
+}
+
+results::PlanRecord run_plan(const PlanJob& job, const terrain::Terrain& terrain,
+                             const ProgressOptions& progress_options) {
+  const std::size_t total =
+      job.request.algorithms.size() * static_cast<std::size_t>(job.request.runs);
+  Progress progress("plan " + job.scenario.name, total, progress_options);
+  results::PlanRecord record;
+  record.provenance = job.provenance;
+  record.request = job.request;
+  record.ompl = job.scenario.planner.ompl;
+  record.result = peers::plan_with_peers(terrain, job.request, job.peer_options,
+                                         [&progress](const planning::RunPlan& r, std::size_t,
+                                                     std::size_t) {
+                                           progress.advance(describe_run(r));
+                                         })
+                      .result;
+  progress.finish(planning::to_string(record.result.status));
+  return record;
+}
+
+std::vector<std::string> write_plan_outputs(const fs::path& dir, const results::PlanRecord& record,
+                                            const terrain::Terrain& terrain,
+                                            const scenario::RenderSettings& render, bool figures,
+                                            const figures::FigureWriteOptions& figure_options,
+                                            render::Renderer* renderer) {
+  results::write_plan_results(dir, record);
+  if (!figures) return {};
+  return figures::write_plan_figures(dir, record, terrain, render, figure_options, renderer);
+}
+
+}  // namespace auvplan::app

@@ -1,0 +1,641 @@
+// SPDX-License-Identifier: MIT
+#include "results/plan_results.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <regex>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "core/csv.h"
+#include "core/error.h"
+#include "peers/metrics.h"
+#include "peers/peer_ids.h"
+#include "results/algorithm_json.h"
+#include "scenario/scenario.h"
+
+namespace auvplan::results {
+namespace {
+
+using Json = PlanJson;
+using planning::PlanStatus;
+
+// ---- writing ------------------------------------------------------------------------------------
+
+bool uses_ompl(const std::vector<std::string>& algorithms) {
+  const auto& ids = scenario::ompl_planner_ids();
+  return std::any_of(algorithms.begin(), algorithms.end(), [&ids](const std::string& id) {
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+  });
+}
+
+// JSON has no NaN or infinity; nlohmann would write null, which the reader then rejects.
+double finite(double v) { return std::isfinite(v) ? v : 0.0; }
+
+Json geo_json(const GeoPoint& p) {
+  return {{"lon_deg", p.lon_deg}, {"lat_deg", p.lat_deg}, {"depth_m", p.depth_m}};
+}
+Json local_json(const LocalPoint& p) { return {{"x", p.x}, {"y", p.y}, {"z", p.z}}; }
+
+Json path_options_json(const planning::PathOptions& o) {
+  return {
+      {"route_points", o.route_points},
+      {"cost",
+       {{"length_weight", o.cost.length_weight},
+        {"danger_weight", o.cost.danger_weight},
+        {"collision_cost", o.cost.collision_cost},
+        {"samples_per_segment", o.cost.samples_per_segment}}},
+      {"vehicle",
+       {{"min_clearance_m", o.vehicle.min_clearance_m}, {"max_depth_m", o.vehicle.max_depth_m}}},
+      {"operators",
+       {{"excluding", o.operators.excluding},
+        {"contracting", o.operators.contracting},
+        {"resistance", o.operators.resistance},
+        {"contracting_sweeps", o.operators.contracting_sweeps}}}};
+}
+
+Json endpoint_json(const planning::EndpointCheck& e) {
+  return {{"valid", e.valid},
+          {"x", e.local.x},
+          {"y", e.local.y},
+          {"z", e.local.z},
+          {"clearance_m", finite(e.clearance_m)},
+          {"reason", e.reason}};
+}
+
+Json check_json(const planning::PathCheck& c) {
+  return {{"collision_free", c.collision_free},
+          {"hits_seabed", c.hits_seabed},
+          {"samples", c.samples},
+          {"violating_samples", c.violating_samples},
+          {"step", c.step},
+          {"min_clearance_m", finite(c.min_clearance_m)},
+          {"min_clearance_at", local_json(c.min_clearance_at)},
+          {"min_clearance_along", c.min_clearance_along},
+          {"mean_clearance_m", finite(c.mean_clearance_m)},
+          {"max_depth_m", finite(c.max_depth_m)},
+          {"min_depth_m", finite(c.min_depth_m)}};
+}
+
+Json run_json(const planning::RunPlan& r) {
+  const std::string folder = run_folder(r.algorithm, r.run);
+  return {{"algorithm", r.algorithm},
+          {"run", r.run},
+          {"seed", r.seed},
+          {"status", planning::to_string(r.status)},
+          {"folder", folder},
+          {"cost",
+           {{"total", r.cost.total},
+            {"length", r.cost.length},
+            {"danger", r.cost.danger},
+            {"route_points_inside", r.cost.route_points_inside},
+            {"evaluating_points_inside", r.cost.evaluating_points_inside}}},
+          {"length_planning", r.length_planning},
+          {"length_km", r.length_km},
+          {"evaluations", r.evaluations},
+          {"trace_points", r.trace.size()},
+          {"check", check_json(r.check)}};
+}
+
+Json summary_json(const planning::AlgorithmSummary& s) {
+  return {{"algorithm", s.algorithm},
+          {"runs", s.runs},
+          {"feasible_runs", s.feasible_runs},
+          {"success_rate", s.success_rate},
+          {"best_cost", s.best_cost},
+          {"median_cost", s.median_cost},
+          {"worst_cost", s.worst_cost},
+          {"mean_cost", s.mean_cost},
+          {"best_run", s.best_run},
+          {"best_length_km", s.best_length_km},
+          {"median_length_km", s.median_length_km},
+          {"median_min_clearance_m", finite(s.median_min_clearance_m)}};
+}
+
+// ---- reading ------------------------------------------------------------------------------------
+
+GeoPoint read_geo(const PlanJsonReader& r, const Json& j, const std::string& path) {
+  return {r.number(j, "lon_deg", path), r.number(j, "lat_deg", path), r.number(j, "depth_m", path)};
+}
+LocalPoint read_local(const PlanJsonReader& r, const Json& j, const std::string& path) {
+  return {r.number(j, "x", path), r.number(j, "y", path), r.number(j, "z", path)};
+}
+
+planning::PathOptions read_path_options(const PlanJsonReader& r, const Json& j, const std::string& p) {
+  planning::PathOptions o;
+  o.route_points = static_cast<int>(r.integer(j, "route_points", p));
+  const Json& c = r.member(j, "cost", p);
+  const std::string cp = p + ".cost";
+  o.cost.length_weight = r.number(c, "length_weight", cp);
+  o.cost.danger_weight = r.number(c, "danger_weight", cp);
+  o.cost.collision_cost = r.number(c, "collision_cost", cp);
+  o.cost.samples_per_segment = static_cast<int>(r.integer(c, "samples_per_segment", cp));
+  const Json& v = r.member(j, "vehicle", p);
+  const std::string vp = p + ".vehicle";
+  o.vehicle.min_clearance_m = r.number(v, "min_clearance_m", vp);
+  o.vehicle.max_depth_m = r.number(v, "max_depth_m", vp);
+  const Json& op = r.member(j, "operators", p);
+  const std::string opp = p + ".operators";
+  o.operators.excluding = r.boolean(op, "excluding", opp);
+  o.operators.contracting = r.boolean(op, "contracting", opp);
+  o.operators.resistance = r.number(op, "resistance", opp);
+  o.operators.contracting_sweeps = static_cast<int>(r.integer(op, "contracting_sweeps", opp));
+  return o;
+}
+
+planning::PathCheck read_check(const PlanJsonReader& r, const Json& j, const std::string& p) {
+  planning::PathCheck c;
+  c.collision_free = r.boolean(j, "collision_free", p);
+  c.hits_seabed = r.boolean(j, "hits_seabed", p);
+  c.samples = r.unsigned_integer(j, "samples", p);
+  c.violating_samples = r.unsigned_integer(j, "violating_samples", p);
+  c.step = r.number(j, "step", p);
+  c.min_clearance_m = r.number(j, "min_clearance_m", p);
+  c.min_clearance_at = read_local(r, r.member(j, "min_clearance_at", p), p + ".min_clearance_at");
+  c.min_clearance_along = r.number(j, "min_clearance_along", p);
+  c.mean_clearance_m = r.number(j, "mean_clearance_m", p);
+  c.max_depth_m = r.number(j, "max_depth_m", p);
+  c.min_depth_m = r.number(j, "min_depth_m", p);
+  return c;
+}
+
+planning::EndpointCheck read_endpoint(const PlanJsonReader& r, const Json& j, const std::string& p) {
+  planning::EndpointCheck e;
+  e.valid = r.boolean(j, "valid", p);
+  e.local = read_local(r, j, p);
+  e.clearance_m = r.number(j, "clearance_m", p);
+  e.reason = r.string(j, "reason", p);
+  return e;
+}
+
+template <typename T>
+T parse_field(const std::filesystem::path& file, std::size_t line, const std::string& s) {
+  T value{};
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || end != s.data() + s.size()) {
+    throw InputError(
+        fmt::format("{}:{}: error: expected a number, got '{}'", file.string(), line, s));
+  }
+  return value;
+}
+
+// The data rows of a CSV file with their line numbers, after checking its header and that every
+// row has `columns` fields.
+std::vector<csv::Record> read_csv(const std::filesystem::path& file, const std::string& header,
+                                  std::size_t columns) {
+  std::vector<csv::Record> rows;
+  try {
+    rows = csv::parse(read_file(file));
+  } catch (const csv::ParseError& e) {
+    throw InputError(
+        fmt::format("{}:{}:{}: error: {}", file.string(), e.line(), e.column(), e.what()));
+  }
+  if (rows.empty()) throw InputError(fmt::format("{}: error: the file is empty", file.string()));
+  std::string got;
+  for (const auto& f : rows[0].fields) got += (got.empty() ? "" : ",") + f;
+  if (got != header) {
+    throw InputError(fmt::format("{}:{}: error: expected the header '{}', got '{}'",
+                                 file.string(), rows[0].line, header, got));
+  }
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].fields.size() != columns) {
+      throw InputError(fmt::format("{}:{}: error: expected {} fields, got {}", file.string(),
+                                   rows[i].line, columns, rows[i].fields.size()));
+    }
+  }
+  rows.erase(rows.begin());
+  return rows;
+}
+
+constexpr const char* kPathHeader = "index,lon_deg,lat_deg,depth_m,x,y,z";
+constexpr const char* kTraceHeader = "evaluations,best_cost";
+
+void read_path_csv(const std::filesystem::path& file, planning::RunPlan& run) {
+  const auto rows = read_csv(file, kPathHeader, 7);
+  run.path.clear();
+  run.geo_path.clear();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i].fields;
+    const std::size_t line = rows[i].line;
+    if (parse_field<std::size_t>(file, line, f[0]) != i) {
+      throw InputError(
+          fmt::format("{}:{}: error: expected index {}, got '{}'", file.string(), line, i, f[0]));
+    }
+    run.geo_path.push_back({parse_field<double>(file, line, f[1]),
+                            parse_field<double>(file, line, f[2]),
+                            parse_field<double>(file, line, f[3])});
+    run.path.push_back({parse_field<double>(file, line, f[4]),
+                        parse_field<double>(file, line, f[5]),
+                        parse_field<double>(file, line, f[6])});
+  }
+  if (run.path.size() < 2) {
+    throw InputError(fmt::format("{}: error: a path needs at least 2 points, got {}", file.string(),
+                                 run.path.size()));
+  }
+}
+
+void read_trace_csv(const std::filesystem::path& file, planning::RunPlan& run) {
+  const auto rows = read_csv(file, kTraceHeader, 2);
+  run.trace.clear();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i].fields;
+    run.trace.push_back({parse_field<std::uint64_t>(file, rows[i].line, f[0]),
+                         parse_field<double>(file, rows[i].line, f[1])});
+  }
+}
+
+// Removes the run folders of an earlier plan into the same folder that this one did not write
+// (runs/<algo>-NNN only: anything else under runs/ and the folder itself are left alone).
+void remove_stale_run_folders(const std::filesystem::path& dir, const planning::PlanResult& res) {
+  namespace fs = std::filesystem;
+  const fs::path runs = dir / "runs";
+  std::error_code ec;
+  if (!fs::is_directory(runs, ec)) return;
+  std::vector<std::string> written;
+  for (const auto& run : res.runs) {
+    written.push_back(fs::path(run_folder(run.algorithm, run.run)).filename().string());
+  }
+  static const std::regex kRunFolder("[a-z0-9][a-z0-9_-]*-[0-9]{3,}");
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(runs)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || entry.is_symlink() || !std::regex_match(name, kRunFolder)) {
+      continue;
+    }
+    if (std::find(written.begin(), written.end(), name) == written.end()) {
+      stale.push_back(entry.path());
+    }
+  }
+  std::sort(stale.begin(), stale.end());
+  for (const auto& folder : stale) {
+    fs::remove_all(folder, ec);
+    if (ec) {
+      throw std::runtime_error(
+          fmt::format("{}: cannot remove a stale run folder: {}", folder.string(), ec.message()));
+    }
+  }
+}
+
+// With no run (invalid start or goal), the files that only a run gives — the best path, its trace,
+// the summaries and the figures drawn from runs — must not survive from an earlier plan into the
+// same folder, where they would pass for this plan's.
+void remove_stale_run_outputs(const std::filesystem::path& dir) {
+  for (const char* name : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
+                           "metrics.md", "depth_profile.png", "convergence.png",
+                           "length_time.png"}) {
+    std::error_code ec;
+    std::filesystem::remove(dir / name, ec);
+    if (ec) {
+      throw std::runtime_error(fmt::format("{}: cannot remove a stale file: {}",
+                                           (dir / name).string(), ec.message()));
+    }
+  }
+}
+
+}  // namespace
+
+std::string scenario_folder_name(const std::string& scenario_name) {
+  std::string out;
+  for (const char c : scenario_name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    out.push_back(ok ? c : '-');
+  }
+  // "." and ".." would leave the report folder; "index.html"-like names cannot clash with a folder.
+  if (out.empty() || out == "." || out == "..") out = "scenario";
+  return out;
+}
+
+std::string run_folder(const std::string& algorithm, int run) {
+  return fmt::format("runs/{}-{:03d}", algorithm, run);
+}
+
+std::vector<std::pair<std::string, std::string>> algorithm_parameters_json(
+    const PlanRecord& record) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& id : record.request.algorithms) {
+    PlanJson p = PlanJson::object();
+    if (peers::is_peer_planner(id)) {
+      p = ompl_settings_json(record.ompl);
+    } else {
+      const PlanJson block = algorithm_block_json(record.request.algorithm_options, id);
+      if (!block.empty()) p["population"] = record.request.algorithm_options.population;
+      for (const auto& [k, v] : block.items()) p[k] = v;
+    }
+    out.emplace_back(id, p.dump());
+  }
+  return out;
+}
+
+std::string plan_result_json(const PlanRecord& record) {
+  const auto& q = record.request;
+  const auto& res = record.result;
+  const auto& prov = record.provenance;
+  Json j;
+  j["format"] = "auvplan.plan";
+  j["format_version"] = kPlanFormatVersion;
+  j["tool"] = {
+      {"name", "auvplan"}, {"version", prov.tool_version}, {"git_commit", prov.git_commit}};
+  j["scenario"] = {{"name", prov.scenario_name},
+                   {"file", prov.scenario_file},
+                   {"sha256", prov.scenario_sha256},
+                   {"resolved_yaml", prov.scenario_yaml}};
+  j["status"] = planning::to_string(res.status);
+  j["message"] = res.message;
+  j["request"] = {{"start", geo_json(q.start)},
+                  {"goal", geo_json(q.goal)},
+                  {"algorithms", q.algorithms},
+                  {"runs", q.runs},
+                  {"seed", q.seed},
+                  {"max_evaluations", q.max_evaluations},
+                  {"use_improve", q.use_improve},
+                  {"check_step", q.check_step},
+                  {"path", path_options_json(q.path)},
+                  {"algorithm_options", algorithm_options_json(q.algorithm_options, q.algorithms)}};
+  if (uses_ompl(q.algorithms)) j["request"]["ompl"] = ompl_settings_json(record.ompl);
+  j["frame"] = {{"horizontal_compression", res.horizontal_compression},
+                {"search_box",
+                 {{"x_lo", res.box.x_lo},
+                  {"x_hi", res.box.x_hi},
+                  {"y_lo", res.box.y_lo},
+                  {"y_hi", res.box.y_hi},
+                  {"z_lo", res.box.z_lo},
+                  {"z_hi", res.box.z_hi}}}};
+  j["endpoints"] = {{"start", endpoint_json(res.start)}, {"goal", endpoint_json(res.goal)}};
+  j["collision_cost"] = res.collision_cost;
+  if (res.best) {
+    j["best_run"] = *res.best;
+  } else {
+    j["best_run"] = nullptr;
+  }
+  Json summaries = Json::array();
+  for (const auto& s : res.summaries) summaries.push_back(summary_json(s));
+  j["summary"] = std::move(summaries);
+  Json runs = Json::array();
+  for (const auto& r : res.runs) runs.push_back(run_json(r));
+  j["runs"] = std::move(runs);
+  Json run_seconds = Json::array();
+  for (const auto& r : res.runs) run_seconds.push_back(r.seconds);
+  j["timing"] = {
+      {"threads", q.threads}, {"total_seconds", res.seconds}, {"run_seconds", run_seconds}};
+  return j.dump(2) + "\n";
+}
+
+std::string path_csv(const planning::RunPlan& run) {
+  std::string out = std::string(kPathHeader) + "\n";
+  for (std::size_t i = 0; i < run.path.size(); ++i) {
+    const GeoPoint& g = run.geo_path[i];
+    const LocalPoint& p = run.path[i];
+    out += fmt::format("{},{},{},{},{},{},{}\n", i, g.lon_deg, g.lat_deg, g.depth_m, p.x, p.y, p.z);
+  }
+  return out;
+}
+
+std::string trace_csv(const planning::RunPlan& run) {
+  std::string out = std::string(kTraceHeader) + "\n";
+  for (const auto& t : run.trace) out += fmt::format("{},{}\n", t.evaluations, t.best);
+  return out;
+}
+
+std::string path_geojson(const planning::RunPlan& run) {
+  Json coords = Json::array();
+  Json depths = Json::array();
+  for (const auto& g : run.geo_path) {
+    coords.push_back({g.lon_deg, g.lat_deg, -g.depth_m});
+    depths.push_back(g.depth_m);
+  }
+  auto point = [](const GeoPoint& g, const char* role) {
+    return Json{
+        {"type", "Feature"},
+        {"geometry", {{"type", "Point"}, {"coordinates", {g.lon_deg, g.lat_deg, -g.depth_m}}}},
+        {"properties", {{"role", role}, {"depth_m", g.depth_m}}}};
+  };
+  Json line = {{"type", "Feature"},
+               {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+               {"properties",
+                {{"role", "path"},
+                 {"algorithm", run.algorithm},
+                 {"run", run.run},
+                 {"status", planning::to_string(run.status)},
+                 {"cost", run.cost.total},
+                 {"length_km", run.length_km},
+                 {"min_clearance_m", finite(run.check.min_clearance_m)},
+                 {"depth_m", depths}}}};
+  Json features = Json::array({line});
+  if (!run.geo_path.empty()) {
+    features.push_back(point(run.geo_path.front(), "start"));
+    features.push_back(point(run.geo_path.back(), "goal"));
+  }
+  return Json{{"type", "FeatureCollection"}, {"features", features}}.dump(2) + "\n";
+}
+
+std::string summary_csv(const planning::PlanResult& result) {
+  std::string out =
+      "algorithm,runs,feasible_runs,success_rate,best_cost,median_cost,worst_cost,mean_cost,"
+      "best_run,best_length_km,median_length_km,median_min_clearance_m\n";
+  for (const auto& s : result.summaries) {
+    out +=
+        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv::quote(s.algorithm), s.runs, s.feasible_runs,
+                    s.success_rate, s.best_cost, s.median_cost, s.worst_cost, s.mean_cost,
+                    s.best_run, s.best_length_km, s.median_length_km, s.median_min_clearance_m);
+  }
+  return out;
+}
+
+void write_plan_results(const std::filesystem::path& dir, const PlanRecord& record) {
+  const auto& res = record.result;
+  // Content first, then files: nothing is written if building any of them throws.
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  for (const auto& run : res.runs) {
+    const std::filesystem::path folder = dir / run_folder(run.algorithm, run.run);
+    files.emplace_back(folder / "path.csv", path_csv(run));
+    files.emplace_back(folder / "path.geojson", path_geojson(run));
+    files.emplace_back(folder / "trace.csv", trace_csv(run));
+  }
+  if (res.best) {
+    const auto& best = res.runs.at(*res.best);
+    files.emplace_back(dir / "path.csv", path_csv(best));
+    files.emplace_back(dir / "path.geojson", path_geojson(best));
+    files.emplace_back(dir / "trace.csv", trace_csv(best));
+    files.emplace_back(dir / "summary.csv", summary_csv(res));
+    files.emplace_back(dir / "metrics.csv", peers::metrics_csv(res));
+    files.emplace_back(dir / "metrics.md", peers::metrics_markdown(res));
+  }
+  // result.json last: a reader that finds it finds every file it names.
+  files.emplace_back(dir / "result.json", plan_result_json(record));
+  for (const auto& [path, text] : files) write_file_atomically(path, text);
+  remove_stale_run_folders(dir, res);
+  if (!res.best) remove_stale_run_outputs(dir);
+}
+
+PlanRecord load_plan_results(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "result.json";
+  const std::string text = read_file(file);
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(fmt::format("{}: error: not valid JSON: {}", file.string(), e.what()));
+  }
+  const PlanJsonReader r(file);
+  if (!j.is_object() || !j.contains("format") || j["format"] != "auvplan.plan") {
+    r.fail("format", "expected \"auvplan.plan\" (not an auvplan plan result)");
+  }
+  const std::int64_t version = r.integer(j, "format_version", "");
+  if (version != 1 && version != kPlanFormatVersion) {
+    r.fail("format_version", fmt::format("expected 1 or {}, got {}", kPlanFormatVersion, version));
+  }
+
+  PlanRecord rec;
+  const Json& tool = r.member(j, "tool", "");
+  rec.provenance.tool_version = r.string(tool, "version", "tool");
+  rec.provenance.git_commit = r.string(tool, "git_commit", "tool");
+  const Json& sc = r.member(j, "scenario", "");
+  rec.provenance.scenario_name = r.string(sc, "name", "scenario");
+  rec.provenance.scenario_file = r.string(sc, "file", "scenario");
+  rec.provenance.scenario_sha256 = r.string(sc, "sha256", "scenario");
+  rec.provenance.scenario_yaml = r.string(sc, "resolved_yaml", "scenario");
+
+  auto& q = rec.request;
+  const Json& req = r.member(j, "request", "");
+  q.start = read_geo(r, r.member(req, "start", "request"), "request.start");
+  q.goal = read_geo(r, r.member(req, "goal", "request"), "request.goal");
+  q.algorithms.clear();
+  const Json& algos = r.array(req, "algorithms", "request");
+  for (std::size_t i = 0; i < algos.size(); ++i) {
+    if (!algos[i].is_string())
+      r.fail(fmt::format("request.algorithms[{}]", i), "expected a string");
+    q.algorithms.push_back(algos[i].get<std::string>());
+  }
+  q.runs = static_cast<int>(r.integer(req, "runs", "request"));
+  q.seed = r.unsigned_integer(req, "seed", "request");
+  q.max_evaluations = r.unsigned_integer(req, "max_evaluations", "request");
+  q.use_improve = r.boolean(req, "use_improve", "request");
+  q.check_step = r.number(req, "check_step", "request");
+  q.path = read_path_options(r, r.member(req, "path", "request"), "request.path");
+  q.algorithm_options =
+      read_algorithm_options_json(r, r.member(req, "algorithm_options", "request"),
+                                  "request.algorithm_options", static_cast<int>(version));
+  if (req.contains("ompl")) {
+    rec.ompl = read_ompl_settings_json(r, req["ompl"], "request.ompl");
+  } else if (version >= 2 && uses_ompl(q.algorithms)) {
+    r.fail("request.ompl", "missing (the request runs OMPL planners)");
+  }
+
+  auto& res = rec.result;
+  res.status = [&] {
+    const std::string id = r.string(j, "status", "");
+    try {
+      return planning::plan_status_from_string(id);
+    } catch (const std::invalid_argument& e) {
+      r.fail("status", e.what());
+    }
+  }();
+  res.message = r.string(j, "message", "");
+  const Json& frame = r.member(j, "frame", "");
+  res.horizontal_compression = r.number(frame, "horizontal_compression", "frame");
+  const Json& box = r.member(frame, "search_box", "frame");
+  res.box = {r.number(box, "x_lo", "frame.search_box"), r.number(box, "x_hi", "frame.search_box"),
+             r.number(box, "y_lo", "frame.search_box"), r.number(box, "y_hi", "frame.search_box"),
+             r.number(box, "z_lo", "frame.search_box"), r.number(box, "z_hi", "frame.search_box")};
+  const Json& ends = r.member(j, "endpoints", "");
+  res.start = read_endpoint(r, r.member(ends, "start", "endpoints"), "endpoints.start");
+  res.goal = read_endpoint(r, r.member(ends, "goal", "endpoints"), "endpoints.goal");
+  res.collision_cost = r.number(j, "collision_cost", "");
+
+  const Json& summaries = r.array(j, "summary", "");
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    const std::string p = fmt::format("summary[{}]", i);
+    const Json& s = summaries[i];
+    planning::AlgorithmSummary out;
+    out.algorithm = r.string(s, "algorithm", p);
+    out.runs = static_cast<int>(r.integer(s, "runs", p));
+    out.feasible_runs = static_cast<int>(r.integer(s, "feasible_runs", p));
+    out.success_rate = r.number(s, "success_rate", p);
+    out.best_cost = r.number(s, "best_cost", p);
+    out.median_cost = r.number(s, "median_cost", p);
+    out.worst_cost = r.number(s, "worst_cost", p);
+    out.mean_cost = r.number(s, "mean_cost", p);
+    out.best_run = static_cast<int>(r.integer(s, "best_run", p));
+    out.best_length_km = r.number(s, "best_length_km", p);
+    out.median_length_km = r.number(s, "median_length_km", p);
+    out.median_min_clearance_m = r.number(s, "median_min_clearance_m", p);
+    res.summaries.push_back(std::move(out));
+  }
+
+  const Json& runs = r.array(j, "runs", "");
+  const Json& timing = r.member(j, "timing", "");
+  q.threads = static_cast<unsigned>(r.unsigned_integer(timing, "threads", "timing"));
+  res.seconds = r.number(timing, "total_seconds", "timing");
+  const Json& run_seconds = r.array(timing, "run_seconds", "timing");
+  if (run_seconds.size() != runs.size()) {
+    r.fail("timing.run_seconds", fmt::format("expected {} values (one per run), got {}",
+                                             runs.size(), run_seconds.size()));
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string p = fmt::format("runs[{}]", i);
+    const Json& jr = runs[i];
+    planning::RunPlan run;
+    run.algorithm = r.string(jr, "algorithm", p);
+    run.run = static_cast<int>(r.integer(jr, "run", p));
+    run.seed = r.unsigned_integer(jr, "seed", p);
+    const std::string status = r.string(jr, "status", p);
+    try {
+      run.status = planning::plan_status_from_string(status);
+    } catch (const std::invalid_argument& e) {
+      r.fail(p + ".status", e.what());
+    }
+    const std::string folder = r.string(jr, "folder", p);
+    if (folder != run_folder(run.algorithm, run.run)) {
+      r.fail(p + ".folder",
+             fmt::format("expected '{}', got '{}'", run_folder(run.algorithm, run.run), folder));
+    }
+    const Json& c = r.member(jr, "cost", p);
+    const std::string cp = p + ".cost";
+    run.cost.total = r.number(c, "total", cp);
+    run.cost.length = r.number(c, "length", cp);
+    run.cost.danger = r.number(c, "danger", cp);
+    run.cost.route_points_inside = static_cast<int>(r.integer(c, "route_points_inside", cp));
+    run.cost.evaluating_points_inside =
+        static_cast<int>(r.integer(c, "evaluating_points_inside", cp));
+    run.length_planning = r.number(jr, "length_planning", p);
+    run.length_km = r.number(jr, "length_km", p);
+    run.evaluations = r.unsigned_integer(jr, "evaluations", p);
+    run.check = read_check(r, r.member(jr, "check", p), p + ".check");
+    if (!run_seconds[i].is_number())
+      r.fail(fmt::format("timing.run_seconds[{}]", i), "expected a number");
+    run.seconds = run_seconds[i].get<double>();
+    read_path_csv(dir / folder / "path.csv", run);
+    read_trace_csv(dir / folder / "trace.csv", run);
+    const std::uint64_t trace_points = r.unsigned_integer(jr, "trace_points", p);
+    if (trace_points != run.trace.size()) {
+      throw InputError(fmt::format("{}: error: expected {} trace points (result.json), got {}",
+                                   (dir / folder / "trace.csv").string(), trace_points,
+                                   run.trace.size()));
+    }
+    res.runs.push_back(std::move(run));
+  }
+  // Not stored (timing is kept apart from the deterministic summary): recomputed from the runs.
+  for (auto& s : res.summaries) {
+    double total = 0.0;
+    for (const auto& run : res.runs) total += run.algorithm == s.algorithm ? run.seconds : 0.0;
+    s.mean_seconds = s.runs > 0 ? total / s.runs : 0.0;
+  }
+  const Json& best = r.member(j, "best_run", "");
+  if (!best.is_null()) {
+    if (!best.is_number_unsigned() || best.get<std::size_t>() >= res.runs.size()) {
+      r.fail("best_run",
+             fmt::format("expected a run index below {}, got {}", res.runs.size(), best.dump()));
+    }
+    res.best = best.get<std::size_t>();
+  }
+  return rec;
+}
+
+}  // namespace auvplan::results

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+// Result files of `auvplan plan`, written and read back (by `auvplan render`, the figure builder
+// and regression tests).
+//
+// Folder layout (format "auvplan.plan", version 2):
+//
+//   DIR/result.json        everything: provenance, request, endpoint checks, per-algorithm summary,
+//                          every run's metrics (paths and traces live in the CSV files), timing
+//   DIR/summary.csv        one row per algorithm: runs, success rate, best/median/worst cost, …
+//   DIR/metrics.csv        one row per run: the shared metric set of peers/metrics.h (length,
+//                          clearances, turning, evaluations, wall seconds)
+//   DIR/metrics.md         the same per algorithm as a Markdown table (medians over runs)
+//   DIR/path.csv           the best run's path (also in its run folder)
+//   DIR/path.geojson       the best run's path as GeoJSON
+//   DIR/trace.csv          the best run's convergence trace
+//   DIR/runs/<algo>-<NNN>/path.csv, path.geojson, trace.csv   every run (NNN = run index, 0-based)
+//
+// With an invalid start or goal only result.json is written (status and message, no runs).
+// Every value is deterministic for a given scenario, seed and binary except the "timing" object of
+// result.json (wall-clock seconds and the thread count) and the seconds columns of metrics.csv and
+// metrics.md, which a comparison should ignore (OMPL runs with a wall-time budget are
+// machine-dependent altogether: peers/ompl_planners.h).
+//
+// result.json's request records every input of the plan, so that it can be re-run exactly:
+// request.algorithm_options has population and one block per optimizer that ran with every field
+// of its options struct (report/plan_algorithm_json.h), and request.ompl, present when an OMPL
+// planner ran, the planner.ompl settings. Version 2 added amfa.repair, pso.velocity_limit,
+// pso.repair, ga.mutation and request.ompl; a version 1 file is still read, those fields taking
+// today's defaults (a version 1 file written before commit 027af89 ran GA with per-bit mutation,
+// which the file cannot tell; re-plan to get a complete record).
+//
+// path.csv: index,lon_deg,lat_deg,depth_m,x,y,z — start, route points, goal; x, y, z in the
+// planning frame (x east, y north, z up, metres; x and y divided by the horizontal compression).
+// trace.csv: evaluations,best_cost — every improvement of the best-so-far cost E.
+// path.geojson: a FeatureCollection with the path as a LineString and the start and goal as Points.
+// Coordinates are [lon, lat, elevation] as RFC 7946 defines the third element (metres, up
+// positive), so a point 300 m deep has −300; the positive depths are in the "depth_m" property.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planning/planner.h"
+#include "scenario/scenario.h"
+
+namespace auvplan::results {
+
+/// Where a set of plan results came from.
+struct PlanProvenance {
+  std::string scenario_name;    // the scenario's name
+  std::string scenario_file;    // path as the user gave it
+  std::string scenario_sha256;  // SHA-256 of the scenario file's bytes, lowercase hex
+  std::string scenario_yaml;    // the resolved scenario (defaults and CLI overrides applied)
+  std::string tool_version;     // auvplan version
+  std::string git_commit;       // commit the binary was built from
+};
+
+/// The content of a result folder.
+struct PlanRecord {
+  PlanProvenance provenance;
+  planning::PlanRequest request;
+  scenario::OmplSettings ompl;  // settings of the OMPL planners among request.algorithms, if any
+  planning::PlanResult result;
+};
+
+/// Current result.json format version; load_plan_results() reads this and version 1 and rejects
+/// others.
+inline constexpr int kPlanFormatVersion = 2;
+
+/// The result folder of a scenario (`plan`'s default reports/NAME, a report's NAME): its name with
+/// anything but [A-Za-z0-9._-] as '-'; "scenario" for an empty name, "." or "..".
+std::string scenario_folder_name(const std::string& scenario_name);
+
+/// Run folder of run `run` of `algorithm`, relative to the result folder ("runs/amfa-003").
+std::string run_folder(const std::string& algorithm, int run);
+
+/// Each algorithm of record.request with its parameters as compact JSON, from the writer result.json
+/// uses, so figures (PNG tEXt chunks) and the result file never disagree: population and the
+/// optimizer's block, or the OMPL settings for an OMPL planner. In request.algorithms order.
+std::vector<std::pair<std::string, std::string>> algorithm_parameters_json(
+    const PlanRecord& record);
+
+/// result.json text (2-space indented, keys in a fixed order).
+std::string plan_result_json(const PlanRecord& record);
+/// path.csv text of one run.
+std::string path_csv(const planning::RunPlan& run);
+/// trace.csv text of one run.
+std::string trace_csv(const planning::RunPlan& run);
+/// path.geojson text of one run.
+std::string path_geojson(const planning::RunPlan& run);
+/// summary.csv text (one row per algorithm).
+std::string summary_csv(const planning::PlanResult& result);
+
+/// Writes the whole folder layout above into `dir` (created if missing), every file atomically, and
+/// then removes the run folders of an earlier plan into `dir` that this one did not write (folders
+/// runs/<algo>-<NNN> only; other files and folders are left alone); with no run (invalid start or
+/// goal) also an earlier plan's best-path, trace, summary and metrics files and its
+/// depth_profile, convergence and length_time figures. Throws std::runtime_error
+/// naming the file or folder when one cannot be written or removed.
+void write_plan_results(const std::filesystem::path& dir, const PlanRecord& record);
+
+/// Reads a folder written by write_plan_results(): result.json plus every run's path.csv and
+/// trace.csv. Throws InputError "PATH: error: …" naming the file and the key for a missing or
+/// malformed file, a wrong format or version.
+PlanRecord load_plan_results(const std::filesystem::path& dir);
+
+}  // namespace auvplan::results
