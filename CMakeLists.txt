@@ -47,3 +47,16 @@ if(AUVPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()
+
+# `cmake --install`: the auvplan binary, every module library with its public headers
+# (include/auvplan/<module>/), and a CMake package: find_package(auvplan) → auvplan::<module>.
+include(CMakePackageConfigHelpers)
+install(EXPORT auvplanTargets NAMESPACE auvplan:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/auvplan")
+configure_package_config_file(cmake/auvplanConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/auvplanConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/auvplan")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/auvplanConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/auvplanConfig.cmake"
+              "${PROJECT_BINARY_DIR}/auvplanConfigVersion.cmake"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/auvplan")
