@@ -66,22 +66,30 @@ double Args::get_double(const std::string& name, double fallback) const {
   return value;
 }
 
+std::vector<std::string> split_list(const std::string& option, const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty()) throw UsageError(fmt::format("--{}: empty item in '{}'", option, text));
+    items.push_back(item);
+  }
+  if (items.empty()) throw UsageError(fmt::format("--{}: expected a comma-separated list", option));
+  return items;
+}
+
 std::vector<std::string> Args::get_list(const std::string& name,
                                         const std::vector<std::string>& fallback,
                                         const std::vector<std::string>& allowed) const {
   auto it = values_.find(name);
   if (it == values_.end()) return fallback;
   std::vector<std::string> items;
-  std::stringstream in(it->second);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (item.empty()) throw UsageError(fmt::format("--{}: empty item in '{}'", name, it->second));
+  for (const std::string& item : split_list(name, it->second)) {
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), item) == allowed.end()) {
       throw UsageError(
           fmt::format("--{}: unknown value '{}' (expected one of: {})", name, item, join(allowed)));
     }
     if (std::find(items.begin(), items.end(), item) == items.end()) items.push_back(item);
   }
-  if (items.empty()) throw UsageError(fmt::format("--{}: expected a comma-separated list", name));
   return items;
 }
 

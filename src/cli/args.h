@@ -18,6 +18,10 @@ struct OptionSpec {
   std::string help{};        // one line, with the default where there is one
 };
 
+/// The items of a comma-separated option value ("sphere,rastrigin"). Throws UsageError naming
+/// `option` for an empty item or an empty list.
+std::vector<std::string> split_list(const std::string& option, const std::string& text);
+
 /// Parsed command line of one subcommand. Getters throw UsageError naming the option and the value.
 class Args {
  public:

@@ -20,17 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split_list(const std::string& option, const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (item.empty()) throw UsageError(fmt::format("--{}: empty item in '{}'", option, text));
-    items.push_back(item);
-  }
-  if (items.empty()) throw UsageError(fmt::format("--{}: expected a comma-separated list", option));
-  return items;
-}
-
 // --update takes an optional list, which the generic parser cannot express: it
 // is taken out of the words here. "--update=LIST" names figures; a bare "--update" names the next
 // word when that word is neither an option nor an existing folder (GOLDEN and NEW are folders),

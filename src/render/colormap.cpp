@@ -10,7 +10,9 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include "core/csv.h"
 #include "render/resources.h"
 
 namespace auvplan::render {
@@ -195,37 +197,35 @@ Colormap Colormap::reversed() const {
 }
 
 std::vector<Color> parse_colormap_csv(std::string_view text, std::string_view label) {
+  std::vector<csv::Record> records;
+  try {
+    records = csv::parse(text);
+  } catch (const csv::ParseError& e) {
+    throw std::invalid_argument(fmt::format("{}:{}: {}", label, e.line(), e.what()));
+  }
   std::vector<Color> out;
-  std::size_t line_no = 0;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty()) continue;
-    if (line_no == 1) {
+  for (const csv::Record& r : records) {
+    const std::string line = fmt::format("{}", fmt::join(r.fields, ","));
+    if (&r == &records.front()) {
       if (line != "r,g,b") {
-        throw std::invalid_argument(fmt::format("{}:1: expected header 'r,g,b', got '{}'", label, line));
+        throw std::invalid_argument(
+            fmt::format("{}:{}: expected header 'r,g,b', got '{}'", label, r.line, line));
       }
       continue;
     }
     std::array<float, 3> v{};
-    std::string_view rest = line;
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t comma = rest.find(',');
-      const std::string_view field = rest.substr(0, comma);
+    for (std::size_t k = 0; k < 3; ++k) {
       double d = 0;
-      const auto [ptr, ec] = std::from_chars(field.data(), field.data() + field.size(), d);
-      if (ec != std::errc() || ptr != field.data() + field.size() || !(d >= 0.0 && d <= 1.0) ||
-          (k < 2) == (comma == std::string_view::npos)) {
+      const std::string* field = k < r.fields.size() ? &r.fields[k] : nullptr;
+      const bool ok = field != nullptr && r.fields.size() == 3 && [&] {
+        const auto [ptr, ec] = std::from_chars(field->data(), field->data() + field->size(), d);
+        return ec == std::errc() && ptr == field->data() + field->size() && d >= 0.0 && d <= 1.0;
+      }();
+      if (!ok) {
         throw std::invalid_argument(
-            fmt::format("{}:{}: expected three numbers in [0, 1], got '{}'", label, line_no, line));
+            fmt::format("{}:{}: expected three numbers in [0, 1], got '{}'", label, r.line, line));
       }
       v[k] = static_cast<float>(d);
-      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
     }
     out.push_back({v[0], v[1], v[2], 1.0f});
   }
