@@ -66,6 +66,13 @@ double Args::get_double(const std::string& name, double fallback) const {
   return value;
 }
 
+std::string error_line(std::string_view command, std::string_view message) {
+  // Every located message of the tool names its place before ": error: " (see core/error.h).
+  const bool located = message.find(": error: ") != std::string_view::npos;
+  return located ? fmt::format("{}\n", message)
+                 : fmt::format("auvplan {}: {}\n", command, message);
+}
+
 std::vector<std::string> split_list(const std::string& option, const std::string& text) {
   std::vector<std::string> items;
   std::stringstream in(text);

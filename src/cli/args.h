@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace auvplan::cli {
@@ -17,6 +18,12 @@ struct OptionSpec {
   std::string value_name{};  // "N", "DIR"; empty for a flag
   std::string help{};        // one line, with the default where there is one
 };
+
+/// An input error as a line of stderr, in the form compilers use so that editors' problem matchers
+/// (VS Code's $gcc, Emacs' compilation mode, vim's quickfix) jump to it: a message that carries a
+/// location ("FILE:LINE:COL: error: …", "FILE: error: …") starts the line as is; one without (a
+/// flag, a usage error) is prefixed with the command: "auvplan plan: --runs: …".
+std::string error_line(std::string_view command, std::string_view message);
 
 /// The items of a comma-separated option value ("sphere,rastrigin"). Throws UsageError naming
 /// `option` for an empty item or an empty list.

@@ -43,7 +43,7 @@ int run_check_command(std::span<const std::string> args) {
     } catch (const InputError& e) {
       // Same form as main()'s report of an InputError, but the remaining files are still checked.
       std::fflush(stdout);
-      std::fprintf(stderr, "auvplan check: %s\n", e.what());
+      std::fputs(error_line("check", e.what()).c_str(), stderr);
       status = 2;
       continue;
     }

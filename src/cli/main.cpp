@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/version.h"
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
     try {
       return command.run(std::span(words).subspan(1));
     } catch (const auvplan::InputError& e) {
-      std::fprintf(stderr, "auvplan %s: %s\n", command.name, e.what());
+      std::fputs(auvplan::cli::error_line(command.name, e.what()).c_str(), stderr);
       return 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "auvplan %s: error: %s\n", command.name, e.what());

@@ -72,7 +72,7 @@ TEST(CheckCommand, InvalidScenarioExitsTwoWithTheMessageOnStderr) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err,
-            "auvplan check: tests/data/scenarios/invalid/unknown-key.yaml:7:3: error: planner: "
+            "tests/data/scenarios/invalid/unknown-key.yaml:7:3: error: planner: "
             "unknown key "
             "'populaton' (did you mean 'population'? valid keys: algorithms, population, "
             "evaluations, runs, "
@@ -86,9 +86,9 @@ TEST(CheckCommand, EveryFileIsCheckedEvenAfterAnInvalidOne) {
   EXPECT_EQ(r.out, "tests/data/scenarios/valid/minimal.yaml: ok\n");
   EXPECT_EQ(
       r.err,
-      "auvplan check: tests/data/scenarios/invalid/nan.yaml:7:20: error: vehicle.min_clearance_m: "
+      "tests/data/scenarios/invalid/nan.yaml:7:20: error: vehicle.min_clearance_m: "
       "expected a finite number, got '.nan'\n"
-      "auvplan check: no-such.yaml: error: cannot read: No such file or directory\n");
+      "no-such.yaml: error: cannot read: No such file or directory\n");
 }
 
 TEST(CheckCommand, EveryInvalidFixtureIsRejectedCleanlyAndWritesNothing) {
@@ -109,7 +109,7 @@ TEST(CheckCommand, EveryInvalidFixtureIsRejectedCleanlyAndWritesNothing) {
   std::size_t lines = 0;
   std::istringstream err(r.err);
   for (std::string line; std::getline(err, line); ++lines) {
-    EXPECT_EQ(line.rfind("auvplan check: " + dir + "/", 0), 0u) << line;
+    EXPECT_EQ(line.rfind(dir + "/", 0), 0u) << line;
     EXPECT_NE(line.find(": error: "), std::string::npos) << line;
     EXPECT_EQ(line.find("bad conversion"), std::string::npos) << line;
     EXPECT_EQ(line.find("yaml-cpp"), std::string::npos) << line;

@@ -129,7 +129,7 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
   };
   const std::vector<Case> cases = {
       {{"plan", "tests/data/planning/bad-key.yaml", "-o", dir.string()},
-       "auvplan plan: tests/data/planning/bad-key.yaml:8:3: error: planner: unknown key "
+       "tests/data/planning/bad-key.yaml:8:3: error: planner: unknown key "
        "'populaton'"},
       {{"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--algorithm", "amfa,psoo"},
        "auvplan plan: --algorithm: unknown value 'psoo' (expected one of: amfa, fa, pso, ga, "
@@ -141,7 +141,7 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
       {{"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--seed", "x"},
        "auvplan plan: --seed: expected a non-negative integer, got 'x'\n"},
       {{"plan", "no/such.yaml", "-o", dir.string()},
-       "auvplan plan: no/such.yaml: error: cannot read"},
+       "no/such.yaml: error: cannot read"},
       {{"plan", "-o", dir.string()},
        "auvplan plan: missing argument; usage: auvplan plan SCENARIO"},
       {{"plan", "scenarios/tiny-ridge.yaml", "--frobnicate"},
@@ -150,8 +150,10 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
   for (const auto& c : cases) {
     const auto r = run_auvplan(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.error;
-    EXPECT_EQ(r.err.find(c.error), r.err.find("auvplan plan:")) << r.err;
-    EXPECT_NE(r.err.find(c.error), std::string::npos) << r.err;
+    // The message starts its line: the location first, as editors' problem matchers want it.
+    const std::size_t at = r.err.find(c.error);
+    ASSERT_NE(at, std::string::npos) << r.err;
+    EXPECT_TRUE(at == 0 || r.err[at - 1] == '\n') << r.err;
     EXPECT_FALSE(fs::exists(dir)) << c.error;
   }
   // An output path that is a file.
@@ -159,7 +161,7 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
   std::ofstream(file) << "x";
   const auto r = run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", file.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "auvplan plan: " + file.string() +
+  EXPECT_EQ(r.err, file.string() +
                        ": error: the output path exists and is not a folder\n");
   EXPECT_EQ(slurp(file), "x");
   fs::remove_all(base);
