@@ -96,7 +96,7 @@ int run_compare_command(std::span<const std::string> args) {
       "no names every failing\n"
       "or new-only entry, else the named ones (relative path, file name or "
       "glob, e.g.\n"
-      "--update=tiny-ridge/terrain.png,'*.json'), and prints each file it "
+      "--update=tiny-ridge/terrain3d.png,'*.json'), and prints each file it "
       "copied.\n"
       "Exit status: 0 when everything passes (or every failure was updated), 1 "
       "when anything\n"

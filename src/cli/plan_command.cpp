@@ -17,6 +17,7 @@
 #include "core/progress.h"
 #include "core/version.h"
 #include "app/run_plan.h"
+#include "peers/peer_ids.h"
 #include "results/plan_results.h"
 #include "scenario/scenario.h"
 
@@ -28,6 +29,33 @@ namespace fs = std::filesystem;
 void progress_line(const std::string& line) {
   std::fprintf(stderr, "plan: %s\n", line.c_str());
   std::fflush(stderr);
+}
+
+// What will run: "amfa,ga x 5 run(s), 60000 evaluations each; ompl-rrtstar x 5 run(s), the wall
+// time of amfa's run each; 2 thread(s)". OMPL planners have a time budget, not an evaluation one,
+// and run one at a time.
+std::string runs_line(const app::PlanJob& job, unsigned threads) {
+  const planning::PlanRequest& q = job.request;
+  std::vector<std::string> ours, omplids;
+  for (const auto& id : q.algorithms) (peers::is_peer_planner(id) ? omplids : ours).push_back(id);
+  std::vector<std::string> parts;
+  if (!ours.empty()) {
+    parts.push_back(fmt::format("{} x {} run(s), {} evaluations each", fmt::join(ours, ","),
+                                q.runs, q.max_evaluations));
+  }
+  if (!omplids.empty()) {
+    const auto& ompl = job.scenario.planner.ompl;
+    const std::string budget = ompl.match_time_of.empty()
+                                   ? fmt::format("{:g} s wall time", ompl.time_limit_s)
+                                   : fmt::format("the wall time of {}'s run", ompl.match_time_of);
+    parts.push_back(
+        fmt::format("{} x {} run(s), {} each", fmt::join(omplids, ","), q.runs, budget));
+  }
+  const std::size_t parallel_runs = ours.size() * static_cast<std::size_t>(q.runs);
+  parts.push_back(fmt::format(
+      "{} thread(s)",
+      std::max<std::size_t>(1, std::min<std::size_t>(resolve_thread_count(threads), parallel_runs))));
+  return fmt::format("{}", fmt::join(parts, "; "));
 }
 
 }  // namespace
@@ -108,7 +136,6 @@ int run_plan_command(std::span<const std::string> args) {
   const auto threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
   const app::PlanJob job = app::prepare_plan(scenario_file, overrides, threads);
   const scenario::Scenario& sc = job.scenario;
-  const planning::PlanRequest& request = job.request;
   const fs::path out_dir = parsed.has("output")
                                ? fs::path(parsed.get("output", ""))
                                : fs::path("reports") / results::scenario_folder_name(sc.name);
@@ -128,11 +155,7 @@ int run_plan_command(std::span<const std::string> args) {
       terrain.grid().nx, terrain.grid().ny, -terrain.max_elevation(), -terrain.min_elevation(),
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
       info.description.empty() ? "" : " (" + info.description + ")"));
-  progress_line(fmt::format(
-      "{} x {} run(s), {} evaluations each, {} thread(s)", fmt::join(request.algorithms, ","),
-      request.runs, request.max_evaluations,
-      std::min<std::size_t>(resolve_thread_count(threads),
-                            request.algorithms.size() * static_cast<std::size_t>(request.runs))));
+  progress_line(runs_line(job, threads));
 
   // --- plan, then write
   // ----------------------------------------------------------------------------
@@ -150,11 +173,13 @@ int run_plan_command(std::span<const std::string> args) {
   // ---------------------------------------------------------------------------
   const auto& res = record.result;
   std::string text = fmt::format("{}: {}\n", planning::to_string(res.status), res.message);
+  std::size_t width = 0;
+  for (const auto& s : res.summaries) width = std::max(width, s.algorithm.size());
   for (const auto& s : res.summaries) {
     text += fmt::format(
-        "  {:<5} {} run(s): {} feasible; cost best {:.6g}, median {:.6g}, worst {:.6g}; "
+        "  {:<{}} {} run(s): {} feasible; cost best {:.6g}, median {:.6g}, worst {:.6g}; "
         "best length {:.3f} km\n",
-        s.algorithm, s.runs, s.feasible_runs, s.best_cost, s.median_cost, s.worst_cost,
+        s.algorithm, width, s.runs, s.feasible_runs, s.best_cost, s.median_cost, s.worst_cost,
         s.best_length_km);
   }
   text += fmt::format("results in {}\n", out_dir.string());

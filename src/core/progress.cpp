@@ -91,10 +91,25 @@ void Progress::advance(std::string_view detail, std::size_t steps) {
   }
 }
 
+int Progress::percent() const {
+  if (total_ == 0 || done_ >= total_) return 100;
+  // Rounded (1/6 shows 17 %), but 100 % only once everything is done.
+  const auto p = static_cast<int>(std::lround(100.0 * static_cast<double>(done_) /
+                                              static_cast<double>(total_)));
+  return std::min(p, 99);
+}
+
+std::string Progress::time_left() const {
+  if (done_ == 0 || done_ >= total_) return {};
+  // The steps so far predict the rest: elapsed × remaining / done.
+  const double left = elapsed_seconds() * static_cast<double>(total_ - done_) /
+                      static_cast<double>(done_);
+  return fmt::format(", {} left", format_duration(left));
+}
+
 void Progress::write_line(std::string_view detail) {
-  const int percent = total_ == 0 ? 100 : static_cast<int>((done_ * 100) / total_);
-  std::string line = fmt::format("{}: {}/{} ({}%) {}", label_, done_, total_, percent,
-                                 format_duration(elapsed_seconds()));
+  std::string line = fmt::format("{}: {}/{} ({}%) {}{}", label_, done_, total_, percent(),
+                                 format_duration(elapsed_seconds()), time_left());
   if (!detail.empty()) line += fmt::format(" {}", detail);
   line += '\n';
   std::fputs(line.c_str(), options_.out);
@@ -106,10 +121,9 @@ void Progress::draw_bar(std::string_view detail) {
   const double fraction =
       total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
   const auto filled = static_cast<int>(fraction * kBarCells);
-  std::string line =
-      fmt::format("{} [{}{}] {}/{} {:3}% {}", label_, std::string(filled, '#'),
-                  std::string(kBarCells - filled, '.'), done_, total_,
-                  static_cast<int>(fraction * 100.0), format_duration(elapsed_seconds()));
+  std::string line = fmt::format("{} [{}{}] {}/{} {:3}% {}{}", label_, std::string(filled, '#'),
+                                 std::string(kBarCells - filled, '.'), done_, total_, percent(),
+                                 format_duration(elapsed_seconds()), time_left());
   if (!detail.empty()) line += fmt::format("  {}", detail);
   // One column is kept free: writing the last column makes some terminals wrap.
   const auto width = static_cast<std::size_t>(options_.width - 1);

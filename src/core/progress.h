@@ -39,8 +39,9 @@ std::string format_duration(double seconds);
 
 /// Progress of `total` steps of one task, named `label` ("bench", "plan paper-exp1").
 /// Thread-safe: advance() may be called from worker threads (each call is serialised).
-/// Lines look like "bench: 144/1440 (10%) 3.2 s sphere/small"; the bar like
-/// "bench [######......] 144/1440  10%  3.2 s  sphere/small", cut to the width.
+/// Lines look like "bench: 144/1440 (10%) 3.2 s, 28.8 s left sphere/small"; the bar like
+/// "bench [######......] 144/1440  10% 3.2 s, 28.8 s left  sphere/small", cut to the width. The
+/// time left extrapolates the steps so far; the percentage is rounded and reads 100 only when done.
 class Progress {
  public:
   /// Starts the clock. `total` may be 0 (finish() alone then reports the time).
@@ -67,6 +68,8 @@ class Progress {
 
  private:
   double now() const;
+  int percent() const;            // of the steps done, rounded, 100 only when all are done
+  std::string time_left() const;  // ", 28.8 s left", or "" before the first step and at the end
   void draw_bar(std::string_view detail);
   void write_line(std::string_view detail);
 

@@ -105,6 +105,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
     result.goal = planning::check_endpoint(terrain, request.goal, request.path.vehicle);
   }
   result.horizontal_compression = terrain.frame().horizontal_compression();
+  result.threads = mine.threads;  // OMPL runs one at a time on this thread
   if (!result.start.valid) {
     result.status = planning::PlanStatus::kInvalidStart;
     result.message = "invalid start: " + result.start.reason;

@@ -180,6 +180,8 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   std::mutex progress_mutex;
   std::size_t done = 0;
 
+  result.threads = static_cast<unsigned>(
+      std::min<std::size_t>(resolve_thread_count(request.threads), std::max<std::size_t>(total, 1)));
   parallel_for(total, request.threads, [&](std::size_t task) {
     const std::size_t a = task / runs_per_algorithm;
     const std::size_t r = task % runs_per_algorithm;

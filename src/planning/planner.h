@@ -111,6 +111,8 @@ struct PlanResult {
   std::vector<AlgorithmSummary> summaries;  // one per algorithm, request order
   std::optional<std::size_t> best;          // index into runs of the best run (feasible first)
   double seconds = 0.0;                     // wall-clock time of all runs
+  unsigned threads = 1;  // worker threads that ran: the request's count resolved (0 = all
+                         // cores) and capped at the number of runs; not a result, a record
 };
 
 /// Called once per finished run (from the worker thread, serialised by the planner).

@@ -54,9 +54,10 @@ std::string bathymetry_text(const terrain::BathymetrySource& b) {
                : fmt::format("{} (variable {})", g->path.filename().string(), g->variable);
   }
   const auto& syn = std::get<terrain::SyntheticSource>(b);
-  return fmt::format("synthetic (seed {}, base depth {} m, {} features, {} × {} nodes)", syn.seed,
-                     format_m(syn.base_depth_m),
-                     syn.features.size() + static_cast<std::size_t>(syn.random_seamounts),
+  const std::size_t features =
+      syn.features.size() + static_cast<std::size_t>(syn.random_seamounts);
+  return fmt::format("synthetic (seed {}, base depth {} m, {} feature{}, {} × {} nodes)", syn.seed,
+                     format_m(syn.base_depth_m), features, features == 1 ? "" : "s",
                      syn.resolution, syn.resolution);
 }
 

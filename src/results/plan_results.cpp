@@ -383,7 +383,8 @@ std::string plan_result_json(const PlanRecord& record) {
   Json run_seconds = Json::array();
   for (const auto& r : res.runs) run_seconds.push_back(r.seconds);
   j["timing"] = {
-      {"threads", q.threads}, {"total_seconds", res.seconds}, {"run_seconds", run_seconds}};
+      {"threads", q.threads},          {"threads_used", res.threads},
+      {"total_seconds", res.seconds}, {"run_seconds", run_seconds}};
   return j.dump(2) + "\n";
 }
 
@@ -572,6 +573,10 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
   const Json& runs = r.array(j, "runs", "");
   const Json& timing = r.member(j, "timing", "");
   q.threads = static_cast<unsigned>(r.unsigned_integer(timing, "threads", "timing"));
+  // Files written before threads_used was recorded only say what was asked for.
+  res.threads = timing.contains("threads_used")
+                    ? static_cast<unsigned>(r.unsigned_integer(timing, "threads_used", "timing"))
+                    : q.threads;
   res.seconds = r.number(timing, "total_seconds", "timing");
   const Json& run_seconds = r.array(timing, "run_seconds", "timing");
   if (run_seconds.size() != runs.size()) {

@@ -244,5 +244,15 @@ TEST(GoldenScenarios, RenderedFiguresAndResultsMatchTheGoldens) {
   if (!HasFailure()) fs::remove_all(root);
 }
 
+// The help's example names a figure the golden folders really have.
+TEST(CompareHelp, ExampleNamesARealGoldenFigure) {
+  const auto r = run_auvplan({"compare", "--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  const std::string example = "--update=tiny-ridge/terrain3d.png";
+  EXPECT_NE(r.out.find(example), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::is_regular_file(std::string(AUVPLAN_SOURCE_DIR) +
+                                               "/tests/golden/tiny-ridge/terrain3d.png"));
+}
+
 }  // namespace
 }  // namespace auvplan::testing

@@ -70,7 +70,7 @@ TEST(Progress, LinesModePrintsEveryTenthAndAFinalLine) {
   }
   const auto out = lines(cap.text());
   ASSERT_EQ(out.size(), 11u) << cap.text();
-  EXPECT_EQ(out[0], "bench: 10/100 (10%) 1.25 s step");
+  EXPECT_EQ(out[0], "bench: 10/100 (10%) 1.25 s, 11.2 s left step");
   EXPECT_EQ(out[9], "bench: 100/100 (100%) 12.5 s step");
   EXPECT_EQ(out[10], "bench: done in 12.5 s, 1440 runs");
   EXPECT_EQ(cap.text().find('\r'), std::string::npos);
@@ -85,8 +85,8 @@ TEST(Progress, LinesModePrintsEveryStepOfShortWork) {
   p.advance("ga run 0");
   const auto out = lines(cap.text());
   ASSERT_EQ(out.size(), 3u);
-  EXPECT_EQ(out[0], "plan: 1/3 (33%) 0.00 s amfa run 0");
-  EXPECT_EQ(out[1], "plan: 2/3 (66%) 0.00 s");
+  EXPECT_EQ(out[0], "plan: 1/3 (33%) 0.00 s, 0.00 s left amfa run 0");
+  EXPECT_EQ(out[1], "plan: 2/3 (67%) 0.00 s, 0.00 s left");  // rounded, not cut
   EXPECT_EQ(out[2], "plan: 3/3 (100%) 0.00 s ga run 0");
 }
 
@@ -104,7 +104,7 @@ TEST(Progress, BarRedrawsInPlaceAndEndsWithTheSummaryLine) {
   }
   const std::string text = cap.text();
   // Four redraws, each starting with a carriage return, then the cleared final line.
-  EXPECT_NE(text.find("\rbench [######..................] 1/4  25% 1.00 s  sphere/small\x1b[K"),
+  EXPECT_NE(text.find("\rbench [######..................] 1/4  25% 1.00 s, 3.00 s left  sphere/small\x1b[K"),
             std::string::npos)
       << text;
   EXPECT_NE(text.find("\rbench [########################] 4/4 100% 4.00 s"), std::string::npos);
@@ -184,6 +184,24 @@ TEST(Progress, FinishTwiceAndAdvanceAfterFinishDoNothing) {
   p.finish();
   p.advance();
   EXPECT_EQ(cap.text(), "x: done in 0.00 s\n");
+}
+
+TEST(Progress, PercentIsRoundedAndTimeLeftExtrapolates) {
+  Capture cap;
+  double t = 0.0;
+  {
+    Progress p("plan", 6,
+               {.style = ProgressStyle::kLines, .out = cap.file(), .clock = [&] { return t; }});
+    t = 2.0;
+    p.advance();  // 1/6 is 16.7 %: shown as 17 %, with 5 more steps of 2 s to go
+    t = 11.5;
+    for (int i = 0; i < 5; ++i) p.advance();
+  }
+  const auto out = lines(cap.text());
+  ASSERT_GE(out.size(), 2u) << cap.text();
+  EXPECT_EQ(out[0], "plan: 1/6 (17%) 2.00 s, 10.0 s left");
+  EXPECT_EQ(out[1], "plan: 2/6 (33%) 11.5 s, 23.0 s left");
+  EXPECT_EQ(out.back(), "plan: 6/6 (100%) 11.5 s");
 }
 
 }  // namespace

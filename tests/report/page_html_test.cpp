@@ -72,6 +72,19 @@ TEST(VariantDescription, NamesTheOptionsThatDifferFromTheBase) {
   EXPECT_EQ(variant_description(s, s.algorithms[1]), "autonomous_flight = false");
 }
 
+TEST(ScenarioSettingsFacts, CountsSyntheticFeaturesInGoodEnglish) {
+  auto bathymetry_fact = [](int random_seamounts) {
+    ScenarioReport s;
+    s.scenario.emplace();
+    s.scenario->bathymetry = terrain::SyntheticSource{.random_seamounts = random_seamounts};
+    for (const auto& [label, value] : scenario_settings_facts(s))
+      if (label == "Bathymetry") return value;
+    return std::string("no Bathymetry fact");
+  };
+  EXPECT_NE(bathymetry_fact(1).find(", 1 feature, "), std::string::npos) << bathymetry_fact(1);
+  EXPECT_NE(bathymetry_fact(3).find(", 3 features, "), std::string::npos) << bathymetry_fact(3);
+}
+
 TEST(PngSize, ReadsTheHeaderAndRejectsOtherFiles) {
   const fs::path dir = fresh_dir("png");
   // The 8-byte signature, then an IHDR chunk header with width 640 and height 480.
