@@ -3,21 +3,29 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_string.h>
+#include <fmt/format.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "core/text.h"
 #include "terrain/geo_grid.h"
+#include "terrain/netcdf_classic.h"
+#include "terrain/terrain.h"
 
 #ifndef AUVPLAN_ETOPO5_FILE
 #error "AUVPLAN_ETOPO5_FILE must be defined by the build (CMake cache variable of the same name)"
@@ -31,21 +39,48 @@ struct DatasetCloser {
 };
 using DatasetPtr = std::unique_ptr<GDALDataset, DatasetCloser>;
 
-// Silences GDAL's stderr printing for the scope (per thread) so its message can be put into ours.
-class QuietGdalErrors {
+// Routes GDAL's messages (and those of the libraries under it: libtiff, libnetcdf, HDF5) into ours
+// for the scope, per thread as GDAL's handler stack is: nothing goes raw onto stderr. Warnings are
+// kept for the user ("PATH: warning: GDAL: …", GridInfo::warnings); failures are counted, so a
+// read GDAL reported as failed is never taken for data even when the call itself returned success.
+class GdalMessages {
  public:
-  QuietGdalErrors() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
+  GdalMessages() {
+    CPLPushErrorHandlerEx(&GdalMessages::handle, this);
     CPLErrorReset();
   }
-  ~QuietGdalErrors() { CPLPopErrorHandler(); }
-  QuietGdalErrors(const QuietGdalErrors&) = delete;
-  QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
+  ~GdalMessages() { CPLPopErrorHandler(); }
+  GdalMessages(const GdalMessages&) = delete;
+  GdalMessages& operator=(const GdalMessages&) = delete;
 
+  int failures() const { return failures_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  /// The last failure's text (GDAL keeps it per thread whatever the handler does).
   static std::string last_message() {
     const char* msg = CPLGetLastErrorMsg();
-    return (msg != nullptr && *msg != '\0') ? std::string(msg) : std::string("GDAL gave no reason");
+    return (msg != nullptr && *msg != '\0') ? excerpt(msg, 300)
+                                            : std::string("GDAL gave no reason");
   }
+
+ private:
+  static void CPL_STDCALL handle(CPLErr level, CPLErrorNum, const char* msg) {
+    auto* self = static_cast<GdalMessages*>(CPLGetErrorHandlerUserData());
+    if (self == nullptr) return;
+    if (level >= CE_Failure) {
+      ++self->failures_;
+    } else if (level == CE_Warning && msg != nullptr) {
+      // The same warning comes once per block from some drivers: keep each once, and a few only.
+      const std::string text = excerpt(msg, 300);
+      if (self->warnings_.size() < 10 && std::find(self->warnings_.begin(), self->warnings_.end(),
+                                                   text) == self->warnings_.end()) {
+        self->warnings_.push_back(text);
+      }
+    }
+  }
+
+  int failures_ = 0;
+  std::vector<std::string> warnings_;
 };
 
 void register_gdal_once() {
@@ -58,7 +93,6 @@ void register_gdal_once() {
 }
 
 DatasetPtr open_raster(const std::string& name) {
-  QuietGdalErrors quiet;
   return DatasetPtr(GDALDataset::FromHandle(
       GDALOpenEx(name.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
 }
@@ -116,22 +150,22 @@ Opened open_source(const GridFileSource& source, const std::string& where) {
     }
   }
   Opened o{open_raster(path), path};
-  if (!o.ds) fail(where, "cannot read as a raster: " + QuietGdalErrors::last_message());
+  if (!o.ds) fail(where, "cannot read as a raster: " + GdalMessages::last_message());
 
   const auto subs = subdatasets(*o.ds);
   if (source.variable.empty()) {
     if (o.ds->GetRasterCount() >= 1) return o;
     std::string list;
     for (const auto& [var, name] : subs) list += (list.empty() ? "" : ", ") + var;
-    fail(where, subs.empty() ? "the file holds no raster"
-                             : "the file holds several variables; name one (variables: " + list +
-                                   ")");
+    fail(where, subs.empty()
+                    ? "the file holds no raster"
+                    : "the file holds several variables; name one (variables: " + list + ")");
   }
   for (const auto& [var, name] : subs) {
     if (var == source.variable) {
       Opened sub{open_raster(name), name};
       if (!sub.ds || sub.ds->GetRasterCount() < 1) {
-        fail(where, "cannot read variable '" + var + "': " + QuietGdalErrors::last_message());
+        fail(where, "cannot read variable '" + var + "': " + GdalMessages::last_message());
       }
       return sub;
     }
@@ -156,7 +190,7 @@ struct Axis {
   double first = 0.0;
   double step = 0.0;
   bool reversed = false;
-  double lo() const { return first - 0.5 * step; }               // pixel-corner coverage
+  double lo() const { return first - 0.5 * step; }  // pixel-corner coverage
   double hi() const { return first + (n - 0.5) * step; }
   int raster_index(int e) const { return reversed ? n - 1 - e : e; }
 };
@@ -176,6 +210,99 @@ bool is_nodata(double v, bool has_nodata, double nodata) {
   if (v == nodata) return true;
   // A float32 raster's nodata is often given as a double (−1e34 against a stored −9.9999998e33).
   return std::fabs(nodata) <= FLT_MAX && static_cast<float>(v) == static_cast<float>(nodata);
+}
+
+// Where raster pixel (column, row) lies, for messages.
+std::string raster_pixel_text(const double gt[6], std::uint64_t col, std::uint64_t row) {
+  return fmt::format("lon {}, lat {} (raster column {}, row {})",
+                     fmt_deg(gt[0] + (static_cast<double>(col) + 0.5) * gt[1]),
+                     fmt_deg(gt[3] + (static_cast<double>(row) + 0.5) * gt[5]), col, row);
+}
+
+// The file on disk behind a GDAL name: PATH itself, or PATH of NETCDF:"PATH":VAR; empty for names
+// that are not a plain file (/vsizip/…, other drivers' prefixes).
+std::string disk_file(const std::string& gdal_name) {
+  if (gdal_name.rfind("NETCDF:", 0) == 0) {
+    const std::string rest = gdal_name.substr(7);
+    if (!rest.empty() && rest.front() == '"') {
+      const auto q = rest.find('"', 1);
+      return q == std::string::npos ? std::string() : rest.substr(1, q - 1);
+    }
+    const auto colon = rest.rfind(':');
+    return colon == std::string::npos ? rest : rest.substr(0, colon);
+  }
+  return looks_like_gdal_name(gdal_name) ? std::string() : gdal_name;
+}
+
+// One big-endian value of nc_type `type` at `offset` of a file.
+std::optional<double> read_netcdf_value(std::ifstream& in, std::uint64_t offset, int type) {
+  unsigned char b[8] = {};
+  const int n = type == 6 ? 8 : type == 3 ? 2 : 4;
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(offset));
+  if (!in.read(reinterpret_cast<char*>(b), n)) return std::nullopt;
+  std::uint64_t bits = 0;
+  for (int i = 0; i < n; ++i) bits = (bits << 8) | b[i];
+  switch (type) {
+    case 3:
+      return static_cast<double>(static_cast<std::int16_t>(bits));
+    case 4:
+      return static_cast<double>(static_cast<std::int32_t>(bits));
+    case 5: {
+      float f = 0.0f;
+      const auto u = static_cast<std::uint32_t>(bits);
+      std::memcpy(&f, &u, 4);
+      return f;
+    }
+    case 6: {
+      double d = 0.0;
+      std::memcpy(&d, &bits, 8);
+      return d;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+// A classic netCDF file shorter than its header says: libnetcdf hands out the missing values as 0
+// without an error (and GDAL passes them on), so the header is checked against the file size.
+void check_not_truncated(const Opened& o, const std::string& where, const double gt[6]) {
+  const std::string file = disk_file(o.gdal_name);
+  if (file.empty()) return;
+  std::ifstream in(file, std::ios::binary);
+  std::vector<std::uint8_t> head(std::size_t{1} << 20);
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const auto layout = parse_netcdf_classic_header(head);
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(file, ec);
+  if (!layout || ec || size >= layout->required_bytes) return;
+  const char* name = o.ds->GetRasterBand(1)->GetMetadataItem("NETCDF_VARNAME");
+  std::string detail;
+  for (const auto& v : layout->variables) {
+    if (name == nullptr || v.name != name || v.record || v.shape.size() < 2 || v.end <= size) {
+      continue;
+    }
+    const std::uint64_t nx = v.shape.back(), ny = v.shape[v.shape.size() - 2];
+    const std::uint64_t first = size <= v.begin ? 0 : (size - v.begin) / v.type_size;
+    const std::uint64_t file_row = (first % (nx * ny)) / nx, col = first % nx;
+    // GDAL shows a netCDF variable north up: a y axis stored south to north (the usual, and GDAL's
+    // assumption when it cannot tell) is flipped.
+    bool south_to_north = true;
+    for (const auto& y : layout->variables) {
+      if (y.shape.size() != 1 || y.name != v.dimensions[v.dimensions.size() - 2] || y.end > size) {
+        continue;
+      }
+      const auto a = read_netcdf_value(in, y.begin, y.type);
+      const auto b = read_netcdf_value(in, y.end - static_cast<std::uint64_t>(y.type_size), y.type);
+      if (a && b) south_to_north = *a < *b;
+    }
+    detail = fmt::format(": variable '{}' has no values from {} on", excerpt(v.name),
+                         raster_pixel_text(gt, col, south_to_north ? ny - 1 - file_row : file_row));
+  }
+  fail(where, fmt::format("the file is truncated ({} bytes; its netCDF header describes {}){}; "
+                          "libnetcdf would read the missing values as 0 m",
+                          size, layout->required_bytes, detail));
 }
 
 int fill_holes(GeoGrid& g, std::vector<char>& hole) {
@@ -231,14 +358,16 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
         r.lon_min_deg, r.lon_max_deg, r.lat_min_deg, r.lat_max_deg));
   }
   const std::string where = source.path.string();
+  // Before the dataset: it is closed (and may still talk) inside the scope.
+  GdalMessages messages;
   Opened o = open_source(source, where);
   GDALDataset& ds = *o.ds;
 
   double gt[6];
   if (ds.GetGeoTransform(gt) != CE_None) fail(where, "the raster has no georeferencing");
   if (gt[2] != 0.0 || gt[4] != 0.0) fail(where, "rotated rasters are not supported");
-  if (const OGRSpatialReference* srs = ds.GetSpatialRef(); srs != nullptr && !srs->IsEmpty() &&
-                                                           !srs->IsGeographic()) {
+  if (const OGRSpatialReference* srs = ds.GetSpatialRef();
+      srs != nullptr && !srs->IsEmpty() && !srs->IsGeographic()) {
     const char* name = srs->GetName();
     fail(where, std::string("expected geographic longitude/latitude coordinates, got '") +
                     (name != nullptr ? name : "a projected CRS") +
@@ -311,6 +440,11 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
   g.lat0_deg = lat.first + q_lo * lat.step;
   g.dlon_deg = lon.step;
   g.dlat_deg = lat.step;
+  // Sized before anything is allocated: a 1.8 MB sparse file can describe 20000 x 20000 nodes.
+  require_memory(where, fmt::format("a region cut of {} x {} nodes", g.nx, g.ny),
+                 saturating_product(static_cast<std::uint64_t>(g.nx),
+                                    static_cast<std::uint64_t>(g.ny), kTerrainBytesPerNode));
+  check_not_truncated(o, where, gt);
   g.z.assign(static_cast<std::size_t>(g.nx) * g.ny, 0.0);
 
   // Raster columns of the cut, in geographic order, read as runs of adjacent columns.
@@ -321,10 +455,16 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
     cols[static_cast<std::size_t>(i)] = lon.raster_index(e);
   }
   const int row_a = std::min(lat.raster_index(q_lo), lat.raster_index(q_hi));
-  const int rows = g.ny;
+  const int row_b = std::max(lat.raster_index(q_lo), lat.raster_index(q_hi));
   GDALRasterBand* band = ds.GetRasterBand(1);
   int has_nodata = 0;
   const double nodata = band->GetNoDataValue(&has_nodata);
+  auto pixel_at = [&gt](int col, int row) { return raster_pixel_text(gt, col, row); };
+  int block_w = 0, block_h = 0;
+  band->GetBlockSize(&block_w, &block_h);
+  block_w = std::max(block_w, 1);
+  // Rows per read: whole blocks, at most ~256 rows, so each read's error state names a small area.
+  const int chunk = std::max(1, (256 / std::max(block_h, 1)) * std::max(block_h, 1));
   std::vector<double> buf;
   bool wrapped = false;
   for (int start = 0; start < g.nx;) {
@@ -334,18 +474,50 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
     if (start > 0) wrapped = true;
     const int col_a = std::min(cols[start], cols[end - 1]);
     const int ncols = end - start;
-    buf.assign(static_cast<std::size_t>(ncols) * rows, 0.0);
-    QuietGdalErrors quiet;
-    if (band->RasterIO(GF_Read, col_a, row_a, ncols, rows, buf.data(), ncols, rows, GDT_Float64, 0,
-                       0, nullptr) != CE_None) {
-      fail(where, "cannot read the raster: " + QuietGdalErrors::last_message());
-    }
-    for (int i = start; i < end; ++i) {
-      const int bc = cols[i] - col_a;
-      for (int j = 0; j < g.ny; ++j) {
-        const int br = lat.raster_index(q_lo + j) - row_a;
-        g.z[static_cast<std::size_t>(j) * g.nx + i] =
-            buf[static_cast<std::size_t>(br) * ncols + bc];
+    for (int r0 = row_a; r0 <= row_b; r0 += chunk) {
+      const int nrows = std::min(chunk, row_b - r0 + 1);
+      // A sparse file (GeoTIFF SPARSE_OK) reads its missing blocks as 0 unless it declares a
+      // nodata value: refuse instead of planning over a seabed of 0 m.
+      if (has_nodata == 0) {
+        const int flags = band->GetDataCoverageStatus(col_a, r0, ncols, nrows, 0, nullptr);
+        if ((flags & GDAL_DATA_COVERAGE_STATUS_EMPTY) != 0) {
+          int bad_col = col_a, bad_row = r0;
+          for (int br = r0 / block_h * block_h; br < r0 + nrows; br += block_h) {
+            bool found = false;
+            for (int bc = col_a / block_w * block_w; bc < col_a + ncols; bc += block_w) {
+              const int c0 = std::max(bc, col_a), rr0 = std::max(br, r0);
+              if (band->GetDataCoverageStatus(c0, rr0, std::min(bc + block_w, col_a + ncols) - c0,
+                                              std::min(br + block_h, r0 + nrows) - rr0, 0,
+                                              nullptr) &
+                  GDAL_DATA_COVERAGE_STATUS_EMPTY) {
+                bad_col = c0;
+                bad_row = rr0;
+                found = true;
+                break;
+              }
+            }
+            if (found) break;
+          }
+          fail(where, "the file stores no data for the block at " + pixel_at(bad_col, bad_row) +
+                          " and declares no nodata value, so it would read as 0 m");
+        }
+      }
+      buf.assign(static_cast<std::size_t>(ncols) * nrows, 0.0);
+      const int failures = messages.failures();
+      if (band->RasterIO(GF_Read, col_a, r0, ncols, nrows, buf.data(), ncols, nrows, GDT_Float64, 0,
+                         0, nullptr) != CE_None ||
+          messages.failures() > failures) {
+        fail(where, "cannot read the raster at " + pixel_at(col_a, r0) + ": " +
+                        GdalMessages::last_message());
+      }
+      for (int i = start; i < end; ++i) {
+        const int bc = cols[i] - col_a;
+        for (int j = 0; j < g.ny; ++j) {
+          const int br = lat.raster_index(q_lo + j) - r0;
+          if (br < 0 || br >= nrows) continue;
+          g.z[static_cast<std::size_t>(j) * g.nx + i] =
+              buf[static_cast<std::size_t>(br) * ncols + bc];
+        }
       }
     }
     start = end;
@@ -354,27 +526,48 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
   std::vector<char> hole(g.z.size(), 0);
   int holes = 0;
   std::size_t first_hole = 0;
+  std::size_t outside = 0, first_outside = 0;
+  double outside_value = 0.0;
   for (std::size_t k = 0; k < g.z.size(); ++k) {
     if (is_nodata(g.z[k], has_nodata != 0, nodata)) {
       if (holes == 0) first_hole = k;
       hole[k] = 1;
       ++holes;
-    } else if (source.sign == ValueSign::kDepth) {
-      g.z[k] = -g.z[k];
+      continue;
     }
+    if (source.sign == ValueSign::kDepth) g.z[k] = -g.z[k];
+    if (std::fabs(g.z[k]) > kMaxAbsElevationM) {
+      if (outside == 0) {
+        first_outside = k;
+        outside_value = g.z[k];
+      }
+      ++outside;
+    }
+  }
+  auto node_at = [&g](std::size_t k) {
+    return fmt::format("lon {}, lat {}",
+                       fmt_deg(g.lon_deg(static_cast<int>(k % static_cast<std::size_t>(g.nx)))),
+                       fmt_deg(g.lat_deg(static_cast<int>(k / static_cast<std::size_t>(g.nx)))));
+  };
+  if (outside > 0) {
+    fail(where, fmt::format("elevation {:g} m at {} is outside the physical range -{:g} to {:g} m "
+                            "({} of {} nodes of the region cut are; a nodata value the file does "
+                            "not declare, or values in another unit?)",
+                            outside_value, node_at(first_outside), kMaxAbsElevationM,
+                            kMaxAbsElevationM, outside, g.z.size()));
   }
   int filled = 0;
   if (holes > 0) {
-    const int hi = static_cast<int>(first_hole % static_cast<std::size_t>(g.nx));
-    const int hj = static_cast<int>(first_hole / static_cast<std::size_t>(g.nx));
     const std::string what = fmt::format(
         "no data at {} of {} nodes of the region cut ({} x {} nodes around the region{}), first at "
-        "lon {}, lat {}",
+        "{}",
         holes, g.z.size(), g.nx, g.ny,
         has_nodata != 0 ? fmt::format(", nodata value {:g}", nodata) : std::string(),
-        fmt_deg(g.lon_deg(hi)), fmt_deg(g.lat_deg(hj)));
+        node_at(first_hole));
     if (source.nodata == NodataPolicy::kReject) {
-      fail(where, what + "; choose another region, or set the nodata policy to fill");
+      fail(where, what +
+                      "; choose another region, or set bathymetry.nodata: fill in the scenario to "
+                      "fill them from their neighbours");
     }
     if (holes == static_cast<int>(g.z.size())) fail(where, what + ": nothing to fill from");
     filled = fill_holes(g, hole);
@@ -391,13 +584,17 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
     info->wrapped = wrapped;
     info->filled_nodes = filled;
     info->warnings.clear();
+    for (const auto& w : messages.warnings()) {
+      // GDAL often starts with the file's name itself: said once is enough.
+      const bool named = w.rfind(where + ": ", 0) == 0;
+      info->warnings.push_back(
+          fmt::format("{}: warning: GDAL: {}", where, named ? w.substr(where.size() + 2) : w));
+    }
     if (filled > 0) {
       info->warnings.push_back(fmt::format(
           "{}: warning: filled {} of {} nodes of the region cut that had no data from their "
-          "neighbours, first at lon {}, lat {}",
-          where, filled, g.z.size(),
-          fmt_deg(g.lon_deg(static_cast<int>(first_hole % static_cast<std::size_t>(g.nx)))),
-          fmt_deg(g.lat_deg(static_cast<int>(first_hole / static_cast<std::size_t>(g.nx))))));
+          "neighbours, first at {}",
+          where, filled, g.z.size(), node_at(first_hole)));
     }
   }
   return g;
@@ -410,8 +607,8 @@ GeoGrid read_etopo5(const GeoBox& region, GridInfo* info, const std::filesystem:
          "ETOPO5 not found: install Debian's ferret-datasets package (sudo apt-get install "
          "ferret-datasets; scripts/setup.sh installs it)");
   }
-  GeoGrid g = read_grid({.path = path, .variable = "ROSE", .sign = ValueSign::kElevation}, region,
-                        info);
+  GeoGrid g =
+      read_grid({.path = path, .variable = "ROSE", .sign = ValueSign::kElevation}, region, info);
   if (info != nullptr) info->description = "ETOPO5 (NOAA NGDC 1988), " + info->description;
   return g;
 }

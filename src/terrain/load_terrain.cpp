@@ -5,6 +5,7 @@
 
 #include <type_traits>
 
+#include "core/memory_budget.h"
 #include "terrain/synthetic.h"
 
 namespace auvplan::terrain {
@@ -35,14 +36,19 @@ Terrain load_terrain(const BathymetrySource& source, const GeoBox& region,
         } else if constexpr (std::is_same_v<S, GridFileSource>) {
           return terrain_from_geo_grid(read_grid(s, region, info), frame);
         } else {
+          // The generator adds one node of margin beyond each edge.
+          const auto side = static_cast<std::uint64_t>(s.resolution) + 2;
+          require_memory("bathymetry",
+                         fmt::format("a synthetic seabed of {} x {} nodes", side, side),
+                         saturating_product(side, side, kTerrainBytesPerNode));
           Terrain t(frame, synthetic_grid(s, frame));
           if (info != nullptr) {
             *info = GridInfo{};
-            info->description =
-                fmt::format("synthetic seabed (seed {}, base depth {:g} m, roughness {:g} m, {} "
-                            "features, {} random seamounts, {} x {} nodes)",
-                            s.seed, s.base_depth_m, s.roughness_m, s.features.size(),
-                            s.random_seamounts, s.resolution, s.resolution);
+            info->description = fmt::format(
+                "synthetic seabed (seed {}, base depth {:g} m, roughness {:g} m, {} "
+                "features, {} random seamounts, {} x {} nodes)",
+                s.seed, s.base_depth_m, s.roughness_m, s.features.size(), s.random_seamounts,
+                s.resolution, s.resolution);
           }
           return t;
         }

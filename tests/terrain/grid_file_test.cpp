@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The GDAL reader on small rasters written by the tests themselves (GeoTIFF, netCDF, ESRI ASCII),
 // and the shipped ETOPO5 cut against the independent reference cut.
+#include <fmt/format.h>
 #include <gdal_priv.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <ogr_spatialref.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "terrain/geo_grid.h"
 #include "terrain/load_terrain.h"
 #include "terrain_fixture.h"
@@ -47,18 +50,17 @@ struct Raster {
   int width = 0, height = 0;
   double gt[6] = {0, 1, 0, 0, 0, -1};
   std::optional<double> nodata{};
-  int epsg = 0;  // 0: no CRS
-  std::function<double(double lon, double lat)> value{};// at pixel centres
-  std::vector<std::pair<int, int>> holes{};            // (column, row) set to nodata
+  int epsg = 0;                                           // 0: no CRS
+  std::function<double(double lon, double lat)> value{};  // at pixel centres
+  std::vector<std::pair<int, int>> holes{};               // (column, row) set to nodata
 };
 
 // Writes `r` with GDAL (driver "GTiff", or "netCDF" with one variable per band_count).
 void write_raster(const fs::path& path, const Raster& r, const char* driver = "GTiff",
                   int band_count = 1) {
   GDALAllRegister();
-  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(driver == std::string("netCDF")
-                                                                  ? "MEM"
-                                                                  : driver);
+  GDALDriver* drv =
+      GetGDALDriverManager()->GetDriverByName(driver == std::string("netCDF") ? "MEM" : driver);
   ASSERT_NE(drv, nullptr);
   GDALDataset* ds = drv->Create(driver == std::string("netCDF") ? "" : path.c_str(), r.width,
                                 r.height, band_count, GDT_Float64, nullptr);
@@ -97,9 +99,7 @@ void write_raster(const fs::path& path, const Raster& r, const char* driver = "G
   GDALClose(ds);
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::string input_error(const std::function<void()>& f) {
   try {
@@ -111,7 +111,8 @@ std::string input_error(const std::function<void()>& f) {
 }
 
 // A value that tells where it was sampled: checks orientation and georeferencing at once.
-double probe(double lon, double lat) { return 1000.0 * lon + lat; }
+// Linear, and within the physical range of elevations (±12,000 m) for any longitude in [-360, 360].
+double probe(double lon, double lat) { return 10.0 * lon + lat / 100.0; }
 
 Raster north_up_10x8() {
   Raster r{.width = 10, .height = 8, .gt = {100.0, 0.5, 0.0, 24.0, 0.0, -0.5}, .value = probe};
@@ -219,8 +220,9 @@ TEST(GridFile, AsciiGridCornerAndCentreRegistrationGiveTheSameNodes) {
 
 TEST(GridFile, DepthSignIsNegated) {
   TempDir dir;
-  write_text(dir / "d.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-                            "100 200\n300 400\n");
+  write_text(dir / "d.asc",
+             "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+             "100 200\n300 400\n");
   const GeoBox box{0.0, 2.0, 0.0, 2.0};
   const GeoGrid up = read_grid({.path = dir / "d.asc"}, box);
   const GeoGrid down = read_grid({.path = dir / "d.asc", .sign = ValueSign::kDepth}, box);
@@ -235,10 +237,14 @@ TEST(GridFile, NodataIsRejectedWithWhereAndHowMany) {
   r.holes = {{3, 4}, {4, 4}};  // nodes (101.75, 21.75) and (102.25, 21.75)
   write_raster(dir / "h.tif", r);
   const std::string path = (dir / "h.tif").string();
-  EXPECT_EQ(input_error([&] { read_grid({.path = dir / "h.tif"}, GeoBox{101, 102.5, 21, 22}); }),
-            path + ": error: no data at 2 of 42 nodes of the region cut (7 x 6 nodes around the "
-                   "region, nodata value -32768), first at lon 101.75, lat 21.75; choose another "
-                   "region, or set the nodata policy to fill");
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "h.tif"}, GeoBox{101, 102.5, 21, 22});
+            }),
+            path +
+                ": error: no data at 2 of 42 nodes of the region cut (7 x 6 nodes around the "
+                "region, nodata value -32768), first at lon 101.75, lat 21.75; choose another "
+                "region, or set bathymetry.nodata: fill in the scenario to fill them from their "
+                "neighbours");
   // A region whose cut, margin included, avoids the holes reads fine.
   EXPECT_NO_THROW(read_grid({.path = dir / "h.tif"}, GeoBox{103.5, 104.5, 20.5, 23.5}));
 }
@@ -262,15 +268,16 @@ TEST(GridFile, NodataFillAveragesTheNeighbours) {
 
 TEST(GridFile, NodataEverywhereCannotBeFilled) {
   TempDir dir;
-  write_text(dir / "n.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-                            "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n");
-  EXPECT_THAT(input_error([&] {
-                read_grid({.path = dir / "n.asc", .nodata = NodataPolicy::kFill},
-                          GeoBox{0, 2, 0, 2});
-              }),
-              HasSubstr("error: no data at 4 of 4 nodes of the region cut (2 x 2 nodes around "
-                        "the region, nodata value -9999), first at lon 0.5, lat 0.5: nothing to "
-                        "fill from"));
+  write_text(dir / "n.asc",
+             "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+             "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n");
+  EXPECT_THAT(
+      input_error([&] {
+        read_grid({.path = dir / "n.asc", .nodata = NodataPolicy::kFill}, GeoBox{0, 2, 0, 2});
+      }),
+      HasSubstr("error: no data at 4 of 4 nodes of the region cut (2 x 2 nodes around "
+                "the region, nodata value -9999), first at lon 0.5, lat 0.5: nothing to "
+                "fill from"));
 }
 
 TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
@@ -286,10 +293,14 @@ TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
 
   write_raster(dir / "a.tif", north_up_10x8());
   const std::string a = (dir / "a.tif").string();
-  EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif"}, GeoBox{99, 101, 21, 22}); }),
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "a.tif"}, GeoBox{99, 101, 21, 22});
+            }),
             a + ": error: region lon 99 to 101, lat 21 to 22 is outside the raster's coverage "
                 "(lon 100 to 105, lat 20 to 24)");
-  EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif"}, GeoBox{101, 102, 23, 25}); }),
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "a.tif"}, GeoBox{101, 102, 23, 25});
+            }),
             a + ": error: region lon 101 to 102, lat 23 to 25 is outside the raster's coverage "
                 "(lon 100 to 105, lat 20 to 24)");
   EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif", .variable = "depth"}, box); }),
@@ -314,8 +325,11 @@ TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
 
 // A global raster in 0–360°: 5° pixels, corners 0 … 360, values tell the longitude in 0–360.
 Raster global_0_360() {
-  return Raster{.width = 72, .height = 36, .gt = {0.0, 5.0, 0.0, 90.0, 0.0, -5.0},
-                .epsg = 4326, .value = probe};
+  return Raster{.width = 72,
+                .height = 36,
+                .gt = {0.0, 5.0, 0.0, 90.0, 0.0, -5.0},
+                .epsg = 4326,
+                .value = probe};
 }
 
 TEST(GridFileWrap, WesternBoxFromA0To360RasterEqualsTheSameBoxIn0To360) {
@@ -329,8 +343,10 @@ TEST(GridFileWrap, WesternBoxFromA0To360RasterEqualsTheSameBoxIn0To360) {
   EXPECT_DOUBLE_EQ(west.lon0_deg, -77.5);  // the request's convention
   expect_probe_values(west, 360.0);
   // The same seabed in each box's own planning frame.
-  const Terrain tw = load_terrain(GridFileSource{.path = dir / "g.tif"}, {-70, -50, 10, 30}, 111.12);
-  const Terrain te = load_terrain(GridFileSource{.path = dir / "g.tif"}, {290, 310, 10, 30}, 111.12);
+  const Terrain tw =
+      load_terrain(GridFileSource{.path = dir / "g.tif"}, {-70, -50, 10, 30}, 111.12);
+  const Terrain te =
+      load_terrain(GridFileSource{.path = dir / "g.tif"}, {290, 310, 10, 30}, 111.12);
   EXPECT_EQ(tw.grid().z, te.grid().z);
   EXPECT_NEAR(tw.grid().x0, te.grid().x0, 1e-6);
   EXPECT_NEAR(tw.elevation(123.0, -45.0), te.elevation(123.0, -45.0), 1e-6);
@@ -373,7 +389,9 @@ TEST(GridFileWrap, RasterInMinus180To180ServesA0To360Request) {
 TEST(GridFileWrap, NodeRegisteredRasterWithADuplicatedSeamColumnWraps) {
   TempDir dir;
   // Nodes at 0, 10, …, 360 (37 columns, the last repeats the first), corners −5 … 365.
-  Raster r{.width = 37, .height = 10, .gt = {-5.0, 10.0, 0.0, 50.0, 0.0, -10.0},
+  Raster r{.width = 37,
+           .height = 10,
+           .gt = {-5.0, 10.0, 0.0, 50.0, 0.0, -10.0},
            .value = [](double lon, double lat) { return probe(std::fmod(lon, 360.0), lat); }};
   write_raster(dir / "n.tif", r);
   const GeoGrid g = read_grid({.path = dir / "n.tif"}, GeoBox{-15, 15, 0, 20});
@@ -392,14 +410,20 @@ TEST(GridFileWrap, RegionalRasterAcceptsTheOtherConvention) {
   const GeoGrid g = read_grid({.path = dir / "r.tif"}, GeoBox{350, 355, 42, 45});
   EXPECT_DOUBLE_EQ(g.lon0_deg, 348.5);
   expect_probe_values(g, -360.0);
-  EXPECT_THAT(input_error([&] { read_grid({.path = dir / "r.tif"}, GeoBox{10, 30, 42, 45}); }),
+  EXPECT_THAT(input_error([&] {
+                read_grid({.path = dir / "r.tif"}, GeoBox{10, 30, 42, 45});
+              }),
               HasSubstr("is outside the raster's coverage (lon -20 to 20, lat 40 to 50)"));
 }
 
 TEST(GridFile, FormatEsriAsciiRoundTripsThroughGdal) {
   TempDir dir;
-  GeoGrid g{.nx = 3, .ny = 2, .lon0_deg = 110.3343551751694, .lat0_deg = 15.416666666666671,
-            .dlon_deg = 0.083334105116925211, .dlat_deg = 1.0 / 12.0,
+  GeoGrid g{.nx = 3,
+            .ny = 2,
+            .lon0_deg = 110.3343551751694,
+            .lat0_deg = 15.416666666666671,
+            .dlon_deg = 0.083334105116925211,
+            .dlat_deg = 1.0 / 12.0,
             .z = {-1.5, -2.25, -3e3, 4.0, 5.0, -6.125}};
   write_text(dir / "g.asc", format_esri_ascii(g));
   write_text(dir / "g.prj", geographic_prj());
@@ -425,8 +449,10 @@ TEST(Fixture, MatchesTheIndependentReferenceCutUpToItsGeoreferencing) {
   double max_dz = 0.0, max_dlon = 0.0, max_dlat = 0.0;
   for (int j = 0; j < ref.ny; ++j) {
     for (int i = 0; i < ref.nx; ++i) {
-      const int oi = static_cast<int>(std::lround((ref.lon_deg(i) - ours.lon0_deg) / ours.dlon_deg));
-      const int oj = static_cast<int>(std::lround((ref.lat_deg(j) - ours.lat0_deg) / ours.dlat_deg));
+      const int oi =
+          static_cast<int>(std::lround((ref.lon_deg(i) - ours.lon0_deg) / ours.dlon_deg));
+      const int oj =
+          static_cast<int>(std::lround((ref.lat_deg(j) - ours.lat0_deg) / ours.dlat_deg));
       ASSERT_GE(oi, 1);  // ours has a node of margin beyond the reference on every side
       ASSERT_GE(oj, 1);
       ASSERT_LT(oi, ours.nx - 1);
@@ -442,6 +468,158 @@ TEST(Fixture, MatchesTheIndependentReferenceCutUpToItsGeoreferencing) {
   EXPECT_LT(max_dlon, 0.00106);
   EXPECT_GT(max_dlon, 0.00100);  // the offset is real: ours uses the file's coordinates
   EXPECT_LT(max_dlat, 1e-9);
+}
+
+// ---- hostile grids: each was read without complaint before (issue 16)
+// ----------------------------
+
+// A 56 x 36 float32 classic netCDF (9,416 bytes) cut after 4,000 bytes: libnetcdf reads the
+// missing rows as 0 m without any error.
+TEST(GridFileHostile, ATruncatedNetcdfIsRejectedWithTheFirstMissingNode) {
+  TempDir dir;
+  Raster r{.width = 56,
+           .height = 36,
+           .gt = {110.0, 0.05, 0.0, 16.8, 0.0, -0.05},
+           .value = [](double lon, double lat) { return -1000.0 - lon - lat; }};
+  write_raster(dir / "full.nc", r, "netCDF");
+  std::string bytes;
+  {
+    std::ifstream in(dir / "full.nc", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_GT(bytes.size(), 8000u);
+  std::ofstream(dir / "cut.nc", std::ios::binary) << bytes.substr(0, 4000);
+  const GeoBox box{110.5, 112.0, 15.5, 16.5};
+  EXPECT_NO_THROW(read_grid({.path = dir / "full.nc"}, box));
+  const std::string message = input_error([&] { read_grid({.path = dir / "cut.nc"}, box); });
+  EXPECT_THAT(message, StartsWith((dir / "cut.nc").string() +
+                                  ": error: the file is truncated (4000 bytes; its netCDF header "
+                                  "describes " +
+                                  std::to_string(bytes.size()) +
+                                  "): variable 'Band1' has no "
+                                  "values from lon "));
+  EXPECT_THAT(message, HasSubstr("libnetcdf would read the missing values as 0 m"));
+}
+
+TEST(GridFileHostile, ElevationsBeyondThePhysicalRangeAreRejected) {
+  TempDir dir;
+  for (const double bad : {-1e300, -3.4e38, 12000.5}) {
+    Raster r = north_up_10x8();
+    r.value = [bad](double lon, double lat) {
+      return (lon > 101.5 && lon < 102 && lat > 21.5 && lat < 22) ? bad : -1000.0;
+    };
+    write_raster(dir / "x.tif", r);
+    EXPECT_EQ(input_error([&] {
+                read_grid({.path = dir / "x.tif"}, GeoBox{101, 102.5, 21, 22});
+              }),
+              (dir / "x.tif").string() +
+                  fmt::format(": error: elevation {:g} m at lon 101.75, lat 21.75 is outside the "
+                              "physical range -12000 to 12000 m (1 of 42 nodes of the region cut "
+                              "are; a nodata value the file does not declare, or values in another "
+                              "unit?)",
+                              bad));
+  }
+}
+
+// A tiled GeoTIFF with SPARSE_OK whose blocks were never written reads as 0 when it declares no
+// nodata value.
+TEST(GridFileHostile, ASparseFileWithoutNodataIsRejectedAtItsFirstEmptyBlock) {
+  TempDir dir;
+  GDALAllRegister();
+  const char* options[] = {"TILED=YES", "BLOCKXSIZE=16", "BLOCKYSIZE=16", "SPARSE_OK=TRUE",
+                           nullptr};
+  GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(
+      (dir / "s.tif").c_str(), 64, 64, 1, GDT_Float32, const_cast<char**>(options));
+  ASSERT_NE(ds, nullptr);
+  double gt[6] = {100.0, 0.125, 0.0, 24.0, 0.0, -0.125};
+  ds->SetGeoTransform(gt);
+  std::vector<float> block(16 * 16, -500.0f);
+  ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, 16, 16, block.data(), 16, 16,
+                                           GDT_Float32, 0, 0, nullptr),
+            CE_None);
+  GDALClose(ds);
+  EXPECT_NO_THROW(read_grid({.path = dir / "s.tif"}, GeoBox{100.2, 101.6, 22.4, 23.8}));
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "s.tif"}, GeoBox{100.2, 105, 20, 23.8});
+            }),
+            (dir / "s.tif").string() +
+                ": error: the file stores no data for the block at lon 102.062, lat 23.9375 "
+                "(raster column 16, row 0) and declares no nodata value, so it would read as 0 m");
+}
+
+// 20000 x 20000 nodes in a file of a few KB: refused before anything is allocated.
+TEST(GridFileHostile, AHugeSparseGridIsRefusedByTheMemoryBudget) {
+  TempDir dir;
+  GDALAllRegister();
+  const char* options[] = {"TILED=YES", "SPARSE_OK=TRUE", nullptr};
+  GDALDataset* ds = GetGDALDriverManager()->GetDriverByName("GTiff")->Create(
+      (dir / "big.tif").c_str(), 20000, 20000, 1, GDT_Float32, const_cast<char**>(options));
+  ASSERT_NE(ds, nullptr);
+  double gt[6] = {100.0, 0.0001, 0.0, 22.0, 0.0, -0.0001};
+  ds->SetGeoTransform(gt);
+  GDALClose(ds);
+  EXPECT_LT(fs::file_size(dir / "big.tif"), 2u << 20);
+  set_memory_budget_bytes(std::uint64_t{8} << 30);
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "big.tif"}, GeoBox{100, 102, 20, 22});
+            }),
+            (dir / "big.tif").string() +
+                ": error: a region cut of 20000 x 20000 nodes needs 60 GiB, more than the memory "
+                "budget of 8.0 GiB (set by --max-memory)");
+  set_memory_budget_bytes(0);
+}
+
+// GDAL's and libtiff's complaints become the reader's warnings; nothing goes raw onto stderr.
+TEST(GridFileHostile, GdalWarningsAreReportedNotPrinted) {
+  TempDir dir;
+  write_raster(dir / "w.tif", north_up_10x8());
+  // Renumber PhotometricInterpretation (262) to an unknown tag: libtiff then warns that the
+  // directory's tags are out of order, and reads the data all the same.
+  std::string tif;
+  {
+    std::ifstream in(dir / "w.tif", std::ios::binary);
+    tif.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_EQ(tif.substr(0, 4), std::string("II*\0", 4));
+  auto u16 = [&tif](std::size_t at) {
+    return static_cast<unsigned>(static_cast<unsigned char>(tif[at])) |
+           static_cast<unsigned>(static_cast<unsigned char>(tif[at + 1])) << 8;
+  };
+  const std::size_t ifd = u16(4) | static_cast<std::size_t>(u16(6)) << 16;
+  bool patched = false;
+  for (unsigned i = 0; i < u16(ifd); ++i) {
+    const std::size_t entry = ifd + 2 + 12 * i;
+    if (u16(entry) == 262) {
+      tif[entry] = static_cast<char>(0xe8);  // 65000 = 0xfde8, little-endian
+      tif[entry + 1] = static_cast<char>(0xfd);
+      patched = true;
+    }
+  }
+  ASSERT_TRUE(patched);
+  std::ofstream(dir / "w.tif", std::ios::binary | std::ios::trunc) << tif;
+  std::fflush(stderr);
+  const int saved = ::dup(2);
+  const fs::path captured = dir / "stderr.txt";
+  std::FILE* sink = std::fopen(captured.c_str(), "w");
+  ::dup2(::fileno(sink), 2);
+  GridInfo info;
+  std::string error;
+  try {
+    read_grid({.path = dir / "w.tif"}, GeoBox{101, 102.5, 21, 22}, &info);
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  std::fflush(stderr);
+  ::dup2(saved, 2);
+  ::close(saved);
+  std::fclose(sink);
+  std::ifstream in(captured);
+  const std::string printed((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(printed, "");
+  EXPECT_EQ(error, "");
+  ASSERT_FALSE(info.warnings.empty());
+  EXPECT_THAT(info.warnings[0], StartsWith((dir / "w.tif").string() +
+                                           ": warning: GDAL: TIFFReadDirectoryCheckOrder:"));
 }
 
 }  // namespace
