@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text.h"
 
 namespace auvplan::cli {
 namespace {
@@ -34,10 +35,11 @@ std::int64_t Args::get_int(const std::string& name, std::int64_t fallback, std::
   const auto& s = it->second;
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) {
-    throw UsageError(fmt::format("--{}: expected an integer, got '{}'", name, s));
+    throw UsageError(fmt::format("--{}: expected an integer, got {}", name, quoted_excerpt(s)));
   }
   if (value < min || value > max) {
-    throw UsageError(fmt::format("--{}: expected an integer in [{}, {}], got {}", name, min, max, value));
+    throw UsageError(
+        fmt::format("--{}: expected an integer in [{}, {}], got {}", name, min, max, value));
   }
   return value;
 }
@@ -49,7 +51,8 @@ std::uint64_t Args::get_u64(const std::string& name, std::uint64_t fallback) con
   const auto& s = it->second;
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) {
-    throw UsageError(fmt::format("--{}: expected a non-negative integer, got '{}'", name, s));
+    throw UsageError(
+        fmt::format("--{}: expected a non-negative integer, got {}", name, quoted_excerpt(s)));
   }
   return value;
 }
@@ -61,7 +64,7 @@ double Args::get_double(const std::string& name, double fallback) const {
   const auto& s = it->second;
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(value)) {
-    throw UsageError(fmt::format("--{}: expected a number, got '{}'", name, s));
+    throw UsageError(fmt::format("--{}: expected a number, got {}", name, quoted_excerpt(s)));
   }
   return value;
 }
@@ -77,7 +80,9 @@ std::vector<std::string> split_list(const std::string& option, const std::string
   std::vector<std::string> items;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
-    if (item.empty()) throw UsageError(fmt::format("--{}: empty item in '{}'", option, text));
+    if (item.empty()) {
+      throw UsageError(fmt::format("--{}: empty item in {}", option, quoted_excerpt(text)));
+    }
     items.push_back(item);
   }
   if (items.empty()) throw UsageError(fmt::format("--{}: expected a comma-separated list", option));
@@ -92,8 +97,8 @@ std::vector<std::string> Args::get_list(const std::string& name,
   std::vector<std::string> items;
   for (const std::string& item : split_list(name, it->second)) {
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), item) == allowed.end()) {
-      throw UsageError(
-          fmt::format("--{}: unknown value '{}' (expected one of: {})", name, item, join(allowed)));
+      throw UsageError(fmt::format("--{}: unknown value {} (expected one of: {})", name,
+                                   quoted_excerpt(item), join(allowed)));
     }
     if (std::find(items.begin(), items.end(), item) == items.end()) items.push_back(item);
   }
@@ -152,15 +157,19 @@ Args CommandSpec::parse(std::span<const std::string> args, std::size_t min_posit
     } else if (word.size() == 2) {
       spec = find_short(word[1]);
     }
-    if (spec == nullptr) throw UsageError(fmt::format("unknown option '{}'{}", shown, hint));
+    if (spec == nullptr) {
+      throw UsageError(fmt::format("unknown option {}{}", quoted_excerpt(shown), hint));
+    }
     if (spec->value_name.empty()) {
-      if (inline_value) throw UsageError(fmt::format("option '--{}' takes no value{}", spec->name, hint));
+      if (inline_value)
+        throw UsageError(fmt::format("option '--{}' takes no value{}", spec->name, hint));
       out.values_[spec->name] = "";
       continue;
     }
     if (!inline_value) {
       if (i + 1 >= args.size()) {
-        throw UsageError(fmt::format("option '{}' needs a value ({}){}", shown, spec->value_name, hint));
+        throw UsageError(
+            fmt::format("option '{}' needs a value ({}){}", shown, spec->value_name, hint));
       }
       inline_value = args[++i];
     }
@@ -171,8 +180,8 @@ Args CommandSpec::parse(std::span<const std::string> args, std::size_t min_posit
     throw UsageError(fmt::format("missing argument; usage: {}{}", usage_, hint));
   }
   if (out.positionals_.size() > max_positionals) {
-    throw UsageError(fmt::format("unexpected argument '{}'; usage: {}{}",
-                                 out.positionals_[max_positionals], usage_, hint));
+    throw UsageError(fmt::format("unexpected argument {}; usage: {}{}",
+                                 quoted_excerpt(out.positionals_[max_positionals]), usage_, hint));
   }
   return out;
 }

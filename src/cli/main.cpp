@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "core/text.h"
 #include "core/version.h"
 
 namespace {
@@ -21,16 +24,20 @@ struct Command {
   int (*run)(std::span<const std::string>);
 };
 
-// Exit status: 0 success, 1 failure, 2 bad input or usage.
+// Exit status: 0 success, 1 failure, 2 bad input or usage, 3 an output could not be written
+// (auvplan::kWriteErrorExitStatus; the output folder is left as it was).
 constexpr Command kCommands[] = {
     {"check", "validate scenario files and print them with every default filled in",
      auvplan::cli::run_check_command},
-    {"plan", "plan a path for a scenario and write results and figures", auvplan::cli::run_plan_command},
+    {"plan", "plan a path for a scenario and write results and figures",
+     auvplan::cli::run_plan_command},
     {"bench", "run the paper's benchmark-function experiment (Tables 2 and 4)",
      auvplan::cli::run_bench_command},
     {"render", "re-render the figures of a saved result folder", auvplan::cli::run_render_command},
-    {"report", "build an HTML report (the paper's, with --paper)", auvplan::cli::run_report_command},
-    {"compare", "compare figures and results against golden ones", auvplan::cli::run_compare_command},
+    {"report", "build an HTML report (the paper's, with --paper)",
+     auvplan::cli::run_report_command},
+    {"compare", "compare figures and results against golden ones",
+     auvplan::cli::run_compare_command},
 };
 
 void print_help() {
@@ -68,11 +75,23 @@ int main(int argc, char** argv) {
     } catch (const auvplan::InputError& e) {
       std::fputs(auvplan::cli::error_line(command.name, e.what()).c_str(), stderr);
       return 2;
+    } catch (const auvplan::WriteError& e) {
+      std::fprintf(stderr, "auvplan %s: %s\n", command.name, e.what());
+      return auvplan::kWriteErrorExitStatus;
+    } catch (const std::bad_alloc&) {
+      // What ran out was not sized beforehand (grids, frame buffers and images are): say so in
+      // words, never as "std::bad_alloc".
+      std::fprintf(stderr,
+                   "auvplan %s: error: out of memory (the memory budget is %s; --max-memory "
+                   "lowers it, smaller inputs need less)\n",
+                   command.name, auvplan::fmt_byte_size(auvplan::memory_budget_bytes()).c_str());
+      return 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "auvplan %s: error: %s\n", command.name, e.what());
       return 1;
     }
   }
-  std::fprintf(stderr, "auvplan: unknown command '%s' (run 'auvplan help' for the list)\n", name.c_str());
+  std::fprintf(stderr, "auvplan: unknown command %s (run 'auvplan help' for the list)\n",
+               auvplan::quoted_excerpt(name).c_str());
   return 2;
 }

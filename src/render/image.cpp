@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "render/stb_wrappers.h"
 
 namespace auvplan::render {
@@ -76,7 +77,8 @@ Image::Image(int width, int height, Color fill) : width_(width), height_(height)
 const std::uint8_t* Image::at(int x, int y) const {
   assert(x >= 0 && x < width_ && y >= 0 && y < height_);
   return pixels_.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                           static_cast<std::size_t>(x)) * 3;
+                           static_cast<std::size_t>(x)) *
+                              3;
 }
 
 std::uint8_t* Image::at(int x, int y) {
@@ -123,12 +125,12 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
   std::vector<std::vector<std::uint8_t>> chunks;
   for (const PngText& t : options.text) chunks.push_back(make_text_chunk(t));
 
-  std::vector<std::uint8_t> png =
-      detail::stb_encode_png_rgb(image.pixels().data(), image.width(), image.height(),
-                                 options.compression_level);
+  std::vector<std::uint8_t> png = detail::stb_encode_png_rgb(
+      image.pixels().data(), image.width(), image.height(), options.compression_level);
   // stb writes signature (8) + IHDR (4 + 4 + 13 + 4 = 25): insert the tEXt chunks right after.
   constexpr std::size_t kAfterIhdr = 8 + 25;
-  if (png.size() < kAfterIhdr || std::string_view(reinterpret_cast<const char*>(&png[12]), 4) != "IHDR") {
+  if (png.size() < kAfterIhdr ||
+      std::string_view(reinterpret_cast<const char*>(&png[12]), 4) != "IHDR") {
     throw std::runtime_error("stb_image_write produced an unexpected PNG layout");
   }
   // Sized up front and filled with memcpy (GCC 12 warns falsely about chained vector inserts).
@@ -151,11 +153,41 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   write_file_atomically(path, std::span<const unsigned char>(bytes.data(), bytes.size()));
 }
 
+std::uint64_t png_decode_bytes(std::span<const std::uint8_t> bytes, const std::string& label) {
+  // Signature, then IHDR: length 13, "IHDR", width, height, bit depth, colour type, ...
+  if (bytes.size() < 8 + 8 + 13 ||
+      !std::equal(kPngSignature.begin(), kPngSignature.end(), bytes.begin())) {
+    throw InputError(fmt::format("{}: error: not a readable PNG: bad signature", label));
+  }
+  if (read_be32(&bytes[8]) != 13 || std::memcmp(&bytes[12], "IHDR", 4) != 0) {
+    throw InputError(
+        fmt::format("{}: error: not a readable PNG: the first chunk is not IHDR", label));
+  }
+  const std::uint64_t w = read_be32(&bytes[16]), h = read_be32(&bytes[20]);
+  const unsigned depth = bytes[24], colour = bytes[25];
+  if (w == 0 || h == 0 || w > 0x7fffffffu || h > 0x7fffffffu) {
+    throw InputError(fmt::format("{}: error: not a readable PNG: {} x {} pixels", label, w, h));
+  }
+  const unsigned channels = colour == 2 ? 3 : colour == 4 ? 2 : colour == 6 ? 4 : 1;
+  // The inflated scanlines (a filter byte each), stb's image at the file's channels and depth, its
+  // RGB conversion, and the two RGB copies on the way into an Image.
+  const std::uint64_t row = (saturating_product(w, channels, depth) + 7) / 8 + 1;
+  return saturating_product(row, h) + saturating_product(w, h, channels * (depth > 8 ? 2 : 1)) +
+         saturating_product(w, h, 3 * 3);
+}
+
 Image decode_png(std::span<const std::uint8_t> bytes, const std::string& label) {
+  // Sized from IHDR before stb allocates anything: a 420 KB file can claim 40000 x 40000 pixels.
+  const std::uint64_t need = png_decode_bytes(bytes, label);
+  require_memory(
+      label,
+      fmt::format("decoding a PNG of {} x {} pixels", read_be32(&bytes[16]), read_be32(&bytes[20])),
+      need);
   int w = 0, h = 0;
   std::string reason;
   std::vector<std::uint8_t> rgb = detail::stb_decode_rgb(bytes, w, h, reason);
-  if (rgb.empty()) throw InputError(fmt::format("{}: error: not a readable PNG: {}", label, reason));
+  if (rgb.empty())
+    throw InputError(fmt::format("{}: error: not a readable PNG: {}", label, reason));
   Image img(w, h);
   std::copy(rgb.begin(), rgb.end(), img.pixels().begin());
   return img;
@@ -163,8 +195,8 @@ Image decode_png(std::span<const std::uint8_t> bytes, const std::string& label) 
 
 Image read_png(const std::filesystem::path& path) {
   const std::string data = read_file(path);
-  return decode_png(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(data.data()),
-                                                  data.size()),
+  return decode_png(std::span<const std::uint8_t>(
+                        reinterpret_cast<const std::uint8_t*>(data.data()), data.size()),
                     path.string());
 }
 
@@ -188,7 +220,8 @@ std::vector<PngText> read_png_text(std::span<const std::uint8_t> bytes, const st
       const std::string_view data(reinterpret_cast<const char*>(body.data()) + 4, length);
       const std::size_t nul = data.find('\0');
       if (nul == std::string_view::npos) {
-        throw InputError(fmt::format("{}: error: tEXt chunk without keyword at byte {}", label, pos));
+        throw InputError(
+            fmt::format("{}: error: tEXt chunk without keyword at byte {}", label, pos));
       }
       out.emplace_back(std::string(data.substr(0, nul)), std::string(data.substr(nul + 1)));
     }

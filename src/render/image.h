@@ -49,10 +49,12 @@ struct PngOptions {
   /// zlib level 1–9 of stb_image_write; 5 is ~15 % faster than stb's default 8 for a few % more
   /// bytes (measured by benchmarks/render_bench.cpp, BM_EncodePng).
   int compression_level = 5;
-  /// tEXt chunks (provenance: tool version, command, scenario hash …), inserted after IHDR in order.
+  /// tEXt chunks (provenance: tool version, command, scenario hash …), inserted after IHDR in
+  /// order.
   std::vector<PngText> text{};
 
-  /// Throws std::invalid_argument naming the field ("png.compression_level must be in [1, 9], got 0").
+  /// Throws std::invalid_argument naming the field ("png.compression_level must be in [1, 9], got
+  /// 0").
   void validate() const;
 };
 
@@ -65,8 +67,15 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
 void write_png(const std::filesystem::path& path, const Image& image,
                const PngOptions& options = {});
 
+/// Bytes that decoding this PNG takes at its peak, from its IHDR chunk (width, height, bit depth,
+/// colour type), without decoding it. Throws InputError when the data do not start with a PNG
+/// signature and an IHDR chunk.
+std::uint64_t png_decode_bytes(std::span<const std::uint8_t> bytes, const std::string& label);
+
 /// Decodes a PNG (any bit depth/colour type stb_image supports) into RGB8. Throws InputError
-/// ("LABEL: error: not a readable PNG: REASON") on malformed data; `label` names the source.
+/// ("LABEL: error: not a readable PNG: REASON") on malformed data, and before allocating anything
+/// when png_decode_bytes() exceeds the memory budget (core/memory_budget.h); `label` names the
+/// source.
 Image decode_png(std::span<const std::uint8_t> bytes, const std::string& label = "<memory>");
 
 /// Reads and decodes a PNG file. Throws InputError ("PATH: error: ...") when it cannot.

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "scenario/scenario_loader.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -23,6 +26,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "scenario/option_spellings.h"
 
 namespace auvplan::scenario {
@@ -78,37 +82,12 @@ std::optional<std::string> nearest(std::string_view word,
 }
 
 /// Text with control characters escaped, so a message stays one readable line (yaml-cpp puts the
-/// offending raw character into some of its messages).
-std::string printable(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    out += (u < 0x20 || u == 0x7f) ? fmt::format("\\x{:02x}", u) : std::string(1, c);
-  }
-  return out;
-}
+/// offending raw character into some of its messages); never shortened.
+std::string printable(std::string_view text) { return excerpt(text, text.size()); }
 
 /// A user's text inside a message: quoted, shortened, control characters escaped, so a message is
 /// always one readable line whatever the input holds.
-std::string quote(std::string_view text) {
-  constexpr std::size_t kMaxShown = 60;
-  std::string out = "'";
-  std::size_t shown = 0;
-  for (char c : text) {
-    if (shown == kMaxShown) {
-      out += "...";
-      break;
-    }
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      out += fmt::format("\\x{:02x}", u);
-    } else {
-      out += c;
-    }
-    ++shown;
-  }
-  return out + "'";
-}
+std::string quote(std::string_view text) { return quoted_excerpt(text); }
 
 /// Shortest text that reads back to the same double (fmt prints doubles that way).
 std::string num(double x) { return fmt::format("{}", x); }
@@ -428,6 +407,8 @@ class MapReader {
 
 const EnumTable<terrain::ValueSign> kSigns = {{"elevation", terrain::ValueSign::kElevation},
                                               {"depth", terrain::ValueSign::kDepth}};
+const EnumTable<terrain::NodataPolicy> kNodataPolicies = {
+    {"reject", terrain::NodataPolicy::kReject}, {"fill", terrain::NodataPolicy::kFill}};
 using FeatureKind = terrain::SyntheticFeature::Kind;
 const EnumTable<FeatureKind> kFeatureKinds = {{"seamount", FeatureKind::kSeamount},
                                               {"ridge", FeatureKind::kRidge},
@@ -545,7 +526,7 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
   const MapReader b(root.ctx(), root.require("bathymetry"), "a mapping (source, …)");
   const Context& ctx = b.ctx();
   const std::vector<std::string> all = {
-      "source",       "path",        "variable",         "sign",     "seed",
+      "source",       "path",        "variable",         "sign",     "nodata",    "seed",
       "base_depth_m", "roughness_m", "random_seamounts", "features", "resolution"};
   if (!b.has("source")) b.allow(all);
   const SourceKind kind = read_enum(ctx, b.require("source"), kSources);
@@ -554,7 +535,7 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
       b.allow({"source"}, " for source etopo5");
       return terrain::Etopo5Source{};
     case SourceKind::kFile: {
-      b.allow({"source", "path", "variable", "sign"}, " for source file");
+      b.allow({"source", "path", "variable", "sign", "nodata"}, " for source file");
       terrain::GridFileSource file;
       const Value path_value = b.require("path");
       const std::string written = read_string(ctx, path_value);
@@ -569,6 +550,7 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
       check_readable_file(ctx, path_value, file.path);
       file.variable = b.string("variable", "");
       file.sign = b.enumeration("sign", file.sign, kSigns);
+      file.nodata = b.enumeration("nodata", file.nodata, kNodataPolicies);
       return file;
     }
     case SourceKind::kSynthetic: {
@@ -743,14 +725,13 @@ OmplSettings read_ompl(const MapReader& p, const std::vector<std::string>& algor
     }
     if (!o.match_time_of.empty() &&
         std::find(listed.begin(), listed.end(), o.match_time_of) == listed.end()) {
-      m->ctx().fail(*v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
-                                    listed.empty() ? "none listed" : join(listed),
-                                    quote(o.match_time_of)));
+      m->ctx().fail(
+          *v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
+                          listed.empty() ? "none listed" : join(listed), quote(o.match_time_of)));
     }
   }
-  o.max_states_checked = static_cast<std::uint64_t>(
-      m->integer64("max_states_checked", static_cast<std::int64_t>(o.max_states_checked), 0,
-                   kMaxStatesChecked));
+  o.max_states_checked = static_cast<std::uint64_t>(m->integer64(
+      "max_states_checked", static_cast<std::int64_t>(o.max_states_checked), 0, kMaxStatesChecked));
   o.simplify = m->boolean("simplify", o.simplify);
   o.simplify_share = m->number("simplify_share", o.simplify_share, open(0, 1));
   o.motion_step_m = m->number("motion_step_m", o.motion_step_m, at_least(0));
@@ -980,30 +961,36 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
 
 Scenario load_scenario(const std::filesystem::path& file) {
   const std::string display = file.string();
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (f == nullptr) {
-    throw InputError(fmt::format("{}: error: cannot read: {}", display, std::strerror(errno)));
+  auto cannot_read = [&display](const std::string& why) {
+    return InputError(fmt::format("{}: error: cannot read: {}", display, why));
+  };
+  // O_NONBLOCK and the regular-file check: a FIFO (or a device) named as the scenario must fail at
+  // once, not block the command forever.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw cannot_read(std::strerror(errno));
+  struct stat st {};
+  const int stat_errno = ::fstat(fd, &st) == 0 ? 0 : errno;
+  if (stat_errno != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw cannot_read(stat_errno != 0       ? std::strerror(stat_errno)
+                      : S_ISDIR(st.st_mode) ? std::strerror(EISDIR)
+                                            : "not a regular file");
   }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   std::string text;
   char buffer[65536];
   int read_errno = 0;
-  while (true) {
-    const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
-    text.append(buffer, n);
-    if (text.size() > kMaxScenarioBytes) break;
-    if (n < sizeof buffer) {
-      if (std::ferror(f)) read_errno = errno;
-      break;
-    }
+  while (text.size() <= kMaxScenarioBytes) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) read_errno = errno;
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
   }
-  std::fclose(f);
-  if (read_errno != 0) {
-    throw InputError(fmt::format("{}: error: cannot read: {}", display, std::strerror(read_errno)));
-  }
+  ::close(fd);
+  if (read_errno != 0) throw cannot_read(std::strerror(read_errno));
   if (text.size() > kMaxScenarioBytes) {
-    throw InputError(
-        fmt::format("{}: error: cannot read: larger than {} bytes, not a scenario file", display,
-                    kMaxScenarioBytes));
+    throw cannot_read(fmt::format("larger than {} bytes, not a scenario file", kMaxScenarioBytes));
   }
   fs::path base = file.parent_path();
   if (base.empty()) base = ".";
@@ -1031,6 +1018,7 @@ std::string to_yaml(const Scenario& s) {
     line("  path: " + yaml_string(file->path.string()));
     line("  variable: " + yaml_string(file->variable));
     line("  sign: " + enum_name(kSigns, file->sign));
+    line("  nodata: " + enum_name(kNodataPolicies, file->nodata));
   } else {
     const auto& syn = std::get<terrain::SyntheticSource>(s.bathymetry);
     line("  source: synthetic");

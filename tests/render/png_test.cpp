@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "render/image.h"
 
 namespace auvplan::render {
@@ -14,7 +15,8 @@ namespace {
 Image gradient(int w, int h) {
   Image img(w, h);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) img.set(x, y, Color::rgb8(x * 7 % 256, y * 11 % 256, (x + y) % 256));
+    for (int x = 0; x < w; ++x)
+      img.set(x, y, Color::rgb8(x * 7 % 256, y * 11 % 256, (x + y) % 256));
   }
   return img;
 }
@@ -50,7 +52,8 @@ TEST(Png, CorruptChunkIsReported) {
   std::vector<std::uint8_t> png = encode_png(gradient(4, 4), {.text = {{"Key", "value"}}});
   png[33 + 8 + 2] ^= 0xFF;  // inside the tEXt data
   EXPECT_THAT([&] { read_png_text(png, "x.png"); },
-              testing::ThrowsMessage<InputError>(testing::HasSubstr("x.png: error: PNG chunk CRC mismatch")));
+              testing::ThrowsMessage<InputError>(
+                  testing::HasSubstr("x.png: error: PNG chunk CRC mismatch")));
 }
 
 TEST(Png, BadOptionsNameTheField) {
@@ -61,7 +64,8 @@ TEST(Png, BadOptionsNameTheField) {
 }
 
 TEST(Png, WriteIsAtomicAndReadable) {
-  const auto path = std::filesystem::path(AUVPLAN_BINARY_DIR) / "render_test_output" / "roundtrip.png";
+  const auto path =
+      std::filesystem::path(AUVPLAN_BINARY_DIR) / "render_test_output" / "roundtrip.png";
   const Image img = gradient(16, 9);
   write_png(path, img);
   EXPECT_EQ(read_png(path), img);
@@ -70,8 +74,29 @@ TEST(Png, WriteIsAtomicAndReadable) {
 TEST(Png, GarbageIsAnInputError) {
   const std::vector<std::uint8_t> junk = {1, 2, 3, 4, 5};
   EXPECT_THAT([&] { decode_png(junk, "junk.png"); },
-              testing::ThrowsMessage<InputError>(testing::HasSubstr("junk.png: error: not a readable PNG")));
+              testing::ThrowsMessage<InputError>(
+                  testing::HasSubstr("junk.png: error: not a readable PNG")));
   EXPECT_THROW(read_png_text(junk), InputError);
+}
+
+// A PNG bomb: a few hundred bytes whose IHDR claims 40000 x 40000 RGB pixels (4.8 GB once
+// decoded, and stb would try). Refused from the header, before anything is allocated.
+TEST(Png, ABombIsRefusedFromItsHeader) {
+  std::vector<std::uint8_t> png = encode_png(gradient(4, 4));
+  auto put_be32 = [&png](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) png[at + i] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
+  };
+  put_be32(16, 40000);
+  put_be32(20, 40000);
+  put_be32(29, crc32(std::span<const std::uint8_t>(png).subspan(12, 17)));
+  EXPECT_GT(png_decode_bytes(png, "bomb.png"), std::uint64_t{4800000000});
+  set_memory_budget_bytes(std::uint64_t{1} << 30);
+  EXPECT_THAT([&] { decode_png(png, "bomb.png"); },
+              testing::ThrowsMessage<InputError>(testing::StrEq(
+                  "bomb.png: error: decoding a PNG of 40000 x 40000 pixels needs 22 GiB, more "
+                  "than the memory budget of 1.0 GiB (set by --max-memory)")));
+  set_memory_budget_bytes(0);
+  EXPECT_EQ(decode_png(encode_png(gradient(4, 4))), gradient(4, 4));
 }
 
 }  // namespace

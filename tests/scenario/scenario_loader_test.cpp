@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "scenario/scenario_loader.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -257,7 +259,27 @@ TEST(ScenarioLoader, RelativeBathymetryPathResolvesAgainstTheScenarioFolder) {
   EXPECT_TRUE(file.path.is_absolute());
   EXPECT_EQ(file.path, fs::path(AUVPLAN_SOURCE_DIR "/tests/data/scenarios/valid/grids/tiny.asc"));
   EXPECT_EQ(file.sign, terrain::ValueSign::kDepth);
+  EXPECT_EQ(file.nodata, terrain::NodataPolicy::kFill);
   EXPECT_EQ(s.name, "file source");
+}
+
+// The key the reader's "no data" error names exists, with the values it names.
+TEST(ScenarioLoader, BathymetryNodataPolicyIsAKeyOfFileSources) {
+  const std::string head = kMinimal.substr(0, kMinimal.find("bathymetry"));
+  const std::string tail = kMinimal.substr(kMinimal.find("start"));
+  const std::string path = AUVPLAN_SOURCE_DIR "/tests/data/scenarios/valid/grids/tiny.asc";
+  const Scenario s = parse_scenario(
+      head + "bathymetry: {source: file, path: '" + path + "'}\n" + tail, "s.yaml", ".");
+  EXPECT_EQ(std::get<terrain::GridFileSource>(s.bathymetry).nodata, terrain::NodataPolicy::kReject);
+  try {
+    parse_scenario(head + "bathymetry: {source: file, path: '" + path + "', nodata: fil}\n" + tail,
+                   "s.yaml", ".");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(std::string(e.what()),
+                ::testing::HasSubstr("bathymetry.nodata: unknown value 'fil' (expected one of: "
+                                     "reject, fill)"));
+  }
 }
 
 TEST(ScenarioLoader, ValidFixturesAndShippedScenariosRoundTrip) {
@@ -314,6 +336,20 @@ TEST(ScenarioLoader, DirectoryIsReportedAsUnreadable) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "tests/data/scenarios: error: cannot read: Is a directory");
   }
+}
+
+// A FIFO named as the scenario used to block `auvplan check` forever.
+TEST(ScenarioLoader, AFifoIsRejectedAtOnce) {
+  const fs::path path = fs::temp_directory_path() / ("auvplan-fifo-" + std::to_string(::getpid()));
+  fs::remove(path);
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  try {
+    load_scenario(path);
+    ADD_FAILURE() << "accepted a FIFO";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path.string() + ": error: cannot read: not a regular file");
+  }
+  fs::remove(path);
 }
 
 TEST(ScenarioLoader, UnreadableFileIsReported) {
@@ -415,8 +451,8 @@ TEST(ScenarioLoader, IntegerLimitsAndNotation) {
 TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
   // Only OMPL planners, no optimizer: valid; "" is how the resolved scenario says "no matching".
   const Scenario s = parse_scenario(
-      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n",
-      "s.yaml", ".");
+      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n", "s.yaml",
+      ".");
   EXPECT_EQ(s.planner.algorithms, std::vector<std::string>{"ompl-bitstar"});
   EXPECT_EQ(s.planner.ompl.match_time_of, "");
   expect_round_trip(s);

@@ -10,5 +10,6 @@ bathymetry:
   path: grids/tiny.asc
   variable: ""
   sign: depth
+  nodata: fill
 start: {lon_deg: 111.2, lat_deg: 15.6, depth_m: 100}
 goal: {lon_deg: 112.9, lat_deg: 16.9, depth_m: 100}
