@@ -14,6 +14,11 @@ function(auvplan_target_defaults target)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # Under ASan Eigen switches to its hand-made aligned allocator while Debian's libpagmo (built
+    # without ASan) uses plain malloc: objects crossing the boundary are freed by the wrong one
+    # ("heap-buffer-overflow in handmade_aligned_free"). Telling Eigen malloc is aligned makes
+    # both sides agree (NOTES-platform.md, "Sanitizers and Debian's libpagmo").
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endfunction()
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Sets up (packages, configure, build) and runs every test: the Release suite with -Werror, then the
-# scenario loader's and core's suites again under ASan+UBSan.
+# Sets up (packages, configure, build) and runs every test: the Release suite with -Werror, then
+# every test again, every label, under ASan+UBSan (a Debug build), the fuzz corpora included.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -11,4 +11,4 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS="suppressions=$here/tests/lsan.supp"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-(cd "$here/build-asan" && ctest --output-on-failure --parallel "$(nproc)" -L sanitize)
+(cd "$here/build-asan" && ctest --output-on-failure --parallel "$(nproc)")

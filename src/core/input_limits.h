@@ -4,8 +4,14 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/text.h"
 
 namespace auvplan {
 
@@ -27,5 +33,26 @@ std::size_t csv_memory_estimate(std::string_view text);
 /// Requires (core/memory_budget.h) the memory of splitting `text` into fields; `label` names the
 /// file. Throws InputError above the budget.
 void check_csv_size(std::string_view text, const std::string& label);
+
+/// Parses JSON `text` into a `Json` (nlohmann::json or nlohmann::ordered_json: a template, so core
+/// does not depend on the library) after check_json_depth(). Throws InputError "LABEL:LINE:COL:
+/// error: nested deeper than …" or "LABEL: error: not valid JSON: REASON" (the reason shortened).
+template <typename Json>
+Json parse_json_bounded(std::string_view text, const std::string& label,
+                        int max_depth = kMaxJsonDepth) {
+  check_json_depth(text, label, max_depth);
+  try {
+    return Json::parse(text.begin(), text.end());
+  } catch (const typename Json::parse_error& e) {
+    throw InputError(label + ": error: not valid JSON: " + excerpt(e.what(), 300));
+  }
+}
+
+/// read_file() (regular files of at most `max_bytes` only) and parse_json_bounded(), the label
+/// being the path.
+template <typename Json>
+Json read_json_file(const std::filesystem::path& file, std::uint64_t max_bytes = kMaxReadBytes) {
+  return parse_json_bounded<Json>(read_file(file, max_bytes), file.string());
+}
 
 }  // namespace auvplan

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 #include "core/error.h"
@@ -28,6 +30,29 @@ TEST(InputLimitsTest, JsonNestingIsBoundedWithAPosition) {
   EXPECT_EQ(message_of(R"(["[[[[", "\"[[[[", "\\"])", 1), "");
   const std::string deep = std::string(70000, '[') + std::string(70000, ']');
   EXPECT_EQ(message_of(deep, kMaxJsonDepth), "r.json:1:65: error: nested deeper than 64 levels");
+}
+
+// A 70,000-deep document used to crash `compare` in the JSON serializer's recursion.
+TEST(InputLimitsTest, BoundedJsonParsingRefusesDeepAndBrokenDocuments) {
+  const auto j = parse_json_bounded<nlohmann::ordered_json>(R"({"a": [1, 2]})", "r.json");
+  EXPECT_EQ(j["a"][1], 2);
+  const std::string deep = std::string(70000, '[') + std::string(70000, ']');
+  try {
+    parse_json_bounded<nlohmann::json>(deep, "r.json");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "r.json:1:65: error: nested deeper than 64 levels");
+  }
+  try {
+    parse_json_bounded<nlohmann::json>("{\"a\": tru" + std::string(5000, 'e') + "}", "r.json");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("r.json: error: not valid JSON: [json.exception.parse_error.101]", 0),
+              0u)
+        << message;
+    EXPECT_LT(message.size(), 400u);
+  }
 }
 
 TEST(InputLimitsTest, CsvAboveTheMemoryBudgetIsRefused) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Runs the fuzz target over files and folders given on the command line, without libFuzzer, so
-// the ordinary build replays the corpus (ctest scenario_fuzz_replay) and keeps the target
+// the ordinary build replays the corpus (ctest NAME_replay) and keeps the target
 // compiling.
 #include <cstddef>
 #include <cstdint>
