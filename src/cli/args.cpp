@@ -38,8 +38,7 @@ std::int64_t Args::get_int(const std::string& name, std::int64_t fallback, std::
     throw UsageError(fmt::format("--{}: expected an integer, got {}", name, quoted_excerpt(s)));
   }
   if (value < min || value > max) {
-    throw UsageError(
-        fmt::format("--{}: expected an integer in [{}, {}], got {}", name, min, max, value));
+    throw UsageError(fmt::format("--{}: expected an integer in [{}, {}], got {}", name, min, max, value));
   }
   return value;
 }
@@ -161,15 +160,13 @@ Args CommandSpec::parse(std::span<const std::string> args, std::size_t min_posit
       throw UsageError(fmt::format("unknown option {}{}", quoted_excerpt(shown), hint));
     }
     if (spec->value_name.empty()) {
-      if (inline_value)
-        throw UsageError(fmt::format("option '--{}' takes no value{}", spec->name, hint));
+      if (inline_value) throw UsageError(fmt::format("option '--{}' takes no value{}", spec->name, hint));
       out.values_[spec->name] = "";
       continue;
     }
     if (!inline_value) {
       if (i + 1 >= args.size()) {
-        throw UsageError(
-            fmt::format("option '{}' needs a value ({}){}", shown, spec->value_name, hint));
+        throw UsageError(fmt::format("option '{}' needs a value ({}){}", shown, spec->value_name, hint));
       }
       inline_value = args[++i];
     }

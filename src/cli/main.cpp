@@ -29,15 +29,12 @@ struct Command {
 constexpr Command kCommands[] = {
     {"check", "validate scenario files and print them with every default filled in",
      auvplan::cli::run_check_command},
-    {"plan", "plan a path for a scenario and write results and figures",
-     auvplan::cli::run_plan_command},
+    {"plan", "plan a path for a scenario and write results and figures", auvplan::cli::run_plan_command},
     {"bench", "run the paper's benchmark-function experiment (Tables 2 and 4)",
      auvplan::cli::run_bench_command},
     {"render", "re-render the figures of a saved result folder", auvplan::cli::run_render_command},
-    {"report", "build an HTML report (the paper's, with --paper)",
-     auvplan::cli::run_report_command},
-    {"compare", "compare figures and results against golden ones",
-     auvplan::cli::run_compare_command},
+    {"report", "build an HTML report (the paper's, with --paper)", auvplan::cli::run_report_command},
+    {"compare", "compare figures and results against golden ones", auvplan::cli::run_compare_command},
 };
 
 void print_help() {

@@ -725,13 +725,14 @@ OmplSettings read_ompl(const MapReader& p, const std::vector<std::string>& algor
     }
     if (!o.match_time_of.empty() &&
         std::find(listed.begin(), listed.end(), o.match_time_of) == listed.end()) {
-      m->ctx().fail(
-          *v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
-                          listed.empty() ? "none listed" : join(listed), quote(o.match_time_of)));
+      m->ctx().fail(*v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
+                                    listed.empty() ? "none listed" : join(listed),
+                                    quote(o.match_time_of)));
     }
   }
-  o.max_states_checked = static_cast<std::uint64_t>(m->integer64(
-      "max_states_checked", static_cast<std::int64_t>(o.max_states_checked), 0, kMaxStatesChecked));
+  o.max_states_checked = static_cast<std::uint64_t>(
+      m->integer64("max_states_checked", static_cast<std::int64_t>(o.max_states_checked), 0,
+                   kMaxStatesChecked));
   o.simplify = m->boolean("simplify", o.simplify);
   o.simplify_share = m->number("simplify_share", o.simplify_share, open(0, 1));
   o.motion_step_m = m->number("motion_step_m", o.motion_step_m, at_least(0));

@@ -13,10 +13,10 @@ namespace auvplan::terrain {
 /// A regular grid of seabed elevations in a region's planning frame (core/geo.h: x east, y north,
 /// z up, metres; x and y divided by the frame's horizontal compression).
 struct ElevationGrid {
-  int nx = 0, ny = 0;         // nodes along x (east) and y (north), each >= 2
-  double x0 = 0.0, y0 = 0.0;  // planning-frame position of node (0, 0), the south-west corner
-  double dx = 1.0, dy = 1.0;  // node spacing, planning-frame units, > 0
-  std::vector<double> z{};  // seabed elevation at node (i, j) = z[j * nx + i], metres, up positive
+  int nx = 0, ny = 0;          // nodes along x (east) and y (north), each >= 2
+  double x0 = 0.0, y0 = 0.0;   // planning-frame position of node (0, 0), the south-west corner
+  double dx = 1.0, dy = 1.0;   // node spacing, planning-frame units, > 0
+  std::vector<double> z{};     // seabed elevation at node (i, j) = z[j * nx + i], metres, up positive
 
   double at(int i, int j) const { return z[static_cast<std::size_t>(j) * nx + i]; }
   double x_max() const { return x0 + dx * (nx - 1); }
@@ -80,7 +80,7 @@ class Terrain {
   ElevationGrid grid_;
   std::vector<CellCoefficients> cells_;  // (nx − 1) × (ny − 1), row-major from the south
   double inv_dx_ = 1.0, inv_dy_ = 1.0;
-  double u_max_ = 1.0, v_max_ = 1.0;  // nx − 1 and ny − 1, the clamp limits in node units
+  double u_max_ = 1.0, v_max_ = 1.0;     // nx − 1 and ny − 1, the clamp limits in node units
   double min_z_ = 0.0, max_z_ = 0.0;
 };
 

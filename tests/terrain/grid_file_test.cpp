@@ -50,17 +50,18 @@ struct Raster {
   int width = 0, height = 0;
   double gt[6] = {0, 1, 0, 0, 0, -1};
   std::optional<double> nodata{};
-  int epsg = 0;                                           // 0: no CRS
-  std::function<double(double lon, double lat)> value{};  // at pixel centres
-  std::vector<std::pair<int, int>> holes{};               // (column, row) set to nodata
+  int epsg = 0;  // 0: no CRS
+  std::function<double(double lon, double lat)> value{};// at pixel centres
+  std::vector<std::pair<int, int>> holes{};            // (column, row) set to nodata
 };
 
 // Writes `r` with GDAL (driver "GTiff", or "netCDF" with one variable per band_count).
 void write_raster(const fs::path& path, const Raster& r, const char* driver = "GTiff",
                   int band_count = 1) {
   GDALAllRegister();
-  GDALDriver* drv =
-      GetGDALDriverManager()->GetDriverByName(driver == std::string("netCDF") ? "MEM" : driver);
+  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(driver == std::string("netCDF")
+                                                                  ? "MEM"
+                                                                  : driver);
   ASSERT_NE(drv, nullptr);
   GDALDataset* ds = drv->Create(driver == std::string("netCDF") ? "" : path.c_str(), r.width,
                                 r.height, band_count, GDT_Float64, nullptr);
@@ -99,7 +100,9 @@ void write_raster(const fs::path& path, const Raster& r, const char* driver = "G
   GDALClose(ds);
 }
 
-void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
 
 std::string input_error(const std::function<void()>& f) {
   try {
@@ -220,9 +223,8 @@ TEST(GridFile, AsciiGridCornerAndCentreRegistrationGiveTheSameNodes) {
 
 TEST(GridFile, DepthSignIsNegated) {
   TempDir dir;
-  write_text(dir / "d.asc",
-             "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-             "100 200\n300 400\n");
+  write_text(dir / "d.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+                            "100 200\n300 400\n");
   const GeoBox box{0.0, 2.0, 0.0, 2.0};
   const GeoGrid up = read_grid({.path = dir / "d.asc"}, box);
   const GeoGrid down = read_grid({.path = dir / "d.asc", .sign = ValueSign::kDepth}, box);
@@ -268,16 +270,15 @@ TEST(GridFile, NodataFillAveragesTheNeighbours) {
 
 TEST(GridFile, NodataEverywhereCannotBeFilled) {
   TempDir dir;
-  write_text(dir / "n.asc",
-             "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-             "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n");
-  EXPECT_THAT(
-      input_error([&] {
-        read_grid({.path = dir / "n.asc", .nodata = NodataPolicy::kFill}, GeoBox{0, 2, 0, 2});
-      }),
-      HasSubstr("error: no data at 4 of 4 nodes of the region cut (2 x 2 nodes around "
-                "the region, nodata value -9999), first at lon 0.5, lat 0.5: nothing to "
-                "fill from"));
+  write_text(dir / "n.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+                            "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n");
+  EXPECT_THAT(input_error([&] {
+                read_grid({.path = dir / "n.asc", .nodata = NodataPolicy::kFill},
+                          GeoBox{0, 2, 0, 2});
+              }),
+              HasSubstr("error: no data at 4 of 4 nodes of the region cut (2 x 2 nodes around "
+                        "the region, nodata value -9999), first at lon 0.5, lat 0.5: nothing to "
+                        "fill from"));
 }
 
 TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
@@ -293,14 +294,10 @@ TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
 
   write_raster(dir / "a.tif", north_up_10x8());
   const std::string a = (dir / "a.tif").string();
-  EXPECT_EQ(input_error([&] {
-              read_grid({.path = dir / "a.tif"}, GeoBox{99, 101, 21, 22});
-            }),
+  EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif"}, GeoBox{99, 101, 21, 22}); }),
             a + ": error: region lon 99 to 101, lat 21 to 22 is outside the raster's coverage "
                 "(lon 100 to 105, lat 20 to 24)");
-  EXPECT_EQ(input_error([&] {
-              read_grid({.path = dir / "a.tif"}, GeoBox{101, 102, 23, 25});
-            }),
+  EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif"}, GeoBox{101, 102, 23, 25}); }),
             a + ": error: region lon 101 to 102, lat 23 to 25 is outside the raster's coverage "
                 "(lon 100 to 105, lat 20 to 24)");
   EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif", .variable = "depth"}, box); }),
@@ -325,11 +322,8 @@ TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
 
 // A global raster in 0–360°: 5° pixels, corners 0 … 360, values tell the longitude in 0–360.
 Raster global_0_360() {
-  return Raster{.width = 72,
-                .height = 36,
-                .gt = {0.0, 5.0, 0.0, 90.0, 0.0, -5.0},
-                .epsg = 4326,
-                .value = probe};
+  return Raster{.width = 72, .height = 36, .gt = {0.0, 5.0, 0.0, 90.0, 0.0, -5.0},
+                .epsg = 4326, .value = probe};
 }
 
 TEST(GridFileWrap, WesternBoxFromA0To360RasterEqualsTheSameBoxIn0To360) {
@@ -343,10 +337,8 @@ TEST(GridFileWrap, WesternBoxFromA0To360RasterEqualsTheSameBoxIn0To360) {
   EXPECT_DOUBLE_EQ(west.lon0_deg, -77.5);  // the request's convention
   expect_probe_values(west, 360.0);
   // The same seabed in each box's own planning frame.
-  const Terrain tw =
-      load_terrain(GridFileSource{.path = dir / "g.tif"}, {-70, -50, 10, 30}, 111.12);
-  const Terrain te =
-      load_terrain(GridFileSource{.path = dir / "g.tif"}, {290, 310, 10, 30}, 111.12);
+  const Terrain tw = load_terrain(GridFileSource{.path = dir / "g.tif"}, {-70, -50, 10, 30}, 111.12);
+  const Terrain te = load_terrain(GridFileSource{.path = dir / "g.tif"}, {290, 310, 10, 30}, 111.12);
   EXPECT_EQ(tw.grid().z, te.grid().z);
   EXPECT_NEAR(tw.grid().x0, te.grid().x0, 1e-6);
   EXPECT_NEAR(tw.elevation(123.0, -45.0), te.elevation(123.0, -45.0), 1e-6);
@@ -389,9 +381,7 @@ TEST(GridFileWrap, RasterInMinus180To180ServesA0To360Request) {
 TEST(GridFileWrap, NodeRegisteredRasterWithADuplicatedSeamColumnWraps) {
   TempDir dir;
   // Nodes at 0, 10, …, 360 (37 columns, the last repeats the first), corners −5 … 365.
-  Raster r{.width = 37,
-           .height = 10,
-           .gt = {-5.0, 10.0, 0.0, 50.0, 0.0, -10.0},
+  Raster r{.width = 37, .height = 10, .gt = {-5.0, 10.0, 0.0, 50.0, 0.0, -10.0},
            .value = [](double lon, double lat) { return probe(std::fmod(lon, 360.0), lat); }};
   write_raster(dir / "n.tif", r);
   const GeoGrid g = read_grid({.path = dir / "n.tif"}, GeoBox{-15, 15, 0, 20});
@@ -410,20 +400,14 @@ TEST(GridFileWrap, RegionalRasterAcceptsTheOtherConvention) {
   const GeoGrid g = read_grid({.path = dir / "r.tif"}, GeoBox{350, 355, 42, 45});
   EXPECT_DOUBLE_EQ(g.lon0_deg, 348.5);
   expect_probe_values(g, -360.0);
-  EXPECT_THAT(input_error([&] {
-                read_grid({.path = dir / "r.tif"}, GeoBox{10, 30, 42, 45});
-              }),
+  EXPECT_THAT(input_error([&] { read_grid({.path = dir / "r.tif"}, GeoBox{10, 30, 42, 45}); }),
               HasSubstr("is outside the raster's coverage (lon -20 to 20, lat 40 to 50)"));
 }
 
 TEST(GridFile, FormatEsriAsciiRoundTripsThroughGdal) {
   TempDir dir;
-  GeoGrid g{.nx = 3,
-            .ny = 2,
-            .lon0_deg = 110.3343551751694,
-            .lat0_deg = 15.416666666666671,
-            .dlon_deg = 0.083334105116925211,
-            .dlat_deg = 1.0 / 12.0,
+  GeoGrid g{.nx = 3, .ny = 2, .lon0_deg = 110.3343551751694, .lat0_deg = 15.416666666666671,
+            .dlon_deg = 0.083334105116925211, .dlat_deg = 1.0 / 12.0,
             .z = {-1.5, -2.25, -3e3, 4.0, 5.0, -6.125}};
   write_text(dir / "g.asc", format_esri_ascii(g));
   write_text(dir / "g.prj", geographic_prj());
@@ -449,10 +433,8 @@ TEST(Fixture, MatchesTheIndependentReferenceCutUpToItsGeoreferencing) {
   double max_dz = 0.0, max_dlon = 0.0, max_dlat = 0.0;
   for (int j = 0; j < ref.ny; ++j) {
     for (int i = 0; i < ref.nx; ++i) {
-      const int oi =
-          static_cast<int>(std::lround((ref.lon_deg(i) - ours.lon0_deg) / ours.dlon_deg));
-      const int oj =
-          static_cast<int>(std::lround((ref.lat_deg(j) - ours.lat0_deg) / ours.dlat_deg));
+      const int oi = static_cast<int>(std::lround((ref.lon_deg(i) - ours.lon0_deg) / ours.dlon_deg));
+      const int oj = static_cast<int>(std::lround((ref.lat_deg(j) - ours.lat0_deg) / ours.dlat_deg));
       ASSERT_GE(oi, 1);  // ours has a node of margin beyond the reference on every side
       ASSERT_GE(oj, 1);
       ASSERT_LT(oi, ours.nx - 1);
