@@ -17,6 +17,7 @@
 #include "app/run_plan.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_folder.h"
 #include "core/version.h"
 #include "figures/writers.h"
 #include "render/renderer.h"
@@ -41,6 +42,8 @@ struct ReportPlan {
   std::string title;
   int paper_figure = 0;  // 17 or 18 for the paper's experiments
   PlanJob job;
+  std::optional<terrain::Terrain> seabed;  // read in prepare(): it validates the bathymetry and
+                                           // keys reuse on the cells (bind_seabed)
 };
 
 // One benchmark experiment (the paper's tables, the ablation or the pagmo2 cross-check).
@@ -134,20 +137,29 @@ class Builder {
 
   ReportOutcome run() {
     const auto t0 = std::chrono::steady_clock::now();
-    prepare();  // reads and validates every input; writes nothing
-    std::error_code ec;
-    fs::create_directories(o_.output_dir, ec);
-    if (ec)
-      throw std::runtime_error(fmt::format("{}: cannot create the report folder: {}",
-                                           o_.output_dir.string(), ec.message()));
+    prepare();  // reads and validates every input, the seabeds included; writes nothing
 
-    for (auto& job : bench_jobs_) run_bench(job);
-    for (auto& job : plan_jobs_) run_plan(job);
-
+    // The report folder changes as a whole: everything is written into a staging copy of it
+    // (earlier results carried in for reuse) that replaces it at the end, so a failure at any
+    // point, bad input found late included, leaves the folder as it was.
+    FolderTransaction tx =
+        FolderTransaction::begin(o_.output_dir, {.carry_outputs = true, .command = o_.command});
+    for (const auto& w : tx.warnings()) log(w);
+    tx_ = &tx;
+    root_ = tx.staging();
     ReportOutcome& out = outcome_;
-    out.model = gather();
-    write_page("index.html", report::render_html_page(out.model));
-    write_page("report.md", report::render_markdown_summary(out.model));
+    try {
+      for (auto& job : bench_jobs_) run_bench(job);
+      for (auto& job : plan_jobs_) run_plan(job);
+      out.model = gather();
+      write_page("index.html", report::render_html_page(out.model));
+      write_page("report.md", report::render_markdown_summary(out.model));
+      for (const auto& w : tx.commit()) log(w);
+    } catch (const InputError& e) {
+      throw InputError(tx.to_target(e.what()));
+    } catch (const WriteError& e) {
+      throw WriteError(tx.to_target(e.what()));
+    }
     out.seconds = seconds_since(t0);
     return std::move(out);
   }
@@ -189,6 +201,10 @@ class Builder {
     for (const auto& file : o_.scenarios) {
       plan_jobs_.push_back(make_report_plan(file, "", 0, nullptr, o_.runs, o_.threads));
     }
+    for (auto& plan : plan_jobs_) {
+      plan.seabed.emplace(load_plan_terrain(plan.job));
+      bind_seabed(plan.job, *plan.seabed);
+    }
     std::map<std::string, std::string> seen = {{"index.html", "the page"},
                                                {"report.md", "the summary"}};
     for (const auto& b : bench_jobs_) seen[b.folder] = "the benchmark";
@@ -212,18 +228,19 @@ class Builder {
   void run_bench(ReportBench& bench) {
     BenchJob& job = bench.job;
     const auto t0 = std::chrono::steady_clock::now();
-    const fs::path dir = o_.output_dir / bench.folder;
+    const fs::path dir = root_ / bench.folder;
+    const fs::path shown = o_.output_dir / bench.folder;
     ReportStep step{.kind = bench.inputs.kind, .folder = bench.folder};
     const std::string blocker =
         o_.force ? "--force" : results::reuse_blocker(dir, bench.inputs, bench_result_files());
     if (blocker.empty()) {
       step.reused = true;
       step.reason = "inputs unchanged";
-      log(fmt::format("{}: reusing {} (inputs unchanged)", bench.inputs.kind, dir.string()));
+      log(fmt::format("{}: reusing {} (inputs unchanged)", bench.inputs.kind, shown.string()));
     } else {
       step.reason = blocker;
-      log(fmt::format("{}: running into {} ({})", bench.inputs.kind, dir.string(), blocker));
-      results::remove_result_inputs(dir);
+      log(fmt::format("{}: running into {} ({})", bench.inputs.kind, shown.string(), blocker));
+      tx_->remove_outputs(bench.folder);
       const std::size_t total = job.data.spec.algorithms.size() * job.data.spec.problems.size() *
                                 static_cast<std::size_t>(job.data.spec.runs);
       Progress progress(bench.inputs.kind, total, progress_options());
@@ -263,7 +280,8 @@ class Builder {
   void run_plan(ReportPlan& plan) {
     const PlanJob& job = plan.job;
     const auto t0 = std::chrono::steady_clock::now();
-    const fs::path dir = o_.output_dir / plan.folder;
+    const fs::path dir = root_ / plan.folder;
+    const fs::path shown = o_.output_dir / plan.folder;
     ReportStep step{.kind = "plan", .folder = plan.folder};
     const std::string blocker =
         o_.force ? "--force" : results::reuse_blocker(dir, job.inputs, {"result.json"});
@@ -272,25 +290,21 @@ class Builder {
       try {
         record = results::load_plan_results(dir);
       } catch (const InputError& e) {
-        log(fmt::format("plan {}: cannot reuse {}: {}", job.scenario.name, dir.string(), e.what()));
+        log(fmt::format("plan {}: cannot reuse {}: {}", job.scenario.name, shown.string(),
+                        tx_->to_target(e.what())));
       }
     }
-    std::optional<terrain::Terrain> terrain;
-    auto load_seabed = [&] {
-      if (!terrain)
-        terrain.emplace(load_plan_terrain(job));
-      return std::cref(*terrain);
-    };
+    const terrain::Terrain& seabed = *plan.seabed;
     if (record) {
       step.reused = true;
       step.reason = "inputs unchanged";
-      log(fmt::format("plan {}: reusing {} (inputs unchanged)", job.scenario.name, dir.string()));
+      log(fmt::format("plan {}: reusing {} (inputs unchanged)", job.scenario.name, shown.string()));
     } else {
       step.reason = blocker.empty() ? "unreadable results" : blocker;
-      log(fmt::format("plan {}: planning into {} ({})", job.scenario.name, dir.string(),
+      log(fmt::format("plan {}: planning into {} ({})", job.scenario.name, shown.string(),
                       step.reason));
-      results::remove_result_inputs(dir);
-      const auto& seabed = load_seabed().get();
+      // What an earlier plan wrote into this folder goes (by the manifest: a user's files stay).
+      tx_->remove_outputs(plan.folder);
       results::PlanRecord fresh = app::run_plan(job, seabed, progress_options());
       results::write_plan_results(dir, fresh);
       for (const auto& f : {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv",
@@ -315,8 +329,8 @@ class Builder {
       figures::FigureWriteOptions fo;
       fo.timing_figures = true;
       if (missing.size() != expected.size()) fo.only = missing;
-      const auto names = figures::write_plan_figures(dir, *record, load_seabed().get(), job.scenario.render,
-                                            fo, &renderer());
+      const auto names =
+          figures::write_plan_figures(dir, *record, seabed, job.scenario.render, fo, &renderer());
       for (const auto& n : names) outcome_.written.push_back(with_folder(plan.folder, n));
       step.figures_written = static_cast<int>(names.size());
       progress.finish(fmt::format("{} figures", names.size()));
@@ -338,7 +352,7 @@ class Builder {
     m.git_commit = std::string(git_commit());
     m.command = o_.command;
     for (const auto& job : bench_jobs_) {
-      report::BenchReport b = report::load_bench_report(o_.output_dir, job.folder, job.figures);
+      report::BenchReport b = report::load_bench_report(root_, job.folder, job.figures);
       b.inputs_key = job.inputs.key();
       b.reused = step_reused(job.folder);
       if (job.inputs.kind == "ablation") {
@@ -351,7 +365,7 @@ class Builder {
     }
     for (const auto& job : plan_jobs_) {
       report::ScenarioReport s =
-          report::load_scenario_report(o_.output_dir, job.folder, job.title, job.paper_figure);
+          report::load_scenario_report(root_, job.folder, job.title, job.paper_figure);
       s.description = job.job.scenario.description;
       s.inputs_key = job.job.inputs.key();
       s.reused = step_reused(job.folder);
@@ -368,11 +382,13 @@ class Builder {
   }
 
   void write_page(const std::string& name, const std::string& text) {
-    write_file_atomically(o_.output_dir / name, text);
+    write_file_atomically(root_ / name, text);
     outcome_.written.push_back(name);
   }
 
   const ReportOptions& o_;
+  FolderTransaction* tx_ = nullptr;  // the report folder's, while run() runs
+  fs::path root_;                    // its staging folder: everything is read from and written to it
   std::vector<ReportBench> bench_jobs_;
   std::vector<ReportPlan> plan_jobs_;
   std::optional<render::Renderer> renderer_;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/output_folder.h"
 #include "render/renderer.h"
 #include "results/plan_results.h"
 #include "scenario/scenario_loader.h"
@@ -51,10 +52,24 @@ std::vector<std::string> figure_stems(ResultKind kind) {
 
 std::vector<std::string> render_folder(const fs::path& dir,
                                        const figures::FigureWriteOptions& options,
-                                       std::vector<std::string>* warnings) {
-  if (result_kind(dir) == ResultKind::kBench) {
+                                       std::vector<std::string>* warnings,
+                                       const std::string& command) {
+  const ResultKind kind = result_kind(dir);
+  // Locked before it is read, so no other writer changes it between the two; read from `dir`
+  // itself (messages name it), written into the staging copy.
+  FolderTransaction tx =
+      FolderTransaction::begin(dir, {.carry_outputs = true, .command = command});
+  auto note = [warnings](const std::vector<std::string>& lines) {
+    if (warnings != nullptr) warnings->insert(warnings->end(), lines.begin(), lines.end());
+  };
+  note(tx.warnings());
+  auto commit = [&tx, &note] { note(tx.commit()); };
+  std::vector<std::string> written;
+  if (kind == ResultKind::kBench) {
     render::Renderer renderer;
-    return figures::write_bench_figures(dir, options, &renderer);
+    written = figures::write_bench_figures(dir, options, &renderer, tx.staging());
+    commit();
+    return written;
   }
   const results::PlanRecord record = results::load_plan_results(dir);
   const scenario::Scenario sc = plan_scenario(dir, record);
@@ -68,9 +83,11 @@ std::vector<std::string> render_folder(const fs::path& dir,
   terrain::GridInfo info;
   const terrain::Terrain terrain =
       terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, &info);
-  if (warnings != nullptr) warnings->insert(warnings->end(), info.warnings.begin(), info.warnings.end());
+  note(info.warnings);
   render::Renderer renderer;
-  return figures::write_plan_figures(dir, record, terrain, sc.render, options, &renderer);
+  written = figures::write_plan_figures(tx.staging(), record, terrain, sc.render, options, &renderer);
+  commit();
+  return written;
 }
 
 }  // namespace auvplan::app

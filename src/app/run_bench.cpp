@@ -3,10 +3,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "core/parallel.h"
 #include "optim/benchmark_functions.h"
 #include "optim/optimizer.h"
 #include "peers/pagmo_optimizers.h"
@@ -15,6 +18,15 @@
 namespace auvplan::app {
 
 BenchJob make_bench(const BenchSettings& s) {
+  // Each worker holds one optimizer's population: positions, trial points, velocities or
+  // offspring and personal bests, about four copies of population x dimension values.
+  const std::uint64_t workers = std::max<std::uint64_t>(1, resolve_thread_count(s.threads));
+  require_memory("bench",
+                 fmt::format("populations of {} x {} values on {} thread(s)", s.population,
+                             s.dimension, workers),
+                 saturating_product(saturating_product(static_cast<std::uint64_t>(s.population),
+                                                       s.dimension, 4 * sizeof(double)),
+                                    workers));
   for (const auto& id : s.pagmo) {
     try {
       peers::PagmoSettings{.max_evaluations = s.evaluations, .population = s.population}.validate(

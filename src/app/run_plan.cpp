@@ -17,34 +17,43 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The overrides obey the ranges the loader applies to the same keys, so the resolved scenario
+// recorded in result.json always loads again.
 void apply(const PlanOverrides& o, scenario::PlannerSettings& planner) {
   if (o.algorithms) planner.algorithms = *o.algorithms;
   if (o.ompl) planner.ompl = *o.ompl;
-  if (o.ompl_time_limit_s) planner.ompl.time_limit_s = *o.ompl_time_limit_s;
+  if (o.ompl_time_limit_s) {
+    if (!(*o.ompl_time_limit_s > 0.0 && *o.ompl_time_limit_s <= scenario::kMaxOmplSeconds)) {
+      throw UsageError(fmt::format(
+          "--ompl-time: expected a number in (0, {}] (planner.ompl.time_limit_s), got {}",
+          scenario::kMaxOmplSeconds, *o.ompl_time_limit_s));
+    }
+    planner.ompl.time_limit_s = *o.ompl_time_limit_s;
+  }
   if (o.ompl_simplify) planner.ompl.simplify = true;
   if (o.ompl_match_time_of) planner.ompl.match_time_of = *o.ompl_match_time_of;
-  if (o.runs) planner.runs = *o.runs;
+  if (o.runs) {
+    if (*o.runs < 1 || *o.runs > scenario::kMaxRuns) {
+      throw UsageError(fmt::format("--runs: expected an integer in [1, {}] (planner.runs), got {}",
+                                   scenario::kMaxRuns, *o.runs));
+    }
+    planner.runs = *o.runs;
+  }
   if (o.seed) planner.seed = *o.seed;
   if (o.evaluations) {
     if (*o.evaluations < static_cast<std::uint64_t>(planner.options.population)) {
       throw UsageError(fmt::format("--evaluations: expected at least the population ({}), got {}",
                                    planner.options.population, *o.evaluations));
     }
+    if (*o.evaluations > static_cast<std::uint64_t>(scenario::kMaxEvaluations)) {
+      throw UsageError(fmt::format(
+          "--evaluations: expected an integer in [{}, {}] (planner.evaluations), got {}",
+          planner.options.population, scenario::kMaxEvaluations, *o.evaluations));
+    }
     planner.evaluations = *o.evaluations;
   }
 }
 
-// A bathymetry file is identified by path, size and modification time: hashing a GEBCO grid of
-// several gigabytes for every report would cost more than the planning.
-std::string bathymetry_identity(const terrain::BathymetrySource& source) {
-  const auto* g = std::get_if<terrain::GridFileSource>(&source);
-  if (g == nullptr) return {};
-  std::error_code ec;
-  const auto size = fs::file_size(g->path, ec);
-  const auto mtime = fs::last_write_time(g->path, ec);
-  return fmt::format("bathymetry file {} size {} mtime {}\n", g->path.string(), ec ? 0 : size,
-                     ec ? 0 : mtime.time_since_epoch().count());
-}
 
 }  // namespace
 
@@ -55,6 +64,13 @@ PlanJob prepare_plan(const fs::path& scenario_file, const PlanOverrides& overrid
   job.scenario = scenario::load_scenario(scenario_file);
   scenario::Scenario& sc = job.scenario;
   apply(overrides, sc.planner);
+  // Whatever the overrides did, the scenario result.json records must pass `auvplan check`.
+  try {
+    (void)scenario::parse_scenario(scenario::to_yaml(sc), "(scenario with the options applied)",
+                                   scenario_file.parent_path());
+  } catch (const InputError& e) {
+    throw UsageError(fmt::format("the options make a scenario that does not load: {}", e.what()));
+  }
   job.peer_options = peers::peer_options(sc.planner);
   job.request = scenario::plan_request(sc, threads);
   try {
@@ -73,10 +89,23 @@ PlanJob prepare_plan(const fs::path& scenario_file, const PlanOverrides& overrid
   job.inputs = {.kind = "plan",
                 .source_file = job.scenario_file,
                 .source_sha256 = p.scenario_sha256,
-                .settings = p.scenario_yaml + bathymetry_identity(sc.bathymetry),
+                .settings = p.scenario_yaml,
                 .tool_version = p.tool_version,
                 .git_commit = p.git_commit};
   return job;
+}
+
+std::string seabed_fingerprint(const terrain::Terrain& terrain) {
+  const terrain::ElevationGrid& g = terrain.grid();
+  Sha256 h;
+  h.update(fmt::format("grid {} {} {:a} {:a} {:a} {:a}\n", g.nx, g.ny, g.x0, g.y0, g.dx, g.dy));
+  h.update(std::string_view(reinterpret_cast<const char*>(g.z.data()), g.z.size() * sizeof(double)));
+  return h.hex_digest();
+}
+
+void bind_seabed(PlanJob& job, const terrain::Terrain& terrain) {
+  job.inputs.settings = job.provenance.scenario_yaml + "seabed cells sha256 " +
+                        seabed_fingerprint(terrain) + "\n";
 }
 
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info) {

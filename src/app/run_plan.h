@@ -45,7 +45,9 @@ struct PlanJob {
   planning::PlanRequest request;        // scenario::plan_request(scenario, threads)
   peers::PeerPlanOptions peer_options;  // how OMPL planners among request.algorithms run
   results::PlanProvenance provenance;   // name, file, SHA-256, resolved YAML, version, commit
-  results::ResultInputs inputs;         // the reuse key of a folder made from this job
+  results::ResultInputs inputs;         // the reuse key of a folder made from this job: the
+                                        // resolved scenario, and once bind_seabed() ran the
+                                        // seabed's cells
 };
 
 /// Loads `scenario_file`, applies `overrides` and validates the whole request; reads the scenario
@@ -53,6 +55,15 @@ struct PlanJob {
 /// UsageError for overrides out of range ("--evaluations: expected at least the population …").
 PlanJob prepare_plan(const std::filesystem::path& scenario_file, const PlanOverrides& overrides,
                      unsigned threads);
+
+/// SHA-256 (lowercase hex) of a seabed's grid: its size, placement and every cell value as read.
+/// Two seabeds with equal fingerprints give the same plans.
+std::string seabed_fingerprint(const terrain::Terrain& terrain);
+
+/// Keys job.inputs on the cells `terrain` holds (seabed_fingerprint()), not on the bathymetry file's
+/// name, size or time: a report then reuses a folder only for the same seabed (a VRT whose tile
+/// changed, or a file rewritten in place, is planned again).
+void bind_seabed(PlanJob& job, const terrain::Terrain& terrain);
 
 /// The seabed of `job` (terrain::load_terrain over its region and compression); reader notes and
 /// warnings go to `info` when given.

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/text.h"
 
 namespace auvplan::cli {
@@ -200,6 +201,56 @@ std::string CommandSpec::help() const {
   }
   out += fmt::format("{:<{}}  {}\n", "  -h, --help", width, "show this help");
   return out;
+}
+
+std::string command_line(const std::string& name, std::span<const std::string> args) {
+  std::string out = "auvplan " + name;
+  for (const auto& a : args) {
+    const bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`*?;&|<>()") == std::string::npos;
+    if (plain) {
+      out += " " + a;
+      continue;
+    }
+    std::string quoted = "'";
+    for (const char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    out += " " + quoted + "'";
+  }
+  return out;
+}
+
+OptionSpec max_memory_option() {
+  return {.name = "max-memory",
+          .value_name = "SIZE",
+          .help = "memory budget: grids, frames and images larger than this are refused before "
+                  "they are allocated (bytes, or with K, M, G, T; default half of physical memory)"};
+}
+
+void apply_max_memory(const Args& args) {
+  if (!args.has("max-memory")) return;
+  const std::string text = args.get("max-memory", "");
+  std::uint64_t value = 0;
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  auto [stop, ec] = std::from_chars(begin, end, value);
+  int shift = 0;
+  if (ec == std::errc() && stop + 1 == end) {
+    switch (*stop) {
+      case 'K': case 'k': shift = 10; break;
+      case 'M': case 'm': shift = 20; break;
+      case 'G': case 'g': shift = 30; break;
+      case 'T': case 't': shift = 40; break;
+      default: shift = -1;
+    }
+    ++stop;
+  }
+  constexpr std::uint64_t kMin = std::uint64_t{16} << 20;
+  if (ec != std::errc() || stop != end || shift < 0 || value > (~std::uint64_t{0} >> shift) ||
+      (value << shift) < kMin) {
+    throw UsageError(fmt::format(
+        "--max-memory: expected a size of at least 16M (bytes, or with K, M, G, T), got {}",
+        quoted_excerpt(text)));
+  }
+  set_memory_budget_bytes(value << shift);
 }
 
 }  // namespace auvplan::cli

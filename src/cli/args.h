@@ -74,4 +74,16 @@ class CommandSpec {
   std::vector<OptionSpec> options_;
 };
 
+/// The command as the user could type it again: "auvplan NAME" and the words, those holding a
+/// space or a shell character single-quoted. For lock files and report pages.
+std::string command_line(const std::string& name, std::span<const std::string> args);
+
+/// --max-memory SIZE, for the commands that read or allocate much (plan, bench, render, report,
+/// compare): the memory budget of core/memory_budget.h.
+OptionSpec max_memory_option();
+
+/// Sets the memory budget from --max-memory when given: SIZE in bytes, or with a K, M, G or T
+/// suffix in binary units ("4G" = 4 GiB), at least 16M. Throws UsageError naming the option.
+void apply_max_memory(const Args& args);
+
 }  // namespace auvplan::cli

@@ -11,6 +11,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/output.h"
 #include "core/error.h"
 #include "app/run_bench.h"
 #include "core/parallel.h"
@@ -33,7 +34,8 @@ const CommandSpec& bench_spec() {
       "paper's values beside ours, and one convergence figure per function and range (the paper's\n"
       "Figures 5-16: fig05_sphere_small.png ... fig16_zakharov_wide.png). Results are identical "
       "for\n"
-      "any --threads.",
+      "any --threads. The output folder changes as a whole (written beside it, then swapped in);\n"
+      "exit status 3 when it cannot be written, and it is then left as it was.",
       {
           {"functions", 0, "LIST",
            "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
@@ -54,6 +56,7 @@ const CommandSpec& bench_spec() {
           {"output", 'o', "DIR", "output folder (default: reports/bench)"},
           {"no-figures", 0, "",
            "write tables and traces only; render later with 'auvplan render DIR'"},
+          max_memory_option(),
       });
   return spec;
 }
@@ -67,6 +70,7 @@ int run_bench_command(std::span<const std::string> words) {
     std::fputs(spec.help().c_str(), stdout);
     return 0;
   }
+  apply_max_memory(args);
 
   app::BenchSettings settings;
   std::vector<std::string> function_ids;
@@ -96,6 +100,8 @@ int run_bench_command(std::span<const std::string> words) {
         fmt::format("{}: error: output path exists and is not a folder", out_dir.string()));
   }
 
+  // Locked before the runs, so a second writer is turned away at once, not after the experiment.
+  FolderTransaction out = begin_output(out_dir, command_line("bench", words));
   results::BenchData& data = job.data;
   const int runs = settings.runs;
   const std::size_t groups = data.spec.algorithms.size() * data.spec.problems.size();
@@ -124,14 +130,15 @@ int run_bench_command(std::span<const std::string> words) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const auto files = results::write_bench_outputs(out_dir, data);
+  std::vector<std::string> files;
+  write_output(out, [&](const std::filesystem::path& dir) {
+    files = results::write_bench_outputs(dir, data);
+    if (!args.flag("no-figures")) {
+      for (const auto& f : figures::write_bench_figures(dir)) files.push_back(f);
+    }
+  });
   std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);
   for (const auto& f : files) std::printf("wrote %s\n", (out_dir / f).string().c_str());
-  if (!args.flag("no-figures")) {
-    for (const auto& f : figures::write_bench_figures(out_dir)) {
-      std::printf("wrote %s\n", (out_dir / f).string().c_str());
-    }
-  }
   return 0;
 }
 

@@ -12,6 +12,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "core/text.h"
 #include "core/error.h"
 #include "compare/folders.h"
 
@@ -172,7 +173,8 @@ int run_compare_command(std::span<const std::string> args) {
         .short_name = 0,
         .value_name = "N",
         .help = "changed values printed per result file (default 10; all are "
-                "in compare.json)"}});
+                "in compare.json)"},
+       max_memory_option()});
 
   UpdateRequest update;
   const std::vector<std::string> words = take_update(args, update);
@@ -210,6 +212,8 @@ int run_compare_command(std::span<const std::string> args) {
   if (parsed.has("results"))
     options.result_files = split_list("results", parsed.get("results", ""));
   const int max_changes = static_cast<int>(parsed.get_int("max-changes", 10, 0, 1 << 30));
+  apply_max_memory(parsed);
+  const std::string command = command_line("compare", args);
   options.exclude.push_back(out_dir);
 
   // Everything is read and every name checked before anything is written.
@@ -217,12 +221,12 @@ int run_compare_command(std::span<const std::string> args) {
   std::vector<std::string> selected;
   if (update.requested) selected = compare::select_for_update(result, update.names);
   result.updated = selected;
-  compare::write_compare_outputs(result, out_dir);
+  compare::write_compare_outputs(result, out_dir, command);
   std::string text = compare::compare_table(result, max_changes);
   if (update.requested) {
     compare::CompareReport copy = result;
     copy.updated.clear();
-    compare::update_golden(copy, selected);
+    compare::update_golden(copy, selected, command);
     if (selected.empty())
       text +=
           "update: nothing to copy (every entry passes; name files to "

@@ -12,6 +12,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/output.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/progress.h"
@@ -69,15 +70,17 @@ int run_plan_command(std::span<const std::string> args) {
       "seabed at fine resolution, and writes DIR/result.json (status, cost and its terms,\n"
       "lengths, clearance, parameters, provenance), DIR/summary.csv, the best path as\n"
       "DIR/path.csv and DIR/path.geojson, its convergence trace as DIR/trace.csv, the same\n"
-      "files for every run under DIR/runs/ALGO-NNN/ (run folders of an earlier plan into DIR\n"
-      "that this one did not write are removed), every run's metrics as DIR/metrics.csv and\n"
+      "files for every run under DIR/runs/ALGO-NNN/, every run's metrics as DIR/metrics.csv and\n"
       "DIR/metrics.md, and the figures terrain3d.png,\n"
-      "plan_view.png, depth_profile.png and convergence.png. Options override the scenario's planner\n"
-      "settings. Progress goes to stderr, a summary to stdout. Results do not depend on "
+      "plan_view.png, depth_profile.png and convergence.png. DIR changes as a whole: it is\n"
+      "locked, the new folder is written beside it and swapped in, and what an earlier plan\n"
+      "wrote there goes while anything else in it stays. Options override the scenario's\n"
+      "planner settings. Progress goes to stderr, a summary to stdout. Results do not depend on "
       "--threads.\n"
       "Exit status: 0 when the best path is collision-free; 1 when no collision-free path was\n"
-      "found or the start or goal is invalid (result.json says which); 2 for bad input, in which\n"
-      "case nothing is written.",
+      "found or the start or goal is invalid (result.json says which); 2 for bad input and 3\n"
+      "when DIR cannot be written (disk full, locked by another auvplan), in both cases DIR is\n"
+      "left as it was.",
       {{.name = "output",
         .short_name = 'o',
         .value_name = "DIR",
@@ -114,13 +117,15 @@ int run_plan_command(std::span<const std::string> args) {
        {.name = "ompl-simplify",
         .help = "apply OMPL's path simplifier to OMPL paths (planner.ompl.simplify: true)"},
        {.name = "no-figures",
-        .help = "write results only; render later with 'auvplan render DIR'"}});
+        .help = "write results only; render later with 'auvplan render DIR'"},
+       max_memory_option()});
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
     return 0;
   }
   const std::string scenario_file = parsed.positionals()[0];
+  apply_max_memory(parsed);
 
   // --- all input is read and validated before anything is written
   // ---------------------------------
@@ -140,10 +145,9 @@ int run_plan_command(std::span<const std::string> args) {
                                ? fs::path(parsed.get("output", ""))
                                : fs::path("reports") / results::scenario_folder_name(sc.name);
   if (out_dir.empty()) throw UsageError("--output: expected a folder, got ''");
-  if (fs::exists(out_dir) && !fs::is_directory(out_dir)) {
-    throw InputError(
-        fmt::format("{}: error: the output path exists and is not a folder", out_dir.string()));
-  }
+  // Locked before the seabed is read and the runs start, so a second writer is turned away at
+  // once; a failure from here on leaves the folder as it was.
+  FolderTransaction out = begin_output(out_dir, command_line("plan", args));
 
   progress_line(fmt::format("scenario {} ({})", sc.name, scenario_file));
   terrain::GridInfo info;
@@ -157,12 +161,15 @@ int run_plan_command(std::span<const std::string> args) {
       info.description.empty() ? "" : " (" + info.description + ")"));
   progress_line(runs_line(job, threads));
 
-  // --- plan, then write
+  // --- plan, write the new folder beside the old one, swap it in
   // ----------------------------------------------------------------------------
   const results::PlanRecord record = app::run_plan(job, terrain);
   const auto t_fig = std::chrono::steady_clock::now();
   const bool figures = !parsed.flag("no-figures");
-  const auto written = app::write_plan_outputs(out_dir, record, terrain, sc.render, figures);
+  std::vector<std::string> written;
+  write_output(out, [&](const fs::path& dir) {
+    written = app::write_plan_outputs(dir, record, terrain, sc.render, figures);
+  });
   if (figures) {
     progress_line(fmt::format(
         "figures {} in {:.2f} s", fmt::join(written, ", "),

@@ -35,13 +35,15 @@ int run_render_command(std::span<const std::string> args) {
        {.name = "height", .short_name = 'H', .value_name = "H",
         .help = "image height in pixels (default: the scenario's, 800 for benchmark figures)"},
        {.name = "timing-figures",
-        .help = "plan folders: also write the wall-clock figures (length_time)"}});
+        .help = "plan folders: also write the wall-clock figures (length_time)"},
+       max_memory_option()});
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
     return 0;
   }
   const fs::path dir = parsed.positionals()[0];
+  apply_max_memory(parsed);
   figures::FigureWriteOptions options;
   options.width_px = static_cast<int>(parsed.get_int("width", 0, 16, 16384));
   options.height_px = static_cast<int>(parsed.get_int("height", 0, 16, 16384));
@@ -49,7 +51,8 @@ int run_render_command(std::span<const std::string> args) {
   options.timing_figures = parsed.flag("timing-figures");
 
   std::vector<std::string> warnings;
-  const std::vector<std::string> written = app::render_folder(dir, options, &warnings);
+  const std::vector<std::string> written =
+      app::render_folder(dir, options, &warnings, command_line("render", args));
   for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
   std::string text;
   for (const std::string& name : written) text += (dir / name).string() + "\n";

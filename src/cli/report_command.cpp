@@ -12,25 +12,6 @@
 #include "app/build_report.h"
 
 namespace auvplan::cli {
-namespace {
-
-// The command as the user could type it again: words with spaces or quotes are single-quoted.
-std::string command_line(std::span<const std::string> args) {
-  std::string out = "auvplan report";
-  for (const auto& a : args) {
-    const bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`*?;&|<>()") == std::string::npos;
-    if (plain) {
-      out += " " + a;
-      continue;
-    }
-    std::string quoted = "'";
-    for (const char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    out += " " + quoted + "'";
-  }
-  return out;
-}
-
-}  // namespace
 
 int run_report_command(std::span<const std::string> args) {
   const CommandSpec spec(
@@ -67,7 +48,8 @@ int run_report_command(std::span<const std::string> args) {
        {.name = "force",
         .short_name = 0,
         .value_name = "",
-        .help = "recompute everything, even folders whose inputs are unchanged"}});
+        .help = "recompute everything, even folders whose inputs are unchanged"},
+       max_memory_option()});
   const Args parsed = spec.parse(args, 0, 1000);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -82,7 +64,8 @@ int run_report_command(std::span<const std::string> args) {
   options.runs = static_cast<int>(parsed.get_int("runs", 0, 1, 10000));
   options.force = parsed.flag("force");
   options.progress = {.style = ProgressStyle::kAuto, .out = stderr};
-  options.command = command_line(args);
+  options.command = command_line("report", args);
+  apply_max_memory(parsed);
 
   const app::ReportOutcome outcome = app::build_report(options);
 

@@ -13,6 +13,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_folder.h"
+#include "core/input_limits.h"
 #include "core/html.h"
 
 namespace auvplan::compare {
@@ -36,7 +38,7 @@ bool is_compare_output(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_regular_file(marker, ec)) return false;
   try {
-    const Json j = Json::parse(read_file(marker));
+    const Json j = read_json_file<Json>(marker);
     return j.is_object() && j.value("format", "") == kFormat;
   } catch (const std::exception&) {
     return false;
@@ -532,34 +534,26 @@ code { background: #f4f4f4; padding: 0 0.2em; }
   return h;
 }
 
-void write_compare_outputs(const CompareReport& report, const fs::path& out_dir) {
-  // Stale heat maps of an earlier comparison would sit beside the new page and mislead: clear them,
-  // but only inside a folder this tool wrote.
-  std::error_code ec;
-  if (is_compare_output(out_dir) && fs::is_directory(out_dir / "diff", ec)) {
-    std::vector<fs::path> stale;
-    for (auto it = fs::recursive_directory_iterator(out_dir / "diff", ec);
-         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (it->is_regular_file(ec) && name.size() > 9 &&
-          name.substr(name.size() - 9) == ".diff.png") {
-        stale.push_back(it->path());
-      }
-    }
-    for (const auto& p : stale) fs::remove(p, ec);
-  }
+void write_compare_outputs(const CompareReport& report, const fs::path& out_dir,
+                           const std::string& command) {
+  // A new folder as a whole: the diff images of an earlier comparison (recorded in its manifest)
+  // are not carried over, so none of them can sit beside the new page and mislead.
+  FolderTransaction tx = FolderTransaction::begin(out_dir, {.command = command});
+  const fs::path& dir = tx.staging();
   for (const auto& f : report.figures) {
-    if (!f.diff_file.empty()) render::write_png(out_dir / f.diff_file, f.diff);
+    if (!f.diff_file.empty()) render::write_png(dir / f.diff_file, f.diff);
   }
   const std::set<std::string> blessed(report.updated.begin(), report.updated.end());
   for (const auto& f : report.figures) {
     if (!blessed.count(f.name) || f.status == EntryStatus::kExtra) continue;
     const std::vector<uint8_t> bytes = read_bytes(report.golden_dir / f.name);
-    write_file_atomically(out_dir / replaced_file_name(f.name),
+    write_file_atomically(dir / replaced_file_name(f.name),
                           std::span<const unsigned char>(bytes.data(), bytes.size()));
   }
-  write_file_atomically(out_dir / "compare.json", compare_summary_json(report));
-  write_file_atomically(out_dir / "index.html", compare_html(report, out_dir));
+  write_file_atomically(dir / "compare.json", compare_summary_json(report));
+  // Links are relative to where the page will be, not to the staging folder.
+  write_file_atomically(dir / "index.html", compare_html(report, out_dir));
+  tx.commit();
 }
 
 std::vector<std::string> select_for_update(const CompareReport& report,
@@ -601,13 +595,18 @@ std::vector<std::string> select_for_update(const CompareReport& report,
   return out;
 }
 
-void update_golden(CompareReport& report, const std::vector<std::string>& selected) {
+void update_golden(CompareReport& report, const std::vector<std::string>& selected,
+                   const std::string& command) {
+  if (selected.empty()) return;
+  FolderTransaction tx = FolderTransaction::begin(
+      report.golden_dir, {.carry_outputs = true, .command = command, .record_manifest = false});
   for (const auto& name : selected) {
     const std::vector<uint8_t> bytes = read_bytes(report.new_dir / name);
-    write_file_atomically(report.golden_dir / name,
+    write_file_atomically(tx.staging() / name,
                           std::span<const unsigned char>(bytes.data(), bytes.size()));
-    report.updated.push_back(name);
   }
+  tx.commit();
+  report.updated.insert(report.updated.end(), selected.begin(), selected.end());
 }
 
 }  // namespace auvplan::compare

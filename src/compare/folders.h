@@ -107,11 +107,13 @@ std::string compare_summary_json(const CompareReport& report);
 std::string compare_html(const CompareReport& report, const std::filesystem::path& out_dir);
 
 /// Writes index.html, compare.json, every failing figure's diff image and a copy of the golden
-/// image of every figure in report.updated into `out_dir` (created when missing), each atomically;
-/// removes *.diff.png files a previous comparison left in OUT/diff when OUT/compare.json says the
-/// folder is a compare output. Throws std::runtime_error naming the file when one cannot be
-/// written.
-void write_compare_outputs(const CompareReport& report, const std::filesystem::path& out_dir);
+/// image of every figure in report.updated as the new content of `out_dir`, in one output-folder
+/// transaction (core/output_folder.h): the folder changes as a whole, what an earlier comparison
+/// wrote there (its diff images) goes, anything else in it stays. `command` names the writer in the
+/// folder's lock. Throws WriteError when the folder is locked or cannot be written (it is then
+/// left as it was).
+void write_compare_outputs(const CompareReport& report, const std::filesystem::path& out_dir,
+                           const std::string& command = {});
 
 /// The entries `names` select for update_golden(): each name is a relative path, a file name or a
 /// glob over relative paths; an empty list selects every entry that is not kPass. Throws InputError
@@ -120,9 +122,12 @@ void write_compare_outputs(const CompareReport& report, const std::filesystem::p
 std::vector<std::string> select_for_update(const CompareReport& report,
                                            const std::vector<std::string>& names);
 
-/// Copies each selected NEW file over its GOLDEN counterpart (creating folders), atomically, and
-/// appends it to report.updated. Entries in GOLDEN only (kMissing) are never deleted: they are left
-/// and reported by the caller. Throws std::runtime_error naming the file on a write error.
-void update_golden(CompareReport& report, const std::vector<std::string>& selected);
+/// Copies each selected NEW file over its GOLDEN counterpart (creating folders) and appends it to
+/// report.updated, in one output-folder transaction on GOLDEN that leaves no manifest there (a
+/// golden folder lives under version control): every file is replaced or none. Entries in GOLDEN
+/// only (kMissing) are never deleted: they are left and reported by the caller. Throws WriteError
+/// when GOLDEN is locked or cannot be written.
+void update_golden(CompareReport& report, const std::vector<std::string>& selected,
+                   const std::string& command = {});
 
 }  // namespace auvplan::compare

@@ -8,6 +8,7 @@
 // moved marker, a shifted path, a changed colormap, a missing label and a cropped image.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -89,8 +90,13 @@ double ssim(const std::vector<double>& golden, const std::vector<double>& actual
 double ssim(const render::Image& golden, const render::Image& actual,
             const SsimOptions& options = {});
 
+/// Bytes per pixel that compare_images() takes at its peak (its planes and masks; the images
+/// themselves aside). For the memory budget.
+inline constexpr std::uint64_t kCompareBytesPerPixel = 128;
+
 /// Every metric of `actual` against `golden`; `pixel_threshold` (0–255) decides which pixels count
-/// as differing. Never throws for a size mismatch (it is a metric).
+/// as differing. Never throws for a size mismatch (it is a metric); throws InputError when
+/// kCompareBytesPerPixel per pixel exceed the memory budget (core/memory_budget.h).
 ImageMetrics compare_images(const render::Image& golden, const render::Image& actual,
                             int pixel_threshold, const SsimOptions& ssim_options = {});
 

@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/text.h"
+#include "core/input_limits.h"
 
 namespace auvplan::compare {
 namespace {
@@ -137,6 +139,9 @@ class Walker {
 };
 
 Json parse(std::string_view text, const std::string& label) {
+  // Bounded first: the diff below and the serializer recurse once per level, and a 70,000-deep
+  // document overflowed the stack.
+  check_json_depth(text, label);
   try {
     return Json::parse(text.begin(), text.end());
   } catch (const Json::parse_error& e) {
@@ -144,7 +149,7 @@ Json parse(std::string_view text, const std::string& label) {
     // keep the part after the bracket.
     std::string what = e.what();
     if (auto close = what.find("] "); close != std::string::npos) what = what.substr(close + 2);
-    throw InputError(fmt::format("{}: error: not valid JSON: {}", label, what));
+    throw InputError(fmt::format("{}: error: not valid JSON: {}", label, excerpt(what, 300)));
   }
 }
 

@@ -258,13 +258,17 @@ class Retirer {
   std::vector<std::string> kept_;
 };
 
-// Retires folder `old` against `target` (which may not exist); returns warning lines.
-std::vector<std::string> retire(const fs::path& old, const fs::path& target) {
+// Retires folder `old` against `target` (which may not exist); `replaced`, when given, adds files
+// the new folder holds anew to those of the target's manifest (for a transaction that leaves no
+// manifest). Returns warning lines.
+std::vector<std::string> retire(const fs::path& old, const fs::path& target,
+                                const std::set<std::string>* replaced = nullptr) {
   const Fd ofd(::open(old.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
   if (!ofd.ok()) return {};
   const Fd tfd(::open(target.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
   const Manifest own = read_manifest(old);
-  const Manifest tman = tfd.ok() ? read_manifest(target) : Manifest{};
+  Manifest tman = tfd.ok() ? read_manifest(target) : Manifest{};
+  if (replaced != nullptr) tman.files.insert(replaced->begin(), replaced->end());
   Retirer r(own, tman);
   const bool empty = r.folder(ofd.get(), tfd.get(), "");
   for (const std::string& name : list_dir(ofd.get())) {
@@ -337,6 +341,11 @@ void plan_carry(int tfd, const std::string& prefix, const Manifest& tman, CarryM
 
 FolderLock FolderLock::acquire(const fs::path& folder, std::string_view command) {
   const fs::path parent = folder.parent_path();
+  std::vector<fs::path> created;
+  for (fs::path p = parent; !p.empty() && !lstat_path(p); p = p.parent_path()) {
+    created.insert(created.begin(), p);
+    if (p == p.parent_path()) break;
+  }
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) fail_write(folder, "cannot create folder " + parent.string() + ": " + ec.message());
@@ -380,19 +389,22 @@ FolderLock FolderLock::acquire(const fs::path& folder, std::string_view command)
     if (::ftruncate(fd.get(), 0) != 0 || ::pwrite(fd.get(), text.data(), text.size(), 0) < 0) {
       // Only the holder's description is lost; the lock itself stands.
     }
-    return FolderLock(fd.release(), file);
+    return FolderLock(fd.release(), file, std::move(created));
   }
   fail_write(folder, "cannot lock " + file.string() + ": it keeps being replaced");
 }
 
 FolderLock::FolderLock(FolderLock&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)), file_(std::move(other.file_)) {}
+    : fd_(std::exchange(other.fd_, -1)),
+      file_(std::move(other.file_)),
+      created_(std::move(other.created_)) {}
 
 FolderLock& FolderLock::operator=(FolderLock&& other) noexcept {
   if (this != &other) {
     this->~FolderLock();
     fd_ = std::exchange(other.fd_, -1);
     file_ = std::move(other.file_);
+    created_ = std::move(other.created_);
   }
   return *this;
 }
@@ -403,6 +415,10 @@ FolderLock::~FolderLock() {
   ::unlink(file_.c_str());
   ::close(fd_);
   fd_ = -1;
+  // Innermost first; rmdir() leaves a folder that holds anything (the committed output).
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) {
+    if (::rmdir(it->c_str()) != 0) break;
+  }
 }
 
 // ---- Manifest
@@ -720,6 +736,15 @@ const fs::path& FolderTransaction::staging() const { return s_->staging; }
 const fs::path& FolderTransaction::target() const { return s_->target; }
 const std::vector<std::string>& FolderTransaction::warnings() const { return s_->warnings; }
 
+std::string FolderTransaction::to_target(std::string text) const {
+  const std::string from = s_->staging.string(), to = s_->target.string();
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+    text.replace(at, from.size(), to);
+    at += to.size();
+  }
+  return text;
+}
+
 void FolderTransaction::remove_outputs(const fs::path& relative) {
   const std::string prefix = relative.lexically_normal().generic_string();
   auto under = [&prefix](const std::string& rel) {
@@ -748,21 +773,26 @@ void FolderTransaction::remove_outputs(const fs::path& relative) {
   }
 }
 
-void FolderTransaction::commit() {
+std::vector<std::string> FolderTransaction::commit() {
   State& s = *s_;
   s.phase("staged");
   s.carry(CarryMode::kForeign);
-  s.write_manifest();
+  if (s.options.record_manifest) {
+    s.write_manifest();
+  } else if (::unlink((s.staging / kManifestFileName).c_str()) != 0) {
+    fail_write(s.target, "cannot remove the journal: " + errno_text(errno));
+  }
   s.phase("manifest");
   s.stop_journal();
+  const std::set<std::string> written = s.journal->files();
   const fs::path old = s.swap_in();
   s.committed = true;
   s.phase("exchanged");
-  if (!old.empty()) {
-    for (auto& w : retire(old, s.target)) s.warnings.push_back(std::move(w));
-  }
+  std::vector<std::string> kept;
+  if (!old.empty()) kept = retire(old, s.target, &written);
   s.phase("retired");
   s.lock.reset();
+  return kept;
 }
 
 }  // namespace auvplan

@@ -55,16 +55,19 @@ class FolderLock {
   FolderLock& operator=(FolderLock&& other) noexcept;
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
-  /// Removes the lock file and releases the lock.
+  /// Removes the lock file, releases the lock, and removes the parent folders acquire() created
+  /// if they are still empty (a run that wrote nothing leaves nothing).
   ~FolderLock();
 
   /// The lock file's path.
   const std::filesystem::path& file() const { return file_; }
 
  private:
-  FolderLock(int fd, std::filesystem::path file) : fd_(fd), file_(std::move(file)) {}
+  FolderLock(int fd, std::filesystem::path file, std::vector<std::filesystem::path> created)
+      : fd_(fd), file_(std::move(file)), created_(std::move(created)) {}
   int fd_ = -1;
   std::filesystem::path file_;
+  std::vector<std::filesystem::path> created_;  // parent folders acquire() made, outermost first
 };
 
 /// The files and folders a manifest records auvplan writing, as relative paths with '/'.
@@ -87,6 +90,9 @@ struct FolderTransactionOptions {
   bool carry_outputs = false;
   /// Who is writing, for the lock file ("auvplan plan s.yaml -o out").
   std::string command{};
+  /// Leave the manifest in the folder. Off for folders kept under version control (golden images
+  /// that `compare --update` refreshes), where nothing is ever removed but what is replaced.
+  bool record_manifest = true;
   /// Test seam: called at "staged" (before the final carry), "manifest" (manifest written),
   /// "exchanged" (folders swapped, old one not yet retired) and "retired". May throw or kill.
   std::function<void(std::string_view phase)> on_phase{};
@@ -122,12 +128,17 @@ class FolderTransaction {
   void remove_outputs(const std::filesystem::path& relative);
 
   /// Carries the foreign entries of the folder into the staging folder, writes the manifest and
-  /// swaps the staging folder into place, then retires the old folder. Throws WriteError when a
-  /// step before the swap fails (the folder is then unchanged) or when the swap fails.
-  void commit();
+  /// swaps the staging folder into place, then retires the old folder and releases the lock.
+  /// Returns what retiring kept ("PATH: warning: kept …" lines). Throws WriteError when a step
+  /// before the swap fails (the folder is then unchanged) or when the swap fails.
+  std::vector<std::string> commit();
 
-  /// Leftovers kept by the last retire (of this transaction's old folder, or of a killed run's
-  /// staging folder at begin()): "PATH: warning: kept …" lines for the user.
+  /// `text` (a message) with the staging folder's path replaced by the target's, so a user reads
+  /// the folder they named.
+  std::string to_target(std::string text) const;
+
+  /// What retiring a killed run's leftovers at begin() kept: "PATH: warning: kept …" lines for the
+  /// user.
   const std::vector<std::string>& warnings() const;
 
  private:

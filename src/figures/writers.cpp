@@ -15,6 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/version.h"
 #include "optim/benchmark_functions.h"
 #include "peers/peer_ids.h"
@@ -327,7 +328,8 @@ std::vector<BenchTraceSet> load_bench_traces(const fs::path& traces_csv) {
 }
 
 std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const FigureWriteOptions& options,
-                                             render::Renderer* renderer) {
+                                             render::Renderer* renderer,
+                                             const fs::path& output_dir) {
   options.validate();
   check_only(options, bench_figure_names());
   std::vector<BenchTraceSet> sets = load_bench_traces(bench_dir / "traces.csv");
@@ -336,11 +338,7 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
   nlohmann::json summary;
   const fs::path summary_file = bench_dir / "summary.json";
   if (fs::exists(summary_file)) {
-    try {
-      summary = nlohmann::json::parse(read_file(summary_file));
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(fmt::format("{}: error: not valid JSON: {}", summary_file.string(), e.what()));
-    }
+    summary = read_json_file<nlohmann::json>(summary_file);
   }
   auto setting = [&](const char* key) -> std::optional<nlohmann::json> {
     if (summary.is_object() && summary.contains("settings") && summary["settings"].is_object() &&
@@ -370,18 +368,18 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
     }
   }
   std::string settings_line;
-  if (auto d = setting("dimension"); d && d->is_number()) settings_line += fmt::format("D = {}", d->get<long>());
-  if (auto p = setting("population"); p && p->is_number()) {
+  if (auto d = setting("dimension"); d && d->is_number_integer()) settings_line += fmt::format("D = {}", d->get<long>());
+  if (auto p = setting("population"); p && p->is_number_integer()) {
     settings_line += fmt::format("{}population {}", settings_line.empty() ? "" : ", ", p->get<long>());
   }
-  if (auto e = setting("evaluations"); e && e->is_number()) {
+  if (auto e = setting("evaluations"); e && e->is_number_unsigned()) {
     settings_line += fmt::format("{}{} evaluations", settings_line.empty() ? "" : ", ", e->get<std::uint64_t>());
   }
   if (auto sh = setting("shifted"); sh && sh->is_boolean() && sh->get<bool>()) {
     settings_line += fmt::format("{}shifted optimum", settings_line.empty() ? "" : ", ");
   }
   std::string seed;
-  if (auto s = setting("seed"); s && s->is_number()) seed = std::to_string(s->get<std::uint64_t>());
+  if (auto s = setting("seed"); s && s->is_number_unsigned()) seed = std::to_string(s->get<std::uint64_t>());
 
   const int w = options.width_px > 0 ? options.width_px : kBenchWidth;
   const int h = options.height_px > 0 ? options.height_px : kBenchHeight;
@@ -436,7 +434,7 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
     if (!str_of("commit").empty()) text.emplace_back("auvplan:result_commit", ascii(str_of("commit")));
     pending.push_back({stem + ".png", renderer->render(fig.canvas), std::move(text)});
   }
-  return write_all(bench_dir, pending);
+  return write_all(output_dir.empty() ? bench_dir : output_dir, pending);
 }
 
 }  // namespace auvplan::figures

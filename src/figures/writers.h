@@ -86,13 +86,14 @@ struct BenchTraceSet {
 std::vector<BenchTraceSet> load_bench_traces(const std::filesystem::path& traces_csv);
 
 /// Renders the convergence figure of every (function, range) in `bench_dir`/traces.csv and writes
-/// them into `bench_dir` as bench_figure_names() stems (.png); settings, algorithm names and
-/// provenance come from `bench_dir`/summary.json when it is there. Every image is rendered
+/// them into `output_dir` (empty: `bench_dir`) as bench_figure_names() stems (.png); settings,
+/// algorithm names and provenance come from `bench_dir`/summary.json when it is there. Every image is rendered
 /// before the first file is written. Returns the file names written. Throws InputError for
 /// unreadable input files, std::invalid_argument for bad options, std::runtime_error when
 /// rendering or writing fails.
 std::vector<std::string> write_bench_figures(const std::filesystem::path& bench_dir,
                                              const FigureWriteOptions& options = {},
-                                             render::Renderer* renderer = nullptr);
+                                             render::Renderer* renderer = nullptr,
+                                             const std::filesystem::path& output_dir = {});
 
 }  // namespace auvplan::figures

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "optim/benchmark_functions.h"
 #include "optim/optimizer.h"
 #include "peers/peer_ids.h"
@@ -33,7 +34,7 @@ std::vector<results::BenchAlgorithmInfo> read_algorithm_parameters(
     const std::filesystem::path& result_json, const std::vector<std::string>& algorithms) {
   std::vector<results::BenchAlgorithmInfo> out;
   try {
-    const auto j = nlohmann::ordered_json::parse(read_file(result_json));
+    const auto j = read_json_file<nlohmann::ordered_json>(result_json);
     const auto& opts = j.at("request").at("algorithm_options");
     for (const auto& id : algorithms) {
       results::BenchAlgorithmInfo a;

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "scenario/option_spellings.h"
 
 namespace auvplan::results {
@@ -118,7 +119,7 @@ struct Reader {
           valid += (valid.empty() ? "" : ", ") + entry.first;
         }
         r.fail(PlanJsonReader::join(path, key),
-               fmt::format("unknown value '{}' (expected one of: {})", id, valid));
+               fmt::format("unknown value {} (expected one of: {})", quoted_excerpt(id), valid));
       }
       value = *parsed;
     } else if constexpr (std::is_same_v<T, bool>) {
@@ -155,14 +156,14 @@ const PlanJson& PlanJsonReader::member(const PlanJson& parent, const std::string
 double PlanJsonReader::number(const PlanJson& parent, const std::string& key,
                               const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_number()) fail(join(path, key), "expected a number, got " + v.dump());
+  if (!v.is_number()) fail(join(path, key), "expected a number, got " + excerpt(v.dump()));
   return v.get<double>();
 }
 
 std::int64_t PlanJsonReader::integer(const PlanJson& parent, const std::string& key,
                                      const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_number_integer()) fail(join(path, key), "expected an integer, got " + v.dump());
+  if (!v.is_number_integer()) fail(join(path, key), "expected an integer, got " + excerpt(v.dump()));
   return v.get<std::int64_t>();
 }
 
@@ -170,7 +171,7 @@ std::uint64_t PlanJsonReader::unsigned_integer(const PlanJson& parent, const std
                                                const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
   if (!v.is_number_unsigned()) {
-    fail(join(path, key), "expected a non-negative integer, got " + v.dump());
+    fail(join(path, key), "expected a non-negative integer, got " + excerpt(v.dump()));
   }
   return v.get<std::uint64_t>();
 }
@@ -178,14 +179,14 @@ std::uint64_t PlanJsonReader::unsigned_integer(const PlanJson& parent, const std
 bool PlanJsonReader::boolean(const PlanJson& parent, const std::string& key,
                              const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_boolean()) fail(join(path, key), "expected true or false, got " + v.dump());
+  if (!v.is_boolean()) fail(join(path, key), "expected true or false, got " + excerpt(v.dump()));
   return v.get<bool>();
 }
 
 std::string PlanJsonReader::string(const PlanJson& parent, const std::string& key,
                                    const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_string()) fail(join(path, key), "expected a string, got " + v.dump());
+  if (!v.is_string()) fail(join(path, key), "expected a string, got " + excerpt(v.dump()));
   return v.get<std::string>();
 }
 

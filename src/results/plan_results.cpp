@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <regex>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -15,6 +14,8 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_limits.h"
+#include "core/text.h"
 #include "peers/metrics.h"
 #include "peers/peer_ids.h"
 #include "results/algorithm_json.h"
@@ -180,7 +181,7 @@ T parse_field(const std::filesystem::path& file, std::size_t line, const std::st
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) {
     throw InputError(
-        fmt::format("{}:{}: error: expected a number, got '{}'", file.string(), line, s));
+        fmt::format("{}:{}: error: expected a number, got {}", file.string(), line, quoted_excerpt(s)));
   }
   return value;
 }
@@ -191,7 +192,9 @@ std::vector<csv::Record> read_csv(const std::filesystem::path& file, const std::
                                   std::size_t columns) {
   std::vector<csv::Record> rows;
   try {
-    rows = csv::parse(read_file(file));
+    const std::string text = read_file(file);
+    check_csv_size(text, file.string());
+    rows = csv::parse(text);
   } catch (const csv::ParseError& e) {
     throw InputError(
         fmt::format("{}:{}:{}: error: {}", file.string(), e.line(), e.column(), e.what()));
@@ -200,8 +203,8 @@ std::vector<csv::Record> read_csv(const std::filesystem::path& file, const std::
   std::string got;
   for (const auto& f : rows[0].fields) got += (got.empty() ? "" : ",") + f;
   if (got != header) {
-    throw InputError(fmt::format("{}:{}: error: expected the header '{}', got '{}'",
-                                 file.string(), rows[0].line, header, got));
+    throw InputError(fmt::format("{}:{}: error: expected the header '{}', got {}",
+                                 file.string(), rows[0].line, header, quoted_excerpt(got)));
   }
   for (std::size_t i = 1; i < rows.size(); ++i) {
     if (rows[i].fields.size() != columns) {
@@ -225,7 +228,8 @@ void read_path_csv(const std::filesystem::path& file, planning::RunPlan& run) {
     const std::size_t line = rows[i].line;
     if (parse_field<std::size_t>(file, line, f[0]) != i) {
       throw InputError(
-          fmt::format("{}:{}: error: expected index {}, got '{}'", file.string(), line, i, f[0]));
+          fmt::format("{}:{}: error: expected index {}, got {}", file.string(), line, i,
+                      quoted_excerpt(f[0])));
     }
     run.geo_path.push_back({parse_field<double>(file, line, f[1]),
                             parse_field<double>(file, line, f[2]),
@@ -247,54 +251,6 @@ void read_trace_csv(const std::filesystem::path& file, planning::RunPlan& run) {
     const auto& f = rows[i].fields;
     run.trace.push_back({parse_field<std::uint64_t>(file, rows[i].line, f[0]),
                          parse_field<double>(file, rows[i].line, f[1])});
-  }
-}
-
-// Removes the run folders of an earlier plan into the same folder that this one did not write
-// (runs/<algo>-NNN only: anything else under runs/ and the folder itself are left alone).
-void remove_stale_run_folders(const std::filesystem::path& dir, const planning::PlanResult& res) {
-  namespace fs = std::filesystem;
-  const fs::path runs = dir / "runs";
-  std::error_code ec;
-  if (!fs::is_directory(runs, ec)) return;
-  std::vector<std::string> written;
-  for (const auto& run : res.runs) {
-    written.push_back(fs::path(run_folder(run.algorithm, run.run)).filename().string());
-  }
-  static const std::regex kRunFolder("[a-z0-9][a-z0-9_-]*-[0-9]{3,}");
-  std::vector<fs::path> stale;
-  for (const auto& entry : fs::directory_iterator(runs)) {
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_directory() || entry.is_symlink() || !std::regex_match(name, kRunFolder)) {
-      continue;
-    }
-    if (std::find(written.begin(), written.end(), name) == written.end()) {
-      stale.push_back(entry.path());
-    }
-  }
-  std::sort(stale.begin(), stale.end());
-  for (const auto& folder : stale) {
-    fs::remove_all(folder, ec);
-    if (ec) {
-      throw std::runtime_error(
-          fmt::format("{}: cannot remove a stale run folder: {}", folder.string(), ec.message()));
-    }
-  }
-}
-
-// With no run (invalid start or goal), the files that only a run gives — the best path, its trace,
-// the summaries and the figures drawn from runs — must not survive from an earlier plan into the
-// same folder, where they would pass for this plan's.
-void remove_stale_run_outputs(const std::filesystem::path& dir) {
-  for (const char* name : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
-                           "metrics.md", "depth_profile.png", "convergence.png",
-                           "length_time.png"}) {
-    std::error_code ec;
-    std::filesystem::remove(dir / name, ec);
-    if (ec) {
-      throw std::runtime_error(fmt::format("{}: cannot remove a stale file: {}",
-                                           (dir / name).string(), ec.message()));
-    }
   }
 }
 
@@ -471,19 +427,11 @@ void write_plan_results(const std::filesystem::path& dir, const PlanRecord& reco
   // result.json last: a reader that finds it finds every file it names.
   files.emplace_back(dir / "result.json", plan_result_json(record));
   for (const auto& [path, text] : files) write_file_atomically(path, text);
-  remove_stale_run_folders(dir, res);
-  if (!res.best) remove_stale_run_outputs(dir);
 }
 
 PlanRecord load_plan_results(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / "result.json";
-  const std::string text = read_file(file);
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(fmt::format("{}: error: not valid JSON: {}", file.string(), e.what()));
-  }
+  const Json j = read_json_file<Json>(file);
   const PlanJsonReader r(file);
   if (!j.is_object() || !j.contains("format") || j["format"] != "auvplan.plan") {
     r.fail("format", "expected \"auvplan.plan\" (not an auvplan plan result)");
@@ -599,7 +547,8 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     const std::string folder = r.string(jr, "folder", p);
     if (folder != run_folder(run.algorithm, run.run)) {
       r.fail(p + ".folder",
-             fmt::format("expected '{}', got '{}'", run_folder(run.algorithm, run.run), folder));
+             fmt::format("expected '{}', got {}", run_folder(run.algorithm, run.run),
+                         quoted_excerpt(folder)));
     }
     const Json& c = r.member(jr, "cost", p);
     const std::string cp = p + ".cost";

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/input_limits.h"
 #include "core/sha256.h"
 
 namespace auvplan::results {
@@ -41,16 +42,14 @@ void write_result_inputs(const fs::path& dir, const ResultInputs& inputs) {
   write_file_atomically(dir / kInputsFileName, result_inputs_json(inputs));
 }
 
-void remove_result_inputs(const fs::path& dir) { fs::remove(dir / kInputsFileName); }
-
 std::optional<ResultInputs> read_result_inputs(const fs::path& dir) {
   const fs::path file = dir / kInputsFileName;
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) return std::nullopt;
   try {
-    const auto j = nlohmann::json::parse(read_file(file));
+    const auto j = read_json_file<nlohmann::json>(file);
     if (j.at("format").get<std::string>() != "auvplan.report-inputs" ||
-        j.at("format_version").get<int>() != 1) {
+        !j.at("format_version").is_number_integer() || j.at("format_version").get<int>() != 1) {
       return std::nullopt;
     }
     ResultInputs in;

@@ -37,10 +37,6 @@ std::string result_inputs_json(const ResultInputs& inputs);
 /// interrupted run never leaves a folder that looks complete. Throws std::runtime_error on failure.
 void write_result_inputs(const std::filesystem::path& dir, const ResultInputs& inputs);
 
-/// Removes `dir`/report-inputs.json if present (before a folder is rewritten). Never throws for a
-/// missing file; throws std::filesystem::filesystem_error when an existing one cannot be removed.
-void remove_result_inputs(const std::filesystem::path& dir);
-
 /// The record in `dir`, or nullopt when it is missing, unreadable or malformed (a folder without a
 /// valid record is simply not reused, never an error).
 std::optional<ResultInputs> read_result_inputs(const std::filesystem::path& dir);

@@ -442,9 +442,7 @@ EnumTable<T> string_table(const std::vector<std::string>& names) {
 // computation that would never finish.
 constexpr int kMaxRoutePoints = 1000;
 constexpr int kMaxPopulation = 100000;
-constexpr std::int64_t kMaxEvaluations = 10000000000;
 constexpr int kMaxFeatures = 1000;
-constexpr double kMaxOmplSeconds = 1e6;
 constexpr std::int64_t kMaxStatesChecked = 1000000000000;
 
 // ---------------------------------------------------------------------------------------------
@@ -776,7 +774,7 @@ PlannerSettings read_planner(const MapReader& root) {
   } else if (planner.evaluations < static_cast<std::uint64_t>(options.population)) {
     planner.evaluations = static_cast<std::uint64_t>(options.population);
   }
-  planner.runs = p->integer("runs", planner.runs, 1, 10000);
+  planner.runs = p->integer("runs", planner.runs, 1, kMaxRuns);
   planner.seed = p->u64("seed", planner.seed);
   planner.use_improve = p->boolean("use_improve", planner.use_improve);
   read_algorithm_options(*p, options);

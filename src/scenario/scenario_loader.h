@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -29,5 +30,12 @@ std::string to_yaml(const Scenario& scenario);
 /// Largest accepted scenario file, bytes (a scenario is a few kilobytes; this stops a mistaken
 /// argument such as a bathymetry grid from being parsed as YAML).
 inline constexpr std::size_t kMaxScenarioBytes = 1 << 20;
+
+/// Largest planner.evaluations a scenario may ask for (and `plan --evaluations`).
+inline constexpr std::int64_t kMaxEvaluations = 10000000000;
+/// Largest planner.ompl.time_limit_s, seconds (and `plan --ompl-time`).
+inline constexpr double kMaxOmplSeconds = 1e6;
+/// Largest planner.runs (and `plan --runs`).
+inline constexpr int kMaxRuns = 10000;
 
 }  // namespace auvplan::scenario

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/output_folder.h"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -137,7 +138,7 @@ TEST_F(OutputFolderTest, ReplacingDropsOldOutputsAndKeepsWhatTheUserPutThere) {
   put(out_ / "runs/x-001/remark.txt", "inside a run folder");
   auto tx = FolderTransaction::begin(out_);
   write_new(tx);
-  tx.commit();
+  const auto kept = tx.commit();
   EXPECT_EQ(snapshot(out_),
             (std::map<std::string, std::string>{{"notes.txt", "mine"},
                                                 {"result.json", "new result"},
@@ -149,7 +150,7 @@ TEST_F(OutputFolderTest, ReplacingDropsOldOutputsAndKeepsWhatTheUserPutThere) {
                                                 {"runs/x-001", "<dir>"},
                                                 {"runs/x-001/remark.txt", "inside a run folder"}}));
   EXPECT_THAT(beside(out_), ::testing::IsEmpty());
-  EXPECT_THAT(tx.warnings(), ::testing::IsEmpty());
+  EXPECT_THAT(kept, ::testing::IsEmpty());
 }
 
 TEST_F(OutputFolderTest, AFolderWithoutManifestLosesOnlyWhatIsReplaced) {
@@ -227,6 +228,35 @@ TEST_F(OutputFolderTest, CarryingOutputsKeepsThemRecordedAndRemoveOutputsSparesT
   EXPECT_EQ(s.count("runs/x-001/path.csv"), 0u);
   const Manifest m = read_manifest(out_);
   EXPECT_EQ(m.files, (std::set<std::string>{"figure.png", "result.json", "runs/x-002/path.csv"}));
+}
+
+// Golden folders under version control: files are replaced, nothing else changes, no manifest.
+TEST_F(OutputFolderTest, WithoutAManifestOnlyReplacedFilesChange) {
+  put(out_ / "a.png", "old a");
+  put(out_ / "b.png", "old b");
+  auto tx = FolderTransaction::begin(out_, {.carry_outputs = true, .record_manifest = false});
+  write_file_atomically(tx.staging() / "a.png", std::string_view("new a"));
+  const auto kept = tx.commit();
+  EXPECT_EQ(snapshot(out_),
+            (std::map<std::string, std::string>{{"a.png", "new a"}, {"b.png", "old b"}}));
+  EXPECT_FALSE(fs::exists(out_ / kManifestFileName));
+  EXPECT_THAT(beside(out_), ::testing::IsEmpty());
+  EXPECT_THAT(kept, ::testing::IsEmpty());
+}
+
+// A run that fails before committing leaves not even the parent folders the lock needed.
+TEST_F(OutputFolderTest, AFailedRunLeavesNoNewParentFolders) {
+  {
+    auto tx = FolderTransaction::begin(root_ / "new" / "deep" / "out");
+    write_file_atomically(tx.staging() / "a.txt", std::string_view("x"));
+  }
+  EXPECT_FALSE(fs::exists(root_ / "new"));
+  {
+    auto tx = FolderTransaction::begin(root_ / "new" / "deep" / "out");
+    write_file_atomically(tx.staging() / "a.txt", std::string_view("x"));
+    tx.commit();
+  }
+  EXPECT_EQ(read_file(root_ / "new" / "deep" / "out" / "a.txt"), "x");
 }
 
 TEST_F(OutputFolderTest, TemporariesOfAKilledWriteAreRemovedOnlyForRecordedNames) {
@@ -407,7 +437,7 @@ TEST_F(OutputFolderTest, AFullDiskIsAWriteErrorAndTheOldFolderStays) {
   try {
     auto tx = FolderTransaction::begin(out);
     for (int i = 0; i < 10; ++i) {
-      write_file_atomically(tx.staging() / ("f" + std::to_string(i)), std::string(20000, 'n'));
+      write_file_atomically(tx.staging() / fmt::format("f{}", i), std::string(20000, 'n'));
     }
     tx.commit();
     ADD_FAILURE() << "expected the disk to fill";

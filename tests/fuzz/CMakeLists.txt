@@ -8,6 +8,8 @@ function(auvplan_fuzz_target name)
   cmake_parse_arguments(ARG "" "CORPUS" "DEPS" ${ARGN})
   add_executable(${name}_replay ${name}.cpp replay_main.cpp)
   target_link_libraries(${name}_replay PRIVATE ${ARG_DEPS})
+  # Like the tests, fuzz targets may reach into private headers (cli/args.h).
+  target_include_directories(${name}_replay PRIVATE "${PROJECT_SOURCE_DIR}/src")
   target_compile_definitions(${name}_replay PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   auvplan_target_defaults(${name}_replay)
   add_test(NAME ${name}_replay COMMAND ${name}_replay "${CMAKE_CURRENT_SOURCE_DIR}/${ARG_CORPUS}")
@@ -18,6 +20,7 @@ function(auvplan_fuzz_target name)
     endif()
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE ${ARG_DEPS})
+    target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/src")
     target_compile_definitions(${name} PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     auvplan_target_defaults(${name})
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
@@ -32,6 +35,6 @@ auvplan_fuzz_target(grid_reader_fuzz CORPUS corpus-grid DEPS auvplan_terrain GDA
 # The classic netCDF header parser of the truncation check.
 auvplan_fuzz_target(netcdf_header_fuzz CORPUS corpus-netcdf DEPS auvplan_terrain)
 # PNG decoding and the image comparison of `auvplan compare`.
-auvplan_fuzz_target(png_compare_fuzz CORPUS corpus-png DEPS auvplan_report)
+auvplan_fuzz_target(png_compare_fuzz CORPUS corpus-png DEPS auvplan_compare)
 # Command-line parsing.
 auvplan_fuzz_target(args_fuzz CORPUS corpus-args DEPS auvplan_cli)

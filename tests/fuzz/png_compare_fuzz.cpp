@@ -14,7 +14,7 @@
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "render/image.h"
-#include "report/compare_image.h"
+#include "compare/image.h"
 
 namespace {
 
@@ -49,19 +49,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (img.empty()) bug("decoded an empty image", "");
   if (static_cast<std::uint64_t>(img.width()) * img.height() > (std::uint64_t{1} << 22)) return 0;
-  const report::ImageMetrics same = report::compare_images(img, img, 24);
+  const compare::ImageMetrics same = compare::compare_images(img, img, 24);
   if (!same.size_match || same.max_diff != 0 || same.differing_pixels != 0 ||
       !(std::fabs(same.ssim - 1.0) < 1e-9)) {
     bug("an image differs from itself", std::to_string(same.ssim));
   }
   render::Image changed = img;
   changed.pixels()[0] = static_cast<std::uint8_t>(changed.pixels()[0] ^ 0xFF);
-  const report::ImageMetrics m = report::compare_images(img, changed, 24);
+  const compare::ImageMetrics m = compare::compare_images(img, changed, 24);
   if (!std::isfinite(m.ssim) || !std::isfinite(m.mean) || !std::isfinite(m.rms) ||
       m.differing_pixels > 1) {
     bug("bad metrics for a one-pixel change", std::to_string(m.ssim));
   }
-  const render::Image diff = report::diff_image(img, changed, 24);
+  const render::Image diff = compare::diff_image(img, changed, 24);
   if (diff.width() != img.width() || diff.height() != img.height()) bug("diff image size", "");
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/atomic_file.h"
+#include "core/output_folder.h"
 #include "core/error.h"
 #include "results/algorithm_json.h"
 #include "core/sha256.h"
@@ -403,56 +404,75 @@ TEST(PlanResults, MetricsFilesHoldOneRowPerRun) {
   fs::remove_all(dir);
 }
 
-TEST(PlanResults, ReplanningRemovesOnlyStaleRunFolders) {
+// write_plan_results() writes; what an earlier plan into the same folder left goes with the output
+// folder's transaction (core/output_folder.h), by its manifest: never a folder or file merely
+// named like an output (issue 16: a user's runs/survey-2024/notes.txt was deleted).
+void write_through_transaction(const fs::path& dir, const PlanRecord& record) {
+  FolderTransaction tx = FolderTransaction::begin(dir);
+  write_plan_results(tx.staging(), record);
+  tx.commit();
+}
+
+TEST(PlanResults, ReplanningRemovesWhatTheEarlierPlanWroteAndNothingElse) {
   const fs::path dir = fresh_dir("stale");
   PlanRecord big = make_record();
   big.result.runs.push_back(make_run("ga", 0, 4.0));
   big.result.runs.push_back(make_run("amfa", 1000, 5.0));  // 4 digits: runs/amfa-1000
-  write_plan_results(dir, big);
+  write_through_transaction(dir, big);
   ASSERT_TRUE(fs::exists(dir / "runs/ga-000/path.csv"));
   ASSERT_TRUE(fs::exists(dir / "runs/amfa-1000"));
-  // Not run folders: kept whatever the new plan writes.
+  // The user's, whatever their names look like: kept whatever the new plan writes.
   fs::create_directories(dir / "runs/notes");
-  fs::create_directories(dir / "runs/amfa-12");  // two digits: not written by run_folder()
+  fs::create_directories(dir / "runs/amfa-12");
+  write_file_atomically(dir / "runs/survey-2024/notes.txt", std::string("survey\n"));
   write_file_atomically(dir / "runs/pso-007.txt", std::string("a file, not a folder\n"));
+  write_file_atomically(dir / "runs/ga-000/remark.txt", std::string("inside a run folder\n"));
   write_file_atomically(dir / "keep.txt", std::string("mine\n"));
 
   PlanRecord small = make_record();
   small.result.runs.resize(3);  // amfa-000, amfa-001, pso-000
-  write_plan_results(dir, small);
+  write_through_transaction(dir, small);
   EXPECT_TRUE(fs::exists(dir / "runs/amfa-000/path.csv"));
   EXPECT_TRUE(fs::exists(dir / "runs/amfa-001/trace.csv"));
   EXPECT_TRUE(fs::exists(dir / "runs/pso-000/path.geojson"));
   EXPECT_FALSE(fs::exists(dir / "runs/pso-001"));
-  EXPECT_FALSE(fs::exists(dir / "runs/ga-000"));
+  EXPECT_FALSE(fs::exists(dir / "runs/ga-000/path.csv"));
   EXPECT_FALSE(fs::exists(dir / "runs/amfa-1000"));
   EXPECT_TRUE(fs::exists(dir / "runs/notes"));
   EXPECT_TRUE(fs::exists(dir / "runs/amfa-12"));
+  EXPECT_EQ(read_file(dir / "runs/survey-2024/notes.txt"), "survey\n");
   EXPECT_TRUE(fs::exists(dir / "runs/pso-007.txt"));
+  EXPECT_EQ(read_file(dir / "runs/ga-000/remark.txt"), "inside a run folder\n");
   EXPECT_TRUE(fs::exists(dir / "keep.txt"));
   fs::remove_all(dir);
 }
 
-TEST(PlanResults, AnInvalidEndpointRemovesAnEarlierPlansRunOutputs) {
+TEST(PlanResults, AnInvalidEndpointRemovesAnEarlierPlansOutputsButNotTheUsers) {
   const fs::path dir = fresh_dir("stale-top");
-  write_plan_results(dir, make_record());
-  ASSERT_TRUE(fs::exists(dir / "path.csv"));
-  ASSERT_TRUE(fs::exists(dir / "metrics.csv"));
-  for (const char* png : {"terrain3d.png", "depth_profile.png", "convergence.png"})
-    write_file_atomically(dir / png, std::string("png\n"));
-
+  // A user's file named like an output, in a folder no plan wrote yet (issue 16).
+  write_file_atomically(dir / "notes/metrics.md", std::string("mine\n"));
+  write_file_atomically(dir / "path.csv", std::string("a user's own path\n"));
   PlanRecord invalid = make_record();
   invalid.result.runs.clear();
   invalid.result.summaries.clear();
   invalid.result.best.reset();
   invalid.result.status = planning::PlanStatus::kInvalidStart;
-  write_plan_results(dir, invalid);
+  write_through_transaction(dir, invalid);
+  EXPECT_EQ(read_file(dir / "path.csv"), "a user's own path\n");
+  EXPECT_EQ(read_file(dir / "notes/metrics.md"), "mine\n");
+  fs::remove(dir / "path.csv");
+
+  write_through_transaction(dir, make_record());
+  ASSERT_TRUE(fs::exists(dir / "path.csv"));
+  ASSERT_TRUE(fs::exists(dir / "metrics.csv"));
+  write_through_transaction(dir, invalid);
   EXPECT_TRUE(fs::exists(dir / "result.json"));
-  for (const char* gone : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
-                           "metrics.md", "depth_profile.png", "convergence.png", "runs/amfa-000"}) {
+  for (const char* gone :
+       {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv", "metrics.md",
+        "runs/amfa-000"}) {
     EXPECT_FALSE(fs::exists(dir / gone)) << gone;
   }
-  EXPECT_TRUE(fs::exists(dir / "terrain3d.png"));  // the maps exist without runs: rewritten later
+  EXPECT_EQ(read_file(dir / "notes/metrics.md"), "mine\n");
   EXPECT_EQ(load_plan_results(dir).result.status, planning::PlanStatus::kInvalidStart);
   fs::remove_all(dir);
 }

@@ -81,9 +81,6 @@ TEST(ResultInputs, RoundTripAndReuseDecisions) {
   write_file_atomically(dir / kInputsFileName, text);
   EXPECT_FALSE(read_result_inputs(dir));
   EXPECT_EQ(reuse_blocker(dir, in, {}), "unreadable report-inputs.json");
-  remove_result_inputs(dir);
-  remove_result_inputs(dir);  // a missing file is fine
-  EXPECT_FALSE(fs::exists(dir / kInputsFileName));
   fs::remove_all(dir);
 }
 
