@@ -2,7 +2,8 @@
 # Fuzzes what reads untrusted bytes with libFuzzer under ASan+UBSan.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     (default 60 seconds per target, every target)
 # Targets (tests/fuzz/): scenario_loader_fuzz (corpus/), grid_reader_fuzz (corpus-grid/),
-# netcdf_header_fuzz (corpus-netcdf/), png_compare_fuzz (corpus-png/), args_fuzz (corpus-args/).
+# netcdf_header_fuzz (corpus-netcdf/), png_compare_fuzz (corpus-png/), args_fuzz (corpus-args/),
+# result_readers_fuzz (corpus-readers/).
 # Configures build-fuzz with clang (every auvplan target instrumented for coverage and sanitizers),
 # builds the targets and runs each on its corpus; new interesting inputs go to
 # build-fuzz/new/TARGET/ (merge the few worth keeping into the corpus by hand: keep it small),
@@ -13,7 +14,8 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] ||
-  targets=(scenario_loader_fuzz grid_reader_fuzz netcdf_header_fuzz png_compare_fuzz args_fuzz)
+  targets=(scenario_loader_fuzz grid_reader_fuzz netcdf_header_fuzz png_compare_fuzz args_fuzz
+           result_readers_fuzz)
 build="$here/build-fuzz"
 
 corpus_of() {
@@ -23,6 +25,7 @@ corpus_of() {
     netcdf_header_fuzz) echo corpus-netcdf ;;
     png_compare_fuzz) echo corpus-png ;;
     args_fuzz) echo corpus-args ;;
+    result_readers_fuzz) echo corpus-readers ;;
     *) echo "fuzz.sh: unknown target '$1'" >&2; exit 2 ;;
   esac
 }

@@ -36,5 +36,8 @@ auvplan_fuzz_target(grid_reader_fuzz CORPUS corpus-grid DEPS auvplan_terrain GDA
 auvplan_fuzz_target(netcdf_header_fuzz CORPUS corpus-netcdf DEPS auvplan_terrain)
 # PNG decoding and the image comparison of `auvplan compare`.
 auvplan_fuzz_target(png_compare_fuzz CORPUS corpus-png DEPS auvplan_compare)
+# Every reader of auvplan's own result files (result.json, bench CSVs and summary.json,
+# report-inputs.json, compare's JSON diff).
+auvplan_fuzz_target(result_readers_fuzz CORPUS corpus-readers DEPS auvplan_results auvplan_compare)
 # Command-line parsing.
 auvplan_fuzz_target(args_fuzz CORPUS corpus-args DEPS auvplan_cli)
