@@ -18,6 +18,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/output_folder.h"
+#include "core/text.h"
 #include "core/version.h"
 #include "figures/writers.h"
 #include "render/renderer.h"
@@ -213,7 +214,7 @@ class Builder {
       if (!fresh) {
         throw InputError(
             fmt::format("{}: error: name: '{}' gives the report folder '{}', already used by {}",
-                        j.job.scenario_file, j.job.scenario.name, j.folder, it->second));
+                        j.job.scenario_file, excerpt(j.job.scenario.name), j.folder, it->second));
       }
     }
   }
@@ -290,7 +291,7 @@ class Builder {
       try {
         record = results::load_plan_results(dir);
       } catch (const InputError& e) {
-        log(fmt::format("plan {}: cannot reuse {}: {}", job.scenario.name, shown.string(),
+        log(fmt::format("plan {}: cannot reuse {}: {}", excerpt(job.scenario.name), shown.string(),
                         tx_->to_target(e.what())));
       }
     }
@@ -298,10 +299,10 @@ class Builder {
     if (record) {
       step.reused = true;
       step.reason = "inputs unchanged";
-      log(fmt::format("plan {}: reusing {} (inputs unchanged)", job.scenario.name, shown.string()));
+      log(fmt::format("plan {}: reusing {} (inputs unchanged)", excerpt(job.scenario.name), shown.string()));
     } else {
       step.reason = blocker.empty() ? "unreadable results" : blocker;
-      log(fmt::format("plan {}: planning into {} ({})", job.scenario.name, shown.string(),
+      log(fmt::format("plan {}: planning into {} ({})", excerpt(job.scenario.name), shown.string(),
                       step.reason));
       // What an earlier plan wrote into this folder goes (by the manifest: a user's files stay).
       tx_->remove_outputs(plan.folder);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/sha256.h"
+#include "core/text.h"
 #include "core/version.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_request.h"
@@ -123,7 +124,7 @@ results::PlanRecord run_plan(const PlanJob& job, const terrain::Terrain& terrain
                              const ProgressOptions& progress_options) {
   const std::size_t total =
       job.request.algorithms.size() * static_cast<std::size_t>(job.request.runs);
-  Progress progress("plan " + job.scenario.name, total, progress_options);
+  Progress progress("plan " + excerpt(job.scenario.name), total, progress_options);
   results::PlanRecord record;
   record.provenance = job.provenance;
   record.request = job.request;

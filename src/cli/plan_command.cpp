@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/progress.h"
+#include "core/text.h"
 #include "core/version.h"
 #include "app/run_plan.h"
 #include "peers/peer_ids.h"
@@ -149,7 +150,7 @@ int run_plan_command(std::span<const std::string> args) {
   // once; a failure from here on leaves the folder as it was.
   FolderTransaction out = begin_output(out_dir, command_line("plan", args));
 
-  progress_line(fmt::format("scenario {} ({})", sc.name, scenario_file));
+  progress_line(fmt::format("scenario {} ({})", excerpt(sc.name), scenario_file));
   terrain::GridInfo info;
   const auto t0 = std::chrono::steady_clock::now();
   const terrain::Terrain terrain = app::load_plan_terrain(job, &info);

@@ -6,6 +6,7 @@
 #include <stdio.h>  // renameat2 (glibc >= 2.28)
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <limits.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -683,6 +684,10 @@ FolderTransaction FolderTransaction::begin(const fs::path& folder,
       throw InputError(shown + ": error: the output folder holds the working folder (" +
                        cwd.string() + "); run from elsewhere or choose another folder");
     }
+  }
+  if (target.filename().string().size() > NAME_MAX) {
+    throw InputError(excerpt(shown, 200) + ": error: the folder's name is longer than " +
+                     std::to_string(NAME_MAX) + " bytes");
   }
   auto s = std::make_unique<State>();
   s->target = target;

@@ -104,8 +104,8 @@ class FolderTransaction {
   /// Starts replacing `folder` (created by commit() if missing): locks it, retires staging
   /// folders a killed run left beside it, and makes an empty staging folder (with the old
   /// outputs carried in when options.carry_outputs). Throws InputError when `folder` exists and
-  /// is not a folder, is the root, a mount point, or holds the working folder; WriteError when the
-  /// lock is held or the staging folder cannot be made.
+  /// is not a folder, is the root, a mount point, holds the working folder or has a name longer
+  /// than NAME_MAX; WriteError when the lock is held or the staging folder cannot be made.
   static FolderTransaction begin(const std::filesystem::path& folder,
                                  FolderTransactionOptions options = {});
 

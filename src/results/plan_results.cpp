@@ -265,6 +265,11 @@ std::string scenario_folder_name(const std::string& scenario_name) {
   }
   // "." and ".." would leave the report folder; "index.html"-like names cannot clash with a folder.
   if (out.empty() || out == "." || out == "..") out = "scenario";
+  if (out.size() > 100) {
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the whole name: distinct names stay so
+    for (const char c : scenario_name) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    out = fmt::format("{}-{:016x}", out.substr(0, 83), h);
+  }
   return out;
 }
 

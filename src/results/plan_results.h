@@ -70,7 +70,9 @@ struct PlanRecord {
 inline constexpr int kPlanFormatVersion = 2;
 
 /// The result folder of a scenario (`plan`'s default reports/NAME, a report's NAME): its name with
-/// anything but [A-Za-z0-9._-] as '-'; "scenario" for an empty name, "." or "..".
+/// anything but [A-Za-z0-9._-] as '-'; "scenario" for an empty name, "." or ".."; a name longer
+/// than 100 bytes is cut to its first 83 and a '-' and 16 hex digits of its hash (a file name may
+/// hold 255 bytes).
 std::string scenario_folder_name(const std::string& scenario_name);
 
 /// Run folder of run `run` of `algorithm`, relative to the result folder ("runs/amfa-003").

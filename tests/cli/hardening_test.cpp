@@ -428,6 +428,28 @@ TEST(Hardening, HugeValuesAreEchoedShortened) {
   EXPECT_LT(option.err.size(), 300u);
 }
 
+// A 200 KB scenario name: a short folder name, short progress lines, no "File name too long".
+TEST(Hardening, AHugeScenarioNameGivesAShortFolderAndShortLines) {
+  const fs::path base = make_temp_dir("harden-name");
+  std::string yaml = slurp("scenarios/tiny-ridge.yaml");
+  yaml.replace(yaml.find("name: tiny-ridge"), std::string("name: tiny-ridge").size(),
+               "name: " + std::string(200000, 'n'));
+  put(base / "s.yaml", yaml);
+  const auto r = run_auvplan({"plan", (base / "s.yaml").string(), "-o", (base / "out").string(),
+                              "--no-figures", "--evaluations", "300"});
+  EXPECT_LE(r.exit_code, 1) << r.err.substr(0, 500);
+  EXPECT_LT(r.err.size(), 2000u);
+  const auto folder = run_auvplan({"report", (base / "s.yaml").string(), "-o",
+                                   (base / "report").string(), "--runs", "1"});
+  EXPECT_LE(folder.exit_code, 1) << folder.err.substr(0, 500);
+  std::size_t longest = 0;
+  for (const auto& e : fs::directory_iterator(base / "report")) {
+    longest = std::max(longest, e.path().filename().string().size());
+  }
+  EXPECT_EQ(longest, 100u);
+  fs::remove_all(base);
+}
+
 TEST(Hardening, GdalWarningsAreTheToolsOwnLines) {
   const fs::path base = make_temp_dir("harden-warn");
   write_grid_scenario(base, "GTiff", "g.tif", 20, 20, deep, nullptr);
