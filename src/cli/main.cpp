@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       std::fputs(auvplan::cli::error_line(command.name, e.what()).c_str(), stderr);
       return 2;
     } catch (const auvplan::WriteError& e) {
-      std::fprintf(stderr, "auvplan %s: %s\n", command.name, e.what());
+      std::fputs(auvplan::cli::error_line(command.name, e.what()).c_str(), stderr);
       return auvplan::kWriteErrorExitStatus;
     } catch (const std::bad_alloc&) {
       // What ran out was not sized beforehand (grids, frame buffers and images are): say so in

@@ -265,8 +265,7 @@ TEST(Hardening, CheckOfAFifoFailsAtOnce) {
   ASSERT_EQ(::mkfifo((base / "s.yaml").c_str(), 0600), 0);
   const auto r = run_auvplan({"check", (base / "s.yaml").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "auvplan check: " + (base / "s.yaml").string() +
-                       ": error: cannot read: not a regular file\n");
+  EXPECT_EQ(r.err, (base / "s.yaml").string() + ": error: cannot read: not a regular file\n");
   fs::remove_all(base);
 }
 
