@@ -26,7 +26,9 @@ using namespace auvplan;
 const GeoBox kPaperRegion{111.0, 113.0, 15.5, 17.5};
 
 struct Fixture {
-  terrain::Terrain terrain = terrain::load_terrain(terrain::Etopo5Source{}, kPaperRegion, 111.12);
+  terrain::Terrain terrain = terrain::load_terrain(
+      terrain::Etopo5Source{.georeferencing = terrain::Etopo5Georeferencing::kFileAxis},
+      kPaperRegion, 111.12);
   figures::PathFigureData data;
   std::vector<figures::ConvergenceSeries> series;
   render::Renderer renderer;

@@ -2,7 +2,10 @@
 // Speed of the path cost (evaluations per second), the operators, the final check and one whole
 // AMFA run of the paper's experiment 1 (40 fireflies × 30 route points, 60,000 evaluations).
 //   build/benchmarks/auvplan_bench_planning
-// The target from issue 4: one AMFA run under 0.5 s on one core.
+// The target from issue 4: one AMFA run under 0.5 s on one core. Argument 0 is the paper mode
+// (equirectangular frame, ETOPO5 on the file's axis), 1 the same region in the default azimuthal
+// equidistant frame on ETOPO5's true grid (issue 13: the projection must cost nothing per
+// evaluation, since the seabed is carried into the frame once at set-up).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -21,10 +24,13 @@ using namespace auvplan::planning;
 
 const GeoBox kPaperRegion{111.0, 113.0, 15.5, 17.5};
 
-const terrain::Terrain& paper_terrain() {
-  static const terrain::Terrain t =
-      terrain::load_terrain(terrain::Etopo5Source{}, kPaperRegion, 111.12);
-  return t;
+const terrain::Terrain& paper_terrain(bool projected) {
+  static const terrain::Terrain paper = terrain::load_terrain(
+      terrain::Etopo5Source{.georeferencing = terrain::Etopo5Georeferencing::kFileAxis},
+      LocalFrame(kPaperRegion, 111.12, Projection::kEquirectangular));
+  static const terrain::Terrain aeqd = terrain::load_terrain(
+      terrain::Etopo5Source{}, LocalFrame(kPaperRegion, 111.12, Projection::kAzimuthalEquidistant));
+  return projected ? aeqd : paper;
 }
 
 PathOptions paper_options() {
@@ -35,13 +41,16 @@ PathOptions paper_options() {
 }
 
 // Experiment 1 of the paper: (111.10°E, 17.07°N, 300 m) to (112.50°E, 16.69°N, 300 m).
-const PathProblem& paper_problem() {
-  static const PathProblem p = [] {
-    const auto& t = paper_terrain();
-    return PathProblem(t, t.frame().local_from_geo({111.10, 17.07, 300.0}),
-                       t.frame().local_from_geo({112.50, 16.69, 300.0}), paper_options());
-  }();
-  return p;
+PathProblem make_problem(bool projected) {
+  const auto& t = paper_terrain(projected);
+  return PathProblem(t, t.frame().local_from_geo({111.10, 17.07, 300.0}),
+                     t.frame().local_from_geo({112.50, 16.69, 300.0}), paper_options());
+}
+
+const PathProblem& paper_problem(const benchmark::State& state) {
+  static const PathProblem paper = make_problem(false);
+  static const PathProblem aeqd = make_problem(true);
+  return state.range(0) != 0 ? aeqd : paper;
 }
 
 // Random candidates inside the bounds, drawn once (what an optimizer's first generation looks
@@ -72,26 +81,26 @@ std::vector<std::vector<double>> near_line(const PathProblem& p, int count) {
 }
 
 void BM_PathCostRandom(benchmark::State& state) {
-  const auto& p = paper_problem();
+  const auto& p = paper_problem(state);
   const auto xs = candidates(p, 256);
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(xs[k++ & 255]));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PathCostRandom);
+BENCHMARK(BM_PathCostRandom)->Arg(0)->Arg(1);
 
 void BM_PathCostNearLine(benchmark::State& state) {
-  const auto& p = paper_problem();
+  const auto& p = paper_problem(state);
   const auto xs = near_line(p, 256);
   std::size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(xs[k++ & 255]));
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_PathCostNearLine);
+BENCHMARK(BM_PathCostNearLine)->Arg(0)->Arg(1);
 
 // improve() = excluding + contracting on a fresh copy of a random candidate each time.
 void BM_ImproveRandom(benchmark::State& state) {
-  const auto& p = paper_problem();
+  const auto& p = paper_problem(state);
   const auto xs = candidates(p, 256);
   std::vector<double> x;
   std::size_t k = 0;
@@ -102,24 +111,24 @@ void BM_ImproveRandom(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_ImproveRandom);
+BENCHMARK(BM_ImproveRandom)->Arg(0)->Arg(1);
 
 void BM_FinalCheck(benchmark::State& state) {
-  const auto& p = paper_problem();
+  const auto& p = paper_problem(state);
   const auto path = p.decode(p.straight_line());
   std::size_t samples = 0;
   for (auto _ : state) {
-    const PathCheck c = check_path(paper_terrain(), path, p.options().vehicle);
+    const PathCheck c = check_path(paper_terrain(state.range(0) != 0), path, p.options().vehicle);
     samples = c.samples;
     benchmark::DoNotOptimize(c.min_clearance_m);
   }
   state.counters["samples"] = static_cast<double>(samples);
 }
-BENCHMARK(BM_FinalCheck)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FinalCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // One whole run as `auvplan plan scenarios/paper-exp1.yaml` does it (operators on).
 void BM_AmfaRunPaperExp1(benchmark::State& state) {
-  const auto& p = paper_problem();
+  const auto& p = paper_problem(state);
   const auto amfa = optim::make_optimizer("amfa", optim::AlgorithmOptions{});
   const optim::RunSettings settings{.max_evaluations = 60000, .use_improve = true};
   std::uint64_t seed = 1;
@@ -130,6 +139,6 @@ void BM_AmfaRunPaperExp1(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * 60000);
 }
-BENCHMARK(BM_AmfaRunPaperExp1)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_AmfaRunPaperExp1)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace

@@ -17,7 +17,8 @@ using namespace auvplan::terrain;
 const GeoBox kPaperRegion{111.0, 113.0, 15.5, 17.5};
 
 const Terrain& paper_terrain() {
-  static const Terrain t = load_terrain(Etopo5Source{}, kPaperRegion, 111.12);
+  static const Terrain t = load_terrain(
+      Etopo5Source{.georeferencing = Etopo5Georeferencing::kFileAxis}, kPaperRegion, 111.12);
   return t;
 }
 
@@ -71,12 +72,18 @@ void BM_Normal(benchmark::State& state) {
 }
 BENCHMARK(BM_Normal);
 
+// Argument 0: the paper mode (equirectangular, the file's axis); 1: the azimuthal equidistant
+// frame on the true grid, which adds carrying the seabed onto the frame's grid at set-up.
 void BM_LoadPaperRegionFromEtopo5(benchmark::State& state) {
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(load_terrain(Etopo5Source{}, kPaperRegion, 111.12));
-  }
+  const bool projected = state.range(0) != 0;
+  const LocalFrame frame(
+      kPaperRegion, 111.12,
+      projected ? Projection::kAzimuthalEquidistant : Projection::kEquirectangular);
+  const Etopo5Source source{.georeferencing = projected ? Etopo5Georeferencing::kTrueGrid
+                                                        : Etopo5Georeferencing::kFileAxis};
+  for (auto _ : state) benchmark::DoNotOptimize(load_terrain(source, frame));
 }
-BENCHMARK(BM_LoadPaperRegionFromEtopo5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadPaperRegionFromEtopo5)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_SyntheticSeamountField129(benchmark::State& state) {
   const SyntheticSource s{.seed = 5, .random_seamounts = 12, .resolution = 129};

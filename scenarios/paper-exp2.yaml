@@ -7,10 +7,12 @@ description: >-
 region: {lon_min_deg: 111.0, lon_max_deg: 113.0, lat_min_deg: 15.5, lat_max_deg: 17.5}
 bathymetry:
   source: etopo5
+  georeferencing: file_axis   # paper mode: nodes where the file's 0.0833341° axis says
 start: {lon_deg: 111.30, lat_deg: 15.87, depth_m: 230}
 goal: {lon_deg: 112.80, lat_deg: 17.11, depth_m: 450}
 frame:
   horizontal_compression: 111.12
+  projection: equirectangular      # paper mode: the legacy frame (docs/planning.md)
 path:
   route_points: 30
 operators:

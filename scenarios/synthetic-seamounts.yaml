@@ -12,6 +12,8 @@ bathymetry:
   features:
     - {kind: seamount, u: 0.4, v: 0.45, height_m: 1700, width: 0.08}
     - {kind: seamount, u: 0.65, v: 0.6, height_m: 1500, width: 0.06}
+frame:
+  projection: equirectangular  # a golden scenario (tests/golden/): keeps its images and numbers
 start: {lon_deg: -30.15, lat_deg: 35.05, depth_m: 1200}
 goal: {lon_deg: -29.85, lat_deg: 35.25, depth_m: 1200}
 planner:

@@ -11,6 +11,8 @@ bathymetry:
   resolution: 33
   features:
     - {kind: ridge, u: 0.5, v: 0.0, u2: 0.5, v2: 1.0, height_m: 600, width: 0.08}
+frame:
+  projection: equirectangular  # a golden scenario (tests/golden/): keeps its images and numbers
 start: {lon_deg: 0.005, lat_deg: 0.025, depth_m: 600}
 goal: {lon_deg: 0.045, lat_deg: 0.025, depth_m: 600}
 path:

@@ -26,7 +26,7 @@ packages=(
   clang libclang-rt-14-dev
   libeigen3-dev libglm-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   libosmesa6-dev libgl-dev mesa-common-dev
-  libgdal-dev gdal-bin
+  libgdal-dev gdal-bin libproj-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libompl-dev libpagmo-dev libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   fonts-dejavu-core

@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 #include "results/plan_results.h"
 #include "scenario/scenario_loader.h"
+#include "scenario/scenario_request.h"
 #include "terrain/load_terrain.h"
 
 namespace auvplan::app {
@@ -67,7 +68,7 @@ std::vector<std::string> render_folder(const fs::path& dir,
   }
   terrain::GridInfo info;
   const terrain::Terrain terrain =
-      terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, &info);
+      terrain::load_terrain(sc.bathymetry, scenario::planning_frame(sc), &info);
   if (warnings != nullptr) warnings->insert(warnings->end(), info.warnings.begin(), info.warnings.end());
   render::Renderer renderer;
   return figures::write_plan_figures(dir, record, terrain, sc.render, options, &renderer);

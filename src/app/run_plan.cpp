@@ -81,7 +81,7 @@ PlanJob prepare_plan(const fs::path& scenario_file, const PlanOverrides& overrid
 
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info) {
   const scenario::Scenario& sc = job.scenario;
-  return terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, info);
+  return terrain::load_terrain(sc.bathymetry, scenario::planning_frame(sc), info);
 }
 
 std::string describe_run(const planning::RunPlan& r) {

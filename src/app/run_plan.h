@@ -54,7 +54,7 @@ struct PlanJob {
 PlanJob prepare_plan(const std::filesystem::path& scenario_file, const PlanOverrides& overrides,
                      unsigned threads);
 
-/// The seabed of `job` (terrain::load_terrain over its region and compression); reader notes and
+/// The seabed of `job` (terrain::load_terrain in scenario::planning_frame); reader notes and
 /// warnings go to `info` when given.
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info = nullptr);
 

@@ -11,7 +11,8 @@ add_custom_target(auvplan_version
   VERBATIM)
 
 auvplan_module(core
-  SOURCES atomic_file.cpp csv.cpp geo.cpp html.cpp parallel.cpp progress.cpp rng.cpp sha256.cpp
-          "${version_cpp}"
-  DEPS Eigen3::Eigen fmt::fmt Threads::Threads)
+  SOURCES atomic_file.cpp csv.cpp frame_check.cpp geo.cpp geo_format.cpp geodesic.cpp html.cpp
+          parallel.cpp progress.cpp rng.cpp sha256.cpp "${version_cpp}"
+  DEPS Eigen3::Eigen fmt::fmt Threads::Threads
+  PRIVATE_DEPS PROJ::proj)
 add_dependencies(auvplan_core auvplan_version)

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "planning/path_problem.h"
+#include "planning/path_geo.h"
 #include "render/ticks.h"
 #include "figures/common.h"
 
@@ -234,8 +234,8 @@ std::vector<LengthTimeSeries> plan_length_time_series(const results::PlanRecord&
 }
 
 double straight_line_km(const results::PlanRecord& record) {
-  const LocalPoint ends[] = {record.result.start.local, record.result.goal.local};
-  return planning::real_length_km(ends, record.result.horizontal_compression);
+  const GeoPoint ends[] = {record.request.start, record.request.goal};
+  return planning::real_length_km(ends);
 }
 
 std::string length_time_title(const results::PlanRecord& record) {

@@ -28,6 +28,7 @@
 #include "peers/metrics.h"
 #include "peers/peer_ids.h"
 #include "planning/path_check.h"
+#include "planning/path_geo.h"
 
 namespace auvplan::peers {
 namespace {
@@ -267,14 +268,12 @@ OmplRun run_ompl_planner(const planning::PathProblem& problem, std::string_view 
   if (plan.trace.empty() || plan.cost.total < plan.trace.back().best) {
     plan.trace.push_back({info.states_checked, plan.cost.total});
   }
-  const double compression = terrain.frame().horizontal_compression();
   plan.length_planning = planning::planning_length(plan.path);
-  plan.length_km = planning::real_length_km(plan.path, compression);
   plan.check = planning::check_path(terrain, plan.path, limits, check_step);
   plan.status = plan.check.collision_free ? planning::PlanStatus::kFeasible
                                           : planning::PlanStatus::kInfeasible;
-  plan.geo_path.reserve(plan.path.size());
-  for (const auto& pt : plan.path) plan.geo_path.push_back(terrain.frame().geo_from_local(pt));
+  plan.geo_path = terrain.frame().geo_from_local(plan.path);
+  plan.length_km = planning::real_length_km(plan.geo_path);
   plan.evaluations = info.states_checked;
   plan.seconds = seconds_since(t0);
   return out;

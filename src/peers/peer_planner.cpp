@@ -9,6 +9,7 @@
 
 #include "optim/optimizer.h"
 #include "peers/peer_ids.h"
+#include "planning/path_geo.h"
 
 namespace auvplan::peers {
 namespace {
@@ -105,6 +106,8 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
     result.goal = planning::check_endpoint(terrain, request.goal, request.path.vehicle);
   }
   result.horizontal_compression = terrain.frame().horizontal_compression();
+  result.projection = terrain.frame().projection();
+  result.scale_error = terrain.frame().scale_error().worst;
   if (!result.start.valid) {
     result.status = planning::PlanStatus::kInvalidStart;
     result.message = "invalid start: " + result.start.reason;
@@ -134,8 +137,9 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
       OmplRun one = run_ompl_planner(problem, id, static_cast<int>(r), budget, options.ompl,
                                      request.seed, request.check_step);
       // The endpoints are exactly what the user asked for, as in the planner.
-      one.plan.geo_path.front() = request.start;
-      one.plan.geo_path.back() = request.goal;
+      one.plan.geo_path =
+          planning::geo_path(terrain.frame(), one.plan.path, request.start, request.goal);
+      one.plan.length_km = planning::real_length_km(one.plan.geo_path);
       ++done;
       if (progress) progress(one.plan, done, total);
       peer_runs.push_back(std::move(one.plan));

@@ -85,17 +85,13 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
 }
 
 SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limits) {
-  const LocalFrame& frame = terrain.frame();
-  const GeoBox& box = frame.box();
-  // The frame is equirectangular: x depends on longitude only and y on latitude only.
-  const LocalPoint sw = frame.local_from_geo({box.lon_min_deg, box.lat_min_deg, 0.0});
-  const LocalPoint ne = frame.local_from_geo({box.lon_max_deg, box.lat_max_deg, 0.0});
+  const PlaneRect region = terrain.frame().region_rect();
   const auto& grid = terrain.grid();
   SearchBox b{};
-  b.x_lo = std::max(sw.x, grid.x0);
-  b.x_hi = std::min(ne.x, grid.x_max());
-  b.y_lo = std::max(sw.y, grid.y0);
-  b.y_hi = std::min(ne.y, grid.y_max());
+  b.x_lo = std::max(region.x_min, grid.x0);
+  b.x_hi = std::min(region.x_max, grid.x_max());
+  b.y_lo = std::max(region.y_min, grid.y0);
+  b.y_hi = std::min(region.y_max, grid.y_max());
   b.z_hi = 0.0;
   b.z_lo = terrain.min_elevation();
   if (limits.max_depth_m > 0.0) b.z_lo = std::max(b.z_lo, -limits.max_depth_m);
@@ -290,17 +286,6 @@ double planning_length(std::span<const LocalPoint> path) {
     total += distance(path[i - 1].x, path[i - 1].y, path[i - 1].z, path[i].x, path[i].y, path[i].z);
   }
   return total;
-}
-
-double real_length_km(std::span<const LocalPoint> path, double horizontal_compression) {
-  double total = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const double dx = (path[i].x - path[i - 1].x) * horizontal_compression;
-    const double dy = (path[i].y - path[i - 1].y) * horizontal_compression;
-    const double dz = path[i].z - path[i - 1].z;
-    total += std::sqrt(dx * dx + dy * dy + dz * dz);
-  }
-  return total / 1000.0;
 }
 
 }  // namespace auvplan::planning

@@ -158,7 +158,8 @@ class PathProblem final : public optim::Problem {
   std::vector<double> sample_t_;  // t = j/(m+1), j = 1..m, computed once
 };
 
-/// The planning-frame search box of a region: x, y from the frame's box intersected with the grid,
+/// The planning-frame search box of a region: x, y from the frame's region rectangle
+/// (LocalFrame::region_rect()) intersected with the grid,
 /// z from the deepest seabed (or −max depth) to 0. Throws std::invalid_argument if it is empty.
 struct SearchBox {
   double x_lo, x_hi, y_lo, y_hi, z_lo, z_hi;
@@ -167,7 +168,5 @@ SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limit
 
 /// Polyline length in the planning frame (metres, x and y compressed).
 double planning_length(std::span<const LocalPoint> path);
-/// Real length in kilometres: horizontal steps multiplied back by the frame's compression.
-double real_length_km(std::span<const LocalPoint> path, double horizontal_compression);
 
 }  // namespace auvplan::planning

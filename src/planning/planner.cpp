@@ -10,9 +10,11 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/geo_format.h"
 #include "core/parallel.h"
 #include "core/rng.h"
 #include "optim/optimizer.h"
+#include "planning/path_geo.h"
 
 namespace auvplan::planning {
 
@@ -116,13 +118,11 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
   EndpointCheck c;
   c.local = terrain.frame().local_from_geo(point);
   const GeoBox& region = terrain.frame().box();
-  const SearchBox box = search_box(terrain, limits);
-  const bool in_region = region.contains(point.lon_deg, point.lat_deg) && c.local.x >= box.x_lo &&
-                         c.local.x <= box.x_hi && c.local.y >= box.y_lo && c.local.y <= box.y_hi;
-  if (!in_region) {
-    c.reason = fmt::format("({:.4f}°, {:.4f}°) is outside the region lon [{}, {}]°, lat [{}, {}]°",
-                           point.lon_deg, point.lat_deg, region.lon_min_deg, region.lon_max_deg,
-                           region.lat_min_deg, region.lat_max_deg);
+  // The region decides, in geography: a point inside it is planned from even where the data end
+  // half a cell short of the region's edge (the surface continues flat there).
+  if (!region.contains(point.lon_deg, point.lat_deg)) {
+    c.reason = fmt::format("{} is outside the region {}",
+                           format_position(point.lon_deg, point.lat_deg), format_box(region));
     return c;
   }
   const double seabed_z = terrain.elevation(c.local.x, c.local.y);
@@ -132,13 +132,16 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
   } else if (limits.max_depth_m > 0.0 && point.depth_m > limits.max_depth_m) {
     c.reason = fmt::format("depth {} m is deeper than the vehicle's max depth {} m", point.depth_m,
                            limits.max_depth_m);
+  } else if (seabed_z > 0.0) {
+    c.reason = fmt::format("{} is on land, {:.0f} m above sea level",
+                           format_position(point.lon_deg, point.lat_deg), seabed_z);
   } else if (c.clearance_m < 0.0) {
-    c.reason = fmt::format("depth {} m is below the seabed (seabed at {:.1f} m)", point.depth_m,
-                           -seabed_z);
+    c.reason = fmt::format("depth {} m is below the seabed, which is {:.1f} m deep there",
+                           point.depth_m, -seabed_z);
   } else if (c.clearance_m < limits.min_clearance_m) {
     c.reason = fmt::format(
-        "depth {} m is {:.1f} m above the seabed (at {:.1f} m), less than the required clearance "
-        "{} m",
+        "depth {} m is {:.1f} m above the seabed ({:.1f} m deep there), less than the required "
+        "clearance {} m",
         point.depth_m, c.clearance_m, -seabed_z, limits.min_clearance_m);
   } else {
     c.valid = true;
@@ -152,6 +155,8 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   const auto wall_start = std::chrono::steady_clock::now();
   PlanResult result;
   result.horizontal_compression = terrain.frame().horizontal_compression();
+  result.projection = terrain.frame().projection();
+  result.scale_error = terrain.frame().scale_error().worst;
   result.box = search_box(terrain, request.path.vehicle);
   result.start = check_endpoint(terrain, request.start, request.path.vehicle);
   result.goal = check_endpoint(terrain, request.goal, request.path.vehicle);
@@ -193,14 +198,10 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
     out.path = problem.decode(run.best_point);
     out.cost = problem.cost_terms(run.best_point);
     out.length_planning = planning_length(out.path);
-    out.length_km = real_length_km(out.path, result.horizontal_compression);
     out.check = check_path(terrain, out.path, request.path.vehicle, request.check_step);
     out.status = out.check.collision_free ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
-    out.geo_path.reserve(out.path.size());
-    for (const auto& p : out.path) out.geo_path.push_back(terrain.frame().geo_from_local(p));
-    // The endpoints are exactly what the user asked for, not a round trip through the frame.
-    out.geo_path.front() = request.start;
-    out.geo_path.back() = request.goal;
+    out.geo_path = geo_path(terrain.frame(), out.path, request.start, request.goal);
+    out.length_km = real_length_km(out.geo_path);
     out.evaluations = run.evaluations;
     out.trace = std::move(run.improvements);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

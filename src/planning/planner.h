@@ -61,8 +61,9 @@ struct EndpointCheck {
   std::string reason;        // empty when valid, else a sentence for the user
 };
 
-/// Checks an endpoint: inside the region and the grid, not above the surface, not deeper than the
-/// vehicle's max depth, at least the required clearance above the seabed.
+/// Checks an endpoint: inside the region (longitude in either convention), not above the surface,
+/// not deeper than the vehicle's max depth, not on land, at least the required clearance above the
+/// seabed. Reasons name positions as 175.0000°W, 15.0000°S and land as "255 m above sea level".
 EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& point,
                              const VehicleLimits& limits);
 
@@ -76,7 +77,7 @@ struct RunPlan {
   std::vector<GeoPoint> geo_path;        // the same points as (lon, lat, depth)
   CostTerms cost;                        // E and its terms of the best path
   double length_planning = 0.0;          // polyline length, planning-frame metres
-  double length_km = 0.0;                // real length, horizontal compression undone, kilometres
+  double length_km = 0.0;                // real length of geo_path (real_length_km), kilometres
   PathCheck check;                       // final check at fine resolution
   std::uint64_t evaluations = 0;         // objective evaluations used
   std::vector<optim::TracePoint> trace;  // every improvement of the best-so-far cost
@@ -107,6 +108,8 @@ struct PlanResult {
   double collision_cost = 0.0;  // C of eq. (8) used
   SearchBox box{};              // planning-frame bounds of the search
   double horizontal_compression = 1.0;
+  Projection projection = Projection::kAzimuthalEquidistant;  // of the planning frame
+  double scale_error = 0.0;   // the frame's worst scale error over the region (0.01 = 1 %)
   std::vector<RunPlan> runs;  // algorithm-major: all runs of algorithms[0], then [1], …
   std::vector<AlgorithmSummary> summaries;  // one per algorithm, request order
   std::optional<std::size_t> best;          // index into runs of the best run (feasible first)

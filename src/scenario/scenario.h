@@ -100,12 +100,15 @@ struct Scenario {
   std::string description;            // free text, may be empty
   std::filesystem::path source_file;  // the file it was read from (messages, provenance); not
                                       // part of the printed scenario
-  GeoBox region;                      // chart region, degrees
+  GeoBox region;                      // chart region, degrees; across the antimeridian
+                                      // lon_max > 180 (as written 170 to -170 becomes 170 to 190)
   terrain::BathymetrySource bathymetry = terrain::Etopo5Source{};  // file paths are absolute
   GeoPoint start;                                                  // inside region, depth_m >= 0
   GeoPoint goal;                                                   // inside region, depth_m >= 0
   double horizontal_compression = 1.0;  // divides x and y of the planning frame; 1 = true metres,
                                         // 111.12 = the paper's (section 5.2); in (0, 1e6]
+  Projection projection = Projection::kAzimuthalEquidistant;  // frame.projection; the paper's
+                                                              // scenarios say equirectangular
   planning::PathOptions path;           // route points, cost, vehicle limits, operators
   PlannerSettings planner;
   RenderSettings render;

@@ -23,7 +23,10 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/frame_check.h"
+#include "core/geo_format.h"
 #include "scenario/option_spellings.h"
+#include "scenario/scenario_request.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -445,6 +448,13 @@ const EnumTable<optim::PsoVelocityLimit>& kVelocityLimits =
 const EnumTable<optim::GaMutation>& kGaMutations = option_spellings<optim::GaMutation>();
 const EnumTable<optim::GaFitness>& kGaFitness = option_spellings<optim::GaFitness>();
 
+const EnumTable<terrain::Etopo5Georeferencing> kGeoreferencings = {
+    {"true_grid", terrain::Etopo5Georeferencing::kTrueGrid},
+    {"file_axis", terrain::Etopo5Georeferencing::kFileAxis}};
+const EnumTable<Projection> kProjections = {
+    {"azimuthal_equidistant", Projection::kAzimuthalEquidistant},
+    {"equirectangular", Projection::kEquirectangular}};
+
 enum class SourceKind { kEtopo5, kFile, kSynthetic };
 const EnumTable<SourceKind> kSources = {{"etopo5", SourceKind::kEtopo5},
                                         {"file", SourceKind::kFile},
@@ -478,9 +488,16 @@ GeoBox read_region(const MapReader& root) {
   box.lon_max_deg = r.required_number("lon_max_deg", closed(-180, 360));
   box.lat_min_deg = r.required_number("lat_min_deg", closed(-90, 90));
   box.lat_max_deg = r.required_number("lat_max_deg", closed(-90, 90));
+  // lon_max < lon_min is a box eastward across the antimeridian (170 to -170) or the 0/360 seam,
+  // if that box is at most 180° wide; anything wider is more likely a slip.
+  if (box.lon_max_deg < box.lon_min_deg && box.lon_max_deg + 360 - box.lon_min_deg <= 180) {
+    box = region_from_user(box.lon_min_deg, box.lon_max_deg, box.lat_min_deg, box.lat_max_deg);
+  }
   if (box.lon_max_deg <= box.lon_min_deg) {
     r.ctx().fail(*r.find("lon_max_deg"),
-                 fmt::format("expected a number > region.lon_min_deg ({}), got {}",
+                 fmt::format("expected a number > region.lon_min_deg ({}), or one that puts the "
+                             "region across the antimeridian at most 180° wide (170 to -170), "
+                             "got {}",
                              num(box.lon_min_deg), num(box.lon_max_deg)));
   }
   if (box.lon_max_deg - box.lon_min_deg > 360) {
@@ -546,13 +563,16 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
   const Context& ctx = b.ctx();
   const std::vector<std::string> all = {
       "source",       "path",        "variable",         "sign",     "seed",
-      "base_depth_m", "roughness_m", "random_seamounts", "features", "resolution"};
+      "base_depth_m", "roughness_m", "random_seamounts", "features", "resolution",
+      "georeferencing"};
   if (!b.has("source")) b.allow(all);
   const SourceKind kind = read_enum(ctx, b.require("source"), kSources);
   switch (kind) {
     case SourceKind::kEtopo5:
-      b.allow({"source"}, " for source etopo5");
-      return terrain::Etopo5Source{};
+      b.allow({"source", "georeferencing"}, " for source etopo5");
+      return terrain::Etopo5Source{.georeferencing = b.enumeration(
+                                       "georeferencing", terrain::Etopo5Georeferencing::kTrueGrid,
+                                       kGeoreferencings)};
     case SourceKind::kFile: {
       b.allow({"source", "path", "variable", "sign"}, " for source file");
       terrain::GridFileSource file;
@@ -620,9 +640,9 @@ PointRead read_point(const MapReader& root, std::string_view key) {
 
 void check_inside(const Context& ctx, const PointRead& p, const GeoBox& box) {
   if (box.contains(p.point.lon_deg, p.point.lat_deg)) return;
-  ctx.fail(p.self, fmt::format("({}°E, {}°N) is outside the region [{}, {}]°E × [{}, {}]°N",
-                               num(p.point.lon_deg), num(p.point.lat_deg), num(box.lon_min_deg),
-                               num(box.lon_max_deg), num(box.lat_min_deg), num(box.lat_max_deg)));
+  ctx.fail(p.self, fmt::format("({}, {}) is outside the region {}",
+                               format_lon_short(p.point.lon_deg),
+                               format_lat_short(p.point.lat_deg), format_box(box)));
 }
 
 planning::CostOptions read_cost(const MapReader& root) {
@@ -958,9 +978,13 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   s.start = start.point;
   s.goal = goal.point;
   if (const auto f = root.section("frame")) {
-    f->allow({"horizontal_compression"});
+    f->allow({"horizontal_compression", "projection"});
     s.horizontal_compression =
         f->number("horizontal_compression", s.horizontal_compression, left_open(0, 1e6));
+    s.projection = f->enumeration("projection", s.projection, kProjections);
+  }
+  if (const std::string refusal = check_frame(planning_frame(s)).refusal; !refusal.empty()) {
+    ctx.fail(*root.find("region"), refusal);
   }
   read_path(root, s.path);
   s.planner = read_planner(root);
@@ -1024,8 +1048,9 @@ std::string to_yaml(const Scenario& s) {
   line("  lat_min_deg: " + num(s.region.lat_min_deg));
   line("  lat_max_deg: " + num(s.region.lat_max_deg));
   line("bathymetry:");
-  if (std::holds_alternative<terrain::Etopo5Source>(s.bathymetry)) {
+  if (const auto* etopo5 = std::get_if<terrain::Etopo5Source>(&s.bathymetry)) {
     line("  source: etopo5");
+    line("  georeferencing: " + enum_name(kGeoreferencings, etopo5->georeferencing));
   } else if (const auto* file = std::get_if<terrain::GridFileSource>(&s.bathymetry)) {
     line("  source: file");
     line("  path: " + yaml_string(file->path.string()));
@@ -1061,6 +1086,7 @@ std::string to_yaml(const Scenario& s) {
   }
   line("frame:");
   line("  horizontal_compression: " + num(s.horizontal_compression));
+  line("  projection: " + enum_name(kProjections, s.projection));
   line("path:");
   line(fmt::format("  route_points: {}", s.path.route_points));
   line(fmt::format("  samples_per_segment: {}", s.path.cost.samples_per_segment));

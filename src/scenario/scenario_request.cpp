@@ -18,4 +18,8 @@ planning::PlanRequest plan_request(const Scenario& s, unsigned threads) {
   return q;
 }
 
+LocalFrame planning_frame(const Scenario& s) {
+  return LocalFrame(s.region, s.horizontal_compression, s.projection);
+}
+
 }  // namespace auvplan::scenario

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The planner request a scenario asks for, so `auvplan plan` and the report builder build it the
-// same way.
+// The planner request and the planning frame a scenario asks for, so `auvplan plan` and the report
+// builder build it the same way.
 #pragma once
 
 #include "planning/planner.h"
@@ -14,5 +14,8 @@ namespace auvplan::scenario {
 /// check_step stays at its default. Does not validate (peers::validate_peer_request() or, without
 /// OMPL ids, PlanRequest::validate() do).
 planning::PlanRequest plan_request(const Scenario& s, unsigned threads);
+
+/// The planning frame of `s`: its region, projection and horizontal compression.
+LocalFrame planning_frame(const Scenario& s);
 
 }  // namespace auvplan::scenario

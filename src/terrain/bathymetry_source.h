@@ -30,8 +30,21 @@ struct GridFileSource {
   NodataPolicy nodata = NodataPolicy::kReject;  // how holes in the region cut are handled
 };
 
+/// Where ETOPO5's nodes are placed. Debian's etopo5.cdf declares its longitude axis as 0 …
+/// 359.92° in 4320 steps of 0.0833341°, but the data are the 1/12° grid from 0°E: read as written,
+/// node i sits i × 7.8e-7° east of its true place (0.001° at 112°E, 0.0034° near 360°).
+enum class Etopo5Georeferencing {
+  kTrueGrid,  // node i at i/12 °E (the default)
+  kFileAxis,  // node i where the file's axis says (the paper mode's legacy reading)
+};
+
+/// Stable lowercase id: "true_grid", "file_axis".
+const char* to_string(Etopo5Georeferencing georeferencing);
+
 /// ETOPO5 (NOAA NGDC 1988, 5 arc-minute) as Debian's ferret-datasets ships it.
-struct Etopo5Source {};
+struct Etopo5Source {
+  Etopo5Georeferencing georeferencing = Etopo5Georeferencing::kTrueGrid;
+};
 
 /// A seamount, ridge or canyon of the synthetic generator, in fractions of the region (0..1).
 /// The profile across a feature is h·2^(−(d/w)²): half its height at distance w = width·diagonal

@@ -3,9 +3,9 @@
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_string.h>
+#include <fmt/format.h>
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <cfloat>
@@ -215,11 +215,54 @@ int fill_holes(GeoGrid& g, std::vector<char>& hole) {
   return filled;
 }
 
-}  // namespace
+// How far the region reaches beyond the coverage on each side, degrees (0 where it is inside), the
+// raster's longitudes taken into the region's convention (region longitude + shift = raster's).
+struct Miss {
+  double west = 0.0, east = 0.0, south = 0.0, north = 0.0;
+  double total() const { return west + east + south + north; }
+};
 
-std::filesystem::path etopo5_path() { return AUVPLAN_ETOPO5_FILE; }
+Miss coverage_miss(const GeoBox& r, const Axis& lon, const Axis& lat, double shift, bool global) {
+  Miss m;
+  if (!global) {
+    m.west = std::max(0.0, (lon.lo() - shift) - r.lon_min_deg);
+    m.east = std::max(0.0, r.lon_max_deg - (lon.hi() - shift));
+  }
+  m.south = std::max(0.0, lat.lo() - r.lat_min_deg);
+  m.north = std::max(0.0, r.lat_max_deg - lat.hi());
+  return m;
+}
 
-GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* info) {
+// "region lon 99 to 101, lat 21 to 22 is not inside the raster's coverage (lon 100 to 105, lat 20
+// to 24): it reaches 1° beyond the coverage's west edge", both ranges in the region's convention.
+std::string coverage_message(const GeoBox& r, const Axis& lon, const Axis& lat, double shift,
+                             bool global, const Miss& m) {
+  const std::string lon_range =
+      global ? "all longitudes"
+             : "lon " + fmt_deg(lon.lo() - shift) + " to " + fmt_deg(lon.hi() - shift);
+  std::string sides;
+  auto side = [&](double by, const char* name) {
+    if (!(by > 0.0)) return;
+    sides += (sides.empty() ? "" : ", ") + fmt::format("{}° beyond its {} edge", fmt_deg(by), name);
+  };
+  side(m.west, "west");
+  side(m.east, "east");
+  side(m.south, "south");
+  side(m.north, "north");
+  return "region lon " + fmt_deg(r.lon_min_deg) + " to " + fmt_deg(r.lon_max_deg) + ", lat " +
+         fmt_deg(r.lat_min_deg) + " to " + fmt_deg(r.lat_max_deg) +
+         " is not inside the raster's coverage (" + lon_range + ", lat " + fmt_deg(lat.lo()) +
+         " to " + fmt_deg(lat.hi()) + "): it reaches " + sides;
+}
+
+// A longitude axis to use instead of the one the file declares (ETOPO5's true 1/12° grid).
+struct LonAxisOverride {
+  double first_deg = 0.0;  // value position of raster column 0
+  double step_deg = 0.0;   // spacing, > 0
+};
+
+GeoGrid cut_raster(const GridFileSource& source, const GeoBox& region, const GeoBox* cover,
+                   const LonAxisOverride* lon_override, GridInfo* info) {
   const GeoBox& r = region;
   if (!std::isfinite(r.lon_min_deg) || !std::isfinite(r.lon_max_deg) ||
       !std::isfinite(r.lat_min_deg) || !std::isfinite(r.lat_max_deg) ||
@@ -245,7 +288,18 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
                     "' (reproject it, e.g. gdalwarp -t_srs EPSG:4326)");
   }
   const int width = ds.GetRasterXSize(), height = ds.GetRasterYSize();
-  const Axis lon = make_axis(width, gt[0], gt[1]);
+  Axis lon = make_axis(width, gt[0], gt[1]);
+  if (lon_override != nullptr) {
+    // The true grid must be the file's own, up to the drift it corrects (under half a cell).
+    const Axis declared = lon;
+    lon = {width, lon_override->first_deg, lon_override->step_deg, declared.reversed};
+    if (declared.reversed || std::fabs(declared.lo() - lon.lo()) > 0.5 * lon.step ||
+        std::fabs(declared.hi() - lon.hi()) > 0.5 * lon.step) {
+      fail(where, "the longitude axis (" + fmt_deg(declared.lo()) + " to " +
+                      fmt_deg(declared.hi()) + " in " + std::to_string(width) +
+                      " columns) is not ETOPO5's 1/12° grid; choose georeferencing: file_axis");
+    }
+  }
   const Axis lat = make_axis(height, gt[3], gt[5]);
   if (width < 2 || height < 2) {
     fail(where, fmt::format("the raster has {} x {} pixels, needs at least 2 x 2", width, height));
@@ -266,41 +320,45 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
     period = width - 1;
   }
   constexpr double kTol = 1e-9;  // degrees; a region may touch the coverage's edge
-  const std::string coverage = "lon " + fmt_deg(lon.lo()) + " to " + fmt_deg(lon.hi()) + ", lat " +
-                               fmt_deg(lat.lo()) + " to " + fmt_deg(lat.hi());
-  const std::string asked = "region lon " + fmt_deg(r.lon_min_deg) + " to " +
-                            fmt_deg(r.lon_max_deg) + ", lat " + fmt_deg(r.lat_min_deg) + " to " +
-                            fmt_deg(r.lat_max_deg);
   double shift = 0.0;  // added to the request's longitudes to reach the raster's convention
   if (period > 0) {
     shift = 360.0 * std::ceil((lon.lo() - r.lon_min_deg - kTol) / 360.0);
   } else {
-    bool found = false;
+    // The convention in which the region misses the coverage least (not at all, if it fits).
+    double best = HUGE_VAL;
     for (double s : {0.0, -360.0, 360.0, -720.0, 720.0}) {
-      if (r.lon_min_deg + s >= lon.lo() - kTol && r.lon_max_deg + s <= lon.hi() + kTol) {
-        shift = s;
-        found = true;
-        break;
-      }
+      const double miss = coverage_miss(r, lon, lat, s, false).total();
+      if (miss < best - kTol) best = miss, shift = s;
     }
-    if (!found) fail(where, asked + " is outside the raster's coverage (" + coverage + ")");
   }
-  if (r.lat_min_deg < lat.lo() - kTol || r.lat_max_deg > lat.hi() + kTol) {
-    fail(where, asked + " is outside the raster's coverage (" + coverage + ")");
+  const Miss miss = coverage_miss(r, lon, lat, shift, period > 0);
+  if (miss.west > kTol || miss.east > kTol || miss.south > kTol || miss.north > kTol) {
+    fail(where, coverage_message(r, lon, lat, shift, period > 0, miss));
   }
 
-  // Geographic index ranges with one node of margin beyond the region (clamped where the raster
-  // ends; a global raster wraps instead).
-  const double fa = (r.lon_min_deg + shift - lon.first) / lon.step;
-  const double fb = (r.lon_max_deg + shift - lon.first) / lon.step;
+  // Geographic index ranges with one node of margin beyond the region and `cover` (clamped where
+  // the raster ends; a global raster wraps instead).
+  GeoBox want = r;
+  if (cover != nullptr) {
+    want.lon_min_deg = std::min(r.lon_min_deg, cover->lon_min_deg);
+    want.lon_max_deg = std::max(r.lon_max_deg, cover->lon_max_deg);
+    if (want.lon_max_deg - want.lon_min_deg > 360.0 - lon.step) {
+      want.lon_min_deg = r.center_lon_deg() - 180.0 + lon.step;
+      want.lon_max_deg = r.center_lon_deg() + 180.0 - lon.step;
+    }
+    want.lat_min_deg = std::min(r.lat_min_deg, cover->lat_min_deg);
+    want.lat_max_deg = std::max(r.lat_max_deg, cover->lat_max_deg);
+  }
+  const double fa = (want.lon_min_deg + shift - lon.first) / lon.step;
+  const double fb = (want.lon_max_deg + shift - lon.first) / lon.step;
   int e_lo = static_cast<int>(std::floor(fa + kTol)) - 1;
   int e_hi = static_cast<int>(std::ceil(fb - kTol)) + 1;
   if (period == 0) {
     e_lo = std::max(e_lo, 0);
     e_hi = std::min(e_hi, width - 1);
   }
-  const double ga = (r.lat_min_deg - lat.first) / lat.step;
-  const double gb = (r.lat_max_deg - lat.first) / lat.step;
+  const double ga = (want.lat_min_deg - lat.first) / lat.step;
+  const double gb = (want.lat_max_deg - lat.first) / lat.step;
   const int q_lo = std::max(static_cast<int>(std::floor(ga + kTol)) - 1, 0);
   const int q_hi = std::min(static_cast<int>(std::ceil(gb - kTol)) + 1, height - 1);
 
@@ -403,16 +461,38 @@ GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* 
   return g;
 }
 
-GeoGrid read_etopo5(const GeoBox& region, GridInfo* info, const std::filesystem::path& path) {
+}  // namespace
+
+std::filesystem::path etopo5_path() { return AUVPLAN_ETOPO5_FILE; }
+
+const char* to_string(Etopo5Georeferencing georeferencing) {
+  return georeferencing == Etopo5Georeferencing::kTrueGrid ? "true_grid" : "file_axis";
+}
+
+GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* info,
+                  const GeoBox* cover) {
+  return cut_raster(source, region, cover, nullptr, info);
+}
+
+GeoGrid read_etopo5(const GeoBox& region, GridInfo* info, const std::filesystem::path& path,
+                    Etopo5Georeferencing georeferencing, const GeoBox* cover) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     fail(path.string(),
          "ETOPO5 not found: install Debian's ferret-datasets package (sudo apt-get install "
          "ferret-datasets; scripts/setup.sh installs it)");
   }
-  GeoGrid g = read_grid({.path = path, .variable = "ROSE", .sign = ValueSign::kElevation}, region,
-                        info);
-  if (info != nullptr) info->description = "ETOPO5 (NOAA NGDC 1988), " + info->description;
+  // The file declares 0 … 359.92° in 4320 columns; the data are the 1/12° grid from 0°E.
+  const LonAxisOverride twelfth{.first_deg = 0.0, .step_deg = 1.0 / 12.0};
+  GeoGrid g =
+      cut_raster({.path = path, .variable = "ROSE", .sign = ValueSign::kElevation}, region, cover,
+                 georeferencing == Etopo5Georeferencing::kTrueGrid ? &twelfth : nullptr, info);
+  if (info != nullptr) {
+    info->description =
+        "ETOPO5 (NOAA NGDC 1988), " + info->description +
+        (georeferencing == Etopo5Georeferencing::kTrueGrid ? ", on its 1/12° grid"
+                                                           : ", on the file's 0.0833341° axis");
+  }
   return g;
 }
 

@@ -10,8 +10,8 @@
 
 namespace auvplan::terrain {
 
-/// A regular longitude/latitude grid of seabed elevations, as cut from a raster: node (i, j) lies at
-/// (lon0_deg + i·dlon_deg, lat0_deg + j·dlat_deg), row j = 0 is the southernmost. Node positions
+/// A regular longitude/latitude grid of seabed elevations, as cut from a raster: node (i, j) lies
+/// at (lon0_deg + i·dlon_deg, lat0_deg + j·dlat_deg), row j = 0 is the southernmost. Node positions
 /// are the raster's own value positions (pixel centres), not rounded to a nominal spacing.
 struct GeoGrid {
   int nx = 0, ny = 0;               // nodes along longitude (east) and latitude (north)
@@ -45,22 +45,29 @@ std::filesystem::path etopo5_path();
 
 /// Cuts `region` from a raster with a margin of one node beyond each edge where the raster has it
 /// (so interpolation near the region's edge uses real data), handling longitude wrap (a 0–360
-/// raster and a −180–180 request or back, a box across a global raster's seam), rasters stored
-/// north-up or south-up, and the value sign. Coverage is the raster's pixel-corner extent: a region
-/// may reach half a cell beyond the outermost value positions (the surface is flat there). Across a
-/// global raster's seam the nodes keep the raster's spacing, so the cut stays regular: ETOPO5's
-/// 4320 columns of 0.0833341° span 360.0033°, and its nodes past the seam sit 0.0033° (4 % of a
-/// cell) east of their file coordinates.
+/// raster and a −180–180 request or back, a box across a global raster's seam or the
+/// antimeridian), rasters stored north-up or south-up, and the value sign. Coverage is the
+/// raster's pixel-corner extent: a region may reach half a cell beyond the outermost value
+/// positions (the surface is flat there). Across a global raster's seam the nodes keep the
+/// raster's spacing, so the cut stays regular. `cover`, if given (in the region's convention), is
+/// a box the cut should also span where the raster has data: the geographic bounds of a projected
+/// frame's rectangle, which reach beyond the region's corners.
 /// Throws InputError "PATH: error: …" when the file is missing or unreadable, the variable is
-/// unknown, the raster is rotated or projected, the region lies outside the raster's coverage, or
+/// unknown, the raster is rotated or projected, the region is not inside the raster's coverage
+/// (the message names both ranges in the region's convention and how far each side misses), or
 /// the cut holds nodata and `source.nodata` is kReject. Throws std::invalid_argument for a
 /// malformed region (empty, not finite, wider than 360°).
-GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* info = nullptr);
+GeoGrid read_grid(const GridFileSource& source, const GeoBox& region, GridInfo* info = nullptr,
+                  const GeoBox* cover = nullptr);
 
-/// read_grid of ETOPO5 (variable ROSE, elevation) at `path`; a missing file is an InputError
-/// telling the user to install Debian's ferret-datasets package.
+/// read_grid of ETOPO5 (variable ROSE, elevation) at `path`, its nodes placed as `georeferencing`
+/// says; a missing file is an InputError telling the user to install Debian's ferret-datasets
+/// package. On the true grid the nodes are exactly k/12° (a file whose axis is not within half a
+/// cell of that grid is an InputError).
 GeoGrid read_etopo5(const GeoBox& region, GridInfo* info = nullptr,
-                    const std::filesystem::path& path = etopo5_path());
+                    const std::filesystem::path& path = etopo5_path(),
+                    Etopo5Georeferencing georeferencing = Etopo5Georeferencing::kTrueGrid,
+                    const GeoBox* cover = nullptr);
 
 /// The grid as an ESRI ASCII grid that GDAL reads back to the same node positions and values:
 /// xllcorner/yllcorner half a node outside the outer nodes (values are cell centres), and GDAL's

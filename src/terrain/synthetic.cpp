@@ -85,10 +85,10 @@ void SyntheticSource::validate() const {
 
 ElevationGrid synthetic_grid(const SyntheticSource& source, const LocalFrame& frame) {
   source.validate();
-  const GeoBox& box = frame.box();
-  const LocalPoint sw = frame.local_from_geo({box.lon_min_deg, box.lat_min_deg, 0.0});
-  const LocalPoint ne = frame.local_from_geo({box.lon_max_deg, box.lat_max_deg, 0.0});
-  const double width = ne.x - sw.x, height = ne.y - sw.y;  // planning-frame units
+  const PlaneRect region = frame.region_rect();
+  const LocalPoint sw{region.x_min, region.y_min, 0.0};
+  const double width = region.x_max - region.x_min;  // planning-frame units
+  const double height = region.y_max - region.y_min;
   const double diagonal = std::sqrt(width * width + height * height);
 
   std::vector<Lattice> octaves(kOctaves);

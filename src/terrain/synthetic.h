@@ -8,8 +8,9 @@
 namespace auvplan::terrain {
 
 /// The synthetic seabed of `source` over the frame's region, as an elevation grid in the frame's
-/// planning coordinates: `resolution` nodes along each side spanning the region, plus one node of
-/// margin beyond each edge. In fractions (u, v) ∈ [0, 1]² of the region,
+/// planning coordinates: `resolution` nodes along each side spanning the region's rectangle
+/// (LocalFrame::region_rect()), plus one node of margin beyond each edge. In fractions (u, v) ∈ [0,
+/// 1]² of the region,
 ///
 ///   z(u, v) = −base_depth_m + roughness_m · N(u, v) + Σ_features ± h · 2^(−(d / w)²)
 ///

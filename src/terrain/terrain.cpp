@@ -94,7 +94,7 @@ inline bool split(double u, double max, int* cell, double* t) {
 
 }  // namespace
 
-Terrain::Terrain(LocalFrame frame, ElevationGrid grid) : frame_(frame), grid_(std::move(grid)) {
+BicubicSurface::BicubicSurface(ElevationGrid grid) : grid_(std::move(grid)) {
   check_grid(grid_);
   const int nx = grid_.nx, ny = grid_.ny;
   inv_dx_ = 1.0 / grid_.dx;
@@ -151,7 +151,7 @@ Terrain::Terrain(LocalFrame frame, ElevationGrid grid) : frame_(frame), grid_(st
   }
 }
 
-double Terrain::elevation(double x, double y) const {
+double BicubicSurface::elevation(double x, double y) const {
   int ci = 0, cj = 0;
   double t = 0.0, s = 0.0;
   split((x - grid_.x0) * inv_dx_, u_max_, &ci, &t);
@@ -164,7 +164,7 @@ double Terrain::elevation(double x, double y) const {
   return ((r3 * s + r2) * s + r1) * s + r0;
 }
 
-double Terrain::elevation_and_gradient(double x, double y, Eigen::Vector2d* gradient) const {
+double BicubicSurface::elevation_and_gradient(double x, double y, Eigen::Vector2d* gradient) const {
   int ci = 0, cj = 0;
   double t = 0.0, s = 0.0;
   const bool inside_x = split((x - grid_.x0) * inv_dx_, u_max_, &ci, &t);
@@ -178,6 +178,16 @@ double Terrain::elevation_and_gradient(double x, double y, Eigen::Vector2d* grad
   return z;
 }
 
+Terrain::Terrain(LocalFrame frame, ElevationGrid grid)
+    : frame_(std::move(frame)), surface_(std::move(grid)) {}
+
+// Same translation unit as the surface's, so the call inlines: the cost evaluates it ~400 times.
+double Terrain::elevation(double x, double y) const { return surface_.elevation(x, y); }
+
+double Terrain::elevation_and_gradient(double x, double y, Eigen::Vector2d* gradient) const {
+  return surface_.elevation_and_gradient(x, y, gradient);
+}
+
 Eigen::Vector2d Terrain::gradient(double x, double y) const {
   Eigen::Vector2d g;
   elevation_and_gradient(x, y, &g);
@@ -188,13 +198,6 @@ Eigen::Vector3d Terrain::normal(double x, double y) const {
   Eigen::Vector2d g;
   elevation_and_gradient(x, y, &g);
   return Eigen::Vector3d(-g.x(), -g.y(), 1.0).normalized();
-}
-
-Rect Terrain::region() const {
-  const GeoBox& box = frame_.box();
-  const LocalPoint sw = frame_.local_from_geo({box.lon_min_deg, box.lat_min_deg, 0.0});
-  const LocalPoint ne = frame_.local_from_geo({box.lon_max_deg, box.lat_max_deg, 0.0});
-  return {sw.x, ne.x, sw.y, ne.y};
 }
 
 ElevationGrid resample(const Terrain& terrain, const Rect& rect, int nx, int ny) {

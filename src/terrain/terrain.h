@@ -23,19 +23,47 @@ struct ElevationGrid {
 };
 
 /// An axis-aligned rectangle of the planning frame, x east, y north (planning-frame units).
-struct Rect {
-  double x_min = 0.0, x_max = 0.0;
-  double y_min = 0.0, y_max = 0.0;
-};
+using Rect = PlaneRect;
 
-/// The one seabed model every stage uses: the planner's obstacle test, the final path check and the
-/// renderer all sample it through elevation(), so a figure cannot show a path through rock.
+/// The seabed interpolant of a regular grid, in the grid's own units (planning-frame metres for a
+/// Terrain, degrees for a longitude/latitude grid being carried into a projected frame).
 ///
 /// Interpolant: tensor-product Catmull–Rom bicubic (cubic convolution, Keys 1981, a = −1/2) of the
 /// grid. It passes through every node, is C1 across cell borders, and reproduces planes (hence
 /// constants) exactly: the ring of ghost nodes it needs beyond the grid is extrapolated linearly.
 /// Outside the grid, (x, y) is clamped to the grid's edge, so the surface continues flat there
 /// (the gradient's component across that edge is 0). Immutable and thread-safe after construction.
+class BicubicSurface {
+ public:
+  /// Throws std::invalid_argument for a malformed grid (fewer than 2×2 nodes, wrong size,
+  /// non-finite values or spacing).
+  explicit BicubicSurface(ElevationGrid grid);
+
+  const ElevationGrid& grid() const { return grid_; }
+  /// Elevation at (x, y), metres.
+  double elevation(double x, double y) const;
+  /// Elevation and (∂z/∂x, ∂z/∂y) in one evaluation, metres per grid unit.
+  double elevation_and_gradient(double x, double y, Eigen::Vector2d* gradient) const;
+  /// Extremes over every node and a 5 × 5 sample of every cell (Catmull–Rom can overshoot the
+  /// nodes slightly between them), metres.
+  double min_elevation() const { return min_z_; }
+  double max_elevation() const { return max_z_; }
+
+ private:
+  // Power-basis coefficients of one cell: z(t, s) = Σ c[4q + p] t^p s^q, t and s in [0, 1].
+  using CellCoefficients = std::array<double, 16>;
+
+  ElevationGrid grid_;
+  std::vector<CellCoefficients> cells_;  // (nx − 1) × (ny − 1), row-major from the south
+  double inv_dx_ = 1.0, inv_dy_ = 1.0;
+  double u_max_ = 1.0, v_max_ = 1.0;  // nx − 1 and ny − 1, the clamp limits in node units
+  double min_z_ = 0.0, max_z_ = 0.0;
+};
+
+/// The one seabed model every stage uses: the planner's obstacle test, the final path check and the
+/// renderer all sample it through elevation(), so a figure cannot show a path through rock. The
+/// surface is a BicubicSurface of a grid in the planning frame (a projected frame's grid is built
+/// once at set-up, terrain/load_terrain.h, so evaluations never project).
 class Terrain {
  public:
   /// Takes ownership of a grid; `frame` maps it to geography. Throws std::invalid_argument for a
@@ -43,7 +71,7 @@ class Terrain {
   Terrain(LocalFrame frame, ElevationGrid grid);
 
   const LocalFrame& frame() const { return frame_; }
-  const ElevationGrid& grid() const { return grid_; }
+  const ElevationGrid& grid() const { return surface_.grid(); }
 
   /// Seabed elevation (z, metres, up positive; depth = -z) at planning-frame (x, y).
   double elevation(double x, double y) const;
@@ -58,24 +86,21 @@ class Terrain {
 
   /// Deepest and shoalest seabed of the interpolated surface, metres: extremes over every node and
   /// a 5 × 5 sample of every cell (Catmull–Rom can overshoot the nodes slightly between them).
-  double min_elevation() const { return min_z_; }  // deepest seabed, metres (most negative)
-  double max_elevation() const { return max_z_; }  // shoalest seabed, metres
+  double min_elevation() const { return surface_.min_elevation(); }  // deepest, metres (< 0)
+  double max_elevation() const { return surface_.max_elevation(); }  // shoalest, metres
 
   /// The grid's extent in the planning frame (where data exist; the surface is flat beyond).
-  Rect grid_extent() const { return {grid_.x0, grid_.x_max(), grid_.y0, grid_.y_max()}; }
-  /// The frame's region box in the planning frame (the grid extends a margin beyond it).
-  Rect region() const;
+  Rect grid_extent() const {
+    const ElevationGrid& g = grid();
+    return {g.x0, g.x_max(), g.y0, g.y_max()};
+  }
+  /// The frame's region in the planning frame: LocalFrame::region_rect() (the grid extends a
+  /// margin beyond it).
+  Rect region() const { return frame_.region_rect(); }
 
  private:
-  // Power-basis coefficients of one cell: z(t, s) = Σ c[4q + p] t^p s^q, t and s in [0, 1].
-  using CellCoefficients = std::array<double, 16>;
-
   LocalFrame frame_;
-  ElevationGrid grid_;
-  std::vector<CellCoefficients> cells_;  // (nx − 1) × (ny − 1), row-major from the south
-  double inv_dx_ = 1.0, inv_dy_ = 1.0;
-  double u_max_ = 1.0, v_max_ = 1.0;     // nx − 1 and ny − 1, the clamp limits in node units
-  double min_z_ = 0.0, max_z_ = 0.0;
+  BicubicSurface surface_;
 };
 
 /// The surface sampled by elevation() on an nx × ny regular grid spanning `rect` (corner nodes on

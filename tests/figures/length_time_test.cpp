@@ -152,7 +152,11 @@ TEST(LengthTimeSeries, FromAPlanRecord) {
   EXPECT_EQ(series[1].length_km.size(), 2u);
   EXPECT_NE(series[0].shape, series[1].shape);
   EXPECT_NE(series[0].color, series[1].color);
-  EXPECT_DOUBLE_EQ(straight_line_km(rec), 5.0);
+  // The straight line is the geodesic between the requested ends: one degree of meridian from
+  // the equator, 110.574 km.
+  rec.request.start = {0.0, 0.0, 100.0};
+  rec.request.goal = {0.0, 1.0, 100.0};
+  EXPECT_NEAR(straight_line_km(rec), 110.574389, 1e-6);
   EXPECT_EQ(length_time_title(rec), "ridge: path length against run time");
   EXPECT_NE(length_time_caption(rec).find("not part of the golden-image comparison"),
             std::string::npos);

@@ -10,6 +10,7 @@
 #include "peers/peer_ids.h"
 #include "peers_test_terrain.h"
 #include "planning/path_check.h"
+#include "planning/path_geo.h"
 
 namespace auvplan::peers {
 namespace {
@@ -64,7 +65,11 @@ TEST_P(EveryOmplPlanner, CrossesTheRidgeAndPassesOurFinalCheck) {
   EXPECT_GT(p.evaluations, 0u);
   EXPECT_LT(p.evaluations, 15000u + 5000u);  // a check in progress may finish its edge
   EXPECT_NEAR(p.length_planning, planning::planning_length(p.path), 1e-9);
-  EXPECT_NEAR(p.length_km, p.length_planning / 1000.0, 1e-9);  // compression 1
+  // The real length is the geodesic one of the geographic path; with compression 1 the frame's
+  // own length is within the frame's scale error of it.
+  EXPECT_DOUBLE_EQ(p.length_km, planning::real_length_km(p.geo_path));
+  EXPECT_NEAR(p.length_km / (p.length_planning / 1000.0), 1.0,
+              t.frame().scale_error().worst);
   EXPECT_GT(p.length_planning, 8000.0);
   EXPECT_EQ(p.cost.total, polyline_cost(problem, p.path).total);
   EXPECT_EQ(p.cost.route_points_inside + p.cost.evaluating_points_inside, 0);

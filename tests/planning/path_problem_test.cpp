@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "planning/path_problem.h"
+#include "planning/path_geo.h"
 
 #include <gtest/gtest.h>
 
@@ -175,11 +176,11 @@ TEST(PathProblem, DecodeAddsEndpointsAndStraightLineIsEven) {
   EXPECT_THROW((void)p.decode(std::vector<double>(5)), std::invalid_argument);
 }
 
-TEST(PathLength, RealLengthUndoesHorizontalCompressionOnly) {
+TEST(PathLength, FrameLengthUndoesHorizontalCompressionOnly) {
   const std::vector<LocalPoint> path = {{0, 0, 0}, {30, 40, 0}, {30, 40, -120}};
   EXPECT_DOUBLE_EQ(planning_length(path), 50.0 + 120.0);
   // Horizontal 50 planning units × 100 = 5000 m, vertical 120 m unchanged.
-  EXPECT_DOUBLE_EQ(real_length_km(path, 100.0), (5000.0 + 120.0) / 1000.0);
+  EXPECT_DOUBLE_EQ(frame_length_km(path, 100.0), (5000.0 + 120.0) / 1000.0);
 }
 
 // The cost skips the bicubic lookup above a per-cell upper bound of the seabed: the bound must hold

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "planning/path_geo.h"
+#include "terrain/load_terrain.h"
 #include "test_terrains.h"
 
 namespace auvplan::planning {
@@ -45,7 +47,9 @@ TEST(Planner, FlatSeabedGivesANearlyStraightPath) {
   const RunPlan& run = r.runs[0];
   EXPECT_EQ(run.cost.route_points_inside + run.cost.evaluating_points_inside, 0);
   EXPECT_LT(run.length_planning, 1.01 * straight_distance(s, g));
-  EXPECT_NEAR(run.length_km, run.length_planning / 1000.0, 1e-12);  // compression 1
+  // Compression 1: the frame's length is the real (geodesic) one within its scale error.
+  EXPECT_NEAR(run.length_km / (run.length_planning / 1000.0), 1.0, r.scale_error);
+  EXPECT_NEAR(run.length_km, real_length_km(run.geo_path), 1e-12);
   EXPECT_TRUE(run.check.collision_free);
   EXPECT_EQ(run.evaluations, 4000u);
   ASSERT_FALSE(run.trace.empty());
@@ -100,20 +104,57 @@ TEST(Planner, InvalidStartAndGoalAreStatusesNotExceptions) {
   const GeoPoint ok_start{0.01, 0.05, 300.0}, ok_goal{0.09, 0.05, 300.0};
   EXPECT_EQ(status_of({0.01, 0.05, 1001.0}, ok_goal).first, PlanStatus::kInvalidStart);
   EXPECT_EQ(status_of({0.01, 0.05, 1001.0}, ok_goal).second,
-            "invalid start: depth 1001 m is below the seabed (seabed at 1000.0 m)");
+            "invalid start: depth 1001 m is below the seabed, which is 1000.0 m deep there");
   EXPECT_EQ(status_of({0.01, 0.05, 990.0}, ok_goal).second,
-            "invalid start: depth 990 m is 10.0 m above the seabed (at 1000.0 m), less than the "
-            "required clearance 20 m");
+            "invalid start: depth 990 m is 10.0 m above the seabed (1000.0 m deep there), less "
+            "than the required clearance 20 m");
   EXPECT_EQ(status_of({0.01, 0.05, -1.0}, ok_goal).second,
             "invalid start: depth -1 m is above the sea surface");
-  EXPECT_EQ(
-      status_of({-0.01, 0.05, 300.0}, ok_goal).second,
-      "invalid start: (-0.0100°, 0.0500°) is outside the region lon [0, 0.1]°, lat [0, 0.1]°");
+  EXPECT_EQ(status_of({-0.01, 0.05, 300.0}, ok_goal).second,
+            "invalid start: (0.0100°W, 0.0500°N) is outside the region 0° to 0.1°E, 0° to 0.1°N");
   EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 300.0}, 250.0).first, PlanStatus::kInvalidStart);
   EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 995.0}).first, PlanStatus::kInvalidGoal);
   EXPECT_EQ(status_of(ok_start, {0.09, 0.15, 300.0}).first, PlanStatus::kInvalidGoal);
   EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 500.0}, 400.0).second,
             "invalid goal: depth 500 m is deeper than the vehicle's max depth 400 m");
+}
+
+TEST(Planner, AStartOnLandSaysSo) {
+  const auto island = testing::make_terrain(
+      [](double x, double y) { return 255.0 - 1000.0 * (x * x + y * y) / 4e7; });
+  PlanRequest request = small_request(island, {-4000, 0, -300}, {4000, 0, -300});
+  request.start = {0.05, 0.05, 10.0};
+  const PlanResult r = plan_path(island, request);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(r.message, "invalid start: (0.0500°E, 0.0500°N) is on land, 255 m above sea level");
+}
+
+TEST(Planner, AcrossTheAntimeridianEitherConventionPlansTheSame) {
+  // 0.1° square across 180° on a flat synthetic seabed in the azimuthal frame.
+  const LocalFrame frame(region_from_user(179.95, -179.95, 0.0, 0.1), 1.0,
+                         Projection::kAzimuthalEquidistant);
+  const terrain::Terrain t = terrain::load_terrain(
+      terrain::SyntheticSource{.seed = 3, .base_depth_m = 800.0, .roughness_m = 0.0}, frame);
+  PlanRequest request = small_request(t, {}, {});
+  request.start = {179.96, 0.02, 300.0};
+  request.goal = {-179.96, 0.08, 300.0};
+  const PlanResult west = plan_path(t, request);
+  ASSERT_EQ(west.status, PlanStatus::kFeasible) << west.message;
+  request.goal.lon_deg = 180.04;
+  const PlanResult east = plan_path(t, request);
+  ASSERT_EQ(east.status, PlanStatus::kFeasible);
+  EXPECT_EQ(west.runs[0].cost.total, east.runs[0].cost.total);
+  EXPECT_NEAR(west.runs[0].geo_path.back().lon_deg, 180.04, 1e-12);
+  // About the geodesic between the ends (11.1 km), not 359.9° the long way round.
+  const GeoPoint ends[] = {request.start, request.goal};
+  EXPECT_GE(west.runs[0].length_km, real_length_km(ends));
+  EXPECT_LT(west.runs[0].length_km, 1.05 * real_length_km(ends));
+  EXPECT_EQ(west.projection, Projection::kAzimuthalEquidistant);
+  // A start outside the region names it in hemisphere letters.
+  request.start = {-179.9, 0.02, 300.0};
+  EXPECT_EQ(plan_path(t, request).message,
+            "invalid start: (179.9000°W, 0.0200°N) is outside the region 179.95°E to 179.95°W, 0° "
+            "to 0.1°N");
 }
 
 TEST(Planner, SameResultsForAnyThreadCount) {

@@ -46,7 +46,7 @@ const std::vector<Case> kCases = {
      "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
      "operators, planner, render)"},
     {"unknown-key-for-source",
-     "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source)"},
+     "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source, georeferencing)"},
     {"bad-enum",
      "7:22: error: planner.algorithms[1]: unknown value 'psoo' (expected one of: amfa, fa, pso, "
      "ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
@@ -81,12 +81,13 @@ const std::vector<Case> kCases = {
     {"lone-comma", "2:1: error: invalid YAML: unexpected ','"},
     {"control-character", "2:8: error: invalid YAML: control character \\x00 is not allowed"},
     {"start-outside-region",
-     "4:8: error: start: (110.2°E, 17°N) is outside the region [111, 113]°E × "
-     "[15.5, 17.5]°N"},
+     "4:8: error: start: (110.2°E, 17°N) is outside the region 111°E to 113°E, 15.5°N to "
+     "17.5°N"},
     {"goal-outside-region",
-     "5:7: error: goal: (112.5°E, 18°N) is outside the region [111, 113]°E × [15.5, 17.5]°N"},
+     "5:7: error: goal: (112.5°E, 18°N) is outside the region 111°E to 113°E, 15.5°N to 17.5°N"},
     {"region-inverted",
-     "2:41: error: region.lon_max_deg: expected a number > region.lon_min_deg (113), got 111"},
+     "2:41: error: region.lon_max_deg: expected a number > region.lon_min_deg (113), or one "
+     "that puts the region across the antimeridian at most 180° wide (170 to -170), got 111"},
     {"latitude-out-of-range",
      "2:78: error: region.lat_max_deg: expected a number in [-90, 90], got 95"},
     {"weights-not-summing",

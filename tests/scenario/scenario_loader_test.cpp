@@ -43,7 +43,11 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.region.lon_max_deg, b.region.lon_max_deg);
   EXPECT_EQ(a.region.lat_min_deg, b.region.lat_min_deg);
   EXPECT_EQ(a.region.lat_max_deg, b.region.lat_max_deg);
+  EXPECT_EQ(a.projection, b.projection);
   ASSERT_EQ(a.bathymetry.index(), b.bathymetry.index());
+  if (const auto* ea = std::get_if<terrain::Etopo5Source>(&a.bathymetry)) {
+    EXPECT_EQ(ea->georeferencing, std::get<terrain::Etopo5Source>(b.bathymetry).georeferencing);
+  }
   if (const auto* fa = std::get_if<terrain::GridFileSource>(&a.bathymetry)) {
     const auto& fb = std::get<terrain::GridFileSource>(b.bathymetry);
     EXPECT_EQ(fa->path, fb.path);
@@ -185,6 +189,72 @@ TEST(ScenarioLoader, MinimalScenarioTakesThePapersDefaults) {
   EXPECT_EQ(s.planner.ompl.time_limit_s, 1.0);
   EXPECT_EQ(s.planner.ompl.match_time_of, "");
   EXPECT_EQ(s.render.colormap, "deep");
+}
+
+TEST(ScenarioLoader, NewScenariosGetTheAzimuthalFrameAndETOPO5sTrueGrid) {
+  const Scenario s = parse_scenario(kMinimal, "s.yaml", ".");
+  EXPECT_EQ(s.projection, Projection::kAzimuthalEquidistant);
+  EXPECT_EQ(std::get<terrain::Etopo5Source>(s.bathymetry).georeferencing,
+            terrain::Etopo5Georeferencing::kTrueGrid);
+  const Scenario legacy = parse_scenario(
+      R"(region: {lon_min_deg: 111, lon_max_deg: 113, lat_min_deg: 15.5, lat_max_deg: 17.5}
+bathymetry: {source: etopo5, georeferencing: file_axis}
+start: {lon_deg: 111.1, lat_deg: 17.07, depth_m: 300}
+goal: {lon_deg: 112.5, lat_deg: 16.69, depth_m: 300}
+frame: {horizontal_compression: 111.12, projection: equirectangular}
+)",
+      "s.yaml", ".");
+  EXPECT_EQ(legacy.projection, Projection::kEquirectangular);
+  EXPECT_EQ(std::get<terrain::Etopo5Source>(legacy.bathymetry).georeferencing,
+            terrain::Etopo5Georeferencing::kFileAxis);
+  expect_same(legacy, parse_scenario(to_yaml(legacy), "again.yaml", "."));
+  EXPECT_EQ(error_of(kMinimal + "frame: {projection: mercator}\n"),
+            "s.yaml:5:21: error: frame.projection: unknown value 'mercator' (expected one of: "
+            "azimuthal_equidistant, equirectangular)");
+}
+
+TEST(ScenarioLoader, RegionAcrossTheAntimeridianInEitherConvention) {
+  const std::string across =
+      R"(region: {lon_min_deg: 170, lon_max_deg: -170, lat_min_deg: -20, lat_max_deg: -10}
+bathymetry: {source: etopo5}
+start: {lon_deg: 175, lat_deg: -15, depth_m: 300}
+goal: {lon_deg: -175, lat_deg: -12, depth_m: 300}
+)";
+  const Scenario a = parse_scenario(across, "s.yaml", ".");
+  EXPECT_EQ(a.region.lon_min_deg, 170.0);
+  EXPECT_EQ(a.region.lon_max_deg, 190.0);
+  EXPECT_EQ(a.goal.lon_deg, -175.0);  // kept as written; the planner wraps it
+  std::string as_0_360 = across;
+  as_0_360.replace(as_0_360.find("lon_max_deg: -170"), 17, "lon_max_deg: 190");
+  as_0_360.replace(as_0_360.find("lon_deg: -175"), 13, "lon_deg: 185");
+  const Scenario b = parse_scenario(as_0_360, "s.yaml", ".");
+  EXPECT_EQ(b.region.lon_max_deg, 190.0);
+  EXPECT_EQ(b.goal.lon_deg, 185.0);
+  expect_same(a, parse_scenario(to_yaml(a), "again.yaml", "."));
+  std::string outside = across;
+  outside.replace(outside.find("lon_deg: -175"), 13, "lon_deg: -165");
+  EXPECT_EQ(error_of(outside),
+            "s.yaml:4:7: error: goal: (165°W, 12°S) is outside the region 170°E to 170°W, 20°S to "
+            "10°S");
+}
+
+TEST(ScenarioLoader, ARegionTooLargeForOneFrameIsRefusedWithWhatToDo) {
+  const std::string pacific =
+      R"(region: {lon_min_deg: 120, lon_max_deg: -70, lat_min_deg: -40, lat_max_deg: 80}
+bathymetry: {source: etopo5}
+start: {lon_deg: 130, lat_deg: 30, depth_m: 300}
+goal: {lon_deg: -120, lat_deg: 30, depth_m: 300}
+)";
+  // The issue's 170° × 120° Pacific box.
+  const std::string e = error_of(pacific);
+  EXPECT_EQ(e.rfind("s.yaml:1:9: error: region: too large for one planning frame: the "
+                    "azimuthal_equidistant planning frame's scale error reaches ",
+                    0),
+            0u)
+      << e;
+  EXPECT_NE(e.find("above the 5 % limit; split the region into smaller ones and plan each leg on "
+                   "its own"),
+            std::string::npos);
 }
 
 TEST(ScenarioLoader, EveryKeyIsRead) {

@@ -286,12 +286,22 @@ TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
 
   write_raster(dir / "a.tif", north_up_10x8());
   const std::string a = (dir / "a.tif").string();
-  EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif"}, GeoBox{99, 101, 21, 22}); }),
-            a + ": error: region lon 99 to 101, lat 21 to 22 is outside the raster's coverage "
-                "(lon 100 to 105, lat 20 to 24)");
-  EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif"}, GeoBox{101, 102, 23, 25}); }),
-            a + ": error: region lon 101 to 102, lat 23 to 25 is outside the raster's coverage "
-                "(lon 100 to 105, lat 20 to 24)");
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "a.tif"}, GeoBox{99, 101, 21, 22});
+            }),
+            a + ": error: region lon 99 to 101, lat 21 to 22 is not inside the raster's "
+                "coverage (lon 100 to 105, lat 20 to 24): it reaches 1° beyond its west edge");
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "a.tif"}, GeoBox{101, 102, 23, 25});
+            }),
+            a + ": error: region lon 101 to 102, lat 23 to 25 is not inside the raster's "
+                "coverage (lon 100 to 105, lat 20 to 24): it reaches 1° beyond its north edge");
+  // Both ranges in the region's own convention, whichever the raster uses.
+  EXPECT_EQ(input_error([&] {
+              read_grid({.path = dir / "a.tif"}, GeoBox{-259.5, -256, 21, 24.5});
+            }),
+            a + ": error: region lon -259.5 to -256, lat 21 to 24.5 is not inside the raster's "
+                "coverage (lon -260 to -255, lat 20 to 24): it reaches 0.5° beyond its north edge");
   EXPECT_EQ(input_error([&] { read_grid({.path = dir / "a.tif", .variable = "depth"}, box); }),
             a + ": error: no variable 'depth' in the file (variables: none; leave the variable "
                 "empty)");
@@ -328,10 +338,17 @@ TEST(GridFileWrap, WesternBoxFromA0To360RasterEqualsTheSameBoxIn0To360) {
   EXPECT_NEAR(west.lon0_deg + 360.0, east.lon0_deg, 1e-9);
   EXPECT_DOUBLE_EQ(west.lon0_deg, -77.5);  // the request's convention
   expect_probe_values(west, 360.0);
-  // The same seabed in each box's own planning frame.
-  const Terrain tw = load_terrain(GridFileSource{.path = dir / "g.tif"}, {-70, -50, 10, 30}, 111.12);
-  const Terrain te = load_terrain(GridFileSource{.path = dir / "g.tif"}, {290, 310, 10, 30}, 111.12);
-  EXPECT_EQ(tw.grid().z, te.grid().z);
+  // The same seabed in each box's own planning frame (azimuthal: 20° is too wide for the
+  // equirectangular one).
+  const auto aeqd = Projection::kAzimuthalEquidistant;
+  const Terrain tw = load_terrain(GridFileSource{.path = dir / "g.tif"},
+                                  LocalFrame({-70, -50, 10, 30}, 111.12, aeqd));
+  const Terrain te = load_terrain(GridFileSource{.path = dir / "g.tif"},
+                                  LocalFrame({290, 310, 10, 30}, 111.12, aeqd));
+  ASSERT_EQ(tw.grid().z.size(), te.grid().z.size());
+  for (std::size_t k = 0; k < tw.grid().z.size(); ++k) {
+    ASSERT_NEAR(tw.grid().z[k], te.grid().z[k], 1e-6) << k;  // PROJ rounds 300 and −60 apart
+  }
   EXPECT_NEAR(tw.grid().x0, te.grid().x0, 1e-6);
   EXPECT_NEAR(tw.elevation(123.0, -45.0), te.elevation(123.0, -45.0), 1e-6);
 }
@@ -392,8 +409,11 @@ TEST(GridFileWrap, RegionalRasterAcceptsTheOtherConvention) {
   const GeoGrid g = read_grid({.path = dir / "r.tif"}, GeoBox{350, 355, 42, 45});
   EXPECT_DOUBLE_EQ(g.lon0_deg, 348.5);
   expect_probe_values(g, -360.0);
-  EXPECT_THAT(input_error([&] { read_grid({.path = dir / "r.tif"}, GeoBox{10, 30, 42, 45}); }),
-              HasSubstr("is outside the raster's coverage (lon -20 to 20, lat 40 to 50)"));
+  EXPECT_THAT(input_error([&] {
+                read_grid({.path = dir / "r.tif"}, GeoBox{10, 30, 42, 45});
+              }),
+              HasSubstr("is not inside the raster's coverage (lon -20 to 20, lat 40 to 50): it "
+                        "reaches 10° beyond its east edge"));
 }
 
 TEST(GridFile, FormatEsriAsciiRoundTripsThroughGdal) {

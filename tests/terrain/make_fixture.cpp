@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Writes the test fixture tests/data/terrain/paracel_etopo5_cut.asc (+ .prj): the paper's region cut
-// by this project's reader from Debian's ETOPO5. See tests/data/terrain/README.md.
+// Writes the test fixture tests/data/terrain/paracel_etopo5_cut.asc (+ .prj): the paper's region
+// cut by this project's reader from Debian's ETOPO5 on the file's declared axis. See
+// tests/data/terrain/README.md.
 //   build/tests/terrain/terrain_make_fixture tests/data/terrain/paracel_etopo5_cut.asc
 #include <cstdio>
 #include <exception>
@@ -17,7 +18,11 @@ int main(int argc, char** argv) {
   }
   try {
     using namespace auvplan;
-    const terrain::GeoGrid grid = terrain::read_etopo5(terrain::testing::kFixtureRegion);
+    // The fixture keeps the file's own axis (the paper mode's reading); the true grid is checked
+    // against the independent reference cut instead.
+    const terrain::GeoGrid grid =
+        terrain::read_etopo5(terrain::testing::kFixtureRegion, nullptr, terrain::etopo5_path(),
+                             terrain::Etopo5Georeferencing::kFileAxis);
     std::filesystem::path out = argv[1];
     const std::string text = terrain::format_esri_ascii(grid);
     write_file_atomically(out, text);
