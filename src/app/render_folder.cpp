@@ -58,7 +58,14 @@ std::vector<std::string> render_folder(const fs::path& dir,
     return figures::write_bench_figures(dir, options, &renderer);
   }
   const results::PlanRecord record = results::load_plan_results(dir);
-  const scenario::Scenario sc = plan_scenario(dir, record);
+  scenario::Scenario sc = plan_scenario(dir, record);
+  if (record.legacy_geography) {
+    // Planned before frame.projection and ETOPO5 georeferencing existed: in the legacy frame.
+    sc.projection = Projection::kEquirectangular;
+    if (auto* etopo5 = std::get_if<terrain::Etopo5Source>(&sc.bathymetry)) {
+      etopo5->georeferencing = terrain::Etopo5Georeferencing::kFileAxis;
+    }
+  }
   if (sc.horizontal_compression != record.result.horizontal_compression) {
     throw InputError(fmt::format(
         "{}: error: the recorded scenario's horizontal compression {} differs from the result's "

@@ -13,12 +13,14 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/geo_format.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/version.h"
 #include "app/run_plan.h"
 #include "results/plan_results.h"
 #include "scenario/scenario.h"
+#include "terrain/terrain.h"
 
 namespace auvplan::cli {
 namespace {
@@ -123,9 +125,11 @@ int run_plan_command(std::span<const std::string> args) {
   const auto t0 = std::chrono::steady_clock::now();
   const terrain::Terrain terrain = app::load_plan_terrain(job, &info);
   for (const auto& w : info.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  // The region's one depth range, as the figures show it (not the grid's margin).
+  const terrain::DepthRange range = terrain::region_depth_range(terrain);
   progress_line(fmt::format(
-      "terrain {} x {} nodes, seabed {:.0f} to {:.0f} m deep, loaded in {:.2f} s{}",
-      terrain.grid().nx, terrain.grid().ny, -terrain.max_elevation(), -terrain.min_elevation(),
+      "terrain {} x {} nodes, {}, loaded in {:.2f} s{}", terrain.grid().nx, terrain.grid().ny,
+      format_depth_range(range.shoalest_m, range.deepest_m),
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
       info.description.empty() ? "" : " (" + info.description + ")"));
   progress_line(fmt::format(

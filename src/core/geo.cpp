@@ -34,6 +34,39 @@ GeoBox region_from_user(double lon_min_deg, double lon_max_deg, double lat_min_d
   return {lon_min_deg, lon_max_deg, lat_min_deg, lat_max_deg};
 }
 
+double normalized_lon(double lon_deg) {
+  if (lon_deg >= -180.0 && lon_deg <= 180.0) return lon_deg;
+  if (!std::isfinite(lon_deg)) return lon_deg;
+  double lon = std::fmod(lon_deg, 360.0);
+  if (lon > 180.0) lon -= 360.0;
+  if (lon < -180.0) lon += 360.0;
+  return lon;
+}
+
+std::vector<std::vector<GeoPoint>> split_at_antimeridian(std::span<const GeoPoint> path) {
+  std::vector<std::vector<GeoPoint>> pieces(1);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const GeoPoint p{normalized_lon(path[k].lon_deg), path[k].lat_deg, path[k].depth_m};
+    if (k > 0) {
+      const GeoPoint& a = pieces.back().back();
+      const double step = p.lon_deg - a.lon_deg;  // both in [−180, 180]
+      if (std::fabs(step) > 180.0) {
+        // Across the antimeridian: unwrap the leg eastward or westward, cut it at ±180.
+        const double east = step < 0.0 ? 180.0 : -180.0;  // the side of `a`
+        const double b_lon = p.lon_deg + (step < 0.0 ? 360.0 : -360.0);
+        const double t = (east - a.lon_deg) / (b_lon - a.lon_deg);
+        const double lat = a.lat_deg + t * (p.lat_deg - a.lat_deg);
+        const double depth = a.depth_m + t * (p.depth_m - a.depth_m);
+        if (a.lon_deg != east) pieces.back().push_back({east, lat, depth});
+        pieces.emplace_back();
+        if (p.lon_deg != -east) pieces.back().push_back({-east, lat, depth});
+      }
+    }
+    pieces.back().push_back(p);
+  }
+  return pieces;
+}
+
 std::string_view to_string(Projection projection) {
   switch (projection) {
     case Projection::kAzimuthalEquidistant:
@@ -65,6 +98,12 @@ struct LocalFrame::Proj {
   ~Proj() {
     proj_destroy(pj);
     proj_context_destroy(ctx);
+  }
+  // proj_trans_generic over two coordinate arrays in place (radians or metres, as `dir` says).
+  void trans(PJ_DIRECTION dir, std::vector<double>& a, std::vector<double>& b) {
+    std::lock_guard lock(mutex);
+    proj_trans_generic(pj, dir, a.data(), sizeof(double), a.size(), b.data(), sizeof(double),
+                       b.size(), nullptr, 0, 0, nullptr, 0, 0);
   }
   Proj(const Proj&) = delete;
   Proj& operator=(const Proj&) = delete;
@@ -141,11 +180,7 @@ std::vector<GeoPoint> LocalFrame::geo_from_local(std::span<const LocalPoint> poi
     x[k] = points[k].x * compression_;
     y[k] = points[k].y * compression_;
   }
-  {
-    std::lock_guard lock(proj_->mutex);
-    proj_trans_generic(proj_->pj, PJ_INV, x.data(), sizeof(double), x.size(), y.data(),
-                       sizeof(double), y.size(), nullptr, 0, 0, nullptr, 0, 0);
-  }
+  proj_->trans(PJ_INV, x, y);
   for (std::size_t k = 0; k < points.size(); ++k) {
     out[k] = {box_.wrap_lon(x[k] / kRad), y[k] / kRad, -points[k].z};
   }
@@ -181,6 +216,24 @@ GeoBox LocalFrame::geo_bounds(const PlaneRect& rect) const {
     }
   }
   return b;
+}
+
+std::vector<LocalPoint> LocalFrame::local_from_geo(std::span<const GeoPoint> points) const {
+  std::vector<LocalPoint> out(points.size());
+  if (projection_ == Projection::kEquirectangular) {
+    for (std::size_t k = 0; k < points.size(); ++k) out[k] = local_from_geo(points[k]);
+    return out;
+  }
+  std::vector<double> lam(points.size()), phi(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    lam[k] = box_.wrap_lon(points[k].lon_deg) * kRad;
+    phi[k] = points[k].lat_deg * kRad;
+  }
+  proj_->trans(PJ_FWD, lam, phi);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    out[k] = {lam[k] / compression_, phi[k] / compression_, -points[k].depth_m};
+  }
+  return out;
 }
 
 ScaleError LocalFrame::scale_error() const {

@@ -45,6 +45,17 @@ struct GeoBox {
 GeoBox region_from_user(double lon_min_deg, double lon_max_deg, double lat_min_deg,
                         double lat_max_deg);
 
+/// `lon_deg` moved by whole turns into [−180, 180] (180 stays 180; −180 stays −180); unchanged,
+/// bit for bit, when already there.
+double normalized_lon(double lon_deg);
+
+/// A path's points with longitudes in [−180, 180], cut where a leg crosses the antimeridian (RFC
+/// 7946 section 3.1.9): the piece before ends at ±180 and the next begins at ∓180, at the point of
+/// the leg (latitude and depth interpolated linearly in the leg's continuous longitude). Legs are
+/// taken the short way round (|Δlon| < 180 after unwrapping). Always at least one piece (empty for
+/// an empty path).
+std::vector<std::vector<GeoPoint>> split_at_antimeridian(std::span<const GeoPoint> path);
+
 /// A point in a local metric frame: x east, y north, z up, metres; depth = -z.
 struct LocalPoint {
   double x = 0.0;
@@ -105,6 +116,8 @@ class LocalFrame {
   GeoPoint geo_from_local(const LocalPoint& p) const;
   /// geo_from_local() of many points with one PROJ call (terrain set-up, output paths).
   std::vector<GeoPoint> geo_from_local(std::span<const LocalPoint> points) const;
+  /// local_from_geo() of many points with one PROJ call (map rasters).
+  std::vector<LocalPoint> local_from_geo(std::span<const GeoPoint> points) const;
 
   /// Metres on the ground per unit of planning-frame x or y (= horizontal_compression).
   double horizontal_compression() const { return compression_; }

@@ -19,15 +19,8 @@ std::string magnitude(double value, int decimals, bool trim, bool* is_zero) {
   return s;
 }
 
-double normalised_lon(double lon_deg) {
-  double lon = std::fmod(lon_deg, 360.0);
-  if (lon > 180.0) lon -= 360.0;
-  if (lon <= -180.0) lon += 360.0;
-  return lon;
-}
-
 std::string lon_text(double lon_deg, int decimals, bool trim) {
-  const double lon = normalised_lon(lon_deg);
+  const double lon = normalized_lon(lon_deg);
   bool zero = false;
   const std::string m = magnitude(lon, decimals, trim, &zero);
   const bool antimeridian = std::stod(m) == 180.0;
@@ -56,6 +49,12 @@ std::string format_box(const GeoBox& box) {
   return fmt::format("{} to {}, {} to {}", format_lon_short(box.lon_min_deg),
                      format_lon_short(box.lon_max_deg), format_lat_short(box.lat_min_deg),
                      format_lat_short(box.lat_max_deg));
+}
+
+std::string format_depth_range(double shoalest_m, double deepest_m) {
+  if (shoalest_m >= 0.0) return fmt::format("seabed {:.0f} to {:.0f} m deep", shoalest_m, deepest_m);
+  return fmt::format("seabed down to {:.0f} m deep, land up to {:.0f} m above sea level", deepest_m,
+                     -shoalest_m);
 }
 
 }  // namespace auvplan

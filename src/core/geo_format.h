@@ -24,4 +24,9 @@ std::string format_position(double lon_deg, double lat_deg);
 /// "170°E to 170°W, 20°S to 10°S": a box with format_lon_short/format_lat_short.
 std::string format_box(const GeoBox& box);
 
+/// A region's depth range in words, land named as land: "seabed 53 to 3069 m deep", or "seabed
+/// down to 3069 m deep, land up to 255 m above sea level" when the shoalest depth is negative
+/// (metres, whole metres shown).
+std::string format_depth_range(double shoalest_m, double deepest_m);
+
 }  // namespace auvplan

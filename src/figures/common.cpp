@@ -40,7 +40,10 @@ std::string hemisphere_label(double value, double step, const char* positive, co
   // format_number prints the sign with U+2212; a hemisphere letter replaces it.
   const double shown = std::abs(value) <= std::abs(step) * 1e-9 ? 0.0 : value;
   std::string number = render::format_number(std::abs(shown), step);
-  if (shown == 0.0) return number + "\u00B0";
+  // The equator, the prime meridian and the antimeridian have no hemisphere.
+  if (shown == 0.0 || (std::string_view(positive) == "E" && std::abs(shown) == 180.0)) {
+    return number + "\u00B0";
+  }
   return number + "\u00B0" + (shown > 0 ? positive : negative);
 }
 
@@ -97,26 +100,19 @@ double figure_scale(int width_px, int height_px) {
   return std::max(0.8, std::sqrt(static_cast<double>(width_px) * height_px / (1000.0 * 750.0)));
 }
 
-std::pair<int, int> grid_size_for(double width, double height, int max_nodes) {
-  if (width >= height) {
-    const int m = static_cast<int>(std::lround(max_nodes * height / width));
-    return {max_nodes, std::max(2, m)};
-  }
-  const int n = static_cast<int>(std::lround(max_nodes * width / height));
-  return {std::max(2, n), max_nodes};
-}
-
 SeabedRaster resample_seabed(const terrain::Terrain& terrain, int max_nodes) {
   const terrain::Rect region = terrain.region();
   const auto [nx, ny] =
-      grid_size_for(region.x_max - region.x_min, region.y_max - region.y_min, max_nodes);
-  SeabedRaster out{.grid = terrain::resample(terrain, region, nx, ny),
-                   .shoalest_m = 1e300,
-                   .deepest_m = -1e300};
-  for (const double z : out.grid.z) {
-    out.shoalest_m = std::min(out.shoalest_m, -z);
-    out.deepest_m = std::max(out.deepest_m, -z);
-  }
+      terrain::sample_size(region.x_max - region.x_min, region.y_max - region.y_min, max_nodes);
+  SeabedRaster out{.grid = terrain::resample(terrain, region, nx, ny)};
+  // One depth range for the region in every output: at the default size this raster is the
+  // sample region_depth_range() takes, so it is not taken twice.
+  const terrain::DepthRange range =
+      max_nodes == terrain::kRegionSampleNodes && terrain.frame().axis_aligned()
+          ? terrain::depth_range(out.grid)
+          : terrain::region_depth_range(terrain);
+  out.shoalest_m = range.shoalest_m;
+  out.deepest_m = range.deepest_m;
   return out;
 }
 

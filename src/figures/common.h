@@ -62,12 +62,9 @@ std::string format_latitude(double lat_deg, double step_deg);
 /// square root of the area, so text keeps its share of the image at any size; at least 0.8.
 double figure_scale(int width_px, int height_px);
 
-/// The largest n × m resampling grid of a w × h rectangle with max(n, m) = `max_nodes`, keeping
-/// the aspect ratio (each side >= 2). Precondition: w, h > 0, max_nodes >= 2.
-std::pair<int, int> grid_size_for(double width, double height, int max_nodes);
-
-/// The seabed a map figure draws: the one surface model resampled over the terrain's region on the
-/// largest grid with max(nx, ny) = `max_nodes` (grid_size_for), and its depth range.
+/// The seabed a map figure draws: the one surface model resampled over the terrain's region
+/// rectangle on the largest grid with max(nx, ny) = `max_nodes` (terrain::sample_size), and the
+/// region's one depth range (terrain::region_depth_range), whatever the raster's size.
 struct SeabedRaster {
   terrain::ElevationGrid grid;  // elevations (up positive), planning-frame metres
   double shoalest_m = 0.0;      // smallest depth (negative above the sea surface), metres

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "core/geodesic.h"
 #include "render/ticks.h"
 #include "figures/contours.h"
 
@@ -167,7 +168,25 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   const terrain::Rect region = terrain.region();
   const double width = region.x_max - region.x_min, height = region.y_max - region.y_min;
 
-  const SeabedRaster seabed = resample_seabed(terrain, options.raster_nodes);
+  // Ground metres per degree at the region's centre, on the ellipsoid (the scale bar's and, in a
+  // projected frame, the map's shape).
+  const double lon_c = geo.center_lon_deg(), lat_c = geo.center_lat_deg();
+  const double m_per_deg_lon =
+      geodesic_distance_m({lon_c - 0.005, lat_c, 0.0}, {lon_c + 0.005, lat_c, 0.0}) / 0.01;
+  const double m_per_deg_lat =
+      geodesic_distance_m({lon_c, lat_c - 0.005, 0.0}, {lon_c, lat_c + 0.005, 0.0}) / 0.01;
+  const double lon_span = geo.lon_max_deg - geo.lon_min_deg, lat_span = geo.lat_max_deg - geo.lat_min_deg;
+
+  // The map is drawn in longitude and latitude. In the equirectangular frame that is the frame's
+  // own rectangle; in a projected one the raster samples the region's lon/lat box through the
+  // frame (its x/y rectangle is another shape).
+  const bool projected = !frame.axis_aligned();
+  SeabedRaster seabed = resample_seabed(terrain, options.raster_nodes);
+  if (projected) {
+    const auto [gnx, gny] = terrain::sample_size(lon_span * m_per_deg_lon, lat_span * m_per_deg_lat,
+                                                 options.raster_nodes);
+    seabed.grid = terrain::resample_geographic(terrain, gnx, gny);
+  }
   const terrain::ElevationGrid& grid = seabed.grid;
   const int nx = grid.nx, ny = grid.ny;
   const double shoalest = seabed.shoalest_m, deepest = seabed.deepest_m;
@@ -186,8 +205,11 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
       if (options.hillshade && relief > 0.0) {
         const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
         const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
-        const double gx = (grid.at(i1, j) - grid.at(i0, j)) / ((i1 - i0) * grid.dx * compression) * z_factor;
-        const double gy = (grid.at(i, j1) - grid.at(i, j0)) / ((j1 - j0) * grid.dy * compression) * z_factor;
+        // Node spacing in ground metres: frame units × compression, or degrees × metres per degree.
+        const double sx = projected ? (i1 - i0) * grid.dx * m_per_deg_lon : (i1 - i0) * grid.dx * compression;
+        const double sy = projected ? (j1 - j0) * grid.dy * m_per_deg_lat : (j1 - j0) * grid.dy * compression;
+        const double gx = (grid.at(i1, j) - grid.at(i0, j)) / sx * z_factor;
+        const double gy = (grid.at(i, j1) - grid.at(i, j0)) / sy * z_factor;
         const double norm = std::sqrt(gx * gx + gy * gy + 1.0);
         const double lambert = (-gx * light[0] - gy * light[1] + light[2]) / norm;
         // 1 on flat ground, so a flat seabed keeps exactly its colour.
@@ -207,15 +229,15 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   // Land (negative depth) is named as such rather than printed as a negative depth.
   std::string subtitle = shoalest >= 0.0
                              ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m", shoalest, deepest)
-                             : fmt::format("Seabed from {:.0f} m above the sea surface to {:.0f} m deep", -shoalest, deepest);
+                             : fmt::format("Seabed down to {:.0f} m deep, land up to {:.0f} m above sea level", deepest, -shoalest);
   if (contour_interval > 0.0) {
     subtitle += fmt::format("; contours every {} m", render::format_number(contour_interval, contour_interval));
   }
   if (data.paths.size() == 1) subtitle += "; path coloured by its depth";
   if (data.paths.size() > 1) subtitle += "; best path of each algorithm";
 
-  const double lon_span = geo.lon_max_deg - geo.lon_min_deg, lat_span = geo.lat_max_deg - geo.lat_min_deg;
-  const double x_per_deg = width / lon_span, y_per_deg = height / lat_span;
+  const double x_per_deg = projected ? m_per_deg_lon : width / lon_span;
+  const double y_per_deg = projected ? m_per_deg_lat : height / lat_span;
 
   // The view: the region, grown to take in any path on or beyond its edge. Optimizers clamp
   // route points to the search box, which is the region, so a path can run along the edge;
@@ -381,7 +403,8 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
   // left), the path-depth key (bottom right). Each reserves its box first so labels avoid them.
   std::vector<Rect> taken;
   const Rect plot = layout.plot;
-  const double km_across = (view_lon1 - view_lon0) * x_per_deg * compression / 1000.0;
+  // Real kilometres (geodesic) across the plot at the region's centre latitude.
+  const double km_across = (view_lon1 - view_lon0) * m_per_deg_lon / 1000.0;
   const double px_per_km = plot.width / km_across;
   const Vec2 bar_origin{plot.left() + 18.0 * s, plot.bottom() - 16.0 * s};
   const Rect scale_box =

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/geodesic.h"
 #include "render/chart.h"
 #include "render/ticks.h"
 
@@ -36,18 +37,20 @@ DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const Loca
     throw std::invalid_argument(fmt::format("depth profile: the path needs >= 2 points, got {}", path.size()));
   }
   if (samples < 2) throw std::invalid_argument(fmt::format("depth profile: samples must be >= 2, got {}", samples));
-  const double km_per_unit = terrain.frame().horizontal_compression() / 1000.0;
-  std::vector<double> seg_len(path.size() - 1);
+  // Distances are real: each leg's geodesic between its ends (core/geodesic.h), the same
+  // geometry as length_km; samples within a leg are spread by the leg's fraction.
+  const std::vector<GeoPoint> geo = terrain.frame().geo_from_local(path);
+  std::vector<double> seg_len(path.size() - 1);  // kilometres
   double total = 0.0;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    seg_len[k] = std::hypot(path[k + 1].x - path[k].x, path[k + 1].y - path[k].y);
+    seg_len[k] = geodesic_distance_m(geo[k], geo[k + 1]) / 1000.0;
     total += seg_len[k];
   }
   DepthProfile p;
-  p.length_km = total * km_per_unit;
+  p.length_km = total;
   const double step = total > 0.0 ? total / (samples - 1) : 1.0;
   auto add = [&](double along, const LocalPoint& q) {
-    p.along_km.push_back(along * km_per_unit);
+    p.along_km.push_back(along);
     p.path_depth_m.push_back(-q.z);
     p.seabed_depth_m.push_back(-terrain.elevation(q.x, q.y));
   };
@@ -55,7 +58,7 @@ DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const Loca
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const LocalPoint& a = path[k];
     const LocalPoint& b = path[k + 1];
-    p.vertex_along_km.push_back(along * km_per_unit);
+    p.vertex_along_km.push_back(along);
     add(along, a);
     // Interior samples at the even spacing; every vertex is a sample too, so kinks are exact.
     const int n = static_cast<int>(std::ceil(seg_len[k] / step - 1e-9));
@@ -65,7 +68,7 @@ DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const Loca
     }
     along += seg_len[k];
   }
-  p.vertex_along_km.push_back(along * km_per_unit);
+  p.vertex_along_km.push_back(along);
   add(along, path.back());
 
   std::size_t best = 0;

@@ -15,11 +15,11 @@ namespace auvplan::figures {
 
 /// The path and the seabed under it, sampled along the track.
 struct DepthProfile {
-  std::vector<double> along_km{};        // horizontal distance from the start, true kilometres
+  std::vector<double> along_km{};        // horizontal (geodesic) distance from the start, km
   std::vector<double> path_depth_m{};    // depth of the path, metres (positive down)
   std::vector<double> seabed_depth_m{};  // depth of the seabed under it (Terrain::elevation)
   std::vector<double> vertex_along_km{};  // along_km of every path vertex (start, P1…Pn, goal)
-  double length_km = 0.0;                 // horizontal length, true kilometres
+  double length_km = 0.0;                 // horizontal (geodesic) length, kilometres
   double min_clearance_m = 0.0;           // smallest path-to-seabed height over the samples
   double min_clearance_along_km = 0.0;    // where it occurs
   double min_clearance_depth_m = 0.0;     // the path's depth there
@@ -27,8 +27,9 @@ struct DepthProfile {
 
 /// Samples `path` (planning frame, >= 2 points) at about `samples` points spread evenly over its
 /// horizontal length, plus every vertex, and the seabed under each through Terrain::elevation, the
-/// same surface the planner and the final check use. Distances undo the frame's horizontal
-/// compression. A vertical segment appears as two samples at the same along-track distance.
+/// same surface the planner and the final check use. Distances are real: the geodesic between each
+/// leg's ends on the WGS84 ellipsoid (as length_km), so the frame's compression and scale error do
+/// not enter. A vertical segment appears as two samples at the same along-track distance.
 /// Throws std::invalid_argument for fewer than 2 points or samples < 2.
 DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const LocalPoint> path,
                            int samples = 1200);

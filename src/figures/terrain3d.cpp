@@ -256,10 +256,35 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   auto lat_of_y = [&](double y) {
     return geo.lat_min_deg + (y - region.y_min) / height * (geo.lat_max_deg - geo.lat_min_deg);
   };
-  for (const auto& t : lon_ticks) axes.x.ticks.push_back(frame.local_from_geo({t.value, geo.center_lat_deg(), 0.0}).x);
-  for (const auto& t : lat_ticks) axes.y.ticks.push_back(frame.local_from_geo({geo.center_lon_deg(), t.value, 0.0}).y);
-  axes.x.format = [=](double x) { return format_longitude(lon_of_x(x), lon_step); };
-  axes.y.format = [=](double y) { return format_latitude(lat_of_y(y), lat_step); };
+  std::vector<double> lon_values, lat_values;
+  for (const auto& t : lon_ticks) {
+    axes.x.ticks.push_back(frame.local_from_geo({t.value, geo.center_lat_deg(), 0.0}).x);
+    lon_values.push_back(t.value);
+  }
+  for (const auto& t : lat_ticks) {
+    axes.y.ticks.push_back(frame.local_from_geo({geo.center_lon_deg(), t.value, 0.0}).y);
+    lat_values.push_back(t.value);
+  }
+  // In a projected frame meridians and parallels are not straight: a tick marks where its line
+  // crosses the region's centre line and is labelled with its own value.
+  auto value_at = [](const std::vector<double>& at, const std::vector<double>& values, double v) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < at.size(); ++k) {
+      if (std::abs(at[k] - v) < std::abs(at[best] - v)) best = k;
+    }
+    return values[best];
+  };
+  if (frame.axis_aligned()) {
+    axes.x.format = [=](double x) { return format_longitude(lon_of_x(x), lon_step); };
+    axes.y.format = [=](double y) { return format_latitude(lat_of_y(y), lat_step); };
+  } else {
+    axes.x.format = [=, xs = axes.x.ticks](double x) {
+      return format_longitude(value_at(xs, lon_values, x), lon_step);
+    };
+    axes.y.format = [=, ys = axes.y.ticks](double y) {
+      return format_latitude(value_at(ys, lat_values, y), lat_step);
+    };
+  }
   axes.x.label = "Longitude";
   axes.y.label = "Latitude";
   // The vertical edge carrying the depth ticks sits where add_axes_box puts it: at the far end

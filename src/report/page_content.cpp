@@ -10,6 +10,7 @@
 #include <optional>
 #include <variant>
 
+#include "core/geo_format.h"
 #include "optim/optimizer.h"
 #include "peers/metrics.h"
 #include "peers/peer_ids.h"
@@ -26,13 +27,9 @@ PageCell head(std::string t, int colspan = 1, int rowspan = 1) {
 
 std::string on_off(bool b) { return b ? "on" : "off"; }
 
-std::string lon_text(double lon) {
-  const double wrapped = lon > 180.0 ? lon - 360.0 : lon;
-  return fmt::format("{:.4g}°{}", std::abs(wrapped), wrapped < 0 ? 'W' : 'E');
-}
-std::string lat_text(double lat) {
-  return fmt::format("{:.4g}°{}", std::abs(lat), lat < 0 ? 'S' : 'N');
-}
+// Fixed decimals (4: 11 m), so 157.35°W stays 157.3500°W at any magnitude.
+std::string lon_text(double lon) { return format_lon(lon, 4); }
+std::string lat_text(double lat) { return format_lat(lat, 4); }
 std::string point_text(const GeoPoint& p) {
   return fmt::format("{}, {}, {} m deep", lon_text(p.lon_deg), lat_text(p.lat_deg),
                      format_m(p.depth_m));

@@ -360,6 +360,8 @@ std::string plan_result_json(const PlanRecord& record) {
                   {"algorithm_options", algorithm_options_json(q.algorithm_options, q.algorithms)}};
   if (uses_ompl(q.algorithms)) j["request"]["ompl"] = ompl_settings_json(record.ompl);
   j["frame"] = {{"horizontal_compression", res.horizontal_compression},
+                {"projection", to_string(res.projection)},
+                {"scale_error", res.scale_error},
                 {"search_box",
                  {{"x_lo", res.box.x_lo},
                   {"x_hi", res.box.x_hi},
@@ -404,20 +406,29 @@ std::string trace_csv(const planning::RunPlan& run) {
 }
 
 std::string path_geojson(const planning::RunPlan& run) {
-  Json coords = Json::array();
+  auto position = [](const GeoPoint& g) {
+    return Json::array({normalized_lon(g.lon_deg), g.lat_deg, -g.depth_m});
+  };
   Json depths = Json::array();
-  for (const auto& g : run.geo_path) {
-    coords.push_back({g.lon_deg, g.lat_deg, -g.depth_m});
-    depths.push_back(g.depth_m);
+  for (const auto& g : run.geo_path) depths.push_back(g.depth_m);
+  // RFC 7946 section 3.1.9: a line across the antimeridian is cut there into a MultiLineString.
+  const std::vector<std::vector<GeoPoint>> pieces = split_at_antimeridian(run.geo_path);
+  Json lines = Json::array();
+  for (const auto& piece : pieces) {
+    Json coords = Json::array();
+    for (const auto& g : piece) coords.push_back(position(g));
+    lines.push_back(std::move(coords));
   }
-  auto point = [](const GeoPoint& g, const char* role) {
-    return Json{
-        {"type", "Feature"},
-        {"geometry", {{"type", "Point"}, {"coordinates", {g.lon_deg, g.lat_deg, -g.depth_m}}}},
-        {"properties", {{"role", role}, {"depth_m", g.depth_m}}}};
+  const Json geometry =
+      pieces.size() == 1 ? Json{{"type", "LineString"}, {"coordinates", lines[0]}}
+                         : Json{{"type", "MultiLineString"}, {"coordinates", lines}};
+  auto point = [&position](const GeoPoint& g, const char* role) {
+    return Json{{"type", "Feature"},
+                {"geometry", {{"type", "Point"}, {"coordinates", position(g)}}},
+                {"properties", {{"role", role}, {"depth_m", g.depth_m}}}};
   };
   Json line = {{"type", "Feature"},
-               {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+               {"geometry", geometry},
                {"properties",
                 {{"role", "path"},
                  {"algorithm", run.algorithm},
@@ -488,11 +499,12 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     r.fail("format", "expected \"auvplan.plan\" (not an auvplan plan result)");
   }
   const std::int64_t version = r.integer(j, "format_version", "");
-  if (version != 1 && version != kPlanFormatVersion) {
-    r.fail("format_version", fmt::format("expected 1 or {}, got {}", kPlanFormatVersion, version));
+  if (version < 1 || version > kPlanFormatVersion) {
+    r.fail("format_version", fmt::format("expected 1 to {}, got {}", kPlanFormatVersion, version));
   }
 
   PlanRecord rec;
+  rec.legacy_geography = version < 3;
   const Json& tool = r.member(j, "tool", "");
   rec.provenance.tool_version = r.string(tool, "version", "tool");
   rec.provenance.git_commit = r.string(tool, "git_commit", "tool");
@@ -540,6 +552,19 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
   res.message = r.string(j, "message", "");
   const Json& frame = r.member(j, "frame", "");
   res.horizontal_compression = r.number(frame, "horizontal_compression", "frame");
+  res.projection = Projection::kEquirectangular;
+  res.scale_error = 0.0;  // not recorded before version 3
+  if (version >= 3) {
+    const std::string projection = r.string(frame, "projection", "frame");
+    if (projection == to_string(Projection::kAzimuthalEquidistant)) {
+      res.projection = Projection::kAzimuthalEquidistant;
+    } else if (projection != to_string(Projection::kEquirectangular)) {
+      r.fail("frame.projection",
+             fmt::format("expected azimuthal_equidistant or equirectangular, got \"{}\"",
+                         projection));
+    }
+    res.scale_error = r.number(frame, "scale_error", "frame");
+  }
   const Json& box = r.member(frame, "search_box", "frame");
   res.box = {r.number(box, "x_lo", "frame.search_box"), r.number(box, "x_hi", "frame.search_box"),
              r.number(box, "y_lo", "frame.search_box"), r.number(box, "y_hi", "frame.search_box"),

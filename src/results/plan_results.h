@@ -27,14 +27,20 @@
 // planner ran, the planner.ompl settings. Version 2 added amfa.repair, pso.velocity_limit,
 // pso.repair, ga.mutation and request.ompl; a version 1 file is still read, those fields taking
 // today's defaults (a version 1 file written before commit 027af89 ran GA with per-bit mutation,
-// which the file cannot tell; re-plan to get a complete record).
+// which the file cannot tell; re-plan to get a complete record). Version 3 added frame.projection
+// and frame.scale_error (issue 13); a version 1 or 2 file was planned in the equirectangular frame
+// with ETOPO5 on the file's axis (PlanRecord::legacy_geography), and its length_km values are the
+// frame's, not geodesic.
 //
 // path.csv: index,lon_deg,lat_deg,depth_m,x,y,z — start, route points, goal; x, y, z in the
-// planning frame (x east, y north, z up, metres; x and y divided by the horizontal compression).
+// planning frame (x east, y north, z up, metres; x and y divided by the horizontal compression);
+// longitudes in the region's own convention, continuous across the antimeridian (179.5, 180.5).
 // trace.csv: evaluations,best_cost — every improvement of the best-so-far cost E.
 // path.geojson: a FeatureCollection with the path as a LineString and the start and goal as Points.
 // Coordinates are [lon, lat, elevation] as RFC 7946 defines the third element (metres, up
-// positive), so a point 300 m deep has −300; the positive depths are in the "depth_m" property.
+// positive), so a point 300 m deep has −300; the positive depths of the path's points are in the
+// "depth_m" property. Longitudes are in [−180, 180] and a path across the antimeridian is cut
+// there into a MultiLineString (RFC 7946 section 3.1.9), the cut points interpolated on the leg.
 #pragma once
 
 #include <filesystem>
@@ -63,11 +69,14 @@ struct PlanRecord {
   planning::PlanRequest request;
   scenario::OmplSettings ompl;  // settings of the OMPL planners among request.algorithms, if any
   planning::PlanResult result;
+  /// Read from a result.json older than version 3: planned in the equirectangular frame with
+  /// ETOPO5 on the file's axis, whatever its resolved scenario says (those keys did not exist).
+  bool legacy_geography = false;
 };
 
-/// Current result.json format version; load_plan_results() reads this and version 1 and rejects
-/// others.
-inline constexpr int kPlanFormatVersion = 2;
+/// Current result.json format version; load_plan_results() reads this and versions 1 and 2 and
+/// rejects others.
+inline constexpr int kPlanFormatVersion = 3;
 
 /// The result folder of a scenario (`plan`'s default reports/NAME, a report's NAME): its name with
 /// anything but [A-Za-z0-9._-] as '-'; "scenario" for an empty name, "." or "..".

@@ -92,6 +92,32 @@ inline bool split(double u, double max, int* cell, double* t) {
   return inside;
 }
 
+// nx × ny nodes spanning `rect` (values zero).
+ElevationGrid spanning_grid(const Rect& rect, int nx, int ny) {
+  ElevationGrid g;
+  g.nx = nx;
+  g.ny = ny;
+  g.x0 = rect.x_min;
+  g.y0 = rect.y_min;
+  g.dx = (rect.x_max - rect.x_min) / (nx - 1);
+  g.dy = (rect.y_max - rect.y_min) / (ny - 1);
+  g.z.assign(static_cast<std::size_t>(nx) * ny, 0.0);
+  return g;
+}
+
+// Calls f(index, x, y) for every node of a spanning_grid of `rect`, row by row from the south.
+template <typename F>
+void for_each_node(const ElevationGrid& g, const Rect& rect, F&& f) {
+  for (int j = 0; j < g.ny; ++j) {
+    // The last row and column sit exactly on the rectangle's edge, not a rounding short of it.
+    const double y = j == g.ny - 1 ? rect.y_max : rect.y_min + g.dy * j;
+    for (int i = 0; i < g.nx; ++i) {
+      const double x = i == g.nx - 1 ? rect.x_max : rect.x_min + g.dx * i;
+      f(static_cast<std::size_t>(j) * g.nx + i, x, y);
+    }
+  }
+}
+
 }  // namespace
 
 BicubicSurface::BicubicSurface(ElevationGrid grid) : grid_(std::move(grid)) {
@@ -209,23 +235,65 @@ ElevationGrid resample(const Terrain& terrain, const Rect& rect, int nx, int ny)
       !std::isfinite(rect.y_max) || !(rect.x_min < rect.x_max) || !(rect.y_min < rect.y_max)) {
     throw std::invalid_argument("resample needs a non-empty finite rectangle");
   }
-  ElevationGrid g;
-  g.nx = nx;
-  g.ny = ny;
-  g.x0 = rect.x_min;
-  g.y0 = rect.y_min;
-  g.dx = (rect.x_max - rect.x_min) / (nx - 1);
-  g.dy = (rect.y_max - rect.y_min) / (ny - 1);
-  g.z.resize(static_cast<std::size_t>(nx) * ny);
-  for (int j = 0; j < ny; ++j) {
-    // The last row and column sit exactly on the rectangle's edge, not a rounding short of it.
-    const double y = j == ny - 1 ? rect.y_max : rect.y_min + g.dy * j;
-    for (int i = 0; i < nx; ++i) {
-      const double x = i == nx - 1 ? rect.x_max : rect.x_min + g.dx * i;
-      g.z[static_cast<std::size_t>(j) * nx + i] = terrain.elevation(x, y);
-    }
-  }
+  ElevationGrid g = spanning_grid(rect, nx, ny);
+  for_each_node(g, rect, [&](std::size_t k, double x, double y) {
+    g.z[k] = terrain.elevation(x, y);
+  });
   return g;
+}
+
+std::pair<int, int> sample_size(double width, double height, int max_nodes) {
+  if (width >= height) {
+    const int m = static_cast<int>(std::lround(max_nodes * height / width));
+    return {max_nodes, std::max(2, m)};
+  }
+  const int n = static_cast<int>(std::lround(max_nodes * width / height));
+  return {std::max(2, n), max_nodes};
+}
+
+ElevationGrid resample_geographic(const Terrain& terrain, int nx, int ny) {
+  if (nx < 2 || ny < 2) {
+    throw std::invalid_argument("resample_geographic needs at least 2 x 2 nodes, got " +
+                                std::to_string(nx) + " x " + std::to_string(ny));
+  }
+  const GeoBox& box = terrain.frame().box();
+  const Rect lonlat{box.lon_min_deg, box.lon_max_deg, box.lat_min_deg, box.lat_max_deg};
+  ElevationGrid g = spanning_grid(lonlat, nx, ny);
+  std::vector<GeoPoint> nodes(g.z.size());
+  for_each_node(g, lonlat, [&](std::size_t k, double lon, double lat) {
+    nodes[k] = {lon, lat, 0.0};
+  });
+  const std::vector<LocalPoint> local = terrain.frame().local_from_geo(nodes);
+  for (std::size_t k = 0; k < local.size(); ++k) g.z[k] = terrain.elevation(local[k].x, local[k].y);
+  return g;
+}
+
+DepthRange depth_range(const ElevationGrid& grid) {
+  DepthRange r{.shoalest_m = 1e300, .deepest_m = -1e300};
+  for (const double z : grid.z) {
+    r.shoalest_m = std::min(r.shoalest_m, -z);
+    r.deepest_m = std::max(r.deepest_m, -z);
+  }
+  return r;
+}
+
+DepthRange region_depth_range(const Terrain& terrain) {
+  const LocalFrame& frame = terrain.frame();
+  if (frame.axis_aligned()) {
+    const Rect r = terrain.region();
+    const auto [nx, ny] = sample_size(r.x_max - r.x_min, r.y_max - r.y_min, kRegionSampleNodes);
+    return depth_range(resample(terrain, r, nx, ny));
+  }
+  // The region's shape on the ground: its width at the centre latitude and its height.
+  const GeoBox& box = frame.box();
+  const LocalPoint w = frame.local_from_geo({box.lon_min_deg, box.center_lat_deg(), 0.0});
+  const LocalPoint e = frame.local_from_geo({box.lon_max_deg, box.center_lat_deg(), 0.0});
+  const LocalPoint s = frame.local_from_geo({box.center_lon_deg(), box.lat_min_deg, 0.0});
+  const LocalPoint n = frame.local_from_geo({box.center_lon_deg(), box.lat_max_deg, 0.0});
+  const auto [nx, ny] =
+      sample_size(std::hypot(e.x - w.x, e.y - w.y), std::hypot(n.x - s.x, n.y - s.y),
+                  kRegionSampleNodes);
+  return depth_range(resample_geographic(terrain, nx, ny));
 }
 
 }  // namespace auvplan::terrain

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "core/geo.h"
@@ -107,5 +108,35 @@ class Terrain {
 /// its corners), so a renderer draws exactly the seabed the planner sees, only finer (e.g. 512²).
 /// Throws std::invalid_argument if nx or ny < 2 or the rectangle is empty or not finite.
 ElevationGrid resample(const Terrain& terrain, const Rect& rect, int nx, int ny);
+
+/// The largest n × m sample of a w × h rectangle with max(n, m) = `max_nodes`, keeping the aspect
+/// ratio (each side >= 2). Precondition: w, h > 0, max_nodes >= 2.
+std::pair<int, int> sample_size(double width, double height, int max_nodes);
+
+/// The surface on an nx × ny regular grid of longitudes and latitudes spanning the frame's region
+/// box, corner nodes on its corners: x0 and dx in degrees of longitude (the region's convention),
+/// y0 and dy in degrees of latitude. Every node goes through the frame (one bulk PROJ call), so a
+/// map drawn in longitude and latitude shows the region itself in any projection. Throws
+/// std::invalid_argument if nx or ny < 2.
+ElevationGrid resample_geographic(const Terrain& terrain, int nx, int ny);
+
+/// Shoalest and deepest seabed of a region, metres below the sea surface (a negative shoalest is
+/// land above sea level).
+struct DepthRange {
+  double shoalest_m = 0.0;
+  double deepest_m = 0.0;
+};
+
+/// Nodes along the longer side of the sample region_depth_range() takes (the maps' default).
+inline constexpr int kRegionSampleNodes = 512;
+
+/// The one depth range of the region that every message, table and figure shows: the surface over
+/// the region only (not the grid's margin) on a sample_size(…, kRegionSampleNodes) sample, of the
+/// frame's region rectangle in an axis-aligned (equirectangular) frame, which is the region, and of
+/// the region's longitude/latitude box (resample_geographic) in a projected one.
+DepthRange region_depth_range(const Terrain& terrain);
+
+/// Extremes of a sampled grid as depths.
+DepthRange depth_range(const ElevationGrid& grid);
 
 }  // namespace auvplan::terrain

@@ -26,5 +26,11 @@ TEST(GeoFormat, ShortFormKeepsEveryWrittenDecimal) {
             "170°E to 170°W, 20°S to 10°S");
 }
 
+TEST(GeoFormat, LandIsLand) {
+  EXPECT_EQ(format_depth_range(53.0, 3069.0), "seabed 53 to 3069 m deep");
+  EXPECT_EQ(format_depth_range(-255.1, 3000.0),
+            "seabed down to 3000 m deep, land up to 255 m above sea level");
+}
+
 }  // namespace
 }  // namespace auvplan

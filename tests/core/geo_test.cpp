@@ -65,6 +65,38 @@ TEST(GeoBox, WrapLonKeepsTheBoxConventionAndLeavesItsOwnValuesAlone) {
   EXPECT_EQ(plain.lon_max_deg, 113.0);
 }
 
+TEST(Antimeridian, LongitudesNormalisedAndLinesCutAt180) {
+  EXPECT_EQ(normalized_lon(185.0), -175.0);
+  EXPECT_EQ(normalized_lon(-157.35), -157.35);
+  EXPECT_EQ(normalized_lon(180.0), 180.0);
+  EXPECT_EQ(normalized_lon(-540.0), -180.0);
+  const GeoPoint path[] = {{179.0, 10.0, 100.0}, {179.5, 11.0, 200.0}, {180.5, 12.0, 400.0},
+                           {181.0, 12.0, 400.0}};
+  const auto pieces = split_at_antimeridian(path);
+  ASSERT_EQ(pieces.size(), 2u);
+  ASSERT_EQ(pieces[0].size(), 3u);
+  EXPECT_EQ(pieces[0][2].lon_deg, 180.0);
+  EXPECT_DOUBLE_EQ(pieces[0][2].lat_deg, 11.5);  // halfway along the 179.5–180.5 leg
+  EXPECT_DOUBLE_EQ(pieces[0][2].depth_m, 300.0);
+  ASSERT_EQ(pieces[1].size(), 3u);
+  EXPECT_EQ(pieces[1][0].lon_deg, -180.0);
+  EXPECT_DOUBLE_EQ(pieces[1][0].lat_deg, 11.5);
+  EXPECT_DOUBLE_EQ(pieces[1][1].lon_deg, -179.5);
+  EXPECT_DOUBLE_EQ(pieces[1][2].lon_deg, -179.0);
+  // Westward across, in the −180 convention.
+  const GeoPoint west[] = {{-179.0, 0.0, 0.0}, {179.0, 2.0, 0.0}};
+  const auto w = split_at_antimeridian(west);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0].back().lon_deg, -180.0);
+  EXPECT_DOUBLE_EQ(w[0].back().lat_deg, 1.0);
+  EXPECT_EQ(w[1].front().lon_deg, 180.0);
+  // A path that does not cross stays one piece; an empty one is one empty piece.
+  const GeoPoint paracel[] = {{111.1, 17.07, 300.0}, {112.5, 16.69, 300.0}};
+  EXPECT_EQ(split_at_antimeridian(paracel).size(), 1u);
+  EXPECT_EQ(split_at_antimeridian({}).size(), 1u);
+  EXPECT_TRUE(split_at_antimeridian({})[0].empty());
+}
+
 TEST(LocalFrame, EquirectangularRectangleIsTheCornersImages) {
   LocalFrame frame(kParacel, 111.12);
   const auto sw = frame.local_from_geo({111.0, 15.5, 0.0});

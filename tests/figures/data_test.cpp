@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "test_util.h"
+#include "core/geodesic.h"
 #include "figures/common.h"
 #include "figures/contours.h"
 #include "figures/convergence.h"
@@ -70,15 +71,23 @@ TEST(DepthProfile, FlatSeabedStraightPathInTrueKilometres) {
   const LocalPoint b{r.x_min + 10100.0, r.y_min + 100.0, -500.0};
   const auto path = testing::straight_path(a, b, 3);
   const DepthProfile p = depth_profile(t, path, 101);
-  EXPECT_NEAR(p.length_km, 10.0, 1e-9);
+  // Distances are geodesic: the legs' geodesics, within the frame's scale error of its 10 km.
+  double real_km = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    real_km += geodesic_distance_m(t.frame().geo_from_local(path[k - 1]),
+                                   t.frame().geo_from_local(path[k])) /
+               1000.0;
+  }
+  EXPECT_NEAR(p.length_km, real_km, 1e-9);
+  EXPECT_NEAR(p.length_km / 10.0, 1.0, 1.001 * t.frame().scale_error().worst);
   ASSERT_EQ(p.vertex_along_km.size(), 5u);
-  EXPECT_NEAR(p.vertex_along_km[2], 5.0, 1e-9);
+  EXPECT_NEAR(p.vertex_along_km[2], real_km / 2.0, 1e-6);
   EXPECT_DOUBLE_EQ(p.along_km.front(), 0.0);
-  EXPECT_NEAR(p.along_km.back(), 10.0, 1e-9);
+  EXPECT_NEAR(p.along_km.back(), real_km, 1e-9);
   for (double d : p.seabed_depth_m) EXPECT_NEAR(d, 1000.0, 1e-6);
   // Deepest point of the path is the goal: 500 m clearance there.
   EXPECT_NEAR(p.min_clearance_m, 500.0, 1e-6);
-  EXPECT_NEAR(p.min_clearance_along_km, 10.0, 1e-9);
+  EXPECT_NEAR(p.min_clearance_along_km, real_km, 1e-9);
   EXPECT_GE(p.along_km.size(), 101u);
 }
 
@@ -87,7 +96,9 @@ TEST(DepthProfile, CompressionIsUndone) {
   const terrain::Rect r = t.region();
   const std::vector<LocalPoint> path{{r.x_min, r.y_min, -100.0},
                                      {r.x_min + 30.0, r.y_min + 40.0, -100.0}};
-  EXPECT_NEAR(depth_profile(t, path).length_km, 5.0, 1e-9);  // 50 planning units × 100 m
+  // 50 planning units × 100 m = 5 km in the frame, the geodesic within its scale error.
+  EXPECT_NEAR(depth_profile(t, path).length_km / 5.0, 1.0, 1.001 * t.frame().scale_error().worst);
+  EXPECT_GT(depth_profile(t, path).length_km, 4.9);
 }
 
 TEST(DepthProfile, RejectsShortPaths) {
@@ -172,8 +183,8 @@ TEST(FigureLabels, ColormapsAndIntervals) {
   EXPECT_DOUBLE_EQ(nice_contour_interval(0.0, 3000.0, 10), 500.0);
   EXPECT_DOUBLE_EQ(nice_contour_interval(0.0, 230.0, 10), 25.0);
   EXPECT_DOUBLE_EQ(nice_contour_interval(5.0, 5.0, 10), 0.0);
-  EXPECT_EQ(grid_size_for(2000.0, 1000.0, 512), std::make_pair(512, 256));
-  EXPECT_EQ(grid_size_for(10.0, 1000.0, 512), std::make_pair(5, 512));
+  EXPECT_EQ(terrain::sample_size(2000.0, 1000.0, 512), std::make_pair(512, 256));
+  EXPECT_EQ(terrain::sample_size(10.0, 1000.0, 512), std::make_pair(5, 512));
 }
 
 }  // namespace

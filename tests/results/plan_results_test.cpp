@@ -206,6 +206,25 @@ TEST(PlanResults, CsvAndGeoJsonContent) {
   EXPECT_EQ(run_folder("ga", 12), "runs/ga-012");
 }
 
+TEST(PlanResults, GeoJsonAcrossTheAntimeridianIsCutThereAndStaysInRange) {
+  auto run = make_run("amfa", 0, 0.0);
+  // path.csv keeps the region's continuous longitudes; GeoJSON cuts at 180 (RFC 7946 3.1.9).
+  run.geo_path = {{179.0, 40.0, 1000.0}, {179.8, 40.2, 1000.0}, {180.4, 40.8, 1600.0}};
+  EXPECT_NE(path_csv(run).find("\n2,180.4,40.8,1600,"), std::string::npos) << path_csv(run);
+  const auto geo = nlohmann::json::parse(path_geojson(run));
+  const auto& g = geo["features"][0]["geometry"];
+  ASSERT_EQ(g["type"], "MultiLineString");
+  ASSERT_EQ(g["coordinates"].size(), 2u);
+  EXPECT_EQ(g["coordinates"][0].back()[0].get<double>(), 180.0);
+  EXPECT_NEAR(g["coordinates"][0].back()[1].get<double>(), 40.2 + 0.6 * (0.2 / 0.6), 1e-12);
+  EXPECT_NEAR(g["coordinates"][0].back()[2].get<double>(), -1200.0, 1e-9);
+  EXPECT_EQ(g["coordinates"][1][0][0].get<double>(), -180.0);
+  EXPECT_NEAR(g["coordinates"][1][1][0].get<double>(), -179.6, 1e-12);
+  // Every position is in [−180, 180], the goal too.
+  EXPECT_NEAR(geo["features"][2]["geometry"]["coordinates"][0].get<double>(), -179.6, 1e-12);
+  EXPECT_EQ(geo["features"][0]["properties"]["depth_m"].size(), 3u);  // the path's own points
+}
+
 TEST(PlanResults, InvalidStartWritesOnlyResultJson) {
   const fs::path dir = fresh_dir("invalid");
   PlanRecord rec = make_record();
@@ -255,7 +274,7 @@ TEST(PlanResults, ReaderErrorsNameFileAndKey) {
   j = nlohmann::ordered_json::parse(good);
   j["format_version"] = 99;
   write_file_atomically(dir / "result.json", j.dump());
-  EXPECT_EQ(load_error(dir), json_path + ": error: format_version: expected 1 or 2, got 99");
+  EXPECT_EQ(load_error(dir), json_path + ": error: format_version: expected 1 to 3, got 99");
 
   write_file_atomically(dir / "result.json", std::string("{\"format\": \"other\"}"));
   EXPECT_EQ(load_error(dir),
@@ -456,6 +475,35 @@ TEST(PlanResults, AnInvalidEndpointRemovesAnEarlierPlansRunOutputs) {
   EXPECT_EQ(load_plan_results(dir).result.status, planning::PlanStatus::kInvalidStart);
   fs::remove_all(dir);
 }
+
+TEST(PlanResults, FrameIsRecordedAndOlderFilesReadAsTheLegacyFrame) {
+  const fs::path dir = fresh_dir("frame");
+  PlanRecord rec = make_record();
+  rec.result.projection = Projection::kAzimuthalEquidistant;
+  rec.result.scale_error = 0.0378;
+  write_plan_results(dir, rec);
+  const PlanRecord out = load_plan_results(dir);
+  EXPECT_EQ(out.result.projection, Projection::kAzimuthalEquidistant);
+  EXPECT_EQ(out.result.scale_error, 0.0378);
+  EXPECT_FALSE(out.legacy_geography);
+  auto j = nlohmann::ordered_json::parse(read_file(dir / "result.json"));
+  j["format_version"] = 2;
+  j["frame"].erase("projection");
+  j["frame"].erase("scale_error");
+  write_file_atomically(dir / "result.json", j.dump());
+  const PlanRecord old = load_plan_results(dir);
+  EXPECT_TRUE(old.legacy_geography);
+  EXPECT_EQ(old.result.projection, Projection::kEquirectangular);
+  j["format_version"] = 3;
+  j["frame"]["projection"] = "mercator";
+  j["frame"]["scale_error"] = 0.0;
+  write_file_atomically(dir / "result.json", j.dump());
+  EXPECT_EQ(load_error(dir), (dir / "result.json").string() +
+                                 ": error: frame.projection: expected azimuthal_equidistant or "
+                                 "equirectangular, got \"mercator\"");
+  fs::remove_all(dir);
+}
+
 
 }  // namespace
 }  // namespace auvplan::results
