@@ -11,7 +11,7 @@ add_custom_target(auvplan_version
   VERBATIM)
 
 auvplan_module(core
-  SOURCES atomic_file.cpp csv.cpp geo.cpp html.cpp parallel.cpp progress.cpp rng.cpp sha256.cpp
-          "${version_cpp}"
+  SOURCES atomic_file.cpp csv.cpp geo.cpp html.cpp parallel.cpp progress.cpp rng.cpp schema.cpp
+          sha256.cpp "${version_cpp}"
   DEPS Eigen3::Eigen fmt::fmt Threads::Threads)
 add_dependencies(auvplan_core auvplan_version)

@@ -3,10 +3,14 @@
 
 #include <cstdint>
 
+#include "core/schema.h"
+
 namespace auvplan::optim {
 
 // Options of every optimizer, with the paper's values (Liu et al. 2015, section 5.1) as defaults.
-// Each struct's validate() throws std::invalid_argument with "<algo>.<field> must be …, got …".
+// Each struct's field table (below) states every field's key, range and meaning once; validate()
+// walks it and throws std::invalid_argument with "<algo>.<field> must be …, got …". The scenario
+// loader, the result files and the docs test walk the same tables.
 
 /// Scaling of AMFA's random step α(t)·s·ε_i (eq. 3; see docs/algorithms.md for measurements).
 enum class AmfaStep {
@@ -41,7 +45,8 @@ enum class FireflyEvaluation {
                // (Yang's reference code; m evaluations per generation)
 };
 
-/// Fitness transform that turns costs into roulette-wheel weights (roulette needs "bigger is better").
+/// Fitness transform that turns costs into roulette-wheel weights (roulette needs "bigger is
+/// better").
 enum class GaFitness {
   kWindowing,  // w_i = f_worst - f_i over the current population (scale-free; worst gets 0)
   kInverse,    // w_i = 1 / (1 + f_i - f_best)
@@ -95,9 +100,9 @@ struct AmfaOptions {
 };
 
 struct PsoOptions {
-  double inertia = 0.729;            // ω, in [0, 1]
-  double cognitive = 1.494;          // c1, >= 0
-  double social = 1.494;             // c2, >= 0
+  double inertia = 0.729;    // ω, in [0, 1]
+  double cognitive = 1.494;  // c1, >= 0
+  double social = 1.494;     // c2, >= 0
   // Vmax per dimension as a fraction of velocity_limit's reference, by default max(|lower|,
   // |upper|) (= the paper's Vmax = Xmax on its symmetric ranges; the max keeps Vmax > 0 for a range
   // like depth [-3000, 0]), > 0. Path planning needs far less (docs/algorithms.md, "Path problem")
@@ -108,11 +113,11 @@ struct PsoOptions {
 };
 
 struct GaOptions {
-  int bits_per_variable = 20;     // binary encoding resolution, in [2, 52]
-  double crossover_rate = 0.6;    // pc, single-point crossover, in [0, 1]
-  double mutation_rate = 0.0;     // pm per bit or per variable (see mutation); 0 means 1/n, n = D
+  int bits_per_variable = 20;   // binary encoding resolution, in [2, 52]
+  double crossover_rate = 0.6;  // pc, single-point crossover, in [0, 1]
+  double mutation_rate = 0.0;   // pm per bit or per variable (see mutation); 0 means 1/n, n = D
   GaMutation mutation = GaMutation::kPerVariable;  // what pm is the probability of (see docs)
-  bool elitism = true;            // keep the best individual (the paper does not say; see docs)
+  bool elitism = true;  // keep the best individual (the paper does not say; see docs)
   GaFitness fitness = GaFitness::kWindowing;  // cost → roulette weight (see docs/algorithms.md)
   void validate() const;
 };
@@ -126,5 +131,20 @@ struct AlgorithmOptions {
   GaOptions ga;
   void validate() const;
 };
+
+// Field tables: key (as in scenario files, under planner.), member, range, meaning; the member's
+// initialiser is the default. Enumerations are spelled as in optim/option_spellings.h.
+
+/// The fields of AmfaOptions, named "amfa".
+const schema::Table<AmfaOptions>& amfa_fields();
+/// The fields of FaOptions, named "fa".
+const schema::Table<FaOptions>& fa_fields();
+/// The fields of PsoOptions, named "pso".
+const schema::Table<PsoOptions>& pso_fields();
+/// The fields of GaOptions, named "ga".
+const schema::Table<GaOptions>& ga_fields();
+/// Every field of AlgorithmOptions: population, then amfa.*, fa.*, pso.*, ga.* (the per-algorithm
+/// tables nested under their ids); unnamed, so messages read "population …", "pso.inertia …".
+const schema::Table<AlgorithmOptions>& algorithm_fields();
 
 }  // namespace auvplan::optim

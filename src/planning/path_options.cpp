@@ -7,57 +7,93 @@
 #include <stdexcept>
 
 namespace auvplan::planning {
+
+using schema::at_least;
+using schema::closed;
+using schema::flag;
+using schema::left_open;
+using schema::number;
+using schema::open;
+
 namespace {
-
-[[noreturn]] void fail(const std::string& field, const std::string& rule, double value) {
-  throw std::invalid_argument(fmt::format("{} must be {}, got {}", field, rule, value));
-}
-
+constexpr double kMaxDepthM = 11000.0;  // deeper than the Challenger Deep: a file's typo guard
 }  // namespace
 
+const schema::Table<CostOptions>& cost_fields() {
+  using O = CostOptions;
+  static const schema::Table<O> kTable{
+      "cost",
+      {number("length_weight", &O::length_weight, closed(0, 1), "ω1"),
+       // ω2 = 0 would make the planner blind to obstacles: rejected rather than plan through rock.
+       number("danger_weight", &O::danger_weight, left_open(0, 1), "ω2; ω1 + ω2 = 1")
+           .in_files(closed(0, 1)),
+       number("collision_cost", &O::collision_cost, at_least(0),
+              "C of eq. (8), per point inside an obstacle, planning-frame metres")
+           .with_note("0 = automatic"),
+       number("samples_per_segment", &O::samples_per_segment, closed(1, 10000),
+              "m of eq. (8): evaluating points per path segment")}};
+  return kTable;
+}
+
+const schema::Table<VehicleLimits>& vehicle_fields() {
+  using O = VehicleLimits;
+  static const schema::Table<O> kTable{
+      "vehicle",
+      {number("min_clearance_m", &O::min_clearance_m, at_least(0),
+              "required height above the seabed")
+           .in_files(closed(0, kMaxDepthM))
+           .with_unit("m"),
+       number("max_depth_m", &O::max_depth_m, at_least(0), "deepest allowed depth")
+           .in_files(closed(0, kMaxDepthM))
+           .with_note("0 = no limit")
+           .with_unit("m")}};
+  return kTable;
+}
+
+const schema::Table<OperatorOptions>& operator_fields() {
+  using O = OperatorOptions;
+  static const schema::Table<O> kTable{
+      "operators",
+      {flag("excluding", &O::excluding, "push points inside an obstacle out along the normal"),
+       flag("contracting", &O::contracting, "pull each point towards its neighbours"),
+       number("resistance", &O::resistance, open(0, 1), "k of eq. (10)"),
+       number("contracting_sweeps", &O::contracting_sweeps, closed(1, 1000),
+              "sequential passes over the route points per application")}};
+  return kTable;
+}
+
+const schema::Table<PathOptions>& path_fields() {
+  using O = PathOptions;
+  static const schema::Table<O> kTable = [] {
+    std::vector<schema::Field<O>> fields = {
+        number("route_points", &O::route_points, closed(1, 10000),
+               "n of eq. (5): free points between start and goal")
+            .in_files(closed(1, 1000))};
+    fields = schema::join(fields, schema::rebase(cost_fields().fields, &O::cost, "cost."));
+    fields = schema::join(fields, schema::rebase(vehicle_fields().fields, &O::vehicle, "vehicle."));
+    fields =
+        schema::join(fields, schema::rebase(operator_fields().fields, &O::operators, "operators."));
+    return schema::Table<O>{"", std::move(fields)};
+  }();
+  return kTable;
+}
+
 void CostOptions::validate() const {
-  if (!(length_weight >= 0.0 && length_weight <= 1.0)) {
-    fail("cost.length_weight", "in [0, 1]", length_weight);
-  }
-  // ω2 = 0 would make the planner blind to obstacles: reject it rather than plan through rock.
-  if (!(danger_weight > 0.0 && danger_weight <= 1.0)) {
-    fail("cost.danger_weight", "in (0, 1]", danger_weight);
-  }
+  schema::validate(cost_fields(), *this);
   if (std::abs(length_weight + danger_weight - 1.0) > 1e-9) {
     throw std::invalid_argument(
         fmt::format("cost.length_weight + cost.danger_weight must be 1 (eq. 6), got {} + {} = {}",
                     length_weight, danger_weight, length_weight + danger_weight));
   }
-  if (!(collision_cost >= 0.0) || !std::isfinite(collision_cost)) {
-    fail("cost.collision_cost", ">= 0 (0 = automatic)", collision_cost);
-  }
-  if (samples_per_segment < 1 || samples_per_segment > 10000) {
-    fail("cost.samples_per_segment", "in [1, 10000]", samples_per_segment);
-  }
 }
 
-void VehicleLimits::validate() const {
-  if (!(min_clearance_m >= 0.0) || !std::isfinite(min_clearance_m)) {
-    fail("vehicle.min_clearance_m", ">= 0", min_clearance_m);
-  }
-  if (!(max_depth_m >= 0.0) || !std::isfinite(max_depth_m)) {
-    fail("vehicle.max_depth_m", ">= 0 (0 = no limit)", max_depth_m);
-  }
-}
+void VehicleLimits::validate() const { schema::validate(vehicle_fields(), *this); }
 
-void OperatorOptions::validate() const {
-  if (!(resistance > 0.0 && resistance < 1.0))
-    fail("operators.resistance", "in (0, 1)", resistance);
-  if (contracting_sweeps < 1 || contracting_sweeps > 1000) {
-    fail("operators.contracting_sweeps", "in [1, 1000]", contracting_sweeps);
-  }
-}
+void OperatorOptions::validate() const { schema::validate(operator_fields(), *this); }
 
 void PathOptions::validate() const {
-  if (route_points < 1 || route_points > 10000) fail("route_points", "in [1, 10000]", route_points);
-  cost.validate();
-  vehicle.validate();
-  operators.validate();
+  schema::validate(path_fields(), *this);
+  cost.validate();  // the rule between the two weights (the fields passed above)
 }
 
 }  // namespace auvplan::planning

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "core/schema.h"
+
 namespace auvplan::planning {
 
 /// Cost of a candidate path, E = ω1·E_L + ω2·E_D (Liu et al. 2015, eqs. 6–8).
@@ -41,5 +43,19 @@ struct PathOptions {
   OperatorOptions operators;
   void validate() const;
 };
+
+// Field tables (core/schema.h): key, member, range, meaning; the member's initialiser is the
+// default. validate() walks them; so do the scenario loader, the YAML writer and the docs test.
+// `in_files` ranges are what a scenario file accepts where that is stricter (a typo guard) or, for
+// cost.danger_weight, wider (a file may say 0, which validate() rejects when a plan starts).
+
+/// The fields of CostOptions, named "cost".
+const schema::Table<CostOptions>& cost_fields();
+/// The fields of VehicleLimits, named "vehicle".
+const schema::Table<VehicleLimits>& vehicle_fields();
+/// The fields of OperatorOptions, named "operators".
+const schema::Table<OperatorOptions>& operator_fields();
+/// Every field of PathOptions: route_points, then cost.*, vehicle.*, operators.*; unnamed.
+const schema::Table<PathOptions>& path_fields();
 
 }  // namespace auvplan::planning

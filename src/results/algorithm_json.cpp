@@ -2,139 +2,94 @@
 #include "results/algorithm_json.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
-#include <type_traits>
+#include <algorithm>
+#include <stdexcept>
+#include <variant>
 
 #include "core/error.h"
-#include "scenario/option_spellings.h"
 
 namespace auvplan::results {
 namespace {
 
-// One list of fields per options struct, walked by the writer and by the reader alike, so the two
-// cannot drift apart. `since` is the result.json format version that first recorded the field.
-template <typename Options, typename Visit>
-void amfa_fields(Options& o, Visit&& visit) {
-  visit("beta0", o.beta0, 1);
-  visit("gamma_begin", o.gamma_begin, 1);
-  visit("gamma_end", o.gamma_end, 1);
-  visit("alpha_begin", o.alpha_begin, 1);
-  visit("alpha_end", o.alpha_end, 1);
-  visit("step", o.step, 1);
-  visit("attraction", o.attraction, 1);
-  visit("distance", o.distance, 1);
-  visit("autonomous_flight", o.autonomous_flight, 1);
-  visit("brightest", o.brightest, 1);
-  visit("evaluation", o.evaluation, 1);
-  visit("repair", o.repair, 2);
+// The fields are the options structs' own tables (optim/algorithm_options.h, scenario/scenario.h),
+// walked by the writer and by the reader alike, so neither can drift from the scenario file.
+
+/// Fields result.json's format version 1 did not record yet: they may be absent there and then
+/// keep their defaults. Every other field is required.
+bool newer_than_v1(std::string_view block, std::string_view key) {
+  return (block == "amfa" && key == "repair") || (block == "pso" && key == "velocity_limit") ||
+         (block == "pso" && key == "repair") || (block == "ga" && key == "mutation");
 }
 
-template <typename Options, typename Visit>
-void fa_fields(Options& o, Visit&& visit) {
-  visit("beta0", o.beta0, 1);
-  visit("gamma", o.gamma, 1);
-  visit("alpha", o.alpha, 1);
-  visit("distance", o.distance, 1);
-  visit("evaluation", o.evaluation, 1);
-}
-
-template <typename Options, typename Visit>
-void pso_fields(Options& o, Visit&& visit) {
-  visit("inertia", o.inertia, 1);
-  visit("cognitive", o.cognitive, 1);
-  visit("social", o.social, 1);
-  visit("max_velocity_fraction", o.max_velocity_fraction, 1);
-  visit("velocity_limit", o.velocity_limit, 2);
-  visit("repair", o.repair, 2);
-}
-
-template <typename Options, typename Visit>
-void ga_fields(Options& o, Visit&& visit) {
-  visit("bits_per_variable", o.bits_per_variable, 1);
-  visit("crossover_rate", o.crossover_rate, 1);
-  visit("mutation_rate", o.mutation_rate, 1);
-  visit("mutation", o.mutation, 2);
-  visit("elitism", o.elitism, 1);
-  visit("fitness", o.fitness, 1);
-}
-
-template <typename Settings, typename Visit>
-void ompl_fields(Settings& o, Visit&& visit) {
-  visit("time_limit_s", o.time_limit_s, 2);
-  visit("match_time_of", o.match_time_of, 2);
-  visit("max_states_checked", o.max_states_checked, 2);
-  visit("simplify", o.simplify, 2);
-  visit("simplify_share", o.simplify_share, 2);
-  visit("motion_step_m", o.motion_step_m, 2);
-  visit("safety_margin_m", o.safety_margin_m, 2);
-  visit("range_m", o.range_m, 2);
-}
-
-/// Calls fields(options-of-id, visit) for an optimizer id; false for any other id.
-template <typename AllOptions, typename Visit>
-bool visit_block(AllOptions& o, std::string_view id, Visit&& visit) {
+/// Calls walk(table-of-id, options-of-id) for an optimizer id; false for any other id.
+template <typename AllOptions, typename Walk>
+bool visit_block(AllOptions& o, std::string_view id, Walk&& walk) {
   if (id == "amfa") {
-    amfa_fields(o.amfa, visit);
+    walk(optim::amfa_fields(), o.amfa);
   } else if (id == "fa") {
-    fa_fields(o.fa, visit);
+    walk(optim::fa_fields(), o.fa);
   } else if (id == "pso") {
-    pso_fields(o.pso, visit);
+    walk(optim::pso_fields(), o.pso);
   } else if (id == "ga") {
-    ga_fields(o.ga, visit);
+    walk(optim::ga_fields(), o.ga);
   } else {
     return false;
   }
   return true;
 }
 
-// Writes each field into an object, enumerations by their scenario spelling.
-struct Writer {
-  PlanJson& j;
-  template <typename T>
-  void operator()(const char* key, const T& value, int /*since*/) const {
-    if constexpr (std::is_enum_v<T>) {
-      j[key] = scenario::option_name(value);
-    } else {
-      j[key] = value;
-    }
+/// Every field of `table` into object `j`, enumerations by their scenario spelling.
+template <typename S>
+void write_fields(PlanJson& j, const schema::Table<S>& table, const S& obj) {
+  for (const auto& f : table.fields) {
+    std::visit([&j, &f](const auto& v) { j[f.key] = v; }, f.get(obj));
   }
-};
+}
 
-// Reads each field from an object; a field newer than the file's format keeps its default.
-struct Reader {
-  const PlanJsonReader& r;
-  const PlanJson& j;
-  const std::string& path;
-  int format_version;
-  template <typename T>
-  void operator()(const char* key, T& value, int since) const {
-    if (since > format_version && !(j.is_object() && j.contains(key))) return;
-    if constexpr (std::is_enum_v<T>) {
-      const std::string id = r.string(j, key, path);
-      const auto parsed = scenario::parse_option<T>(id);
-      if (!parsed) {
-        std::string valid;
-        for (const auto& entry : scenario::option_spellings<T>()) {
-          valid += (valid.empty() ? "" : ", ") + entry.first;
+/// Every field of `table` from object `j` at key path `path`; a field that format_version did not
+/// record yet keeps its default when absent.
+template <typename S>
+void read_fields(const PlanJsonReader& r, const PlanJson& j, const std::string& path,
+                 int format_version, const schema::Table<S>& table, S& obj) {
+  for (const auto& f : table.fields) {
+    const std::string& key = f.key;
+    if (format_version < 2 && newer_than_v1(table.name, key) &&
+        !(j.is_object() && j.contains(key))) {
+      continue;
+    }
+    switch (f.kind) {
+      case schema::Kind::kEnum: {
+        const std::string id = r.string(j, key, path);
+        if (std::find(f.choices.begin(), f.choices.end(), id) == f.choices.end()) {
+          r.fail(PlanJsonReader::join(path, key),
+                 fmt::format("unknown value '{}' (expected one of: {})", id,
+                             fmt::join(f.choices, ", ")));
         }
-        r.fail(PlanJsonReader::join(path, key),
-               fmt::format("unknown value '{}' (expected one of: {})", id, valid));
+        f.set(obj, id);
+        break;
       }
-      value = *parsed;
-    } else if constexpr (std::is_same_v<T, bool>) {
-      value = r.boolean(j, key, path);
-    } else if constexpr (std::is_same_v<T, std::string>) {
-      value = r.string(j, key, path);
-    } else if constexpr (std::is_same_v<T, std::uint64_t>) {
-      value = r.unsigned_integer(j, key, path);
-    } else if constexpr (std::is_same_v<T, int>) {
-      value = static_cast<int>(r.integer(j, key, path));
-    } else {
-      static_assert(std::is_same_v<T, double>);
-      value = r.number(j, key, path);
+      case schema::Kind::kBool:
+        f.set(obj, r.boolean(j, key, path));
+        break;
+      case schema::Kind::kString:
+        f.set(obj, r.string(j, key, path));
+        break;
+      case schema::Kind::kUint:
+        f.set(obj, r.unsigned_integer(j, key, path));
+        break;
+      case schema::Kind::kInt:
+        f.set(obj, r.integer(j, key, path));
+        break;
+      case schema::Kind::kDouble:
+        f.set(obj, r.number(j, key, path));
+        break;
+      case schema::Kind::kList:
+        throw std::logic_error("plan_algorithm_json: no list fields in an options block");
     }
   }
-};
+}
 
 }  // namespace
 
@@ -204,7 +159,7 @@ std::string PlanJsonReader::join(const std::string& path, const std::string& key
 
 PlanJson algorithm_block_json(const optim::AlgorithmOptions& options, std::string_view id) {
   PlanJson j = PlanJson::object();
-  visit_block(options, id, Writer{j});
+  visit_block(options, id, [&j](const auto& table, const auto& o) { write_fields(j, table, o); });
   return j;
 }
 
@@ -213,7 +168,9 @@ PlanJson algorithm_options_json(const optim::AlgorithmOptions& options,
   PlanJson j = {{"population", options.population}};
   for (const auto& id : algorithms) {
     PlanJson block = PlanJson::object();
-    if (visit_block(options, id, Writer{block})) j[id] = std::move(block);
+    const bool has_block = visit_block(
+        options, id, [&block](const auto& table, const auto& o) { write_fields(block, table, o); });
+    if (has_block) j[id] = std::move(block);
   }
   return j;
 }
@@ -227,14 +184,16 @@ optim::AlgorithmOptions read_algorithm_options_json(const PlanJsonReader& r, con
     const std::string block_path = PlanJsonReader::join(path, id);
     const PlanJson& block = r.member(j, id, path);
     if (!block.is_object()) r.fail(block_path, "expected an object");
-    visit_block(o, id, Reader{r, block, block_path, format_version});
+    visit_block(o, id, [&](const auto& table, auto& options) {
+      read_fields(r, block, block_path, format_version, table, options);
+    });
   }
   return o;
 }
 
 PlanJson ompl_settings_json(const scenario::OmplSettings& settings) {
   PlanJson j = PlanJson::object();
-  ompl_fields(settings, Writer{j});
+  write_fields(j, scenario::ompl_fields(), settings);
   return j;
 }
 
@@ -242,7 +201,7 @@ scenario::OmplSettings read_ompl_settings_json(const PlanJsonReader& r, const Pl
                                                const std::string& path) {
   scenario::OmplSettings s;
   if (!j.is_object()) r.fail(path, "expected an object");
-  ompl_fields(s, Reader{r, j, path, 2});
+  read_fields(r, j, path, 2, scenario::ompl_fields(), s);
   return s;
 }
 

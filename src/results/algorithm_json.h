@@ -2,7 +2,9 @@
 // The optimizer options and the OMPL peer settings as JSON: the one writer and reader that
 // result.json (plan_results.h) and the bench summary.json (bench_results.h) share, so both record
 // every field a reader needs to re-run exactly. Keys and enumeration values are spelled as in
-// scenario files (scenario/option_spellings.h), so a block reads like the scenario's planner.amfa.
+// scenario files — the writer and the reader walk the options structs' field tables
+// (optim/algorithm_options.h, scenario/scenario.h) — so a block reads like the scenario's
+// planner.amfa.
 // Internal to auvplan_report (it includes nlohmann/json).
 #pragma once
 
@@ -39,8 +41,7 @@ class PlanJsonReader {
   std::uint64_t unsigned_integer(const PlanJson& parent, const std::string& key,
                                  const std::string& path) const;
   bool boolean(const PlanJson& parent, const std::string& key, const std::string& path) const;
-  std::string string(const PlanJson& parent, const std::string& key,
-                     const std::string& path) const;
+  std::string string(const PlanJson& parent, const std::string& key, const std::string& path) const;
   const PlanJson& array(const PlanJson& parent, const std::string& key,
                         const std::string& path) const;
 

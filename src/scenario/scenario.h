@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geo.h"
+#include "core/schema.h"
 #include "optim/algorithm_options.h"
 #include "planning/path_options.h"
 #include "terrain/bathymetry_source.h"
@@ -15,7 +16,9 @@ namespace auvplan::scenario {
 
 // Plain value types of a scenario file (docs/scenario-format.md lists every key, unit, default and
 // range). The loader (scenario_loader.h) fills them in and checks every range, so a Scenario it
-// returns is valid; code that builds one by hand is responsible for its own values.
+// returns is valid; code that builds one by hand is responsible for its own values. Each
+// section's field table (at the end) states its keys, ranges and meanings once: the loader's
+// reader and writer and the docs test walk them.
 
 /// Where the 3D view's camera sits, relative to the centre of the rendered scene.
 struct CameraSettings {
@@ -110,5 +113,30 @@ struct Scenario {
   PlannerSettings planner;
   RenderSettings render;
 };
+
+// ---- Field tables of the scenario file's sections (core/schema.h), in file order ------------
+// Ranges are what a file accepts; the default is the member's initialiser. The options structs of
+// optim and planning have their own tables (algorithm_fields(), path_fields(), …); the tables
+// below arrange them as the file does.
+
+/// region: the four edges, all required.
+const schema::Table<GeoBox>& region_fields();
+/// start and goal: longitude, latitude, depth, all required.
+const schema::Table<GeoPoint>& point_fields();
+/// frame: horizontal_compression.
+const schema::Table<Scenario>& frame_fields();
+/// path: route_points and cost's samples_per_segment.
+const schema::Table<planning::PathOptions>& path_section_fields();
+/// cost: the weights and the collision cost (cost_fields() without samples_per_segment).
+const schema::Table<planning::CostOptions>& cost_section_fields();
+/// planner.ompl.
+const schema::Table<OmplSettings>& ompl_fields();
+/// planner: algorithms, population, evaluations, runs, seed, use_improve, then amfa.*, fa.*,
+/// pso.*, ga.* (optim's tables) and ompl.*.
+const schema::Table<PlannerSettings>& planner_fields();
+/// render.camera.
+const schema::Table<CameraSettings>& camera_fields();
+/// render, with camera.* after height_px.
+const schema::Table<RenderSettings>& render_fields();
 
 }  // namespace auvplan::scenario

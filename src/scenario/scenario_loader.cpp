@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -23,7 +24,6 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scenario/option_spellings.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -172,27 +172,15 @@ Value make_value(const YAML::Node& node, const YAML::Mark& key_mark, std::string
 // ---------------------------------------------------------------------------------------------
 // Scalars
 
-/// Numeric range [lo, hi] with open or closed ends, printed the way messages show it.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
+// Ranges are core/schema.h's: the field tables state them, and messages word them as rule() does.
+using schema::closed;
+using schema::left_open;
+using schema::Range;
 
-  bool contains(double x) const {
-    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
-  }
-  std::string text() const {
-    if (std::isinf(lo) && std::isinf(hi)) return "";
-    if (std::isinf(hi)) return fmt::format(" {} {}", lo_open ? ">" : ">=", num(lo));
-    if (std::isinf(lo)) return fmt::format(" {} {}", hi_open ? "<" : "<=", num(hi));
-    return fmt::format(" in {}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi),
-                       hi_open ? ")" : "]");
-  }
-};
-constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
-constexpr Range at_least(double lo) { return {lo, kInf, false, false}; }
-constexpr Range above(double lo) { return {lo, kInf, true, false}; }
-constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }
-constexpr Range left_open(double lo, double hi) { return {lo, hi, true, false}; }
+/// " in [0, 1]", " >= 0", or "" for no bound: the range as it follows "a number".
+std::string range_words(const Range& range) {
+  return range.bounded() ? " " + range.rule() : std::string();
+}
 
 /// The text of a plain (unquoted) scalar, for numbers and booleans; anything else is an error
 /// saying what was expected.
@@ -222,12 +210,12 @@ std::optional<double> parse_double(std::string_view s) {
 }
 
 double read_number(const Context& ctx, const Value& v, const Range& range) {
-  const std::string& s = plain_scalar(ctx, v, "a number" + range.text());
+  const std::string& s = plain_scalar(ctx, v, "a number" + range_words(range));
   if (is_non_finite_word(s)) ctx.fail(v, "expected a finite number, got " + quote(s));
   const auto value = parse_double(s);
-  if (!value) ctx.fail(v, fmt::format("expected a number{}, got {}", range.text(), quote(s)));
+  if (!value) ctx.fail(v, fmt::format("expected a number{}, got {}", range_words(range), quote(s)));
   if (!range.contains(*value))
-    ctx.fail(v, fmt::format("expected a number{}, got {}", range.text(), s));
+    ctx.fail(v, fmt::format("expected a number{}, got {}", range_words(range), s));
   return *value;
 }
 
@@ -432,18 +420,6 @@ using FeatureKind = terrain::SyntheticFeature::Kind;
 const EnumTable<FeatureKind> kFeatureKinds = {{"seamount", FeatureKind::kSeamount},
                                               {"ridge", FeatureKind::kRidge},
                                               {"canyon", FeatureKind::kCanyon}};
-// The optimizer options' tables are shared with the result files (scenario/option_spellings.h).
-const EnumTable<optim::AmfaStep>& kAmfaSteps = option_spellings<optim::AmfaStep>();
-const EnumTable<optim::AttractionSign>& kAttractions = option_spellings<optim::AttractionSign>();
-const EnumTable<optim::DistanceMetric>& kDistances = option_spellings<optim::DistanceMetric>();
-const EnumTable<optim::BrightestMove>& kBrightestMoves = option_spellings<optim::BrightestMove>();
-const EnumTable<optim::FireflyEvaluation>& kEvaluations =
-    option_spellings<optim::FireflyEvaluation>();
-const EnumTable<optim::RepairMemory>& kRepairs = option_spellings<optim::RepairMemory>();
-const EnumTable<optim::PsoVelocityLimit>& kVelocityLimits =
-    option_spellings<optim::PsoVelocityLimit>();
-const EnumTable<optim::GaMutation>& kGaMutations = option_spellings<optim::GaMutation>();
-const EnumTable<optim::GaFitness>& kGaFitness = option_spellings<optim::GaFitness>();
 
 enum class SourceKind { kEtopo5, kFile, kSynthetic };
 const EnumTable<SourceKind> kSources = {{"etopo5", SourceKind::kEtopo5},
@@ -457,27 +433,112 @@ EnumTable<T> string_table(const std::vector<std::string>& names) {
   return table;
 }
 
-// Limits that are not physical: they keep a typo (an extra zero or three) from asking for a
+// A limit that is not physical: it keeps a typo (an extra zero or three) from asking for a
 // computation that would never finish.
-constexpr int kMaxRoutePoints = 1000;
-constexpr int kMaxPopulation = 100000;
-constexpr std::int64_t kMaxEvaluations = 10000000000;
 constexpr int kMaxFeatures = 1000;
-constexpr double kMaxOmplSeconds = 1e6;
-constexpr std::int64_t kMaxStatesChecked = 1000000000000;
+
+// ---------------------------------------------------------------------------------------------
+// Field tables (core/schema.h): one reader and one writer for every section that has a table
+
+/// What a field's value must be, for the "expected …" half of a message.
+std::int64_t integer_bound(double x) { return static_cast<std::int64_t>(x); }
+
+/// Reads the YAML value of a field by its kind and file range.
+schema::Value read_field_value(const Context& ctx, const Value& v, const schema::FieldInfo& f) {
+  const Range& range = f.accepted();
+  switch (f.kind) {
+    case schema::Kind::kDouble:
+      return read_number(ctx, v, range);
+    case schema::Kind::kInt:
+      return read_integer(ctx, v, integer_bound(range.lo), integer_bound(range.hi));
+    case schema::Kind::kUint:
+      if (!range.bounded()) return read_u64(ctx, v);
+      return static_cast<std::uint64_t>(
+          read_integer(ctx, v, integer_bound(range.lo), integer_bound(range.hi)));
+    case schema::Kind::kBool:
+      return read_bool(ctx, v);
+    case schema::Kind::kString:
+      return read_string(ctx, v);
+    case schema::Kind::kEnum:
+      return read_enum(ctx, v, string_table<std::string>(f.choices));
+    case schema::Kind::kList:
+      break;
+  }
+  throw std::logic_error("scenario loader: field " + f.key + " needs its own reader");
+}
+
+/// A section's own way with one field: called for every field with the field's value in the file
+/// (nullopt when absent); returns true when it has read (or checked) the field itself.
+template <typename S>
+using FieldHook =
+    std::function<bool(const schema::Field<S>& field, const std::optional<Value>& value, S& obj)>;
+
+/// The key before the first dot ("camera" of "camera.azimuth_deg"), or "" for a plain key.
+std::string_view group_of(std::string_view key) {
+  const auto dot = key.find('.');
+  return dot == std::string_view::npos ? std::string_view() : key.substr(0, dot);
+}
+
+/// Reads `fields` (keys relative to `m`, each with its field) from mapping `m`, in order: keys
+/// with a dot are read from the nested mapping their first part names, which is checked in turn
+/// when the first of its fields comes up. Unknown keys are rejected first.
+template <typename S>
+void read_level(const MapReader& m,
+                const std::vector<std::pair<std::string, const schema::Field<S>*>>& fields, S& obj,
+                const FieldHook<S>& hook) {
+  std::vector<std::string> allowed;
+  for (const auto& [key, field] : fields) {
+    const std::string head(group_of(key).empty() ? std::string_view(key) : group_of(key));
+    if (std::find(allowed.begin(), allowed.end(), head) == allowed.end()) allowed.push_back(head);
+  }
+  m.allow(allowed);
+  std::vector<std::string> groups_done;
+  for (const auto& [key, field] : fields) {
+    const std::string group(group_of(key));
+    if (group.empty()) {
+      const std::optional<Value> v = m.find(key);
+      if (hook && hook(*field, v, obj)) continue;
+      if (!v) {
+        if (field->required) m.require(key);  // throws "missing required key"
+        continue;
+      }
+      field->set(obj, read_field_value(m.ctx(), *v, *field));
+      continue;
+    }
+    if (std::find(groups_done.begin(), groups_done.end(), group) != groups_done.end()) continue;
+    groups_done.push_back(group);
+    std::vector<std::pair<std::string, const schema::Field<S>*>> inner;
+    for (const auto& [k, f] : fields) {
+      if (group_of(k) == group) inner.emplace_back(k.substr(group.size() + 1), f);
+    }
+    if (const auto sub = m.section(group)) read_level(*sub, inner, obj, hook);
+  }
+}
+
+/// Reads every field of `table` from mapping `m` into `obj`; absent keys keep obj's values.
+template <typename S>
+void read_fields(const MapReader& m, const schema::Table<S>& table, S& obj,
+                 const FieldHook<S>& hook = {}) {
+  std::vector<std::pair<std::string, const schema::Field<S>*>> fields;
+  for (const auto& f : table.fields) fields.emplace_back(f.key, &f);
+  read_level(m, fields, obj, hook);
+}
+
+/// "a mapping (k1, k2, …)" naming the table's keys, for a section that has to be a mapping.
+template <typename S>
+std::string mapping_of(const schema::Table<S>& table) {
+  std::vector<std::string> keys;
+  for (const auto& f : table.fields) keys.push_back(f.key);
+  return "a mapping (" + join(keys) + ")";
+}
 
 // ---------------------------------------------------------------------------------------------
 // Sections
 
 GeoBox read_region(const MapReader& root) {
-  const MapReader r(root.ctx(), root.require("region"),
-                    "a mapping (lon_min_deg, lon_max_deg, lat_min_deg, lat_max_deg)");
-  r.allow({"lon_min_deg", "lon_max_deg", "lat_min_deg", "lat_max_deg"});
+  const MapReader r(root.ctx(), root.require("region"), mapping_of(region_fields()));
   GeoBox box;
-  box.lon_min_deg = r.required_number("lon_min_deg", closed(-180, 360));
-  box.lon_max_deg = r.required_number("lon_max_deg", closed(-180, 360));
-  box.lat_min_deg = r.required_number("lat_min_deg", closed(-90, 90));
-  box.lat_max_deg = r.required_number("lat_max_deg", closed(-90, 90));
+  read_fields(r, region_fields(), box);
   if (box.lon_max_deg <= box.lon_min_deg) {
     r.ctx().fail(*r.find("lon_max_deg"),
                  fmt::format("expected a number > region.lon_min_deg ({}), got {}",
@@ -609,12 +670,9 @@ struct PointRead {
 };
 
 PointRead read_point(const MapReader& root, std::string_view key) {
-  const MapReader p(root.ctx(), root.require(key), "a mapping (lon_deg, lat_deg, depth_m)");
-  p.allow({"lon_deg", "lat_deg", "depth_m"});
+  const MapReader p(root.ctx(), root.require(key), mapping_of(point_fields()));
   GeoPoint point;
-  point.lon_deg = p.required_number("lon_deg", closed(-180, 360));
-  point.lat_deg = p.required_number("lat_deg", closed(-90, 90));
-  point.depth_m = p.required_number("depth_m", closed(0, kMaxDepthM));
+  read_fields(p, point_fields(), point);
   return {point, p.self(), p.require("depth_m")};
 }
 
@@ -629,134 +687,36 @@ planning::CostOptions read_cost(const MapReader& root) {
   planning::CostOptions cost;
   const auto c = root.section("cost");
   if (!c) return cost;
-  c->allow({"length_weight", "danger_weight", "collision_cost"});
   const bool has_length = c->has("length_weight"), has_danger = c->has("danger_weight");
-  cost.length_weight = c->number("length_weight", cost.length_weight, closed(0, 1));
-  cost.danger_weight = c->number("danger_weight", cost.danger_weight, closed(0, 1));
-  // Eq. (6) needs ω1 + ω2 = 1: one weight given fixes the other.
-  if (has_length && !has_danger) cost.danger_weight = 1.0 - cost.length_weight;
-  if (has_danger && !has_length) cost.length_weight = 1.0 - cost.danger_weight;
-  const double sum = cost.length_weight + cost.danger_weight;
-  if (std::abs(sum - 1.0) > 1e-9) {
-    c->ctx().fail(
-        c->self(),
-        fmt::format("expected length_weight + danger_weight = 1 (eq. 6), got {} + {} = {}",
-                    num(cost.length_weight), num(cost.danger_weight), num(sum)));
-  }
-  cost.collision_cost = c->number("collision_cost", cost.collision_cost, at_least(0));
+  read_fields(*c, cost_section_fields(), cost,
+              FieldHook<planning::CostOptions>([&](const auto& field, const auto& v, auto& o) {
+                if (field.key != "danger_weight") return false;
+                if (v) field.set(o, read_field_value(c->ctx(), *v, field));
+                // Eq. (6) needs ω1 + ω2 = 1: one weight given fixes the other.
+                if (has_length && !has_danger) o.danger_weight = 1.0 - o.length_weight;
+                if (has_danger && !has_length) o.length_weight = 1.0 - o.danger_weight;
+                const double sum = o.length_weight + o.danger_weight;
+                if (std::abs(sum - 1.0) > 1e-9) {
+                  c->ctx().fail(c->self(),
+                                fmt::format("expected length_weight + danger_weight = "
+                                            "1 (eq. 6), got {} + {} = {}",
+                                            num(o.length_weight), num(o.danger_weight), num(sum)));
+                }
+                return true;
+              }));
   return cost;
 }
 
 void read_path(const MapReader& root, planning::PathOptions& path) {
-  if (const auto p = root.section("path")) {
-    p->allow({"route_points", "samples_per_segment"});
-    path.route_points = p->integer("route_points", path.route_points, 1, kMaxRoutePoints);
-    path.cost.samples_per_segment =
-        p->integer("samples_per_segment", path.cost.samples_per_segment, 1, 10000);
-  }
+  if (const auto p = root.section("path")) read_fields(*p, path_section_fields(), path);
   const int samples = path.cost.samples_per_segment;
   path.cost = read_cost(root);
   path.cost.samples_per_segment = samples;
-  if (const auto v = root.section("vehicle")) {
-    v->allow({"min_clearance_m", "max_depth_m"});
-    path.vehicle.min_clearance_m =
-        v->number("min_clearance_m", path.vehicle.min_clearance_m, closed(0, kMaxDepthM));
-    path.vehicle.max_depth_m =
-        v->number("max_depth_m", path.vehicle.max_depth_m, closed(0, kMaxDepthM));
-  }
+  if (const auto v = root.section("vehicle"))
+    read_fields(*v, planning::vehicle_fields(), path.vehicle);
   if (const auto o = root.section("operators")) {
-    o->allow({"excluding", "contracting", "resistance", "contracting_sweeps"});
-    auto& ops = path.operators;
-    ops.excluding = o->boolean("excluding", ops.excluding);
-    ops.contracting = o->boolean("contracting", ops.contracting);
-    ops.resistance = o->number("resistance", ops.resistance, open(0, 1));
-    ops.contracting_sweeps = o->integer("contracting_sweeps", ops.contracting_sweeps, 1, 1000);
+    read_fields(*o, planning::operator_fields(), path.operators);
   }
-}
-
-void read_algorithm_options(const MapReader& p, optim::AlgorithmOptions& options) {
-  if (const auto a = p.section("amfa")) {
-    a->allow({"beta0", "gamma_begin", "gamma_end", "alpha_begin", "alpha_end", "step", "attraction",
-              "distance", "autonomous_flight", "brightest", "evaluation", "repair"});
-    auto& o = options.amfa;
-    o.beta0 = a->number("beta0", o.beta0, above(0));
-    o.gamma_begin = a->number("gamma_begin", o.gamma_begin, at_least(0));
-    o.gamma_end = a->number("gamma_end", o.gamma_end, at_least(0));
-    o.alpha_begin = a->number("alpha_begin", o.alpha_begin, at_least(0));
-    o.alpha_end = a->number("alpha_end", o.alpha_end, at_least(0));
-    o.step = a->enumeration("step", o.step, kAmfaSteps);
-    o.attraction = a->enumeration("attraction", o.attraction, kAttractions);
-    o.distance = a->enumeration("distance", o.distance, kDistances);
-    o.autonomous_flight = a->boolean("autonomous_flight", o.autonomous_flight);
-    o.brightest = a->enumeration("brightest", o.brightest, kBrightestMoves);
-    o.evaluation = a->enumeration("evaluation", o.evaluation, kEvaluations);
-    o.repair = a->enumeration("repair", o.repair, kRepairs);
-  }
-  if (const auto f = p.section("fa")) {
-    f->allow({"beta0", "gamma", "alpha", "distance", "evaluation"});
-    auto& o = options.fa;
-    o.beta0 = f->number("beta0", o.beta0, above(0));
-    o.gamma = f->number("gamma", o.gamma, at_least(0));
-    o.alpha = f->number("alpha", o.alpha, at_least(0));
-    o.distance = f->enumeration("distance", o.distance, kDistances);
-    o.evaluation = f->enumeration("evaluation", o.evaluation, kEvaluations);
-  }
-  if (const auto s = p.section("pso")) {
-    s->allow(
-        {"inertia", "cognitive", "social", "max_velocity_fraction", "velocity_limit", "repair"});
-    auto& o = options.pso;
-    o.inertia = s->number("inertia", o.inertia, closed(0, 1));
-    o.cognitive = s->number("cognitive", o.cognitive, at_least(0));
-    o.social = s->number("social", o.social, at_least(0));
-    o.max_velocity_fraction = s->number("max_velocity_fraction", o.max_velocity_fraction, above(0));
-    o.velocity_limit = s->enumeration("velocity_limit", o.velocity_limit, kVelocityLimits);
-    o.repair = s->enumeration("repair", o.repair, kRepairs);
-  }
-  if (const auto g = p.section("ga")) {
-    g->allow(
-        {"bits_per_variable", "crossover_rate", "mutation_rate", "mutation", "elitism", "fitness"});
-    auto& o = options.ga;
-    o.bits_per_variable = g->integer("bits_per_variable", o.bits_per_variable, 2, 52);
-    o.crossover_rate = g->number("crossover_rate", o.crossover_rate, closed(0, 1));
-    o.mutation_rate = g->number("mutation_rate", o.mutation_rate, closed(0, 1));
-    o.mutation = g->enumeration("mutation", o.mutation, kGaMutations);
-    o.elitism = g->boolean("elitism", o.elitism);
-    o.fitness = g->enumeration("fitness", o.fitness, kGaFitness);
-  }
-}
-
-OmplSettings read_ompl(const MapReader& p, const std::vector<std::string>& algorithms) {
-  OmplSettings o;
-  const auto m = p.section("ompl");
-  if (!m) return o;
-  m->allow({"time_limit_s", "match_time_of", "max_states_checked", "simplify", "simplify_share",
-            "motion_step_m", "safety_margin_m", "range_m"});
-  o.time_limit_s = m->number("time_limit_s", o.time_limit_s, left_open(0, kMaxOmplSeconds));
-  if (const auto v = m->find("match_time_of")) {
-    // "" (how the resolved scenario prints "no matching") or an optimizer that this plan runs.
-    o.match_time_of = read_string(m->ctx(), *v);
-    std::vector<std::string> listed;
-    for (const auto& id : algorithms) {
-      if (std::find(optimizer_ids().begin(), optimizer_ids().end(), id) != optimizer_ids().end()) {
-        listed.push_back(id);
-      }
-    }
-    if (!o.match_time_of.empty() &&
-        std::find(listed.begin(), listed.end(), o.match_time_of) == listed.end()) {
-      m->ctx().fail(*v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
-                                    listed.empty() ? "none listed" : join(listed),
-                                    quote(o.match_time_of)));
-    }
-  }
-  o.max_states_checked = static_cast<std::uint64_t>(
-      m->integer64("max_states_checked", static_cast<std::int64_t>(o.max_states_checked), 0,
-                   kMaxStatesChecked));
-  o.simplify = m->boolean("simplify", o.simplify);
-  o.simplify_share = m->number("simplify_share", o.simplify_share, open(0, 1));
-  o.motion_step_m = m->number("motion_step_m", o.motion_step_m, at_least(0));
-  o.safety_margin_m = m->number("safety_margin_m", o.safety_margin_m, closed(0, kMaxDepthM));
-  o.range_m = m->number("range_m", o.range_m, at_least(0));
-  return o;
 }
 
 std::vector<std::string> read_algorithms(const Context& ctx, const Value& v) {
@@ -779,48 +739,56 @@ std::vector<std::string> read_algorithms(const Context& ctx, const Value& v) {
   return ids;
 }
 
+/// planner.ompl.match_time_of: "" (how the resolved scenario prints "no matching") or an optimizer
+/// that this plan runs.
+void check_match_time_of(const Context& ctx, const Value& v, const PlannerSettings& planner) {
+  const std::string& id = planner.ompl.match_time_of;
+  std::vector<std::string> listed;
+  for (const auto& a : planner.algorithms) {
+    if (std::find(optimizer_ids().begin(), optimizer_ids().end(), a) != optimizer_ids().end()) {
+      listed.push_back(a);
+    }
+  }
+  if (!id.empty() && std::find(listed.begin(), listed.end(), id) == listed.end()) {
+    ctx.fail(v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
+                            listed.empty() ? "none listed" : join(listed), quote(id)));
+  }
+}
+
 PlannerSettings read_planner(const MapReader& root) {
   PlannerSettings planner;
   const auto p = root.section("planner");
   if (!p) return planner;
-  p->allow({"algorithms", "population", "evaluations", "runs", "seed", "use_improve", "amfa", "fa",
-            "pso", "ga", "ompl"});
-  if (const auto a = p->find("algorithms")) planner.algorithms = read_algorithms(p->ctx(), *a);
-  auto& options = planner.options;
-  options.population = p->integer("population", options.population, 2, kMaxPopulation);
-  if (const auto e = p->find("evaluations")) {
-    planner.evaluations =
-        static_cast<std::uint64_t>(read_integer(p->ctx(), *e, options.population, kMaxEvaluations));
-  } else if (planner.evaluations < static_cast<std::uint64_t>(options.population)) {
-    planner.evaluations = static_cast<std::uint64_t>(options.population);
-  }
-  planner.runs = p->integer("runs", planner.runs, 1, 10000);
-  planner.seed = p->u64("seed", planner.seed);
-  planner.use_improve = p->boolean("use_improve", planner.use_improve);
-  read_algorithm_options(*p, options);
-  planner.ompl = read_ompl(*p, planner.algorithms);
+  const Context& ctx = p->ctx();
+  read_fields(*p, planner_fields(), planner,
+              FieldHook<PlannerSettings>([&ctx](const auto& field, const auto& v, auto& o) {
+                const int population = o.options.population;
+                if (field.key == "algorithms") {
+                  if (v) o.algorithms = read_algorithms(ctx, *v);
+                } else if (field.key == "evaluations") {
+                  // Its lower bound is the population read just before.
+                  if (v) {
+                    o.evaluations = static_cast<std::uint64_t>(
+                        read_integer(ctx, *v, population, integer_bound(field.accepted().hi)));
+                  } else if (o.evaluations < static_cast<std::uint64_t>(population)) {
+                    o.evaluations = static_cast<std::uint64_t>(population);
+                  }
+                } else if (field.key == "ompl.match_time_of") {
+                  if (v) {
+                    field.set(o, read_field_value(ctx, *v, field));
+                    check_match_time_of(ctx, *v, o);
+                  }
+                } else {
+                  return false;
+                }
+                return true;
+              }));
   return planner;
 }
 
 RenderSettings read_render(const MapReader& root) {
   RenderSettings r;
-  const auto m = root.section("render");
-  if (!m) return r;
-  m->allow({"width_px", "height_px", "camera", "vertical_exaggeration", "colormap",
-            "contour_interval_m", "show_contours"});
-  r.width_px = m->integer("width_px", r.width_px, 16, 8192);
-  r.height_px = m->integer("height_px", r.height_px, 16, 8192);
-  if (const auto c = m->section("camera")) {
-    c->allow({"azimuth_deg", "elevation_deg", "distance"});
-    r.camera.azimuth_deg = c->number("azimuth_deg", r.camera.azimuth_deg, closed(-360, 360));
-    r.camera.elevation_deg = c->number("elevation_deg", r.camera.elevation_deg, closed(0, 90));
-    r.camera.distance = c->number("distance", r.camera.distance, left_open(0, 100));
-  }
-  r.vertical_exaggeration =
-      m->number("vertical_exaggeration", r.vertical_exaggeration, closed(0, 1000));
-  r.colormap = m->enumeration("colormap", r.colormap, string_table<std::string>(colormap_names()));
-  r.contour_interval_m = m->number("contour_interval_m", r.contour_interval_m, closed(0, 10000));
-  r.show_contours = m->boolean("show_contours", r.show_contours);
+  if (const auto m = root.section("render")) read_fields(*m, render_fields(), r);
   return r;
 }
 
@@ -933,7 +901,27 @@ std::string yaml_string(std::string_view s) {
   return out + "\"";
 }
 
-const char* yaml_bool(bool b) { return b ? "true" : "false"; }
+/// Appends "key:" and then every field of `table` as "  key: value", one per line, nested keys
+/// under their mapping ("camera.distance" as "camera:" and "    distance: …"); strings double
+/// quoted, everything else as schema::format_value() prints it.
+template <typename S>
+void write_section(std::string& y, std::string_view key, const schema::Table<S>& table,
+                   const S& obj) {
+  y += std::string(key) + ":\n";
+  std::string open_group;  // the nested mapping the previous field was in, "" for none
+  for (const auto& f : table.fields) {
+    const std::string group(group_of(f.key));
+    if (!group.empty() && group != open_group) y += "  " + group + ":\n";
+    open_group = group;
+    const std::string indent = group.empty() ? "  " : "    ";
+    const std::string name = group.empty() ? f.key : f.key.substr(group.size() + 1);
+    const schema::Value value = f.get(obj);
+    const std::string shown = f.kind == schema::Kind::kString
+                                  ? yaml_string(std::get<std::string>(value))
+                                  : schema::format_value(value);
+    y += indent + name + ": " + shown + "\n";
+  }
+}
 
 }  // namespace
 
@@ -957,11 +945,7 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   const PointRead goal = read_point(root, "goal");
   s.start = start.point;
   s.goal = goal.point;
-  if (const auto f = root.section("frame")) {
-    f->allow({"horizontal_compression"});
-    s.horizontal_compression =
-        f->number("horizontal_compression", s.horizontal_compression, left_open(0, 1e6));
-  }
+  if (const auto f = root.section("frame")) read_fields(*f, frame_fields(), s);
   read_path(root, s.path);
   s.planner = read_planner(root);
   s.render = read_render(root);
@@ -1018,11 +1002,7 @@ std::string to_yaml(const Scenario& s) {
   };
   line("name: " + yaml_string(s.name));
   line("description: " + yaml_string(s.description));
-  line("region:");
-  line("  lon_min_deg: " + num(s.region.lon_min_deg));
-  line("  lon_max_deg: " + num(s.region.lon_max_deg));
-  line("  lat_min_deg: " + num(s.region.lat_min_deg));
-  line("  lat_max_deg: " + num(s.region.lat_max_deg));
+  write_section(y, "region", region_fields(), s.region);
   line("bathymetry:");
   if (std::holds_alternative<terrain::Etopo5Source>(s.bathymetry)) {
     line("  source: etopo5");
@@ -1052,95 +1032,15 @@ std::string to_yaml(const Scenario& s) {
       line("      width: " + num(f.width));
     }
   }
-  for (const auto& [key, p] : {std::pair<const char*, const GeoPoint&>{"start", s.start},
-                               std::pair<const char*, const GeoPoint&>{"goal", s.goal}}) {
-    line(std::string(key) + ":");
-    line("  lon_deg: " + num(p.lon_deg));
-    line("  lat_deg: " + num(p.lat_deg));
-    line("  depth_m: " + num(p.depth_m));
-  }
-  line("frame:");
-  line("  horizontal_compression: " + num(s.horizontal_compression));
-  line("path:");
-  line(fmt::format("  route_points: {}", s.path.route_points));
-  line(fmt::format("  samples_per_segment: {}", s.path.cost.samples_per_segment));
-  line("cost:");
-  line("  length_weight: " + num(s.path.cost.length_weight));
-  line("  danger_weight: " + num(s.path.cost.danger_weight));
-  line("  collision_cost: " + num(s.path.cost.collision_cost));
-  line("vehicle:");
-  line("  min_clearance_m: " + num(s.path.vehicle.min_clearance_m));
-  line("  max_depth_m: " + num(s.path.vehicle.max_depth_m));
-  const auto& ops = s.path.operators;
-  line("operators:");
-  line(fmt::format("  excluding: {}", yaml_bool(ops.excluding)));
-  line(fmt::format("  contracting: {}", yaml_bool(ops.contracting)));
-  line("  resistance: " + num(ops.resistance));
-  line(fmt::format("  contracting_sweeps: {}", ops.contracting_sweeps));
-  const auto& pl = s.planner;
-  const auto& o = pl.options;
-  line("planner:");
-  line("  algorithms: [" + join(pl.algorithms) + "]");
-  line(fmt::format("  population: {}", o.population));
-  line(fmt::format("  evaluations: {}", pl.evaluations));
-  line(fmt::format("  runs: {}", pl.runs));
-  line(fmt::format("  seed: {}", pl.seed));
-  line(fmt::format("  use_improve: {}", yaml_bool(pl.use_improve)));
-  line("  amfa:");
-  line("    beta0: " + num(o.amfa.beta0));
-  line("    gamma_begin: " + num(o.amfa.gamma_begin));
-  line("    gamma_end: " + num(o.amfa.gamma_end));
-  line("    alpha_begin: " + num(o.amfa.alpha_begin));
-  line("    alpha_end: " + num(o.amfa.alpha_end));
-  line("    step: " + enum_name(kAmfaSteps, o.amfa.step));
-  line("    attraction: " + enum_name(kAttractions, o.amfa.attraction));
-  line("    distance: " + enum_name(kDistances, o.amfa.distance));
-  line(fmt::format("    autonomous_flight: {}", yaml_bool(o.amfa.autonomous_flight)));
-  line("    brightest: " + enum_name(kBrightestMoves, o.amfa.brightest));
-  line("    evaluation: " + enum_name(kEvaluations, o.amfa.evaluation));
-  line("    repair: " + enum_name(kRepairs, o.amfa.repair));
-  line("  fa:");
-  line("    beta0: " + num(o.fa.beta0));
-  line("    gamma: " + num(o.fa.gamma));
-  line("    alpha: " + num(o.fa.alpha));
-  line("    distance: " + enum_name(kDistances, o.fa.distance));
-  line("    evaluation: " + enum_name(kEvaluations, o.fa.evaluation));
-  line("  pso:");
-  line("    inertia: " + num(o.pso.inertia));
-  line("    cognitive: " + num(o.pso.cognitive));
-  line("    social: " + num(o.pso.social));
-  line("    max_velocity_fraction: " + num(o.pso.max_velocity_fraction));
-  line("    velocity_limit: " + enum_name(kVelocityLimits, o.pso.velocity_limit));
-  line("    repair: " + enum_name(kRepairs, o.pso.repair));
-  line("  ga:");
-  line(fmt::format("    bits_per_variable: {}", o.ga.bits_per_variable));
-  line("    crossover_rate: " + num(o.ga.crossover_rate));
-  line("    mutation_rate: " + num(o.ga.mutation_rate));
-  line("    mutation: " + enum_name(kGaMutations, o.ga.mutation));
-  line(fmt::format("    elitism: {}", yaml_bool(o.ga.elitism)));
-  line("    fitness: " + enum_name(kGaFitness, o.ga.fitness));
-  const auto& om = pl.ompl;
-  line("  ompl:");
-  line("    time_limit_s: " + num(om.time_limit_s));
-  line("    match_time_of: " + yaml_string(om.match_time_of));
-  line(fmt::format("    max_states_checked: {}", om.max_states_checked));
-  line(fmt::format("    simplify: {}", yaml_bool(om.simplify)));
-  line("    simplify_share: " + num(om.simplify_share));
-  line("    motion_step_m: " + num(om.motion_step_m));
-  line("    safety_margin_m: " + num(om.safety_margin_m));
-  line("    range_m: " + num(om.range_m));
-  const auto& r = s.render;
-  line("render:");
-  line(fmt::format("  width_px: {}", r.width_px));
-  line(fmt::format("  height_px: {}", r.height_px));
-  line("  camera:");
-  line("    azimuth_deg: " + num(r.camera.azimuth_deg));
-  line("    elevation_deg: " + num(r.camera.elevation_deg));
-  line("    distance: " + num(r.camera.distance));
-  line("  vertical_exaggeration: " + num(r.vertical_exaggeration));
-  line("  colormap: " + r.colormap);
-  line("  contour_interval_m: " + num(r.contour_interval_m));
-  line(fmt::format("  show_contours: {}", yaml_bool(r.show_contours)));
+  write_section(y, "start", point_fields(), s.start);
+  write_section(y, "goal", point_fields(), s.goal);
+  write_section(y, "frame", frame_fields(), s);
+  write_section(y, "path", path_section_fields(), s.path);
+  write_section(y, "cost", cost_section_fields(), s.path.cost);
+  write_section(y, "vehicle", planning::vehicle_fields(), s.path.vehicle);
+  write_section(y, "operators", planning::operator_fields(), s.path.operators);
+  write_section(y, "planner", planner_fields(), s.planner);
+  write_section(y, "render", render_fields(), s.render);
   return y;
 }
 

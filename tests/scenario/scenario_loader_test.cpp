@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scenario/option_spellings.h"
+#include "optim/option_spellings.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -428,7 +428,7 @@ TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
       error_of(kMinimal + "planner:\n  ompl: {safety_margin_m: -1}\n"),
       "s.yaml:6:27: error: planner.ompl.safety_margin_m: expected a number in [0, 11000], got -1");
   // Every spelling table agrees with the printer: each value prints and reads back.
-  for (const auto& [name, value] : option_spellings<optim::RepairMemory>()) {
+  for (const auto& [name, value] : optim::option_spellings<optim::RepairMemory>()) {
     Scenario t = s;
     t.planner.options.pso.repair = value;
     t.planner.options.amfa.repair = value;
