@@ -139,4 +139,16 @@ const schema::Table<CameraSettings>& camera_fields();
 /// render, with camera.* after height_px.
 const schema::Table<RenderSettings>& render_fields();
 
+/// One mapping of the scenario file that has a field table: its key path ("planner.amfa") and
+/// each field's description with its default (the value of a default-constructed struct).
+struct SectionSchema {
+  std::string path;
+  std::vector<schema::FieldInfo> fields;
+  std::vector<schema::Value> defaults;  // one per field
+};
+
+/// Every tabled mapping of the file in file order, nested mappings (planner.amfa, render.camera)
+/// as sections of their own: what docs/scenario-format.md must list (the docs test checks it).
+std::vector<SectionSchema> scenario_schema();
+
 }  // namespace auvplan::scenario

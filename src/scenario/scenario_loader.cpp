@@ -77,6 +77,50 @@ std::optional<std::string> nearest(std::string_view word,
   return best;
 }
 
+std::string lower_case(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+/// The one candidate that differs from `word` in letter case only ('AMFA' for 'amfa').
+std::optional<std::string> same_but_case(std::string_view word,
+                                         const std::vector<std::string>& candidates) {
+  const std::string lower = lower_case(word);
+  std::optional<std::string> found;
+  for (const auto& c : candidates) {
+    if (c != word && lower_case(c) == lower) {
+      if (found) return std::nullopt;
+      found = c;
+    }
+  }
+  return found;
+}
+
+/// The one candidate that is `word` with a unit suffix ("_m", "_deg", "_s", "_px": the last part
+/// of a key, by the tables' naming) left off: 'depth' for 'depth_m'.
+std::optional<std::string> with_suffix(std::string_view word,
+                                       const std::vector<std::string>& candidates) {
+  std::optional<std::string> found;
+  for (const auto& c : candidates) {
+    if (c.size() > word.size() + 1 && c.compare(0, word.size(), word) == 0 &&
+        c[word.size()] == '_' && c.find('_', word.size() + 1) == std::string::npos) {
+      if (found) return std::nullopt;
+      found = c;
+    }
+  }
+  return found;
+}
+
+/// What a user most likely meant by an unknown key: the key in other letter case, the key with
+/// its unit suffix, or the nearest typo.
+std::optional<std::string> suggest_key(std::string_view word,
+                                       const std::vector<std::string>& candidates) {
+  if (auto c = same_but_case(word, candidates)) return c;
+  if (auto c = with_suffix(word, candidates)) return c;
+  return nearest(word, candidates);
+}
+
 /// Text with control characters escaped, so a message stays one readable line (yaml-cpp puts the
 /// offending raw character into some of its messages).
 std::string printable(std::string_view text) {
@@ -193,8 +237,7 @@ const std::string& plain_scalar(const Context& ctx, const Value& v, const std::s
 
 bool is_non_finite_word(std::string_view s) {
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
-  std::string lower(s);
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string lower = lower_case(s);
   return lower == ".inf" || lower == "inf" || lower == "infinity" || lower == ".nan" ||
          lower == "nan";
 }
@@ -289,7 +332,11 @@ E read_enum(const Context& ctx, const Value& v, const EnumTable<E>& table) {
   for (const auto& [name, value] : table) {
     if (v.node.Scalar() == name) return value;
   }
-  ctx.fail(v, fmt::format("unknown value {} (expected {})", quote(v.node.Scalar()), expected));
+  // Ids are lowercase: 'AMFA' is a slip of the shift key, so say which id it is.
+  const auto meant = same_but_case(v.node.Scalar(), enum_names(table));
+  const std::string hint = meant ? fmt::format("did you mean '{}'? ", *meant) : std::string();
+  ctx.fail(v,
+           fmt::format("unknown value {} ({}expected {})", quote(v.node.Scalar()), hint, expected));
 }
 
 template <typename E>
@@ -334,7 +381,7 @@ class MapReader {
   void allow(const std::vector<std::string>& valid, const std::string& context = "") const {
     for (const auto& e : entries_) {
       if (std::find(valid.begin(), valid.end(), e.key) != valid.end()) continue;
-      const auto suggestion = nearest(e.key, valid);
+      const auto suggestion = suggest_key(e.key, valid);
       const std::string hint =
           suggestion ? fmt::format("did you mean '{}'? ", *suggestion) : std::string();
       ctx_.fail(e.key_mark, self_.path,
@@ -414,12 +461,8 @@ class MapReader {
 // ---------------------------------------------------------------------------------------------
 // Enumerations as they are spelled in files
 
-const EnumTable<terrain::ValueSign> kSigns = {{"elevation", terrain::ValueSign::kElevation},
-                                              {"depth", terrain::ValueSign::kDepth}};
 using FeatureKind = terrain::SyntheticFeature::Kind;
-const EnumTable<FeatureKind> kFeatureKinds = {{"seamount", FeatureKind::kSeamount},
-                                              {"ridge", FeatureKind::kRidge},
-                                              {"canyon", FeatureKind::kCanyon}};
+const EnumTable<FeatureKind>& kFeatureKinds = terrain::feature_kind_spellings();
 
 enum class SourceKind { kEtopo5, kFile, kSynthetic };
 const EnumTable<SourceKind> kSources = {{"etopo5", SourceKind::kEtopo5},
@@ -579,26 +622,30 @@ void check_readable_file(const Context& ctx, const Value& v, const fs::path& res
 
 terrain::SyntheticFeature read_feature(const Context& ctx, const Value& item) {
   const MapReader f(ctx, item, "a feature mapping (kind, u, v, …)");
-  const std::vector<std::string> all = {"kind", "u", "v", "u2", "v2", "height_m", "width"};
+  std::vector<std::string> all = {"kind"};
+  for (const auto& field : terrain::feature_fields().fields) all.push_back(field.key);
   if (!f.has("kind")) f.allow(all);
   terrain::SyntheticFeature feature;
   feature.kind = read_enum(ctx, f.require("kind"), kFeatureKinds);
   const bool has_second_end = feature.kind != FeatureKind::kSeamount;
-  if (has_second_end) {
-    f.allow(all, fmt::format(" for kind {}", enum_name(kFeatureKinds, feature.kind)));
-    feature.u = f.required_number("u", closed(0, 1));
-    feature.v = f.required_number("v", closed(0, 1));
-    feature.u2 = f.required_number("u2", closed(0, 1));
-    feature.v2 = f.required_number("v2", closed(0, 1));
-  } else {
-    f.allow({"kind", "u", "v", "height_m", "width"}, " for kind seamount");
-    feature.u = f.number("u", feature.u, closed(0, 1));
-    feature.v = f.number("v", feature.v, closed(0, 1));
+  // The keys the kind takes: a seamount has no second end, and a ridge or canyon needs both ends.
+  std::vector<std::string> keys = {"kind"};
+  for (const auto& field : terrain::feature_fields().fields) {
+    if (has_second_end || (field.key != "u2" && field.key != "v2")) keys.push_back(field.key);
+  }
+  f.allow(keys, fmt::format(" for kind {}", enum_name(kFeatureKinds, feature.kind)));
+  for (const auto& field : terrain::feature_fields().fields) {
+    const bool is_end =
+        field.key == "u" || field.key == "v" || field.key == "u2" || field.key == "v2";
+    if (!has_second_end && (field.key == "u2" || field.key == "v2")) continue;
+    const auto v =
+        (has_second_end && is_end) ? std::optional<Value>(f.require(field.key)) : f.find(field.key);
+    if (v) field.set(feature, read_field_value(ctx, *v, field));
+  }
+  if (!has_second_end) {
     feature.u2 = feature.u;
     feature.v2 = feature.v;
   }
-  feature.height_m = f.number("height_m", feature.height_m, left_open(0, kMaxDepthM));
-  feature.width = f.number("width", feature.width, left_open(0, 10));
   return feature;
 }
 
@@ -628,8 +675,10 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
       fs::path absolute = fs::absolute(p, ec);
       file.path = (ec ? p : absolute).lexically_normal();
       check_readable_file(ctx, path_value, file.path);
-      file.variable = b.string("variable", "");
-      file.sign = b.enumeration("sign", file.sign, kSigns);
+      for (const auto& field : terrain::grid_file_fields().fields) {
+        if (field.key == "path") continue;  // resolved and checked above
+        if (const auto v = b.find(field.key)) field.set(file, read_field_value(ctx, *v, field));
+      }
       return file;
     }
     case SourceKind::kSynthetic: {
@@ -637,11 +686,9 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
                "resolution"},
               " for source synthetic");
       terrain::SyntheticSource s;
-      s.seed = b.u64("seed", s.seed);
-      s.base_depth_m = b.number("base_depth_m", s.base_depth_m, left_open(0, kMaxDepthM));
-      s.roughness_m = b.number("roughness_m", s.roughness_m, closed(0, kMaxDepthM));
-      s.random_seamounts = b.integer("random_seamounts", s.random_seamounts, 0, kMaxFeatures);
-      s.resolution = b.integer("resolution", s.resolution, 2, 4097);
+      for (const auto& field : terrain::synthetic_fields().fields) {
+        if (const auto v = b.find(field.key)) field.set(s, read_field_value(ctx, *v, field));
+      }
       if (const auto features = b.find("features")) {
         if (!features->node.IsSequence()) {
           ctx.fail(*features, "expected a sequence of features, got " + describe(features->node));
@@ -831,6 +878,36 @@ void check_characters(const Context& ctx, std::string_view yaml) {
   }
 }
 
+/// The first tab in a line's indentation at or before line `last_line` (0-based), if any: yaml-cpp
+/// reports such a file as "illegal map value" or the like, far from the cause.
+std::optional<YAML::Mark> indentation_tab(std::string_view text, int last_line) {
+  YAML::Mark mark;
+  bool at_line_start = true;
+  for (std::size_t i = 0; i < text.size() && mark.line <= last_line; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++mark.line;
+      mark.column = 0;
+      at_line_start = true;
+      continue;
+    }
+    if (at_line_start && c == '\t') {
+      // Only a tab before the line's first visible character indents it; a blank or comment line
+      // indents nothing.
+      const std::size_t end = text.find('\n', i);
+      const std::string_view rest = text.substr(i, end == std::string_view::npos ? end : end - i);
+      const std::size_t visible = rest.find_first_not_of(" \t\r");
+      if (visible != std::string_view::npos && rest[visible] != '#') {
+        mark.pos = static_cast<int>(i);
+        return mark;
+      }
+    }
+    if (c != ' ' && c != '\t') at_line_start = false;
+    ++mark.column;
+  }
+  return std::nullopt;
+}
+
 /// Parses the text into its one document, turning every yaml-cpp exception into an InputError.
 YAML::Node parse_document(const Context& ctx, std::string_view yaml) {
   check_characters(ctx, yaml);
@@ -864,9 +941,12 @@ YAML::Node parse_document(const Context& ctx, std::string_view yaml) {
     root = YAML::Load(text);  // builds the first (only) document
   } catch (const YAML::DeepRecursion& e) {
     ctx.fail(e.mark, "", "invalid YAML: collections nested too deeply (a scenario needs 4 levels)");
-  } catch (const YAML::ParserException& e) {
-    ctx.fail(e.mark, "", "invalid YAML: " + printable(e.msg));
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception& e) {  // ParserException and every other yaml-cpp error
+    if (const auto tab = indentation_tab(text, e.mark.line)) {
+      ctx.fail(*tab, "",
+               "invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+               "with spaces)");
+    }
     ctx.fail(e.mark, "", "invalid YAML: " + printable(e.msg));
   }
   if (!root.IsMap()) {
@@ -1008,28 +1088,25 @@ std::string to_yaml(const Scenario& s) {
     line("  source: etopo5");
   } else if (const auto* file = std::get_if<terrain::GridFileSource>(&s.bathymetry)) {
     line("  source: file");
-    line("  path: " + yaml_string(file->path.string()));
-    line("  variable: " + yaml_string(file->variable));
-    line("  sign: " + enum_name(kSigns, file->sign));
+    for (const auto& field : terrain::grid_file_fields().fields) {
+      const schema::Value v = field.get(*file);
+      line("  " + field.key + ": " +
+           (field.kind == schema::Kind::kString ? yaml_string(std::get<std::string>(v))
+                                                : schema::format_value(v)));
+    }
   } else {
     const auto& syn = std::get<terrain::SyntheticSource>(s.bathymetry);
     line("  source: synthetic");
-    line(fmt::format("  seed: {}", syn.seed));
-    line("  base_depth_m: " + num(syn.base_depth_m));
-    line("  roughness_m: " + num(syn.roughness_m));
-    line(fmt::format("  random_seamounts: {}", syn.random_seamounts));
-    line(fmt::format("  resolution: {}", syn.resolution));
+    for (const auto& field : terrain::synthetic_fields().fields) {
+      line("  " + field.key + ": " + schema::format_value(field.get(syn)));
+    }
     line(syn.features.empty() ? "  features: []" : "  features:");
     for (const auto& f : syn.features) {
       line("    - kind: " + enum_name(kFeatureKinds, f.kind));
-      line("      u: " + num(f.u));
-      line("      v: " + num(f.v));
-      if (f.kind != FeatureKind::kSeamount) {
-        line("      u2: " + num(f.u2));
-        line("      v2: " + num(f.v2));
+      for (const auto& field : terrain::feature_fields().fields) {
+        if (f.kind == FeatureKind::kSeamount && (field.key == "u2" || field.key == "v2")) continue;
+        line("      " + field.key + ": " + schema::format_value(field.get(f)));
       }
-      line("      height_m: " + num(f.height_m));
-      line("      width: " + num(f.width));
     }
   }
   write_section(y, "start", point_fields(), s.start);

@@ -170,4 +170,49 @@ const schema::Table<RenderSettings>& render_fields() {
   return kTable;
 }
 
+namespace {
+
+/// Appends the fields of `table` as sections: plain keys under `path`, "group.key" under
+/// "path.group" (one level of nesting, as the file has).
+template <typename S>
+void add_sections(std::vector<SectionSchema>& out, const std::string& path,
+                  const schema::Table<S>& table) {
+  const S defaults{};
+  auto section_at = [&out](const std::string& p) -> SectionSchema& {
+    for (auto& s : out) {
+      if (s.path == p) return s;
+    }
+    return out.emplace_back(SectionSchema{p, {}, {}});
+  };
+  section_at(path);  // a section of nested mappings only still comes first
+  for (const auto& f : table.fields) {
+    const auto dot = f.key.find('.');
+    SectionSchema& s =
+        section_at(dot == std::string::npos ? path : path + "." + f.key.substr(0, dot));
+    schema::FieldInfo info = f;
+    if (dot != std::string::npos) info.key = f.key.substr(dot + 1);
+    s.fields.push_back(std::move(info));
+    s.defaults.push_back(f.get(defaults));
+  }
+}
+
+}  // namespace
+
+std::vector<SectionSchema> scenario_schema() {
+  std::vector<SectionSchema> out;
+  add_sections(out, "region", region_fields());
+  add_sections(out, "bathymetry", terrain::grid_file_fields());  // source: file
+  add_sections(out, "bathymetry", terrain::synthetic_fields());  // source: synthetic
+  add_sections(out, "start", point_fields());
+  add_sections(out, "goal", point_fields());
+  add_sections(out, "frame", frame_fields());
+  add_sections(out, "path", path_section_fields());
+  add_sections(out, "cost", cost_section_fields());
+  add_sections(out, "vehicle", planning::vehicle_fields());
+  add_sections(out, "operators", planning::operator_fields());
+  add_sections(out, "planner", planner_fields());
+  add_sections(out, "render", render_fields());
+  return out;
+}
+
 }  // namespace auvplan::scenario

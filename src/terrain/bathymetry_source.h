@@ -7,6 +7,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/schema.h"
+
 namespace auvplan::terrain {
 
 /// Sign convention of a raster's values.
@@ -24,8 +26,9 @@ enum class NodataPolicy {
 /// Any raster GDAL reads: netCDF (GEBCO, ETOPO), GeoTIFF, ESRI ASCII grid, …, in geographic
 /// longitude/latitude coordinates (a projected raster is rejected).
 struct GridFileSource {
-  std::filesystem::path path{}; // absolute, or resolved against the scenario's folder by the loader
-  std::string variable{};       // netCDF/HDF subdataset variable ("ROSE", "elevation"); empty = the file
+  std::filesystem::path
+      path{};              // absolute, or resolved against the scenario's folder by the loader
+  std::string variable{};  // netCDF/HDF subdataset variable ("ROSE", "elevation"); empty = the file
   ValueSign sign = ValueSign::kElevation;
   NodataPolicy nodata = NodataPolicy::kReject;  // how holes in the region cut are handled
 };
@@ -39,10 +42,10 @@ struct Etopo5Source {};
 struct SyntheticFeature {
   enum class Kind { kSeamount, kRidge, kCanyon };
   Kind kind = Kind::kSeamount;
-  double u = 0.5, v = 0.5;     // centre (seamount) or first end (ridge, canyon), fraction of the box
-  double u2 = 0.5, v2 = 0.5;   // second end (ridge, canyon); unused for a seamount
-  double height_m = 1000.0;    // rise above the base depth (canyon: cut below it), metres
-  double width = 0.1;          // Gaussian half-width as a fraction of the box diagonal
+  double u = 0.5, v = 0.5;    // centre (seamount) or first end (ridge, canyon), fraction of the box
+  double u2 = 0.5, v2 = 0.5;  // second end (ridge, canyon); unused for a seamount
+  double height_m = 1000.0;   // rise above the base depth (canyon: cut below it), metres
+  double width = 0.1;         // Gaussian half-width as a fraction of the box diagonal
 };
 
 /// Stable lowercase id of a feature kind ("seamount", "ridge", "canyon").
@@ -53,12 +56,12 @@ const char* to_string(SyntheticFeature::Kind kind);
 /// See terrain/synthetic.h for the model.
 struct SyntheticSource {
   std::uint64_t seed = 1;
-  double base_depth_m = 1500.0;    // mean seabed depth, metres, > 0
-  double roughness_m = 100.0;      // amplitude of the smooth noise, metres, >= 0
-  int random_seamounts = 0;        // extra seamounts placed from the seed
+  double base_depth_m = 1500.0;              // mean seabed depth, metres, > 0
+  double roughness_m = 100.0;                // amplitude of the smooth noise, metres, >= 0
+  int random_seamounts = 0;                  // extra seamounts placed from the seed
   std::vector<SyntheticFeature> features{};  // explicit seamounts, ridges and canyons
-  int resolution = 129;            // grid nodes along each side, >= 2
-                                   // (the generator adds one node of margin beyond each edge)
+  int resolution = 129;                      // grid nodes along each side, >= 2
+                         // (the generator adds one node of margin beyond each edge)
 
   /// Throws std::invalid_argument naming the field, the rule and the value
   /// ("synthetic.base_depth_m must be > 0, got -3").
@@ -66,5 +69,18 @@ struct SyntheticSource {
 };
 
 using BathymetrySource = std::variant<Etopo5Source, GridFileSource, SyntheticSource>;
+
+// Field tables (core/schema.h): key, member, range, meaning; the member's initialiser is the
+// default. validate() walks them, and so do the scenario loader and its printer (bathymetry with
+// source synthetic). `in_files` ranges are the scenario file's stricter typo guards.
+
+/// The fields of GridFileSource in files: path (required; the loader resolves it), variable, sign.
+const schema::Table<GridFileSource>& grid_file_fields();
+/// The spellings of a feature kind in files: seamount, ridge, canyon.
+const schema::Spellings<SyntheticFeature::Kind>& feature_kind_spellings();
+/// The scalar fields of SyntheticSource (features aside), named "synthetic".
+const schema::Table<SyntheticSource>& synthetic_fields();
+/// The fields of SyntheticFeature but its kind; u2 and v2 belong to ridges and canyons only.
+const schema::Table<SyntheticFeature>& feature_fields();
 
 }  // namespace auvplan::terrain

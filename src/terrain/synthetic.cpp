@@ -48,38 +48,96 @@ double segment_distance(double px, double py, double ax, double ay, double bx, d
   return std::sqrt(dx * dx + dy * dy);
 }
 
-void require(bool ok, const std::string& field, const std::string& rule, double value) {
-  if (!ok) throw std::invalid_argument(fmt::format("{} must be {}, got {:g}", field, rule, value));
-}
+constexpr double kMaxDepthM = 11000.0;  // deeper than the Challenger Deep: a file's typo guard
 
 }  // namespace
 
+const schema::Table<GridFileSource>& grid_file_fields() {
+  using O = GridFileSource;
+  static const schema::Spellings<ValueSign> kSigns = {{"elevation", ValueSign::kElevation},
+                                                      {"depth", ValueSign::kDepth}};
+  static const schema::Table<O> kTable = [] {
+    schema::Field<O> path;
+    path.key = "path";
+    path.kind = schema::Kind::kString;
+    path.required = true;
+    path.meaning = "the raster file";
+    path.get = [](const O& o) { return schema::Value(o.path.string()); };
+    path.set = [](O& o, const schema::Value& v) { o.path = std::get<std::string>(v); };
+    return schema::Table<O>{
+        "",
+        {std::move(path),
+         schema::text("variable", &O::variable, "netCDF/HDF subdataset variable; empty = the file"),
+         schema::choice("sign", &O::sign, kSigns, "elevation: positive up; depth: positive down")}};
+  }();
+  return kTable;
+}
+
+const schema::Spellings<SyntheticFeature::Kind>& feature_kind_spellings() {
+  using K = SyntheticFeature::Kind;
+  static const schema::Spellings<K> kSpellings = {
+      {"seamount", K::kSeamount}, {"ridge", K::kRidge}, {"canyon", K::kCanyon}};
+  return kSpellings;
+}
+
+const schema::Table<SyntheticSource>& synthetic_fields() {
+  using O = SyntheticSource;
+  using schema::closed;
+  using schema::number;
+  static const schema::Table<O> kTable{
+      "synthetic",
+      {number("seed", &O::seed, schema::kAny, "seed of the noise and the random seamounts"),
+       number("base_depth_m", &O::base_depth_m, schema::above(0), "mean seabed depth")
+           .in_files(schema::left_open(0, kMaxDepthM))
+           .with_unit("m"),
+       number("roughness_m", &O::roughness_m, schema::at_least(0), "amplitude of the noise")
+           .in_files(closed(0, kMaxDepthM))
+           .with_unit("m"),
+       number("random_seamounts", &O::random_seamounts, closed(0, 10000),
+              "extra seamounts placed from the seed")
+           .in_files(closed(0, 1000)),
+       number("resolution", &O::resolution, closed(2, 8193), "grid nodes along each side")
+           .in_files(closed(2, 4097))}};
+  return kTable;
+}
+
+const schema::Table<SyntheticFeature>& feature_fields() {
+  using O = SyntheticFeature;
+  using schema::closed;
+  using schema::number;
+  static const schema::Table<O> kTable{
+      "",
+      {number("u", &O::u, schema::kAny, "seamount centre or first end, west (0) to east (1)")
+           .in_files(closed(0, 1)),
+       number("v", &O::v, schema::kAny, "seamount centre or first end, south (0) to north (1)")
+           .in_files(closed(0, 1)),
+       number("u2", &O::u2, schema::kAny, "second end of a ridge or canyon").in_files(closed(0, 1)),
+       number("v2", &O::v2, schema::kAny, "second end of a ridge or canyon").in_files(closed(0, 1)),
+       number("height_m", &O::height_m, schema::at_least(0),
+              "rise above the base depth (canyon: cut below it)")
+           .in_files(schema::left_open(0, kMaxDepthM))
+           .with_unit("m"),
+       number("width", &O::width, schema::above(0),
+              "Gaussian half-width, fraction of the region's diagonal")
+           .in_files(schema::left_open(0, 10))}};
+  return kTable;
+}
+
 const char* to_string(SyntheticFeature::Kind kind) {
-  switch (kind) {
-    case SyntheticFeature::Kind::kSeamount: return "seamount";
-    case SyntheticFeature::Kind::kRidge: return "ridge";
-    case SyntheticFeature::Kind::kCanyon: return "canyon";
+  for (const auto& [name, value] : feature_kind_spellings()) {
+    if (value == kind) return name.c_str();
   }
   return "unknown";
 }
 
 void SyntheticSource::validate() const {
-  require(std::isfinite(base_depth_m) && base_depth_m > 0.0, "synthetic.base_depth_m", "> 0",
-          base_depth_m);
-  require(std::isfinite(roughness_m) && roughness_m >= 0.0, "synthetic.roughness_m", ">= 0",
-          roughness_m);
-  require(random_seamounts >= 0 && random_seamounts <= 10000, "synthetic.random_seamounts",
-          "in [0, 10000]", random_seamounts);
-  require(resolution >= 2 && resolution <= 8193, "synthetic.resolution", "in [2, 8193]",
-          resolution);
+  schema::validate(synthetic_fields(), *this);
   for (std::size_t k = 0; k < features.size(); ++k) {
-    const SyntheticFeature& f = features[k];
+    const auto& table = feature_fields();
     const std::string name = fmt::format("synthetic.features[{}]", k);
-    for (auto [field, value] : {std::pair{"u", f.u}, {"v", f.v}, {"u2", f.u2}, {"v2", f.v2}}) {
-      require(std::isfinite(value), name + "." + field, "a finite number", value);
+    for (const auto& f : table.fields) {
+      schema::check_value(f, name + "." + f.key, f.get(features[k]));
     }
-    require(std::isfinite(f.height_m) && f.height_m >= 0.0, name + ".height_m", ">= 0", f.height_m);
-    require(std::isfinite(f.width) && f.width > 0.0, name + ".width", "> 0", f.width);
   }
 }
 
@@ -128,13 +186,14 @@ ElevationGrid synthetic_grid(const SyntheticSource& source, const LocalFrame& fr
     for (int i = 0; i < g.nx; ++i) {
       const double u = static_cast<double>(i - 1) / (n - 1);
       double noise = 0.0;
-      for (int o = 0; o < kOctaves; ++o) noise += std::ldexp(1.0, -o) * value_noise(octaves[o], u, v);
+      for (int o = 0; o < kOctaves; ++o)
+        noise += std::ldexp(1.0, -o) * value_noise(octaves[o], u, v);
       double z = -source.base_depth_m + source.roughness_m * noise / amplitude_sum;
       for (const SyntheticFeature& f : features) {
         const bool point = f.kind == SyntheticFeature::Kind::kSeamount;
-        const double d = segment_distance(u * width, v * height, f.u * width, f.v * height,
-                                          (point ? f.u : f.u2) * width,
-                                          (point ? f.v : f.v2) * height);
+        const double d =
+            segment_distance(u * width, v * height, f.u * width, f.v * height,
+                             (point ? f.u : f.u2) * width, (point ? f.v : f.v2) * height);
         const double r = d / (f.width * diagonal);
         const double bump = f.height_m * std::exp2(-r * r);
         z += f.kind == SyntheticFeature::Kind::kCanyon ? -bump : bump;

@@ -138,6 +138,25 @@ const std::vector<Case> kCases = {
     {"ompl-negative-states",
      "9:25: error: planner.ompl.max_states_checked: expected an integer in [0, "
      "1000000000000], got -1"},
+    // Near misses (issue 17): a unit suffix left off, letter case, tabs for indentation.
+    {"unit-suffix-left-off",
+     "4:9: error: start: unknown key 'lon' (did you mean 'lon_deg'? valid keys: lon_deg, lat_deg, "
+     "depth_m)"},
+    {"depth-without-unit",
+     "8:3: error: goal: unknown key 'depth' (did you mean 'depth_m'? valid keys: lon_deg, lat_deg, "
+     "depth_m)"},
+    {"key-in-capitals",
+     "7:3: error: planner: unknown key 'SEED' (did you mean 'seed'? valid keys: algorithms, "
+     "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
+    {"id-in-capitals",
+     "7:16: error: planner.algorithms[0]: unknown value 'AMFA' (did you mean 'amfa'? expected one "
+     "of: amfa, fa, pso, ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
+    {"tab-indentation",
+     "7:1: error: invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+     "with spaces)"},
+    {"tab-after-spaces",
+     "9:3: error: invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+     "with spaces)"},
 };
 
 class InvalidScenario : public ::testing::TestWithParam<Case> {};
