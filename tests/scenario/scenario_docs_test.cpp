@@ -211,6 +211,31 @@ TEST(ScenarioDocs, ListEveryKeyWithItsDefaultAndRange) {
   EXPECT_TRUE(problems.empty()) << all;
 }
 
+TEST(ScenarioDocs, FuzzDictionaryHasEveryKeyAndId) {
+  // tests/fuzz/scenario.dict steers the fuzzer to every key and id of every table.
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/fuzz/scenario.dict");
+  ASSERT_TRUE(in);
+  std::vector<std::string> words;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.size() > 2 && line.front() == '"' && line.back() == '"') {
+      words.push_back(line.substr(1, line.size() - 2));
+    }
+  }
+  auto listed = [&words](const std::string& w) {
+    return std::find(words.begin(), words.end(), w) != words.end();
+  };
+  for (const auto& section : scenario_schema()) {
+    const std::string last = section.path.substr(section.path.rfind('.') + 1);
+    EXPECT_TRUE(listed(last)) << last;
+    for (const auto& f : section.fields) {
+      EXPECT_TRUE(listed(f.key)) << section.path << "." << f.key;
+      for (const auto& id : f.choices)
+        EXPECT_TRUE(listed(id)) << section.path << "." << f.key << ": " << id;
+    }
+  }
+}
+
 TEST(ScenarioDocs, TheCheckCanFail) {
   // The comparisons the test makes, on values that must not pass.
   schema::FieldInfo f;
