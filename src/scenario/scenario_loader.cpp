@@ -29,8 +29,6 @@ namespace auvplan::scenario {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kMaxDepthM = 11000.0;  // deeper than the Challenger Deep
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;
@@ -217,8 +215,6 @@ Value make_value(const YAML::Node& node, const YAML::Mark& key_mark, std::string
 // Scalars
 
 // Ranges are core/schema.h's: the field tables state them, and messages word them as rule() does.
-using schema::closed;
-using schema::left_open;
 using schema::Range;
 
 /// " in [0, 1]", " >= 0", or "" for no bound: the range as it follows "a number".
@@ -404,38 +400,9 @@ class MapReader {
     return *v;
   }
 
-  double number(std::string_view key, double fallback, const Range& range) const {
-    const auto v = find(key);
-    return v ? read_number(ctx_, *v, range) : fallback;
-  }
-  double required_number(std::string_view key, const Range& range) const {
-    return read_number(ctx_, require(key), range);
-  }
-  int integer(std::string_view key, int fallback, int lo, int hi) const {
-    const auto v = find(key);
-    return v ? static_cast<int>(read_integer(ctx_, *v, lo, hi)) : fallback;
-  }
-  std::int64_t integer64(std::string_view key, std::int64_t fallback, std::int64_t lo,
-                         std::int64_t hi) const {
-    const auto v = find(key);
-    return v ? read_integer(ctx_, *v, lo, hi) : fallback;
-  }
-  std::uint64_t u64(std::string_view key, std::uint64_t fallback) const {
-    const auto v = find(key);
-    return v ? read_u64(ctx_, *v) : fallback;
-  }
-  bool boolean(std::string_view key, bool fallback) const {
-    const auto v = find(key);
-    return v ? read_bool(ctx_, *v) : fallback;
-  }
   std::string string(std::string_view key, const std::string& fallback) const {
     const auto v = find(key);
     return v ? read_string(ctx_, *v) : fallback;
-  }
-  template <typename E>
-  E enumeration(std::string_view key, E fallback, const EnumTable<E>& table) const {
-    const auto v = find(key);
-    return v ? read_enum(ctx_, *v, table) : fallback;
   }
   /// The sub-mapping at `key`, or nullopt when the key is absent.
   std::optional<MapReader> section(std::string_view key) const {
