@@ -86,7 +86,7 @@ void read_fields(const PlanJsonReader& r, const PlanJson& j, const std::string& 
         f.set(obj, r.number(j, key, path));
         break;
       case schema::Kind::kList:
-        throw std::logic_error("plan_algorithm_json: no list fields in an options block");
+        throw std::logic_error("algorithm_json: no list fields in an options block");
     }
   }
 }

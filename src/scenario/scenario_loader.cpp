@@ -450,7 +450,7 @@ constexpr int kMaxFeatures = 1000;
 // ---------------------------------------------------------------------------------------------
 // Field tables (core/schema.h): one reader and one writer for every section that has a table
 
-/// What a field's value must be, for the "expected …" half of a message.
+/// A range end of an integer field as an integer (their ranges have integral ends).
 std::int64_t integer_bound(double x) { return static_cast<std::int64_t>(x); }
 
 /// Reads the YAML value of a field by its kind and file range.
