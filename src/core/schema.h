@@ -56,6 +56,7 @@ inline constexpr Range kAny{};
 constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
 constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }
 constexpr Range left_open(double lo, double hi) { return {lo, hi, true, false}; }
+constexpr Range right_open(double lo, double hi) { return {lo, hi, false, true}; }
 constexpr Range at_least(double lo) {
   return {lo, std::numeric_limits<double>::infinity(), false, false};
 }
@@ -87,6 +88,11 @@ struct FieldInfo {
   std::string meaning;               // one line
   std::vector<std::string> choices;  // kEnum, kList: the valid ids in doc order
   bool required = false;             // a file must give it (it has no default)
+  /// Result files record it only when it differs from its default (and read the default when it
+  /// is absent): for a field added after files that must not change (the paper mode's result.json
+  /// and bench summary are byte-identical). Scenario files and their resolved copies list it
+  /// like any other field.
+  bool sparse = false;
 
   /// The range a file's value must lie in.
   const Range& accepted() const { return file_range ? *file_range : range; }
@@ -117,6 +123,10 @@ struct Field : FieldInfo {
   }
   Field must_be_given() && {
     required = true;
+    return std::move(*this);
+  }
+  Field written_when_set() && {
+    sparse = true;
     return std::move(*this);
   }
 };

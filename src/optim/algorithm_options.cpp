@@ -33,7 +33,12 @@ const schema::Table<AmfaOptions>& amfa_fields() {
        choice("evaluation", &O::evaluation, option_spellings<FireflyEvaluation>(),
               "when a move is evaluated"),
        choice("repair", &O::repair, option_spellings<RepairMemory>(),
-              "what a firefly keeps of a repaired candidate")}};
+              "what a firefly keeps of a repaired candidate"),
+       // Added after result files that must stay as they were: written only when not the
+       // default (schema::FieldInfo::sparse).
+       choice("update", &O::update, option_spellings<AmfaUpdate>(),
+              "update order within a generation")
+           .written_when_set()}};
   return kTable;
 }
 

@@ -45,6 +45,15 @@ enum class FireflyEvaluation {
                // (Yang's reference code; m evaluations per generation)
 };
 
+/// Which positions and costs a firefly is attracted to within one generation (the paper does not
+/// say; DESIGN item 16, measured in docs/algorithms.md).
+enum class AmfaUpdate {
+  kGaussSeidel,  // sorted brightest-first, each firefly sees the others as already moved in this
+                 // generation (the brighter ones have moved before it)
+  kJacobi,       // synchronous: every firefly is attracted to the others' positions and costs at
+                 // the start of the generation (its own position still changes under AFS)
+};
+
 /// Fitness transform that turns costs into roulette-wheel weights (roulette needs "bigger is
 /// better").
 enum class GaFitness {
@@ -96,6 +105,7 @@ struct AmfaOptions {
   BrightestMove brightest = BrightestMove::kRandomWalk;
   FireflyEvaluation evaluation = FireflyEvaluation::kEachMove;  // when a move is evaluated
   RepairMemory repair = RepairMemory::kLamarckian;  // what a firefly keeps of a repaired candidate
+  AmfaUpdate update = AmfaUpdate::kGaussSeidel;     // update order within a generation
   void validate() const;
 };
 

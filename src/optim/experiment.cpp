@@ -131,6 +131,9 @@ std::vector<AlgorithmEntry> amfa_ablation_variants(const AlgorithmOptions& base)
   add("amfa-normalized-distance", [](AmfaOptions& a) { a.distance = DistanceMetric::kNormalized; });
   add("amfa-brightest-stay", [](AmfaOptions& a) { a.brightest = BrightestMove::kStay; });
   add("amfa-each-sweep", [](AmfaOptions& a) { a.evaluation = FireflyEvaluation::kEachSweep; });
+  // Added after the list above was published: new variants go at the end, so earlier tables keep
+  // their rows.
+  add("amfa-jacobi", [](AmfaOptions& a) { a.update = AmfaUpdate::kJacobi; });
   return out;
 }
 

@@ -26,6 +26,7 @@ struct FireflyParams {
   BrightestMove brightest;
   FireflyEvaluation evaluation;
   bool keep_repaired;  // RepairMemory::kLamarckian
+  bool jacobi;         // AmfaUpdate::kJacobi: attract to the generation's snapshot
 };
 
 class FireflyRun {
@@ -53,10 +54,15 @@ class FireflyRun {
       sort_by_value();
       // t/N of eq. (4) as the fraction of the post-initialisation budget already spent: equal to
       // generation/total-generations when every generation costs the same, exact otherwise.
-      const double progress =
-          after_init == 0 ? 1.0 : static_cast<double>(ev_.used() - init_used) / static_cast<double>(after_init);
+      const double progress = after_init == 0 ? 1.0
+                                              : static_cast<double>(ev_.used() - init_used) /
+                                                    static_cast<double>(after_init);
       gamma_ = p_.gamma_begin + progress * (p_.gamma_end - p_.gamma_begin);
       alpha_ = p_.alpha_begin + progress * (p_.alpha_end - p_.alpha_begin);
+      if (p_.jacobi) {
+        snapshot_x_ = pop_.x;
+        snapshot_value_ = pop_.value;
+      }
       for (std::size_t i = 0; i < m; ++i) {
         if (!update_firefly(i)) return;
       }
@@ -81,6 +87,13 @@ class FireflyRun {
     pop_.x.swap(sorted_x_);
     pop_.value.swap(sorted_value_);
   }
+
+  // Firefly j as the others see it: as already moved in this generation (Gauss–Seidel) or as it
+  // was when the generation started (Jacobi).
+  const double* other(std::size_t j) const {
+    return p_.jacobi ? snapshot_x_.data() + j * dim_ : pop_.row(j);
+  }
+  double other_value(std::size_t j) const { return p_.jacobi ? snapshot_value_[j] : pop_.value[j]; }
 
   // Candidate `out` = move of `xi` towards (or, literal sign, away from) `xj`, clamped.
   void move_towards(const double* xi, const double* xj, double* out) {
@@ -113,16 +126,20 @@ class FireflyRun {
   // s of the step for the scalar variants, from a (mean) Euclidean distance r.
   double scalar_scale(double r) const {
     switch (p_.step) {
-      case AmfaStep::kLiteral: return r;
-      case AmfaStep::kRootD: return r / std::sqrt(static_cast<double>(dim_));
-      case AmfaStep::kFixed: return 1.0;
-      case AmfaStep::kPerCoordinate: break;
+      case AmfaStep::kLiteral:
+        return r;
+      case AmfaStep::kRootD:
+        return r / std::sqrt(static_cast<double>(dim_));
+      case AmfaStep::kFixed:
+        return 1.0;
+      case AmfaStep::kPerCoordinate:
+        break;
     }
     return 1.0;
   }
 
-  // Candidate `out` = random walk of firefly i (nobody brighter): α(t)·s·ε with s the mean, over the
-  // other fireflies, of the distance the step variant uses (per coordinate, or Euclidean).
+  // Candidate `out` = random walk of firefly i (nobody brighter): α(t)·s·ε with s the mean, over
+  // the other fireflies, of the distance the step variant uses (per coordinate, or Euclidean).
   void random_walk(std::size_t i, const double* xi, double* out) {
     const std::size_t m = pop_.size;
     const double inv_others = 1.0 / static_cast<double>(m - 1);
@@ -130,7 +147,7 @@ class FireflyRun {
       std::fill(scale_.begin(), scale_.end(), 0.0);
       for (std::size_t k = 0; k < m; ++k) {
         if (k == i) continue;
-        const double* xk = pop_.row(k);
+        const double* xk = other(k);
         for (std::size_t d = 0; d < dim_; ++d) scale_[d] += std::fabs(xk[d] - xi[d]);
       }
       for (std::size_t d = 0; d < dim_; ++d) scale_[d] *= inv_others;
@@ -140,7 +157,7 @@ class FireflyRun {
         double mean_r = 0.0;
         for (std::size_t k = 0; k < m; ++k) {
           if (k == i) continue;
-          const double* xk = pop_.row(k);
+          const double* xk = other(k);
           double r2 = 0.0;
           for (std::size_t d = 0; d < dim_; ++d) r2 += (xk[d] - xi[d]) * (xk[d] - xi[d]);
           mean_r += std::sqrt(r2);
@@ -172,9 +189,9 @@ class FireflyRun {
     if (p_.evaluation == FireflyEvaluation::kEachMove) {
       bool has_brighter = false;
       for (std::size_t j = 0; j < m; ++j) {
-        if (j == i || !(pop_.value[j] < pop_.value[i])) continue;
+        if (j == i || !(other_value(j) < pop_.value[i])) continue;
         has_brighter = true;
-        move_towards(xi, pop_.row(j), cand_.data());
+        move_towards(xi, other(j), cand_.data());
         if (!try_candidate(i, pop_.value[i])) return false;
       }
       if (has_brighter || (i == 0 && p_.brightest == BrightestMove::kStay)) return true;
@@ -187,9 +204,9 @@ class FireflyRun {
     bool has_brighter = false;
     std::copy_n(xi, dim_, cand_.data());
     for (std::size_t j = 0; j < m; ++j) {
-      if (j == i || !(pop_.value[j] < before)) continue;
+      if (j == i || !(other_value(j) < before)) continue;
       has_brighter = true;
-      move_towards(cand_.data(), pop_.row(j), cand_.data());
+      move_towards(cand_.data(), other(j), cand_.data());
     }
     if (!has_brighter) {
       if (i == 0 && p_.brightest == BrightestMove::kStay) return true;
@@ -206,7 +223,7 @@ class FireflyRun {
   Population pop_;
   double gamma_ = 0.0, alpha_ = 0.0;
   std::vector<double> inv_width2_, diff_, eps_, cand_, start_, scale_, sorted_x_, sorted_value_,
-      scratch_;
+      scratch_, snapshot_x_, snapshot_value_;
   std::vector<std::size_t> order_;
 };
 
@@ -221,7 +238,8 @@ RunResult run_firefly(const FireflyParams& p, int population, const Problem& pro
 
 }  // namespace
 
-RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const {
+RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& settings,
+                                Rng& rng) const {
   const FireflyParams p{.beta0 = options_.beta0,
                         .gamma_begin = options_.gamma,
                         .gamma_end = options_.gamma,
@@ -233,11 +251,13 @@ RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& setti
                         .autonomous_flight = false,
                         .brightest = BrightestMove::kRandomWalk,
                         .evaluation = options_.evaluation,
-                        .keep_repaired = true};
+                        .keep_repaired = true,
+                        .jacobi = false};
   return run_firefly(p, population_, problem, settings, rng);
 }
 
-RunResult AmfaOptimizer::minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const {
+RunResult AmfaOptimizer::minimize(const Problem& problem, const RunSettings& settings,
+                                  Rng& rng) const {
   const FireflyParams p{.beta0 = options_.beta0,
                         .gamma_begin = options_.gamma_begin,
                         .gamma_end = options_.gamma_end,
@@ -249,7 +269,8 @@ RunResult AmfaOptimizer::minimize(const Problem& problem, const RunSettings& set
                         .autonomous_flight = options_.autonomous_flight,
                         .brightest = options_.brightest,
                         .evaluation = options_.evaluation,
-                        .keep_repaired = options_.repair == RepairMemory::kLamarckian};
+                        .keep_repaired = options_.repair == RepairMemory::kLamarckian,
+                        .jacobi = options_.update == AmfaUpdate::kJacobi};
   return run_firefly(p, population_, problem, settings, rng);
 }
 

@@ -69,6 +69,13 @@ inline const OptionTable<RepairMemory>& option_spellings<RepairMemory>() {
 }
 
 template <>
+inline const OptionTable<AmfaUpdate>& option_spellings<AmfaUpdate>() {
+  static const OptionTable<AmfaUpdate> kTable = {{"gauss_seidel", AmfaUpdate::kGaussSeidel},
+                                                 {"jacobi", AmfaUpdate::kJacobi}};
+  return kTable;
+}
+
+template <>
 inline const OptionTable<PsoVelocityLimit>& option_spellings<PsoVelocityLimit>() {
   static const OptionTable<PsoVelocityLimit> kTable = {
       {"magnitude", PsoVelocityLimit::kMagnitude}, {"half_range", PsoVelocityLimit::kHalfRange}};

@@ -46,7 +46,13 @@ PathMetrics path_metrics(const planning::RunPlan& run) {
   m.length_km = run.length_km;
   m.min_clearance_m = run.check.min_clearance_m;
   m.mean_clearance_m = run.check.mean_clearance_m;
-  m.turning_rad = turning_angle_sum(run.path);
+  // The turning of what the vehicle flies. Limits off: the route polyline in the planning frame,
+  // as before the trajectory stage. With limits: the trajectory's samples in real angles, the
+  // frame the limits are stated in (in the paper's 111×-compressed frame a real 20° climb
+  // is 88.6°).
+  m.turning_rad = run.trajectory.shaped ? turning_angle_sum(run.trajectory.points(),
+                                                            run.trajectory.horizontal_compression)
+                                        : turning_angle_sum(run.path);
   m.evaluations = run.evaluations;
   m.seconds = run.seconds;
   m.feasible = run.status == planning::PlanStatus::kFeasible;
@@ -79,7 +85,10 @@ planning::CostTerms polyline_cost(const planning::PathProblem& problem,
   terms.length = length;
   terms.route_points_inside = k1;
   terms.evaluating_points_inside = k2;
-  terms.danger = problem.collision_cost() * (k1 + k2);
+  problem.limit_counter().count(
+      path.size(), [&](std::size_t i) { return path[i]; }, terms);
+  terms.danger =
+      problem.collision_cost() * (k1 + k2 + terms.steep_segments + terms.cramped_segments);
   terms.total = options.cost.length_weight * length + options.cost.danger_weight * terms.danger;
   return terms;
 }

@@ -267,12 +267,8 @@ OmplRun run_ompl_planner(const planning::PathProblem& problem, std::string_view 
   if (plan.trace.empty() || plan.cost.total < plan.trace.back().best) {
     plan.trace.push_back({info.states_checked, plan.cost.total});
   }
-  const double compression = terrain.frame().horizontal_compression();
-  plan.length_planning = planning::planning_length(plan.path);
-  plan.length_km = planning::real_length_km(plan.path, compression);
-  plan.check = planning::check_path(terrain, plan.path, limits, check_step);
-  plan.status = plan.check.collision_free ? planning::PlanStatus::kFeasible
-                                          : planning::PlanStatus::kInfeasible;
+  // The same trajectory stage and final check as our optimizers' routes.
+  planning::finish_run(problem, plan, check_step);
   plan.geo_path.reserve(plan.path.size());
   for (const auto& pt : plan.path) plan.geo_path.push_back(terrain.frame().geo_from_local(pt));
   plan.evaluations = info.states_checked;

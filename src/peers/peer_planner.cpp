@@ -168,15 +168,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
   result.best = best;
   const planning::RunPlan& b = result.runs[best];
   result.status = b.status;
-  result.message =
-      b.status == planning::PlanStatus::kFeasible
-          ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
-                        b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
-          : fmt::format(
-                "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, {} of "
-                "{} check samples inside an obstacle",
-                b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
-                b.check.samples);
+  result.message = planning::plan_message(b, request.path.vehicle);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

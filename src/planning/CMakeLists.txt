@@ -1,4 +1,4 @@
 # Path encoding, cost, obstacle test, operators, final check and the planner (paper section 4).
 auvplan_module(planning
-  SOURCES path_options.cpp path_problem.cpp path_check.cpp planner.cpp
+  SOURCES path_options.cpp path_problem.cpp path_check.cpp trajectory.cpp profile.cpp planner.cpp
   DEPS auvplan_core auvplan_optim auvplan_terrain)

@@ -26,6 +26,11 @@ struct PathCheck {
   double mean_clearance_m = 0.0;     // clearance averaged over the path length (trapezoid rule)
   double max_depth_m = 0.0;          // deepest point of the path, metres
   double min_depth_m = 0.0;  // shallowest point of the path, metres (negative = above surface)
+  LocalPoint min_depth_at;   // where the shallowest point is (planning frame)
+  // Real distances along the path (horizontal compression undone), kilometres, of the points of
+  // least clearance and least depth.
+  double min_clearance_along_km = 0.0;
+  double min_depth_along_km = 0.0;
 };
 
 /// Default spacing of check_path() samples: 1/100 of the smaller grid spacing, planning-frame
@@ -35,9 +40,9 @@ double default_check_step(const terrain::Terrain& terrain);
 
 /// Samples every segment of `path` (the full polyline, start and goal included) at a spacing of at
 /// most `step` (planning-frame metres, > 0; 0 = default_check_step) and tests each sample against
-/// `limits`: above the surface, deeper than max_depth_m (when set), or closer to the seabed than
-/// min_clearance_m is a violation. Precondition: path.size() >= 1. Throws std::invalid_argument
-/// for a negative step or an empty path.
+/// `limits`: shallower than min_depth_m (0: above the surface), deeper than max_depth_m (when set),
+/// or closer to the seabed than min_clearance_m is a violation. Precondition: path.size() >= 1.
+/// Throws std::invalid_argument for a negative step or an empty path.
 PathCheck check_path(const terrain::Terrain& terrain, std::span<const LocalPoint> path,
                      const VehicleLimits& limits, double step = 0.0);
 

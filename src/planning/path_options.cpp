@@ -17,6 +17,8 @@ using schema::open;
 
 namespace {
 constexpr double kMaxDepthM = 11000.0;  // deeper than the Challenger Deep: a file's typo guard
+constexpr double kMaxTurnRadiusM = 1e6;  // a turn radius wider than any region
+constexpr double kMaxSpeedMS = 100.0;    // faster than any underwater vehicle
 }  // namespace
 
 const schema::Table<CostOptions>& cost_fields() {
@@ -46,7 +48,32 @@ const schema::Table<VehicleLimits>& vehicle_fields() {
        number("max_depth_m", &O::max_depth_m, at_least(0), "deepest allowed depth")
            .in_files(closed(0, kMaxDepthM))
            .with_note("0 = no limit")
-           .with_unit("m")}};
+           .with_unit("m"),
+       number("max_pitch_deg", &O::max_pitch_deg, schema::right_open(0, 90),
+              "steepest climb or dive of the trajectory")
+           .with_note("0 = no limit")
+           .with_unit("°"),
+       number("min_turn_radius_m", &O::min_turn_radius_m, at_least(0),
+              "tightest horizontal turn of the trajectory")
+           .in_files(closed(0, kMaxTurnRadiusM))
+           .with_note("0 = no limit")
+           .with_unit("m"),
+       number("min_depth_m", &O::min_depth_m, at_least(0),
+              "how far below the surface the vehicle must stay")
+           .in_files(closed(0, kMaxDepthM))
+           .with_note("0 = the surface")
+           .with_unit("m"),
+       number("speed_m_s", &O::speed_m_s, at_least(0), "cruise speed, for mission times")
+           .in_files(closed(0, kMaxSpeedMS))
+           .with_note("0 = unknown")
+           .with_unit("m/s")}};
+  return kTable;
+}
+
+const schema::Spellings<ContractingRule>& contracting_rule_spellings() {
+  static const schema::Spellings<ContractingRule> kTable = {
+      {"pair_sum", ContractingRule::kPairSum},
+      {"midpoint_fraction", ContractingRule::kMidpointFraction}};
   return kTable;
 }
 
@@ -58,7 +85,10 @@ const schema::Table<OperatorOptions>& operator_fields() {
        flag("contracting", &O::contracting, "pull each point towards its neighbours"),
        number("resistance", &O::resistance, open(0, 1), "k of eq. (10)"),
        number("contracting_sweeps", &O::contracting_sweeps, closed(1, 1000),
-              "sequential passes over the route points per application")}};
+              "sequential passes over the route points per application"),
+       schema::choice("contracting_rule", &O::contracting_rule, contracting_rule_spellings(),
+                      "what k scales: eq. (10) as printed, or the fraction of the way to the "
+                      "neighbours' midpoint")}};
   return kTable;
 }
 
@@ -87,7 +117,14 @@ void CostOptions::validate() const {
   }
 }
 
-void VehicleLimits::validate() const { schema::validate(vehicle_fields(), *this); }
+void VehicleLimits::validate() const {
+  schema::validate(vehicle_fields(), *this);
+  if (max_depth_m > 0.0 && !(min_depth_m < max_depth_m)) {
+    throw std::invalid_argument(
+        fmt::format("vehicle.min_depth_m must be < vehicle.max_depth_m ({}), got {}", max_depth_m,
+                    min_depth_m));
+  }
+}
 
 void OperatorOptions::validate() const { schema::validate(operator_fields(), *this); }
 

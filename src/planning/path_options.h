@@ -18,12 +18,32 @@ struct CostOptions {
   void validate() const;
 };
 
-/// Obstacles: a point is inside one when it is above the sea surface, deeper than max_depth_m, or
-/// closer to the seabed than min_clearance_m.
+/// What the vehicle can do. Obstacles: a point is inside one when it is shallower than
+/// min_depth_m (0: above the sea surface), deeper than max_depth_m, or closer to the seabed than
+/// min_clearance_m. The pitch and turn limits apply to the trajectory the vehicle flies
+/// (planning/trajectory.h). Every length is in real metres, whatever the frame's horizontal
+/// compression. The defaults are today's behaviour ("limits off"): no pitch or turn limit, the
+/// surface as the only ceiling, and then the trajectory is the route polyline itself.
 struct VehicleLimits {
-  double min_clearance_m = 20.0;  // required height above the seabed, metres, >= 0
-  double max_depth_m = 0.0;       // deepest allowed depth, metres; 0 = no limit besides the seabed
+  double min_clearance_m = 20.0;   // required height above the seabed, metres, >= 0
+  double max_depth_m = 0.0;        // deepest allowed depth, metres; 0 = no limit besides the seabed
+  double max_pitch_deg = 0.0;      // steepest climb or dive, degrees, in [0, 90); 0 = no limit
+  double min_turn_radius_m = 0.0;  // tightest horizontal turn, real metres, >= 0; 0 = no limit
+  double min_depth_m = 0.0;  // shallowest allowed depth, metres, >= 0, < max_depth_m if that is set
+  double speed_m_s = 0.0;    // cruise speed, m/s, >= 0; 0 = unknown (no mission times)
+  /// Whether the trajectory stage shapes the route (any of max_pitch_deg, min_turn_radius_m,
+  /// min_depth_m set); false = the trajectory is the route polyline, as before these limits.
+  bool shapes_trajectory() const {
+    return max_pitch_deg > 0.0 || min_turn_radius_m > 0.0 || min_depth_m > 0.0;
+  }
   void validate() const;
+};
+
+/// How k of eq. (10) scales the contracting step (docs/algorithms.md, "Contracting operator").
+enum class ContractingRule {
+  kPairSum,  // S = k·((P_{i−1} − P_i) + (P_{i+1} − P_i)), eq. (10) as printed: at k > 0.5
+             // the point overshoots its neighbours' midpoint M, to M − (2k − 1)(P_i − M)
+  kMidpointFraction,  // S = k·(M − P_i): k is the fraction of the way to M, never overshooting
 };
 
 /// The excluding (eq. 9) and contracting (eq. 10) operators.
@@ -32,6 +52,7 @@ struct OperatorOptions {
   bool contracting = true;     // pull each point towards its neighbours
   double resistance = 0.9553;  // k of eq. (10), in (0, 1)
   int contracting_sweeps = 1;  // sequential passes over the route points per call, >= 1
+  ContractingRule contracting_rule = ContractingRule::kPairSum;  // what k scales
   void validate() const;
 };
 
@@ -48,6 +69,9 @@ struct PathOptions {
 // default. validate() walks them; so do the scenario loader, the YAML writer and the docs test.
 // `in_files` ranges are what a scenario file accepts where that is stricter (a typo guard) or, for
 // cost.danger_weight, wider (a file may say 0, which validate() rejects when a plan starts).
+
+/// Spellings of ContractingRule in files ("pair_sum", "midpoint_fraction").
+const schema::Spellings<ContractingRule>& contracting_rule_spellings();
 
 /// The fields of CostOptions, named "cost".
 const schema::Table<CostOptions>& cost_fields();

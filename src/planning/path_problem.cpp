@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace auvplan::planning {
@@ -67,7 +68,8 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
     : terrain_(&terrain),
       clearance_(limits.min_clearance_m),
       z_floor_(limits.max_depth_m > 0.0 ? -limits.max_depth_m
-                                        : -std::numeric_limits<double>::infinity()) {
+                                        : -std::numeric_limits<double>::infinity()),
+      z_ceiling_(-limits.min_depth_m) {
   const auto& g = terrain.grid();
   cell_clear_z_ = cell_upper_bounds(terrain);
   double highest = -std::numeric_limits<double>::infinity();
@@ -84,6 +86,13 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
   cells_x_ = static_cast<std::size_t>(g.nx - 1);
 }
 
+LimitCounter::LimitCounter(const VehicleLimits& limits, double horizontal_compression)
+    : pitch_slope_(limits.max_pitch_deg > 0.0
+                       ? std::tan(limits.max_pitch_deg * (std::numbers::pi / 180.0)) *
+                             horizontal_compression
+                       : 0.0),
+      turn_radius_(limits.min_turn_radius_m / horizontal_compression) {}
+
 SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limits) {
   const LocalFrame& frame = terrain.frame();
   const GeoBox& box = frame.box();
@@ -96,7 +105,7 @@ SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limit
   b.x_hi = std::min(ne.x, grid.x_max());
   b.y_lo = std::max(sw.y, grid.y0);
   b.y_hi = std::min(ne.y, grid.y_max());
-  b.z_hi = 0.0;
+  b.z_hi = -limits.min_depth_m;
   b.z_lo = terrain.min_elevation();
   if (limits.max_depth_m > 0.0) b.z_lo = std::max(b.z_lo, -limits.max_depth_m);
   if (!(b.x_lo < b.x_hi) || !(b.y_lo < b.y_hi)) {
@@ -117,7 +126,8 @@ PathProblem::PathProblem(const terrain::Terrain& terrain, LocalPoint start, Loca
       start_(start),
       goal_(goal),
       options_(options),
-      obstacles_(terrain, options.vehicle) {
+      obstacles_(terrain, options.vehicle),
+      limits_(options.vehicle, terrain.frame().horizontal_compression()) {
   options_.validate();
   const SearchBox box = search_box(terrain, options_.vehicle);
   x_lo_ = box.x_lo, x_hi_ = box.x_hi, y_lo_ = box.y_lo, y_hi_ = box.y_hi;
@@ -167,7 +177,15 @@ CostTerms PathProblem::cost_terms(std::span<const double> x) const {
   terms.length = length;
   terms.route_points_inside = k1;
   terms.evaluating_points_inside = k2;
-  terms.danger = collision_cost_ * (k1 + k2);
+  limits_.count(
+      n + 2,
+      [&](std::size_t i) {
+        if (i == 0) return start_;
+        if (i == n + 1) return goal_;
+        return LocalPoint{x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]};
+      },
+      terms);
+  terms.danger = collision_cost_ * (k1 + k2 + terms.steep_segments + terms.cramped_segments);
   terms.total = options_.cost.length_weight * length + options_.cost.danger_weight * terms.danger;
   return terms;
 }
@@ -224,7 +242,11 @@ void PathProblem::exclude(std::span<double> x) const {
 
 void PathProblem::contract(std::span<double> x) const {
   const auto n = static_cast<std::size_t>(options_.route_points);
-  const double k = options_.operators.resistance;
+  // Both rules as S = kk·((P_{i−1} − P_i) + (P_{i+1} − P_i)): the fraction k of the way to the
+  // midpoint is half of eq. (10)'s k.
+  const double k = options_.operators.contracting_rule == ContractingRule::kMidpointFraction
+                       ? 0.5 * options_.operators.resistance
+                       : options_.operators.resistance;
   for (int sweep = 0; sweep < options_.operators.contracting_sweeps; ++sweep) {
     for (std::size_t i = 0; i < n; ++i) {
       const double* prev = i == 0 ? nullptr : &x[3 * (i - 1)];

@@ -3,6 +3,8 @@
 // excluding (eq. 9) and contracting (eq. 10) operators, as an optim::Problem.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -15,10 +17,11 @@
 namespace auvplan::planning {
 
 /// The obstacle test of DESIGN item 11 in the planning frame (x east, y north, z up, metres; x and
-/// y divided by the horizontal compression). A point is inside an obstacle when it is above the sea
-/// surface (z > 0), deeper than the vehicle's max depth (when one is set), or closer to the seabed
-/// than the required clearance (z < seabed + clearance, which includes "below the seabed"). Holds a
-/// reference to the terrain, which must outlive it. Immutable and thread-safe.
+/// y divided by the horizontal compression). A point is inside an obstacle when it is shallower
+/// than the vehicle's min depth (z > −min_depth_m; with the default 0, above the sea surface),
+/// deeper than its max depth (when one is set), or closer to the seabed than the required clearance
+/// (z < seabed + clearance, which includes "below the seabed"). Holds a reference to the terrain,
+/// which must outlive it. Immutable and thread-safe.
 class Obstacles {
  public:
   Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits);
@@ -27,7 +30,7 @@ class Obstacles {
   /// evaluation. The bicubic seabed lookup (the expensive part) is skipped when z is above an upper
   /// bound of the seabed over the point's grid cell plus the clearance.
   bool inside(double x, double y, double z) const {
-    if (z > 0.0 || z < z_floor_) return true;
+    if (z > z_ceiling_ || z < z_floor_) return true;
     if (z >= z_always_clear_) return false;
     if (z >= cell_clear_z_[cell_index(x, y)]) return false;
     return z < terrain_->elevation(x, y) + clearance_;
@@ -36,6 +39,8 @@ class Obstacles {
 
   /// Lowest z any point may have: -max_depth, or -infinity without a depth limit.
   double z_floor() const { return z_floor_; }
+  /// Highest z any point may have: −min_depth_m (0, the surface, by default).
+  double z_ceiling() const { return z_ceiling_; }
   double clearance() const { return clearance_; }
   const terrain::Terrain& terrain() const { return *terrain_; }
   /// Upper bound of the seabed elevation over the grid cell holding (x, y) (clamped to the grid,
@@ -58,6 +63,7 @@ class Obstacles {
   const terrain::Terrain* terrain_;
   double clearance_;
   double z_floor_;
+  double z_ceiling_;
   double z_always_clear_;             // above this z no seabed point is within the clearance
   std::vector<double> cell_clear_z_;  // per grid cell: seabed upper bound + clearance
   double x0_, y0_, inv_dx_, inv_dy_;
@@ -69,9 +75,39 @@ class Obstacles {
 struct CostTerms {
   double total = 0.0;   // E, eq. (6)
   double length = 0.0;  // E_L, eq. (7): start → P1 → … → Pn → goal, planning-frame metres
-  double danger = 0.0;  // E_D = C·(k1 + k2), eq. (8)
+  double danger = 0.0;  // E_D = C·(k1 + k2 + k3 + k4), eq. (8) extended by the vehicle limits
   int route_points_inside = 0;       // k1: route points inside an obstacle
   int evaluating_points_inside = 0;  // k2: evaluating points (m per segment) inside an obstacle
+  int steep_segments = 0;    // k3: segments steeper than vehicle.max_pitch_deg (0 when unlimited)
+  int cramped_segments = 0;  // k4: segments too short for the fillets of radius
+                             // vehicle.min_turn_radius_m at their two ends (0 when unlimited)
+};
+
+/// The vehicle-limit part of the cost, counted as eq. (8) counts obstacles: each segment of a
+/// polyline that breaks a limit adds one to a count that costs C, like one point inside an
+/// obstacle, so (with the automatic C) every path that keeps every limit costs less than every path
+/// that breaks one. In the planning frame, with the horizontal compression c:
+///  - pitch: a segment is steep when |Δz| > tan(max pitch)·c·h, h its horizontal length;
+///  - turns: the fillet of radius R (real metres; R/c in the frame) at a vertex whose horizontal
+///    direction turns by θ needs a tangent length d = (R/c)·tan(θ/2) on both of its segments
+///    (planning/trajectory.h fillets corners this way); a segment is cramped when the tangent
+///    lengths at its two ends add up to more than h. Start and goal have no heading to keep
+///    (d = 0). A segment without horizontal extent (vertical) has no direction: it is skipped and
+///    the turn is measured between its neighbours, and it is steep whenever pitch is limited.
+/// Immutable and thread-safe.
+class LimitCounter {
+ public:
+  LimitCounter(const VehicleLimits& limits, double horizontal_compression);
+  /// Whether any limit is counted (max_pitch_deg or min_turn_radius_m set).
+  bool active() const { return pitch_slope_ > 0.0 || turn_radius_ > 0.0; }
+  /// Adds the steep and cramped segments of the polyline of `count` points given by
+  /// point(i) (a LocalPoint for i in [0, count)) to `terms`.
+  template <typename PointAt>
+  void count(std::size_t count, PointAt point, CostTerms& terms) const;
+
+ private:
+  double pitch_slope_;  // tan(max pitch)·c, 0 = unlimited
+  double turn_radius_;  // R/c, planning-frame metres, 0 = unlimited
 };
 
 /// The path cost as an optim::Problem (Liu et al. 2015, section 4).
@@ -128,6 +164,8 @@ class PathProblem final : public optim::Problem {
   /// and |P−A| + |P−B| is convex and symmetric about M along that line, so no step lengthens the
   /// path. A step that would end inside an obstacle is halved up to 3 times and otherwise not
   /// taken, so no point moves into an obstacle. Repeats `operators.contracting_sweeps` times.
+  /// With operators.contracting_rule = kMidpointFraction the step is k·(M − P_i) instead
+  /// (P_i' = M + (1 − k)(P_i − M)), with the same guarantees.
   void contract(std::span<double> x) const;
 
   /// The full path S, P1..Pn, G.
@@ -140,6 +178,7 @@ class PathProblem final : public optim::Problem {
   /// C of eq. (8) in use (the automatic value when the options say 0).
   double collision_cost() const { return collision_cost_; }
   const Obstacles& obstacles() const { return obstacles_; }
+  const LimitCounter& limit_counter() const { return limits_; }
   const PathOptions& options() const { return options_; }
   LocalPoint start() const { return start_; }
   LocalPoint goal() const { return goal_; }
@@ -152,6 +191,7 @@ class PathProblem final : public optim::Problem {
   LocalPoint start_, goal_;
   PathOptions options_;
   Obstacles obstacles_;
+  LimitCounter limits_;
   optim::Bounds bounds_;
   double x_lo_, x_hi_, y_lo_, y_hi_, z_lo_, z_hi_;
   double collision_cost_;
@@ -159,11 +199,44 @@ class PathProblem final : public optim::Problem {
 };
 
 /// The planning-frame search box of a region: x, y from the frame's box intersected with the grid,
-/// z from the deepest seabed (or −max depth) to 0. Throws std::invalid_argument if it is empty.
+/// z from the deepest seabed (or −max depth) to −min depth (0 by default). Throws
+/// std::invalid_argument if it is empty.
 struct SearchBox {
   double x_lo, x_hi, y_lo, y_hi, z_lo, z_hi;
 };
 SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limits);
+
+template <typename PointAt>
+void LimitCounter::count(std::size_t count, PointAt point, CostTerms& terms) const {
+  if (!active() || count < 2) return;
+  // One pass over the segments, keeping the last segment with a horizontal direction: its unit
+  // direction, horizontal length and the tangent length already needed at its start.
+  double prev_ux = 0.0, prev_uy = 0.0, prev_h = 0.0, prev_d = 0.0;
+  bool have_prev = false;
+  LocalPoint a = point(0);
+  for (std::size_t i = 1; i < count; ++i) {
+    const LocalPoint b = point(i);
+    const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+    const double h = std::sqrt(dx * dx + dy * dy);
+    a = b;
+    if (pitch_slope_ > 0.0 && std::fabs(dz) > pitch_slope_ * h) ++terms.steep_segments;
+    if (turn_radius_ <= 0.0 || !(h > 0.0)) continue;
+    const double ux = dx / h, uy = dy / h;
+    if (have_prev) {
+      // tan(θ/2) = |u×v| / (1 + u·v) for unit u, v; a full reversal needs an infinite tangent.
+      const double cross = std::fabs(prev_ux * uy - prev_uy * ux);
+      const double dot = prev_ux * ux + prev_uy * uy;
+      const double d = 1.0 + dot > 0.0 ? turn_radius_ * cross / (1.0 + dot)
+                                       : std::numeric_limits<double>::infinity();
+      if (prev_d + d > prev_h) ++terms.cramped_segments;
+      prev_d = d;
+    }
+    prev_ux = ux, prev_uy = uy, prev_h = h;
+    have_prev = true;
+  }
+  // The last segment ends at the goal (no tangent needed there).
+  if (have_prev && prev_d > prev_h) ++terms.cramped_segments;
+}
 
 /// Polyline length in the planning frame (metres, x and y compressed).
 double planning_length(std::span<const LocalPoint> path);

@@ -129,6 +129,9 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
   c.clearance_m = c.local.z - seabed_z;
   if (point.depth_m < 0.0) {
     c.reason = fmt::format("depth {} m is above the sea surface", point.depth_m);
+  } else if (point.depth_m < limits.min_depth_m) {
+    c.reason = fmt::format("depth {} m is shallower than the vehicle's min depth {} m",
+                           point.depth_m, limits.min_depth_m);
   } else if (limits.max_depth_m > 0.0 && point.depth_m > limits.max_depth_m) {
     c.reason = fmt::format("depth {} m is deeper than the vehicle's max depth {} m", point.depth_m,
                            limits.max_depth_m);
@@ -144,6 +147,72 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
     c.valid = true;
   }
   return c;
+}
+
+void finish_run(const PathProblem& problem, RunPlan& run, double check_step) {
+  const VehicleLimits& limits = problem.options().vehicle;
+  const terrain::Terrain& terrain = problem.obstacles().terrain();
+  run.trajectory = build_trajectory(problem.obstacles(), run.path, limits, check_step);
+  run.trajectory_check = check_trajectory(terrain, run.trajectory, limits, check_step);
+  run.check = run.trajectory_check.path;
+  if (run.trajectory.shaped) {
+    run.length_planning = planning_length(run.trajectory.points());
+    run.length_km = run.trajectory.length_km();
+  } else {
+    run.length_planning = planning_length(run.path);
+    run.length_km = real_length_km(run.path, terrain.frame().horizontal_compression());
+  }
+  run.status = run.trajectory_check.feasible ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
+}
+
+std::string plan_message(const RunPlan& b, const VehicleLimits& limits) {
+  if (!limits.shapes_trajectory()) {
+    return b.status == PlanStatus::kFeasible
+               ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
+                             b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
+               : fmt::format(
+                     "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, "
+                     "{} of {} check samples inside an obstacle",
+                     b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
+                     b.check.samples);
+  }
+  const TrajectoryCheck& c = b.trajectory_check;
+  if (b.status == PlanStatus::kFeasible) {
+    std::string turn = std::isinf(c.turn.value)
+                           ? std::string("no turns")
+                           : fmt::format("tightest turn {:.0f} m", c.turn.value);
+    return fmt::format(
+        "feasible trajectory found ({} run {}): {:.3f} km, min clearance {:.1f} m, depth {:.1f} to "
+        "{:.1f} m, steepest pitch {:.1f}°, {}",
+        b.algorithm, b.run, b.length_km, c.clearance.value, c.shallowest.value, c.deepest.value,
+        c.pitch.value, turn);
+  }
+  std::vector<std::string> broken;
+  auto at = [](const LimitExtreme& e) { return fmt::format("at {:.2f} km", e.along_km); };
+  if (!c.clearance.holds) {
+    broken.push_back(fmt::format("clearance {:.1f} m < {} m {}", c.clearance.value,
+                                 limits.min_clearance_m, at(c.clearance)));
+  }
+  if (!c.shallowest.holds) {
+    broken.push_back(fmt::format("depth {:.1f} m < {} m {}", c.shallowest.value, limits.min_depth_m,
+                                 at(c.shallowest)));
+  }
+  if (!c.deepest.holds) {
+    broken.push_back(fmt::format("depth {:.1f} m > {} m {}", c.deepest.value, limits.max_depth_m,
+                                 at(c.deepest)));
+  }
+  if (!c.pitch.holds) {
+    broken.push_back(
+        fmt::format("pitch {:.1f}° > {}° {}", c.pitch.value, limits.max_pitch_deg, at(c.pitch)));
+  }
+  if (!c.turn.holds) {
+    broken.push_back(fmt::format("turn radius {:.0f} m < {} m {}", c.turn.value,
+                                 limits.min_turn_radius_m, at(c.turn)));
+  }
+  std::string list;
+  for (const auto& item : broken) list += (list.empty() ? "" : "; ") + item;
+  return fmt::format("no feasible trajectory found; best ({} run {}) breaks {}", b.algorithm, b.run,
+                     list.empty() ? std::string("the dense check") : list);
 }
 
 PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request,
@@ -194,10 +263,7 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
     optim::RunResult run = optimizers[a]->minimize(problem, settings, rng);
     out.path = problem.decode(run.best_point);
     out.cost = problem.cost_terms(run.best_point);
-    out.length_planning = planning_length(out.path);
-    out.length_km = real_length_km(out.path, result.horizontal_compression);
-    out.check = check_path(terrain, out.path, request.path.vehicle, request.check_step);
-    out.status = out.check.collision_free ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
+    finish_run(problem, out, request.check_step);
     out.geo_path.reserve(out.path.size());
     for (const auto& p : out.path) out.geo_path.push_back(terrain.frame().geo_from_local(p));
     // The endpoints are exactly what the user asked for, not a round trip through the frame.
@@ -224,16 +290,7 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   result.best = best;
   const RunPlan& b = result.runs[best];
   result.status = b.status;
-  result.message =
-      b.status == PlanStatus::kFeasible
-          ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
-                        b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
-          : fmt::format(
-                "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, {} of "
-                "{} "
-                "check samples inside an obstacle",
-                b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
-                b.check.samples);
+  result.message = plan_message(b, request.path.vehicle);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -17,15 +17,17 @@
 #include "planning/path_check.h"
 #include "planning/path_options.h"
 #include "planning/path_problem.h"
+#include "planning/trajectory.h"
 #include "terrain/terrain.h"
 
 namespace auvplan::planning {
 
 /// Expected outcomes of planning (OMPL-style status values, not exceptions).
 enum class PlanStatus {
-  kFeasible,      // the path passed the final check
-  kInfeasible,    // the best path found still collides (fails the final check)
-  kInvalidStart,  // the start is outside the region, above the surface, too deep or in the seabed
+  kFeasible,      // the trajectory passed the final check
+  kInfeasible,    // the best trajectory found still breaks a limit (fails the final check)
+  kInvalidStart,  // the start is outside the region, shallower than the min depth (or above the
+                  // surface), too deep or in the seabed
   kInvalidGoal,   // the same for the goal
 };
 
@@ -61,23 +63,28 @@ struct EndpointCheck {
   std::string reason;        // empty when valid, else a sentence for the user
 };
 
-/// Checks an endpoint: inside the region and the grid, not above the surface, not deeper than the
-/// vehicle's max depth, at least the required clearance above the seabed.
+/// Checks an endpoint: inside the region and the grid, not above the surface, not shallower than
+/// the vehicle's min depth, not deeper than its max depth, at least the required clearance above
+/// the seabed.
 EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& point,
                              const VehicleLimits& limits);
 
 /// One optimizer run and its checked best path.
 struct RunPlan {
-  std::string algorithm;   // optimizer id
-  int run = 0;             // run index within the algorithm, 0-based
-  std::uint64_t seed = 0;  // derive_seed(request.seed, run)
-  PlanStatus status = PlanStatus::kInfeasible;
-  std::vector<LocalPoint> path;          // start, P1..Pn, goal in the planning frame
-  std::vector<GeoPoint> geo_path;        // the same points as (lon, lat, depth)
-  CostTerms cost;                        // E and its terms of the best path
+  std::string algorithm;                        // optimizer id
+  int run = 0;                                  // run index within the algorithm, 0-based
+  std::uint64_t seed = 0;                       // derive_seed(request.seed, run)
+  PlanStatus status = PlanStatus::kInfeasible;  // trajectory_check.feasible
+  std::vector<LocalPoint> path;    // route points: start, P1..Pn, goal in the planning frame
+  std::vector<GeoPoint> geo_path;  // the same points as (lon, lat, depth)
+  CostTerms cost;                  // E and its terms of the best path (the route's)
+  /// What the vehicle flies (build_trajectory of `path`); limits off, the route itself.
+  Trajectory trajectory;
+  TrajectoryCheck trajectory_check;  // the final check of `trajectory`, limit by limit
+  // Lengths and the dense check are the trajectory's: limits off, those of the route polyline.
   double length_planning = 0.0;          // polyline length, planning-frame metres
   double length_km = 0.0;                // real length, horizontal compression undone, kilometres
-  PathCheck check;                       // final check at fine resolution
+  PathCheck check;                       // final check at fine resolution (trajectory_check.path)
   std::uint64_t evaluations = 0;         // objective evaluations used
   std::vector<optim::TracePoint> trace;  // every improvement of the best-so-far cost
   double seconds = 0.0;  // wall-clock time of the run (the only non-deterministic field)
@@ -133,6 +140,17 @@ bool better_run(const RunPlan& a, const RunPlan& b);
 /// better_run()) and its length, median length and minimum clearance, mean wall time. Every
 /// planner, ours and the peers', is summarised by this one rule.
 AlgorithmSummary summarize_runs(const std::string& algorithm, std::span<const RunPlan> runs);
+
+/// Fills run.trajectory, run.trajectory_check, run.check, the lengths and run.status from
+/// run.path: the trajectory stage (build_trajectory with `problem`'s obstacles) and the final check
+/// (check_trajectory at `check_step`, 0 = default). Limits off, exactly the route's check and
+/// lengths. Every planner, ours and the peers', ends its runs with this.
+void finish_run(const PathProblem& problem, RunPlan& run, double check_step);
+
+/// The one-line message of a plan whose best run is `best` (feasible or not). Limits off, the
+/// wording of the route check ("feasible path found …"); with limits, the trajectory's, naming each
+/// broken limit with where along the trajectory it breaks.
+std::string plan_message(const RunPlan& best, const VehicleLimits& limits);
 
 /// Median of `values` (mean of the two middle ones for an even count); 0 for none.
 double median(std::vector<double> values);

@@ -43,8 +43,11 @@ bool visit_block(AllOptions& o, std::string_view id, Walk&& walk) {
 /// Every field of `table` into object `j`, enumerations by their scenario spelling.
 template <typename S>
 void write_fields(PlanJson& j, const schema::Table<S>& table, const S& obj) {
+  static const S defaults{};
   for (const auto& f : table.fields) {
-    std::visit([&j, &f](const auto& v) { j[f.key] = v; }, f.get(obj));
+    const schema::Value v = f.get(obj);
+    if (f.sparse && v == f.get(defaults)) continue;
+    std::visit([&j, &f](const auto& x) { j[f.key] = x; }, v);
   }
 }
 
@@ -59,6 +62,7 @@ void read_fields(const PlanJsonReader& r, const PlanJson& j, const std::string& 
         !(j.is_object() && j.contains(key))) {
       continue;
     }
+    if (f.sparse && !(j.is_object() && j.contains(key))) continue;  // the default
     switch (f.kind) {
       case schema::Kind::kEnum: {
         const std::string id = r.string(j, key, path);

@@ -10,6 +10,7 @@
 #include "core/schema.h"
 #include "optim/algorithm_options.h"
 #include "planning/path_options.h"
+#include "planning/profile.h"
 #include "terrain/bathymetry_source.h"
 
 namespace auvplan::scenario {
@@ -88,6 +89,9 @@ struct OmplSettings {
 
 /// Which optimizers and planners to run on the path problem, with what budget.
 struct PlannerSettings {
+  /// The defaults the options (and the path's operators) start from before the scenario's own
+  /// keys (planning/profile.h); recorded so the resolved scenario says what it was built on.
+  planning::PlannerProfile profile = planning::PlannerProfile::kPaper;
   std::vector<std::string> algorithms = {"amfa"};  // ids from algorithm_ids(), unique, non-empty
   optim::AlgorithmOptions options;    // population and per-algorithm parameters (paper defaults)
   std::uint64_t evaluations = 60000;  // objective evaluations per run, in [population, 1e10]

@@ -726,8 +726,15 @@ void read_path(const MapReader& root, planning::PathOptions& path) {
   const int samples = path.cost.samples_per_segment;
   path.cost = read_cost(root);
   path.cost.samples_per_segment = samples;
-  if (const auto v = root.section("vehicle"))
+  if (const auto v = root.section("vehicle")) {
     read_fields(*v, planning::vehicle_fields(), path.vehicle);
+    const auto& vehicle = path.vehicle;
+    if (vehicle.max_depth_m > 0 && !(vehicle.min_depth_m < vehicle.max_depth_m)) {
+      v->ctx().fail(*v->find("min_depth_m"),
+                    fmt::format("expected a depth < vehicle.max_depth_m ({}), got {}",
+                                num(vehicle.max_depth_m), num(vehicle.min_depth_m)));
+    }
+  }
   if (const auto o = root.section("operators")) {
     read_fields(*o, planning::operator_fields(), path.operators);
   }
@@ -769,8 +776,19 @@ void check_match_time_of(const Context& ctx, const Value& v, const PlannerSettin
   }
 }
 
-PlannerSettings read_planner(const MapReader& root) {
-  PlannerSettings planner;
+/// planner.profile, read before everything it provides defaults for (kPaper when absent).
+planning::PlannerProfile read_profile(const MapReader& root) {
+  const auto p = root.section("planner");
+  const auto v = p ? p->find("profile") : std::nullopt;
+  if (!v) return planning::PlannerProfile::kPaper;
+  const auto& field = planner_fields().at("profile");
+  PlannerSettings s;
+  field.set(s, read_field_value(p->ctx(), *v, field));
+  return s.profile;
+}
+
+/// `planner` comes with the profile's defaults; the section's keys override them.
+PlannerSettings read_planner(const MapReader& root, PlannerSettings planner) {
   const auto p = root.section("planner");
   if (!p) return planner;
   const Context& ctx = p->ctx();
@@ -993,17 +1011,26 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   s.start = start.point;
   s.goal = goal.point;
   if (const auto f = root.section("frame")) read_fields(*f, frame_fields(), s);
+  // The profile sets defaults; the keys read after it override them.
+  PlannerSettings planner;
+  planner.profile = read_profile(root);
+  planning::apply_profile(planner.profile, s.path, planner.options);
   read_path(root, s.path);
-  s.planner = read_planner(root);
+  s.planner = read_planner(root, std::move(planner));
   s.render = read_render(root);
 
   check_inside(ctx, start, s.region);
   check_inside(ctx, goal, s.region);
   const double max_depth = s.path.vehicle.max_depth_m;
+  const double min_depth = s.path.vehicle.min_depth_m;
   for (const PointRead* p : {&start, &goal}) {
     if (max_depth > 0 && p->point.depth_m > max_depth) {
       ctx.fail(p->depth, fmt::format("expected a depth <= vehicle.max_depth_m ({}), got {}",
                                      num(max_depth), num(p->point.depth_m)));
+    }
+    if (p->point.depth_m < min_depth) {
+      ctx.fail(p->depth, fmt::format("expected a depth >= vehicle.min_depth_m ({}), got {}",
+                                     num(min_depth), num(p->point.depth_m)));
     }
   }
   return s;

@@ -116,6 +116,9 @@ const schema::Table<PlannerSettings>& planner_fields() {
   static const schema::Table<O> kTable = [] {
     const auto& options = optim::algorithm_fields();
     std::vector<schema::Field<O>> fields = {
+        // Read first (the loader applies it before every other key of the scenario).
+        schema::choice("profile", &O::profile, planning::profile_spellings(),
+                       "the defaults every other planner and operator key starts from"),
         schema::list("algorithms", &O::algorithms, algorithm_ids(),
                      "optimizers and planners to run, each at most once"),
         schema::rebase(options.at("population"), &O::options, "population"),

@@ -73,10 +73,9 @@ TEST(CheckCommand, InvalidScenarioExitsTwoWithTheMessageOnStderr) {
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err,
             "tests/data/scenarios/invalid/unknown-key.yaml:7:3: error: planner: "
-            "unknown key "
-            "'populaton' (did you mean 'population'? valid keys: algorithms, population, "
-            "evaluations, runs, "
-            "seed, use_improve, amfa, fa, pso, ga, ompl)\n");
+            "unknown key 'populaton' (did you mean 'population'? valid keys: profile, algorithms, "
+            "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)
+");
 }
 
 TEST(CheckCommand, EveryFileIsCheckedEvenAfterAnInvalidOne) {

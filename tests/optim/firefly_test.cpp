@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 #include "core/rng.h"
 #include "optim/benchmark_functions.h"
+#include "test_problems.h"
 
 namespace auvplan::optim {
 namespace {
@@ -33,8 +36,8 @@ class Flat : public Problem {
 
 // Checks that candidate c is a random walk from x[i] with per-coordinate half-width
 // alpha/2 · mean_{k≠i} |x_i,d − x_k,d| (the default per-coordinate step).
-bool is_walk_of(const std::vector<double>& c, const std::vector<std::vector<double>>& x, std::size_t i,
-                double alpha) {
+bool is_walk_of(const std::vector<double>& c, const std::vector<std::vector<double>>& x,
+                std::size_t i, double alpha) {
   bool moved = false;
   for (std::size_t d = 0; d < c.size(); ++d) {
     double scale = 0.0;
@@ -102,7 +105,8 @@ TEST(Amfa, EvaluationModesDiffer) {
   AmfaOptions sweep;
   sweep.evaluation = FireflyEvaluation::kEachSweep;
   Rng a(1), b(1);
-  const auto ra = AmfaOptimizer(AmfaOptions{}, 10).minimize(f, RunSettings{.max_evaluations = 2000}, a);
+  const auto ra =
+      AmfaOptimizer(AmfaOptions{}, 10).minimize(f, RunSettings{.max_evaluations = 2000}, a);
   const auto rb = AmfaOptimizer(sweep, 10).minimize(f, RunSettings{.max_evaluations = 2000}, b);
   EXPECT_NE(ra.best_value, rb.best_value);
 }
@@ -114,10 +118,72 @@ TEST(Amfa, DefaultReadingGoesFarBeyondTheLiteralOneIn30D) {
   AmfaOptions literal;
   literal.step = AmfaStep::kLiteral;
   Rng a(11), b(11);
-  const auto def = AmfaOptimizer(AmfaOptions{}, 40).minimize(f, RunSettings{.max_evaluations = 20000}, a);
+  const auto def =
+      AmfaOptimizer(AmfaOptions{}, 40).minimize(f, RunSettings{.max_evaluations = 20000}, a);
   const auto lit = AmfaOptimizer(literal, 40).minimize(f, RunSettings{.max_evaluations = 20000}, b);
   EXPECT_LT(def.best_value, 1.0);
   EXPECT_GT(lit.best_value, 50.0);
+}
+
+// One generation of AMFA without noise (α = 0) and with constant attraction (γ = 0, so β = β0):
+// every candidate is x_i + β0·(x_j − x_i) for each j brighter than i, where x_j and "brighter"
+// come from the generation's start (Jacobi) or from the fireflies as already moved (Gauss–Seidel).
+std::vector<std::vector<double>> reference_generation(std::vector<std::vector<double>> x,
+                                                      std::vector<double> f, double beta0,
+                                                      bool jacobi) {
+  std::vector<std::size_t> order(x.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return f[a] < f[b]; });
+  std::vector<std::vector<double>> xs;
+  std::vector<double> fs;
+  for (auto k : order) xs.push_back(x[k]), fs.push_back(f[k]);
+  const auto snap_x = xs;
+  const auto snap_f = fs;
+  std::vector<std::vector<double>> candidates;
+  for (std::size_t i = 1; i < xs.size(); ++i) {  // the brightest stays (BrightestMove::kStay)
+    for (std::size_t j = 0; j < xs.size(); ++j) {
+      const auto& xj = jacobi ? snap_x[j] : xs[j];
+      const double fj = jacobi ? snap_f[j] : fs[j];
+      if (j == i || !(fj < fs[i])) continue;
+      std::vector<double> c(xs[i].size());
+      for (std::size_t d = 0; d < c.size(); ++d) c[d] = xs[i][d] + beta0 * (xj[d] - xs[i][d]);
+      double fc = 0.0;
+      for (double v : c) fc += v * v;
+      candidates.push_back(c);
+      if (fc < fs[i]) xs[i] = c, fs[i] = fc;
+    }
+  }
+  return candidates;
+}
+
+TEST(Amfa, UpdateOrderDecidesWhichPositionsAttract) {
+  constexpr std::size_t m = 5, dim = 2;
+  AmfaOptions o;
+  o.alpha_begin = o.alpha_end = 0.0;
+  o.gamma_begin = o.gamma_end = 0.0;
+  o.beta0 = 0.5;
+  o.brightest = BrightestMove::kStay;
+  std::vector<std::vector<std::vector<double>>> generation;
+  for (const AmfaUpdate update : {AmfaUpdate::kGaussSeidel, AmfaUpdate::kJacobi}) {
+    o.update = update;
+    testing::RecordingSphere p(Bounds::uniform(dim, -10.0, 10.0), std::vector<double>(dim, 0.0));
+    Rng rng(11);
+    // Enough for the initial population and one generation of both orders (at most m·(m−1)/2).
+    AmfaOptimizer(o, m).minimize(p, RunSettings{.max_evaluations = m + m * (m - 1) / 2}, rng);
+    const std::vector<std::vector<double>> init(p.points().begin(), p.points().begin() + m);
+    std::vector<double> f;
+    for (const auto& x : init) f.push_back(x[0] * x[0] + x[1] * x[1]);
+    const auto expected = reference_generation(init, f, o.beta0, update == AmfaUpdate::kJacobi);
+    ASSERT_LE(m + expected.size(), p.points().size());
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      EXPECT_EQ(p.points()[m + k], expected[k]) << "candidate " << k;
+    }
+    generation.emplace_back(p.points().begin() + m,
+                            p.points().begin() + static_cast<std::ptrdiff_t>(m + expected.size()));
+  }
+  // The seed is one where the two orders propose different candidates, so each check above could
+  // have failed had the order been the other one.
+  EXPECT_NE(generation[0], generation[1]);
 }
 
 }  // namespace

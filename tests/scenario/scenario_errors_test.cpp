@@ -40,7 +40,8 @@ const std::vector<Case> kCases = {
     {"infinity", "7:27: error: frame.horizontal_compression: expected a finite number, got '.inf'"},
     {"unknown-key",
      "7:3: error: planner: unknown key 'populaton' (did you mean 'population'? valid keys: "
-     "algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
+     "profile, algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, "
+     "ompl)"},
     {"unknown-key-top-level",
      "4:1: error: unknown key 'strat' (did you mean 'start'? valid keys: name, "
      "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
@@ -94,6 +95,17 @@ const std::vector<Case> kCases = {
      "= 1.2"},
     {"deeper-than-max-depth",
      "5:49: error: goal.depth_m: expected a depth <= vehicle.max_depth_m (400), got 450"},
+    {"shallower-than-min-depth",
+     "4:50: error: start.depth_m: expected a depth >= vehicle.min_depth_m (30), got 10"},
+    {"min-depth-below-max-depth",
+     "8:16: error: vehicle.min_depth_m: expected a depth < vehicle.max_depth_m (400), got 400"},
+    {"pitch-out-of-range",
+     "7:18: error: vehicle.max_pitch_deg: expected a number in [0, 90), got 90"},
+    {"bad-profile",
+     "7:12: error: planner.profile: unknown value 'fast' (expected one of: paper, recommended)"},
+    {"bad-amfa-update",
+     "8:13: error: planner.amfa.update: unknown value 'synchronous' (expected one of: "
+     "gauss_seidel, jacobi)"},
     {"evaluations-below-population",
      "8:16: error: planner.evaluations: expected an integer in [40, 10000000000], "
      "got 10"},

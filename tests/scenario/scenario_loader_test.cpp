@@ -209,6 +209,13 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.path.vehicle.max_depth_m, 3000.0);
   EXPECT_FALSE(s.path.operators.excluding);
   EXPECT_EQ(s.path.operators.contracting_sweeps, 3);
+  EXPECT_EQ(s.path.operators.contracting_rule, planning::ContractingRule::kMidpointFraction);
+  EXPECT_EQ(s.path.vehicle.max_pitch_deg, 25.0);
+  EXPECT_EQ(s.path.vehicle.min_turn_radius_m, 800.0);
+  EXPECT_EQ(s.path.vehicle.min_depth_m, 0.05);
+  EXPECT_EQ(s.path.vehicle.speed_m_s, 1.8);
+  EXPECT_EQ(s.planner.profile, planning::PlannerProfile::kRecommended);
+  EXPECT_EQ(s.planner.options.amfa.update, optim::AmfaUpdate::kJacobi);
   EXPECT_EQ(s.planner.algorithms,
             (std::vector<std::string>{"ga", "pso", "fa", "amfa", "ompl-rrtstar", "ompl-bitstar"}));
   EXPECT_EQ(s.planner.evaluations, 50000u);  // 5e4
@@ -240,6 +247,42 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.render.camera.azimuth_deg, -45.0);
   EXPECT_EQ(s.render.colormap, "viridis");
   EXPECT_FALSE(s.render.show_contours);
+}
+
+TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
+  const Scenario paper = parse_scenario(kMinimal, "paper.yaml", ".");
+  EXPECT_EQ(paper.planner.profile, planning::PlannerProfile::kPaper);
+  planning::PathOptions path;
+  optim::AlgorithmOptions options;
+  planning::apply_profile(planning::PlannerProfile::kRecommended, path, options);
+  // The recommended profile differs from the paper's defaults, or this test could not fail.
+  ASSERT_NE(path.operators.contracting_sweeps, paper.path.operators.contracting_sweeps);
+  ASSERT_NE(options.amfa.alpha_begin, paper.planner.options.amfa.alpha_begin);
+
+  const Scenario rec =
+      parse_scenario(kMinimal + "planner: {profile: recommended}\n", "rec.yaml", ".");
+  EXPECT_EQ(rec.planner.profile, planning::PlannerProfile::kRecommended);
+  EXPECT_EQ(rec.path.operators.contracting_sweeps, path.operators.contracting_sweeps);
+  EXPECT_EQ(rec.path.operators.contracting_rule, path.operators.contracting_rule);
+  EXPECT_EQ(rec.planner.options.amfa.alpha_begin, options.amfa.alpha_begin);
+  EXPECT_EQ(rec.planner.options.amfa.update, options.amfa.update);
+  EXPECT_EQ(rec.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
+  // Limits are the vehicle's, not the profile's.
+  EXPECT_FALSE(rec.path.vehicle.shapes_trajectory());
+
+  const Scenario mixed =
+      parse_scenario(kMinimal +
+                         "operators: {contracting_sweeps: 2}\n"
+                         "planner: {profile: recommended, amfa: {alpha_begin: 1}}\n",
+                     "mixed.yaml", ".");
+  EXPECT_EQ(mixed.path.operators.contracting_sweeps, 2);
+  EXPECT_EQ(mixed.planner.options.amfa.alpha_begin, 1.0);
+  EXPECT_EQ(mixed.planner.options.amfa.alpha_end, options.amfa.alpha_end);
+
+  // The paper's experiments keep the paper's profile.
+  for (const char* file : {"scenarios/paper-exp1.yaml", "scenarios/paper-exp2.yaml"}) {
+    EXPECT_EQ(load_scenario(file).planner.profile, planning::PlannerProfile::kPaper) << file;
+  }
 }
 
 TEST(ScenarioLoader, OneWeightFixesTheOtherAndScalarsAreLenient) {
@@ -415,8 +458,8 @@ TEST(ScenarioLoader, IntegerLimitsAndNotation) {
 TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
   // Only OMPL planners, no optimizer: valid; "" is how the resolved scenario says "no matching".
   const Scenario s = parse_scenario(
-      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n",
-      "s.yaml", ".");
+      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n", "s.yaml",
+      ".");
   EXPECT_EQ(s.planner.algorithms, std::vector<std::string>{"ompl-bitstar"});
   EXPECT_EQ(s.planner.ompl.match_time_of, "");
   expect_round_trip(s);

@@ -20,9 +20,21 @@ goal: {lon_deg: -157.3, lat_deg: 21.7, depth_m: 1234.5678}
 frame: {horizontal_compression: 111.12}
 path: {route_points: 12, samples_per_segment: 4}
 cost: {length_weight: 0.3, danger_weight: 0.7, collision_cost: 1e6}
-vehicle: {min_clearance_m: 35.5, max_depth_m: 3000}
-operators: {excluding: false, contracting: false, resistance: 0.3, contracting_sweeps: 3}
+vehicle:
+  min_clearance_m: 35.5
+  max_depth_m: 3000
+  max_pitch_deg: 25
+  min_turn_radius_m: 800
+  min_depth_m: 0.05
+  speed_m_s: 1.8
+operators:
+  excluding: false
+  contracting: false
+  resistance: 0.3
+  contracting_sweeps: 3
+  contracting_rule: midpoint_fraction
 planner:
+  profile: recommended
   algorithms: [ga, pso, fa, amfa, ompl-rrtstar, ompl-bitstar]
   population: 25
   evaluations: 5e4
@@ -42,6 +54,7 @@ planner:
     brightest: stay
     evaluation: each_sweep
     repair: baldwinian
+    update: jacobi
   fa: {beta0: 2, gamma: 0.01, alpha: 0.25, distance: normalized, evaluation: each_sweep}
   pso:
     inertia: 0.5
