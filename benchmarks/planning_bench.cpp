@@ -1,17 +1,22 @@
 // SPDX-License-Identifier: MIT
-// Speed of the path cost (evaluations per second), the operators, the final check and one whole
-// AMFA run of the paper's experiment 1 (40 fireflies × 30 route points, 60,000 evaluations).
+// Speed of the path cost (evaluations per second), the operators, the final check, one whole
+// AMFA run of the paper's experiment 1 (40 fireflies × 30 route points, 60,000 evaluations), and
+// the trajectory stage with its final check on both paper experiments.
 //   build/benchmarks/auvplan_bench_planning
-// The target from issue 4: one AMFA run under 0.5 s on one core.
+// Targets: one AMFA run under 0.5 s on one core (issue 4; issue 12: also with the recommended
+// profile and the vehicle limits); building and checking a trajectory under 50 ms (issue 12).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include "core/rng.h"
 #include "optim/optimizer.h"
 #include "planning/path_check.h"
 #include "planning/path_problem.h"
+#include "planning/profile.h"
+#include "planning/trajectory.h"
 #include "terrain/load_terrain.h"
 
 namespace {
@@ -32,6 +37,49 @@ PathOptions paper_options() {
   o.route_points = 30;
   o.operators.resistance = 0.9553;
   return o;
+}
+
+// The vehicle of issue 12's targets: 20° pitch, 1 km turns, at least 30 m deep.
+VehicleLimits issue12_vehicle() {
+  VehicleLimits v;
+  v.max_pitch_deg = 20.0;
+  v.min_turn_radius_m = 1000.0;
+  v.min_depth_m = 30.0;
+  return v;
+}
+
+// A paper experiment with the recommended profile and the vehicle limits.
+struct Recommended {
+  PathOptions path = paper_options();
+  optim::AlgorithmOptions options;
+  std::unique_ptr<PathProblem> problem;
+  Recommended(GeoPoint start, GeoPoint goal) {
+    path.vehicle = issue12_vehicle();
+    apply_profile(PlannerProfile::kRecommended, path, options);
+    const auto& t = paper_terrain();
+    problem = std::make_unique<PathProblem>(t, t.frame().local_from_geo(start),
+                                            t.frame().local_from_geo(goal), path);
+  }
+};
+
+const Recommended& recommended(int experiment) {
+  static const Recommended exp1({111.10, 17.07, 300.0}, {112.50, 16.69, 300.0});
+  static const Recommended exp2({111.30, 15.87, 230.0}, {112.80, 17.11, 450.0});
+  return experiment == 1 ? exp1 : exp2;
+}
+
+// The best route of one recommended AMFA run (seed 1), what the trajectory stage is handed.
+const std::vector<LocalPoint>& amfa_route(int experiment) {
+  static std::vector<LocalPoint> routes[2];
+  auto& route = routes[experiment - 1];
+  if (route.empty()) {
+    const Recommended& r = recommended(experiment);
+    const auto amfa = optim::make_optimizer("amfa", r.options);
+    Rng rng(derive_seed(1, 0));
+    const auto run = amfa->minimize(*r.problem, {.max_evaluations = 60000, .use_improve = true}, rng);
+    route = r.problem->decode(run.best_point);
+  }
+  return route;
 }
 
 // Experiment 1 of the paper: (111.10°E, 17.07°N, 300 m) to (112.50°E, 16.69°N, 300 m).
@@ -131,5 +179,42 @@ void BM_AmfaRunPaperExp1(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 60000);
 }
 BENCHMARK(BM_AmfaRunPaperExp1)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// One AMFA run with the recommended profile and the vehicle limits of issue 12 (the limit terms
+// of the cost on), as `auvplan plan` runs it for such a scenario. Argument: the experiment.
+void BM_AmfaRecommendedRun(benchmark::State& state) {
+  const Recommended& r = recommended(static_cast<int>(state.range(0)));
+  const auto amfa = optim::make_optimizer("amfa", r.options);
+  const optim::RunSettings settings{.max_evaluations = 60000, .use_improve = true};
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Rng rng(derive_seed(1, seed++));
+    const auto run = amfa->minimize(*r.problem, settings, rng);
+    benchmark::DoNotOptimize(run.best_value);
+  }
+  state.SetItemsProcessed(state.iterations() * 60000);
+}
+BENCHMARK(BM_AmfaRecommendedRun)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The trajectory stage (shortcut, fillets, depth profile) and its final check on the best route of
+// a recommended AMFA run. Argument: the experiment.
+void BM_TrajectoryBuildAndCheck(benchmark::State& state) {
+  const int experiment = static_cast<int>(state.range(0));
+  const Recommended& r = recommended(experiment);
+  const auto& route = amfa_route(experiment);
+  const VehicleLimits& v = r.path.vehicle;
+  std::size_t samples = 0;
+  bool feasible = false;
+  for (auto _ : state) {
+    const Trajectory t = build_trajectory(r.problem->obstacles(), route, v);
+    const TrajectoryCheck c = check_trajectory(paper_terrain(), t, v);
+    samples = t.samples.size();
+    feasible = c.feasible;
+    benchmark::DoNotOptimize(c.pitch.value);
+  }
+  state.counters["samples"] = static_cast<double>(samples);
+  state.counters["feasible"] = feasible ? 1.0 : 0.0;
+}
+BENCHMARK(BM_TrajectoryBuildAndCheck)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -69,7 +69,7 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
       clearance_(limits.min_clearance_m),
       z_floor_(limits.max_depth_m > 0.0 ? -limits.max_depth_m
                                         : -std::numeric_limits<double>::infinity()),
-      z_ceiling_(-limits.min_depth_m) {
+      z_ceiling_(limits.min_depth_m > 0.0 ? -limits.min_depth_m : 0.0) {
   const auto& g = terrain.grid();
   cell_clear_z_ = cell_upper_bounds(terrain);
   double highest = -std::numeric_limits<double>::infinity();
@@ -105,7 +105,8 @@ SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limit
   b.x_hi = std::min(ne.x, grid.x_max());
   b.y_lo = std::max(sw.y, grid.y0);
   b.y_hi = std::min(ne.y, grid.y_max());
-  b.z_hi = -limits.min_depth_m;
+  // +0.0 without a min depth, not −0.0: a coordinate clamped to the surface must stay +0.0.
+  b.z_hi = limits.min_depth_m > 0.0 ? -limits.min_depth_m : 0.0;
   b.z_lo = terrain.min_elevation();
   if (limits.max_depth_m > 0.0) b.z_lo = std::max(b.z_lo, -limits.max_depth_m);
   if (!(b.x_lo < b.x_hi) || !(b.y_lo < b.y_hi)) {

@@ -458,8 +458,8 @@ TEST(ScenarioLoader, IntegerLimitsAndNotation) {
 TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
   // Only OMPL planners, no optimizer: valid; "" is how the resolved scenario says "no matching".
   const Scenario s = parse_scenario(
-      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n", "s.yaml",
-      ".");
+      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n",
+      "s.yaml", ".");
   EXPECT_EQ(s.planner.algorithms, std::vector<std::string>{"ompl-bitstar"});
   EXPECT_EQ(s.planner.ompl.match_time_of, "");
   expect_round_trip(s);
