@@ -204,6 +204,11 @@ render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max
   return {at.x, at.y, right - at.x, y + row_h - at.y};
 }
 
+render::MarkerStyle route_marker_style(Color color, double scale) {
+  return {.shape = render::MarkerShape::kCircle, .size_px = 5.0 * scale, .fill = render::colors::kWhite,
+          .edge = color, .edge_width_px = 1.3 * scale};
+}
+
 std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale) {
   std::vector<LegendItem> items;
   for (std::size_t k = 0; k < data.paths.size(); ++k) {
@@ -214,6 +219,9 @@ std::vector<LegendItem> path_legend_items(const PathFigureData& data, double sca
     items.push_back({.label = label,
                      .line = render::LineStyle{.color = c, .width_px = (k == 0 ? 4.0 : 3.0) * scale,
                                                .cap = render::LineCap::kRound}});
+  }
+  if (!data.paths.empty() && !data.paths.front().route.empty()) {
+    items.push_back({.label = "Route points", .marker = route_marker_style(data.paths.front().color, scale)});
   }
   for (const auto& [label, color] : {std::pair{"Start", render::colors::kBlack}, std::pair{"Goal", render::colors::kRed}}) {
     items.push_back({.label = label,

@@ -21,7 +21,12 @@ namespace auvplan::figures {
 struct FigurePath {
   std::string label;               // legend text ("AMFA"); empty = no legend entry
   render::Color color;             // line / tube colour
-  std::vector<LocalPoint> points;  // start, route points, goal in the planning frame, >= 2
+  std::vector<LocalPoint> points;  // start, route points, goal in the planning frame, >= 2; or
+                                   // the trajectory's samples when `route` is given
+  /// The route points behind a trajectory (start … goal), drawn as markers on the primary path;
+  /// empty when `points` is the route itself (vehicle limits off), whose interior vertices are
+  /// the route points.
+  std::vector<LocalPoint> route{};
 };
 
 /// What the terrain, plan-view and profile figures draw besides the terrain.
@@ -33,6 +38,9 @@ struct PathFigureData {
   double min_clearance_m = 0.0;    // required height above the seabed, metres, >= 0
   std::string credit;              // data credit line ("Bathymetry: ETOPO5, NOAA NGDC 1988")
 };
+
+/// The route-point marker of the primary path in the plan view and the profile.
+render::MarkerStyle route_marker_style(render::Color color, double scale);
 
 /// Colour of an algorithm in every figure, by optimizer id ("amfa", "fa", "pso", "ga"); other ids
 /// (ablation labels such as "amfa-literal-step") get the 11 further palette entries by `index`

@@ -342,6 +342,19 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
                     .y = {geo.lat_min_deg, geo.lat_min_deg, geo.lat_max_deg, geo.lat_max_deg, geo.lat_min_deg},
                     .style = {.color = Color::hex(0x555555), .width_px = 1.0 * s, .dash = {4.0 * s, 3.0 * s}}});
   }
+  // The primary trajectory's route points as markers (the optimizer's decision variables).
+  if (!data.paths.empty() && !data.paths.front().route.empty()) {
+    render::ScatterSeries route;
+    route.label = "Route points";
+    const auto& r = data.paths.front().route;
+    for (std::size_t k = 1; k + 1 < r.size(); ++k) {
+      const GeoPoint g = frame.geo_from_local(r[k]);
+      route.x.push_back(g.lon_deg);
+      route.y.push_back(g.lat_deg);
+    }
+    route.style = route_marker_style(data.paths.front().color, s);
+    if (!route.x.empty()) chart.add_scatter(std::move(route));
+  }
   const GeoPoint start = frame.geo_from_local(data.start);
   const GeoPoint goal = frame.geo_from_local(data.goal);
   chart.add_scatter({.label = "Start", .x = {start.lon_deg}, .y = {start.lat_deg},

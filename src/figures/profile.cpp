@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -154,15 +155,30 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   legend.push_back({.label = line.label, .line = line.style});
   chart.add_line(std::move(line));
 
-  // Route points as small markers on the line: where the optimizer's decision variables are.
+  // Route points as small markers on the line: where the optimizer's decision variables are. On
+  // a trajectory each sits at the along-track distance of the trajectory sample nearest to it
+  // (horizontally), at its own depth, so a route point the trajectory stage left shows as such.
   render::ScatterSeries vertices;
-  for (std::size_t k = 1; k + 1 < primary.points.size(); ++k) {
-    vertices.x.push_back(p.vertex_along_km[k]);
-    vertices.y.push_back(-primary.points[k].z);
+  if (primary.route.empty()) {
+    for (std::size_t k = 1; k + 1 < primary.points.size(); ++k) {
+      vertices.x.push_back(p.vertex_along_km[k]);
+      vertices.y.push_back(-primary.points[k].z);
+    }
+  } else {
+    for (std::size_t k = 1; k + 1 < primary.route.size(); ++k) {
+      const LocalPoint& r = primary.route[k];
+      std::size_t nearest = 0;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < primary.points.size(); ++i) {
+        const double d = std::hypot(primary.points[i].x - r.x, primary.points[i].y - r.y);
+        if (d < best) best = d, nearest = i;
+      }
+      vertices.x.push_back(p.vertex_along_km[nearest]);
+      vertices.y.push_back(-r.z);
+    }
   }
   vertices.label = "Route points";
-  vertices.style = {.shape = render::MarkerShape::kCircle, .size_px = 5.0 * s, .fill = render::colors::kWhite,
-                    .edge = primary.color, .edge_width_px = 1.3 * s};
+  vertices.style = route_marker_style(primary.color, s);
   if (!vertices.x.empty()) {
     legend.push_back({.label = vertices.label, .marker = vertices.style});
     chart.add_scatter(std::move(vertices));

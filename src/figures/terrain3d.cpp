@@ -217,10 +217,16 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
     // Drop lines from the route points to the seabed show the height above it, which a tube
     // alone does not (a path at 300 m over a 1000 m seabed looks as if it lay on it). Only for the
     // primary path: for every path they would hide the seabed.
-    for (std::size_t k = 1; n == 0 && k + 1 < p.points.size(); ++k) {
-      const LocalPoint& q = p.points[k];
+    // On a trajectory the drop lines start at the route points, which are also marked.
+    const std::vector<LocalPoint>& vertices = p.route.empty() ? p.points : p.route;
+    for (std::size_t k = 1; n == 0 && k + 1 < vertices.size(); ++k) {
+      const LocalPoint& q = vertices[k];
       scene->add_line({{q.x, q.y, q.z}, {q.x, q.y, terrain.elevation(q.x, q.y)}},
                       {.color = Color{0.15f, 0.15f, 0.15f, 0.55f}, .width_px = 1.0 * s});
+      if (!p.route.empty()) {
+        scene->add_sphere({q.x, q.y, q.z}, {.radius = 3.5 * s, .unit = render::SizeUnit::kPixels,
+                                            .color = render::colors::kWhite});
+      }
     }
     scene->add_tube(pts, {.radius = 3.2 * s, .unit = render::SizeUnit::kPixels, .sides = 14, .color = p.color});
     scene->add_line(pts, {.color = p.color.with_alpha(0.45f), .width_px = 1.6 * s, .on_top = true});

@@ -161,7 +161,13 @@ PathFigureData plan_figure_data(const results::PlanRecord& record, const std::st
     FigurePath p;
     p.label = algorithm_label(run.algorithm);
     p.color = algorithm_color(run.algorithm, at);
-    p.points = run.path;
+    // What the vehicle flies: with vehicle limits the trajectory, its route points as markers.
+    if (run.trajectory.shaped && run.trajectory.samples.size() >= 2) {
+      p.points = run.trajectory.points();
+      p.route = run.path;
+    } else {
+      p.points = run.path;
+    }
     if (p.points.size() >= 2) d.paths.push_back(std::move(p));
   };
   std::optional<std::string> primary;

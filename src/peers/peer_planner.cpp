@@ -135,8 +135,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
       OmplRun one = run_ompl_planner(problem, id, static_cast<int>(r), budget, options.ompl,
                                      request.seed, request.check_step);
       // The endpoints are exactly what the user asked for, as in the planner.
-      one.plan.geo_path.front() = request.start;
-      one.plan.geo_path.back() = request.goal;
+      planning::pin_endpoints(one.plan, request.start, request.goal);
       ++done;
       if (progress) progress(one.plan, done, total);
       peer_runs.push_back(std::move(one.plan));

@@ -165,6 +165,18 @@ void finish_run(const PathProblem& problem, RunPlan& run, double check_step) {
   run.status = run.trajectory_check.feasible ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
 }
 
+void pin_endpoints(RunPlan& run, const GeoPoint& start, const GeoPoint& goal) {
+  if (!run.geo_path.empty()) {
+    run.geo_path.front() = start;
+    run.geo_path.back() = goal;
+  }
+  auto& samples = run.trajectory.samples;
+  if (!samples.empty()) {
+    samples.front().geo = start;
+    samples.back().geo = goal;
+  }
+}
+
 std::string plan_message(const RunPlan& b, const VehicleLimits& limits) {
   if (!limits.shapes_trajectory()) {
     return b.status == PlanStatus::kFeasible
@@ -266,9 +278,7 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
     finish_run(problem, out, request.check_step);
     out.geo_path.reserve(out.path.size());
     for (const auto& p : out.path) out.geo_path.push_back(terrain.frame().geo_from_local(p));
-    // The endpoints are exactly what the user asked for, not a round trip through the frame.
-    out.geo_path.front() = request.start;
-    out.geo_path.back() = request.goal;
+    pin_endpoints(out, request.start, request.goal);
     out.evaluations = run.evaluations;
     out.trace = std::move(run.improvements);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

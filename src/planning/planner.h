@@ -147,6 +147,10 @@ AlgorithmSummary summarize_runs(const std::string& algorithm, std::span<const Ru
 /// lengths. Every planner, ours and the peers', ends its runs with this.
 void finish_run(const PathProblem& problem, RunPlan& run, double check_step);
 
+/// Sets the first and last point of run.geo_path and of its trajectory's samples to `start` and
+/// `goal` exactly: what the user asked for, not a round trip through the planning frame.
+void pin_endpoints(RunPlan& run, const GeoPoint& start, const GeoPoint& goal);
+
 /// The one-line message of a plan whose best run is `best` (feasible or not). Limits off, the
 /// wording of the route check ("feasible path found …"); with limits, the trajectory's, naming each
 /// broken limit with where along the trajectory it breaks.

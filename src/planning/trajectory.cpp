@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -24,6 +25,9 @@ constexpr double kRadiusSlack = 1e-7;
 constexpr double kSlopeSlack = 1e-9;
 // Passes of "lift the samples where the check would find the clearance broken between them".
 constexpr int kLiftPasses = 4;
+// Three samples of a straight stretch are collinear only up to rounding: their circumradius comes
+// out at 1e12–1e14 m. Anything above a million kilometres is straight.
+constexpr double kStraightRadiusM = 1e9;
 
 // Subdivision of a segment as check_path() does it: pieces = max(1, ceil(len / step)).
 std::size_t pieces_of(double len, double step) {
@@ -70,9 +74,10 @@ bool segment_clear(const Obstacles& obstacles, const LocalPoint& a, const LocalP
   return true;
 }
 
-std::vector<LocalPoint> shortcut(const Obstacles& obstacles, std::span<const LocalPoint> route,
-                                 double slope, double step) {
-  std::vector<LocalPoint> kept{route[0]};
+// Indices of the route points kept.
+std::vector<std::size_t> shortcut(const Obstacles& obstacles, std::span<const LocalPoint> route,
+                                  double slope, double step) {
+  std::vector<std::size_t> kept{0};
   std::size_t a = 0;
   const std::size_t last = route.size() - 1;
   while (a < last) {
@@ -81,7 +86,7 @@ std::vector<LocalPoint> shortcut(const Obstacles& obstacles, std::span<const Loc
       if (!segment_clear(obstacles, route[a], route[j], slope, step)) break;
       reach = j;
     }
-    kept.push_back(route[reach]);
+    kept.push_back(reach);
     a = reach;
   }
   return kept;
@@ -218,13 +223,14 @@ std::vector<TrajectorySample> describe_polyline(const terrain::Terrain& terrain,
   for (std::size_t k = 0; k < points.size(); ++k) {
     TrajectorySample& s = out[k];
     s.p = points[k];
+    s.geo = terrain.frame().geo_from_local(s.p);
     s.clearance_m = s.p.z - terrain.elevation(s.p.x, s.p.y);
     if (k > 0) {
       const LocalPoint& a = points[k - 1];
       const double dx = c * (s.p.x - a.x), dy = c * (s.p.y - a.y), dz = s.p.z - a.z;
       along += std::sqrt(dx * dx + dy * dy + dz * dz);
     }
-    s.along_m = along;
+    s.along_km = along / 1000.0;
   }
   // Heading and pitch of the motion towards the next sample; the last keeps the one before.
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
@@ -255,7 +261,8 @@ std::vector<TrajectorySample> describe_polyline(const terrain::Terrain& terrain,
     const double lc = std::hypot(ax + bx, ay + by);
     const double twice_area = std::fabs(ax * by - ay * bx);
     if (la > 0.0 && lb > 0.0 && twice_area > 0.0) {
-      out[k].turn_radius_m = la * lb * lc / (2.0 * twice_area);
+      const double radius = la * lb * lc / (2.0 * twice_area);
+      if (radius <= kStraightRadiusM) out[k].turn_radius_m = radius;
     }
   }
   return out;
@@ -289,6 +296,8 @@ Trajectory build_trajectory(const Obstacles& obstacles, std::span<const LocalPoi
       throw std::invalid_argument("trajectory step must be >= 0 (0 = default)");
     }
     t.waypoints.assign(route.begin(), route.end());
+    t.waypoint_index.resize(route.size());
+    for (std::size_t i = 0; i < route.size(); ++i) t.waypoint_index[i] = i;
     t.fillet_radius_m.assign(route.size(), 0.0);
     t.samples = describe_polyline(
         terrain, sample_like_check(route, step == 0.0 ? default_check_step(terrain) : step));
@@ -304,7 +313,8 @@ Trajectory build_trajectory(const Obstacles& obstacles, std::span<const LocalPoi
                            : std::numeric_limits<double>::infinity();
 
   // 1. Shortcut.
-  t.waypoints = shortcut(obstacles, route, std::isfinite(slope) ? slope : 0.0, check_step);
+  t.waypoint_index = shortcut(obstacles, route, std::isfinite(slope) ? slope : 0.0, check_step);
+  for (const std::size_t i : t.waypoint_index) t.waypoints.push_back(route[i]);
   // 2. Fillet.
   const double radius = limits.min_turn_radius_m / c * (1.0 + kRadiusSlack);
   const Track track = fillet(t.waypoints, radius);
@@ -363,6 +373,56 @@ Trajectory build_trajectory(const Obstacles& obstacles, std::span<const LocalPoi
   return t;
 }
 
+std::vector<std::size_t> simplify_samples(const Trajectory& trajectory, double tolerance_m) {
+  if (!(tolerance_m > 0.0)) {
+    throw std::invalid_argument("simplify_samples: the tolerance must be > 0");
+  }
+  const auto& s = trajectory.samples;
+  if (s.size() <= 2) {
+    std::vector<std::size_t> all(s.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    return all;
+  }
+  const double c = trajectory.horizontal_compression;
+  auto real = [&](std::size_t i) {
+    return std::array<double, 3>{c * s[i].p.x, c * s[i].p.y, s[i].p.z};
+  };
+  // Distance from point p to the segment a–b, real metres.
+  auto distance = [&](std::size_t i, std::size_t a, std::size_t b) {
+    const auto p = real(i), pa = real(a), pb = real(b);
+    double ab[3], ap[3], len2 = 0.0, t = 0.0;
+    for (int d = 0; d < 3; ++d) ab[d] = pb[d] - pa[d], ap[d] = p[d] - pa[d], len2 += ab[d] * ab[d];
+    if (len2 > 0.0) t = std::clamp((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / len2, 0.0, 1.0);
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d) d2 += (ap[d] - t * ab[d]) * (ap[d] - t * ab[d]);
+    return std::sqrt(d2);
+  };
+  std::vector<bool> keep(s.size(), false);
+  keep.front() = keep.back() = true;
+  // An explicit stack: a trajectory has thousands of samples.
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, s.size() - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    double worst = 0.0;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double d = distance(i, a, b);
+      if (d > worst) worst = d, at = i;
+    }
+    if (worst > tolerance_m) {
+      keep[at] = true;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    if (keep[i]) out.push_back(i);
+  }
+  return out;
+}
+
 TrajectoryCheck check_trajectory(const terrain::Terrain& terrain, const Trajectory& trajectory,
                                  const VehicleLimits& limits, double step) {
   if (trajectory.samples.empty()) {
@@ -385,7 +445,7 @@ TrajectoryCheck check_trajectory(const terrain::Terrain& terrain, const Trajecto
     if (pitch > check.pitch.value) {
       check.pitch.value = pitch;
       // The steepest stretch runs from sample k to k+1: report its middle.
-      check.pitch.along_km = 0.5 * (samples[k].along_m + samples[k + 1].along_m) / 1000.0;
+      check.pitch.along_km = 0.5 * (samples[k].along_km + samples[k + 1].along_km);
       const LocalPoint &a = samples[k].p, &b = samples[k + 1].p;
       check.pitch.at = {0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z)};
     }
@@ -393,7 +453,7 @@ TrajectoryCheck check_trajectory(const terrain::Terrain& terrain, const Trajecto
   for (const auto& s : samples) {
     if (s.turn_radius_m < check.turn.value) {
       check.turn.value = s.turn_radius_m;
-      check.turn.along_km = s.along_m / 1000.0;
+      check.turn.along_km = s.along_km;
       check.turn.at = s.p;
     }
   }
@@ -414,7 +474,7 @@ TrajectoryCheck check_trajectory(const terrain::Terrain& terrain, const Trajecto
   for (const auto& s : samples) {
     if (-s.p.z == p.max_depth_m) {
       check.deepest.at = s.p;
-      check.deepest.along_km = s.along_m / 1000.0;
+      check.deepest.along_km = s.along_km;
       break;
     }
   }

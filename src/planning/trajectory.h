@@ -19,14 +19,16 @@ namespace auvplan::planning {
 /// frame's horizontal compression undone), whatever the planning frame.
 struct TrajectorySample {
   LocalPoint p;              // position, planning frame
-  double along_m = 0.0;      // real 3D distance flown from the start, metres
+  GeoPoint geo;              // the same position as (lon, lat, depth)
+  double along_km = 0.0;     // real 3D distance flown from the start, kilometres
   double heading_deg = 0.0;  // compass heading of the horizontal motion towards the next sample,
                              // clockwise from north, [0, 360); the last sample keeps the one before
   double pitch_deg = 0.0;  // climb angle towards the next sample, degrees, positive up, [−90, 90];
                            // the last sample keeps the one before
   /// Horizontal radius of the circle through the previous, this and the next sample (their
-  /// circumradius), real metres; +inf where the three are collinear, at the two ends, and where a
-  /// neighbour lies vertically above or below (no horizontal direction to turn).
+  /// circumradius), real metres; +inf where the three are collinear (a radius above 1e9 m, which
+  /// is rounding on a straight stretch), at the two ends, and where a neighbour lies vertically
+  /// above or below (no horizontal direction to turn).
   double turn_radius_m = std::numeric_limits<double>::infinity();
   double clearance_m = 0.0;  // z − seabed elevation, metres
 };
@@ -38,20 +40,22 @@ struct Trajectory {
   /// check samples it. true: built by the stage of build_trajectory().
   bool shaped = false;
   std::vector<LocalPoint> waypoints;  // the route after shortcutting: start, kept points, goal
+  std::vector<std::size_t> waypoint_index;  // index in the route of each waypoint
   /// Radius of the arc filleted at each waypoint, real metres (0 at start and goal, where the
   /// route does not turn, and where the turn radius is not limited).
   std::vector<double> fillet_radius_m;
   std::vector<TrajectorySample> samples;  // start … goal
   double horizontal_compression = 1.0;    // of the frame the points are in
   /// Real length, kilometres (0 without samples).
-  double length_km() const { return samples.empty() ? 0.0 : samples.back().along_m / 1000.0; }
+  double length_km() const { return samples.empty() ? 0.0 : samples.back().along_km; }
   /// The samples' positions, in order.
   std::vector<LocalPoint> points() const;
 };
 
-/// The samples of a polyline with what the vehicle does at each (TrajectorySample): along, heading
-/// and pitch from each point to the next, turn radius from each point and its two neighbours,
-/// clearance over `terrain`. These are the formulas the final check judges by.
+/// The samples of a polyline with what the vehicle does at each (TrajectorySample): position as
+/// (lon, lat, depth) in the terrain's frame, along, heading and pitch from each point to the next,
+/// turn radius from each point and its two neighbours, clearance over `terrain`. These are the
+/// formulas the final check judges by.
 std::vector<TrajectorySample> describe_polyline(const terrain::Terrain& terrain,
                                                 std::span<const LocalPoint> points);
 
@@ -81,6 +85,12 @@ double trajectory_step(const terrain::Terrain& terrain, const VehicleLimits& lim
 /// fewer than 2 points, invalid limits or a negative step.
 Trajectory build_trajectory(const Obstacles& obstacles, std::span<const LocalPoint> route,
                             const VehicleLimits& limits, double step = 0.0);
+
+/// Indices of the samples that keep `trajectory` within `tolerance_m` (real metres, 3D, the
+/// frame's compression undone; > 0): Ramer–Douglas–Peucker over the samples, first and last always
+/// kept. A vehicle flying straight between the kept samples stays within `tolerance_m` of the
+/// checked trajectory (what a mission file with few waypoints needs). Ascending.
+std::vector<std::size_t> simplify_samples(const Trajectory& trajectory, double tolerance_m);
 
 /// The worst value of one limit along a trajectory, and where it occurs.
 struct LimitExtreme {

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <regex>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -15,9 +16,11 @@
 #include "core/atomic_file.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/html.h"
 #include "peers/metrics.h"
 #include "peers/peer_ids.h"
 #include "results/algorithm_json.h"
+#include "scenario/option_spellings.h"
 #include "scenario/scenario.h"
 
 namespace auvplan::results {
@@ -43,8 +46,16 @@ Json geo_json(const GeoPoint& p) {
 }
 Json local_json(const LocalPoint& p) { return {{"x", p.x}, {"y", p.y}, {"z", p.z}}; }
 
+// The vehicle limits and the contracting rule added after format version 2 are written only when
+// set (read as their defaults when absent), so a plan that does not use them writes the file it
+// always wrote.
+bool has_vehicle_extras(const planning::VehicleLimits& v) {
+  return v.max_pitch_deg != 0.0 || v.min_turn_radius_m != 0.0 || v.min_depth_m != 0.0 ||
+         v.speed_m_s != 0.0;
+}
+
 Json path_options_json(const planning::PathOptions& o) {
-  return {
+  Json j = {
       {"route_points", o.route_points},
       {"cost",
        {{"length_weight", o.cost.length_weight},
@@ -58,6 +69,16 @@ Json path_options_json(const planning::PathOptions& o) {
         {"contracting", o.operators.contracting},
         {"resistance", o.operators.resistance},
         {"contracting_sweeps", o.operators.contracting_sweeps}}}};
+  if (has_vehicle_extras(o.vehicle)) {
+    j["vehicle"]["max_pitch_deg"] = o.vehicle.max_pitch_deg;
+    j["vehicle"]["min_turn_radius_m"] = o.vehicle.min_turn_radius_m;
+    j["vehicle"]["min_depth_m"] = o.vehicle.min_depth_m;
+    j["vehicle"]["speed_m_s"] = o.vehicle.speed_m_s;
+  }
+  if (o.operators.contracting_rule != planning::ContractingRule::kPairSum) {
+    j["operators"]["contracting_rule"] = scenario::option_name(o.operators.contracting_rule);
+  }
+  return j;
 }
 
 Json endpoint_json(const planning::EndpointCheck& e) {
@@ -83,9 +104,36 @@ Json check_json(const planning::PathCheck& c) {
           {"min_depth_m", finite(c.min_depth_m)}};
 }
 
-Json run_json(const planning::RunPlan& r) {
+// A limit's extreme; an infinite value (a trajectory that never turns) as null.
+Json extreme_json(const planning::LimitExtreme& e) {
+  return {{"value", std::isfinite(e.value) ? Json(e.value) : Json(nullptr)},
+          {"along_km", e.along_km},
+          {"at", local_json(e.at)},
+          {"limited", e.limited},
+          {"holds", e.holds}};
+}
+
+// The trajectory of a run shaped by vehicle limits; its samples are in the run's trajectory.csv.
+Json trajectory_json(const planning::RunPlan& r, double speed_m_s) {
+  const planning::Trajectory& t = r.trajectory;
+  const planning::TrajectoryCheck& c = r.trajectory_check;
+  Json j = {{"waypoints", t.waypoint_index},
+            {"fillet_radius_m", t.fillet_radius_m},
+            {"samples", t.samples.size()},
+            {"length_km", t.length_km()}};
+  if (speed_m_s > 0.0) j["duration_s"] = t.length_km() * 1000.0 / speed_m_s;
+  j["check"] = {{"feasible", c.feasible},
+                {"pitch_deg", extreme_json(c.pitch)},
+                {"turn_radius_m", extreme_json(c.turn)},
+                {"shallowest_depth_m", extreme_json(c.shallowest)},
+                {"deepest_depth_m", extreme_json(c.deepest)},
+                {"clearance_m", extreme_json(c.clearance)}};
+  return j;
+}
+
+Json run_json(const planning::RunPlan& r, double speed_m_s) {
   const std::string folder = run_folder(r.algorithm, r.run);
-  return {{"algorithm", r.algorithm},
+  Json j = {{"algorithm", r.algorithm},
           {"run", r.run},
           {"seed", r.seed},
           {"status", planning::to_string(r.status)},
@@ -101,6 +149,12 @@ Json run_json(const planning::RunPlan& r) {
           {"evaluations", r.evaluations},
           {"trace_points", r.trace.size()},
           {"check", check_json(r.check)}};
+  if (r.trajectory.shaped) {
+    j["cost"]["steep_segments"] = r.cost.steep_segments;
+    j["cost"]["cramped_segments"] = r.cost.cramped_segments;
+    j["trajectory"] = trajectory_json(r, speed_m_s);
+  }
+  return j;
 }
 
 Json summary_json(const planning::AlgorithmSummary& s) {
@@ -140,13 +194,91 @@ planning::PathOptions read_path_options(const PlanJsonReader& r, const Json& j, 
   const std::string vp = p + ".vehicle";
   o.vehicle.min_clearance_m = r.number(v, "min_clearance_m", vp);
   o.vehicle.max_depth_m = r.number(v, "max_depth_m", vp);
+  if (v.contains("max_pitch_deg")) {
+    o.vehicle.max_pitch_deg = r.number(v, "max_pitch_deg", vp);
+    o.vehicle.min_turn_radius_m = r.number(v, "min_turn_radius_m", vp);
+    o.vehicle.min_depth_m = r.number(v, "min_depth_m", vp);
+    o.vehicle.speed_m_s = r.number(v, "speed_m_s", vp);
+  }
   const Json& op = r.member(j, "operators", p);
   const std::string opp = p + ".operators";
   o.operators.excluding = r.boolean(op, "excluding", opp);
   o.operators.contracting = r.boolean(op, "contracting", opp);
   o.operators.resistance = r.number(op, "resistance", opp);
   o.operators.contracting_sweeps = static_cast<int>(r.integer(op, "contracting_sweeps", opp));
+  if (op.contains("contracting_rule")) {
+    const std::string id = r.string(op, "contracting_rule", opp);
+    const auto rule = scenario::parse_option<planning::ContractingRule>(id);
+    if (!rule) {
+      r.fail(opp + ".contracting_rule",
+             fmt::format("unknown value '{}' (expected one of: pair_sum, midpoint_fraction)", id));
+    }
+    o.operators.contracting_rule = *rule;
+  }
   return o;
+}
+
+planning::LimitExtreme read_extreme(const PlanJsonReader& r, const Json& j, const std::string& p);
+void read_trajectory_csv(const std::filesystem::path& file, planning::RunPlan& run);
+
+// A run's "trajectory" (written when vehicle limits shaped it) and its trajectory.csv; call after
+// its path.csv is read (the waypoints are indices into the route).
+void read_trajectory(const PlanJsonReader& r, const Json& jr, const std::string& p,
+                     const std::filesystem::path& folder, planning::RunPlan& run) {
+  const std::string tp = p + ".trajectory";
+  const Json& t = r.member(jr, "trajectory", p);
+  planning::Trajectory& tr = run.trajectory;
+  tr.shaped = true;
+  const Json& wp = r.array(t, "waypoints", tp);
+  for (std::size_t i = 0; i < wp.size(); ++i) {
+    if (!wp[i].is_number_unsigned() || wp[i].get<std::size_t>() >= run.path.size()) {
+      r.fail(fmt::format("{}.waypoints[{}]", tp, i),
+             fmt::format("expected a route point index below {}", run.path.size()));
+    }
+    tr.waypoint_index.push_back(wp[i].get<std::size_t>());
+    tr.waypoints.push_back(run.path[tr.waypoint_index.back()]);
+  }
+  const Json& fr = r.array(t, "fillet_radius_m", tp);
+  for (std::size_t i = 0; i < fr.size(); ++i) {
+    if (!fr[i].is_number()) r.fail(fmt::format("{}.fillet_radius_m[{}]", tp, i), "expected a number");
+    tr.fillet_radius_m.push_back(fr[i].get<double>());
+  }
+  tr.horizontal_compression = 0.0;  // set by the caller from the frame
+  const Json& c = r.member(t, "check", tp);
+  const std::string cp = tp + ".check";
+  auto& tc = run.trajectory_check;
+  tc.feasible = r.boolean(c, "feasible", cp);
+  tc.pitch = read_extreme(r, r.member(c, "pitch_deg", cp), cp + ".pitch_deg");
+  tc.turn = read_extreme(r, r.member(c, "turn_radius_m", cp), cp + ".turn_radius_m");
+  tc.shallowest = read_extreme(r, r.member(c, "shallowest_depth_m", cp), cp + ".shallowest_depth_m");
+  tc.deepest = read_extreme(r, r.member(c, "deepest_depth_m", cp), cp + ".deepest_depth_m");
+  tc.clearance = read_extreme(r, r.member(c, "clearance_m", cp), cp + ".clearance_m");
+  tc.path = run.check;
+  const Json& cost = r.member(jr, "cost", p);
+  run.cost.steep_segments = static_cast<int>(r.integer(cost, "steep_segments", p + ".cost"));
+  run.cost.cramped_segments = static_cast<int>(r.integer(cost, "cramped_segments", p + ".cost"));
+  read_trajectory_csv(folder / "trajectory.csv", run);
+  const std::uint64_t samples = r.unsigned_integer(t, "samples", tp);
+  if (samples != tr.samples.size()) {
+    throw InputError(fmt::format("{}: error: expected {} samples (result.json), got {}",
+                                 (folder / "trajectory.csv").string(), samples,
+                                 tr.samples.size()));
+  }
+}
+
+planning::LimitExtreme read_extreme(const PlanJsonReader& r, const Json& j, const std::string& p) {
+  planning::LimitExtreme e;
+  const Json& v = r.member(j, "value", p);
+  if (v.is_null()) {
+    e.value = std::numeric_limits<double>::infinity();
+  } else {
+    e.value = r.number(j, "value", p);
+  }
+  e.along_km = r.number(j, "along_km", p);
+  e.at = read_local(r, r.member(j, "at", p), p + ".at");
+  e.limited = r.boolean(j, "limited", p);
+  e.holds = r.boolean(j, "holds", p);
+  return e;
 }
 
 planning::PathCheck read_check(const PlanJsonReader& r, const Json& j, const std::string& p) {
@@ -214,6 +346,9 @@ std::vector<csv::Record> read_csv(const std::filesystem::path& file, const std::
 }
 
 constexpr const char* kPathHeader = "index,lon_deg,lat_deg,depth_m,x,y,z";
+constexpr const char* kTrajectoryHeader =
+    "lon_deg,lat_deg,depth_m,distance_km,heading_deg,pitch_deg,turn_radius_m,clearance_m,time_s,x,"
+    "y,z";
 constexpr const char* kTraceHeader = "evaluations,best_cost";
 
 void read_path_csv(const std::filesystem::path& file, planning::RunPlan& run) {
@@ -237,6 +372,30 @@ void read_path_csv(const std::filesystem::path& file, planning::RunPlan& run) {
   if (run.path.size() < 2) {
     throw InputError(fmt::format("{}: error: a path needs at least 2 points, got {}", file.string(),
                                  run.path.size()));
+  }
+}
+
+void read_trajectory_csv(const std::filesystem::path& file, planning::RunPlan& run) {
+  const auto rows = read_csv(file, kTrajectoryHeader, 12);
+  auto& samples = run.trajectory.samples;
+  samples.clear();
+  for (const auto& row : rows) {
+    const auto& f = row.fields;
+    auto number = [&](std::size_t k) { return parse_field<double>(file, row.line, f[k]); };
+    planning::TrajectorySample t;
+    t.geo = {number(0), number(1), number(2)};
+    t.along_km = number(3);
+    t.heading_deg = number(4);
+    t.pitch_deg = number(5);
+    t.turn_radius_m =
+        f[6] == "inf" ? std::numeric_limits<double>::infinity() : number(6);
+    t.clearance_m = number(7);
+    t.p = {number(9), number(10), number(11)};
+    samples.push_back(t);
+  }
+  if (samples.size() < 2) {
+    throw InputError(fmt::format("{}: error: a trajectory needs at least 2 samples, got {}",
+                                 file.string(), samples.size()));
   }
 }
 
@@ -286,9 +445,10 @@ void remove_stale_run_folders(const std::filesystem::path& dir, const planning::
 // the summaries and the figures drawn from runs — must not survive from an earlier plan into the
 // same folder, where they would pass for this plan's.
 void remove_stale_run_outputs(const std::filesystem::path& dir) {
-  for (const char* name : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
-                           "metrics.md", "depth_profile.png", "convergence.png",
-                           "length_time.png"}) {
+  for (const char* name :
+       {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv", "metrics.md",
+        "trajectory.csv", "trajectory.kml", "mission.plan", "depth_profile.png", "convergence.png",
+        "length_time.png"}) {
     std::error_code ec;
     std::filesystem::remove(dir / name, ec);
     if (ec) {
@@ -378,7 +538,7 @@ std::string plan_result_json(const PlanRecord& record) {
   for (const auto& s : res.summaries) summaries.push_back(summary_json(s));
   j["summary"] = std::move(summaries);
   Json runs = Json::array();
-  for (const auto& r : res.runs) runs.push_back(run_json(r));
+  for (const auto& r : res.runs) runs.push_back(run_json(r, q.path.vehicle.speed_m_s));
   j["runs"] = std::move(runs);
   Json run_seconds = Json::array();
   for (const auto& r : res.runs) run_seconds.push_back(r.seconds);
@@ -436,6 +596,107 @@ std::string path_geojson(const planning::RunPlan& run) {
   return Json{{"type", "FeatureCollection"}, {"features", features}}.dump(2) + "\n";
 }
 
+std::string trajectory_csv(const planning::RunPlan& run, double speed_m_s) {
+  std::string out = std::string(kTrajectoryHeader) + "\n";
+  for (const auto& t : run.trajectory.samples) {
+    const std::string radius =
+        std::isfinite(t.turn_radius_m) ? fmt::format("{}", t.turn_radius_m) : std::string("inf");
+    const std::string time =
+        speed_m_s > 0.0 ? fmt::format("{}", t.along_km * 1000.0 / speed_m_s) : "";
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", t.geo.lon_deg, t.geo.lat_deg,
+                       t.geo.depth_m, t.along_km, t.heading_deg, t.pitch_deg, radius,
+                       t.clearance_m, time, t.p.x, t.p.y, t.p.z);
+  }
+  return out;
+}
+
+std::string trajectory_kml(const planning::RunPlan& run, const std::string& name) {
+  // KML coordinates are lon,lat,altitude with altitude in metres above sea level (altitudeMode
+  // absolute): a depth is a negative altitude.
+  auto coords = [](const GeoPoint& g) {
+    return fmt::format("{},{},{}", g.lon_deg, g.lat_deg, -g.depth_m);
+  };
+  std::string line;
+  for (const auto& t : run.trajectory.samples) line += coords(t.geo) + "\n";
+  auto placemark = [&](const std::string& label, const GeoPoint& g, const std::string& style) {
+    return fmt::format(
+        "    <Placemark><name>{}</name><styleUrl>#{}</styleUrl><Point><altitudeMode>absolute"
+        "</altitudeMode><coordinates>{}</coordinates></Point></Placemark>\n",
+        html_escape(label), style, coords(g));
+  };
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";
+  out += fmt::format("  <name>{}</name>\n", html_escape(name));
+  out += fmt::format(
+      "  <description>{} run {}, {}: {:.3f} km; depths are negative altitudes (metres)"
+      "</description>\n",
+      html_escape(run.algorithm), run.run, planning::to_string(run.status),
+      run.trajectory.length_km());
+  out +=
+      "  <Style id=\"trajectory\"><LineStyle><color>ff0000ff</color><width>3</width></LineStyle>"
+      "</Style>\n"
+      "  <Style id=\"start\"><IconStyle><color>ff000000</color></IconStyle></Style>\n"
+      "  <Style id=\"goal\"><IconStyle><color>ff0000ff</color></IconStyle></Style>\n"
+      "  <Style id=\"route\"><IconStyle><scale>0.5</scale></IconStyle></Style>\n";
+  out += fmt::format(
+      "  <Placemark>\n    <name>trajectory</name>\n    <styleUrl>#trajectory</styleUrl>\n"
+      "    <LineString>\n      <altitudeMode>absolute</altitudeMode>\n      <coordinates>\n{}"
+      "      </coordinates>\n    </LineString>\n  </Placemark>\n",
+      line);
+  if (!run.geo_path.empty()) {
+    out += placemark("start", run.geo_path.front(), "start");
+    out += placemark("goal", run.geo_path.back(), "goal");
+    out += "  <Folder>\n    <name>route points</name>\n";
+    for (std::size_t i = 1; i + 1 < run.geo_path.size(); ++i) {
+      out += placemark(fmt::format("P{}", i), run.geo_path[i], "route");
+    }
+    out += "  </Folder>\n";
+  }
+  out += "</Document>\n</kml>\n";
+  return out;
+}
+
+std::string mission_plan(const planning::RunPlan& run, double speed_m_s) {
+  // QGroundControl's plan file (fileType "Plan", version 1) for ArduSub: firmware ArduPilot
+  // (MAV_AUTOPILOT_ARDUPILOTMEGA = 3), vehicle a submarine (MAV_TYPE_SUBMARINE = 12), and one
+  // MAV_CMD_NAV_WAYPOINT (16) per waypoint in MAV_FRAME_GLOBAL_RELATIVE_ALT (3): altitude relative
+  // to the home position at the surface, so a depth is a negative altitude, as ArduSub takes it.
+  const auto& samples = run.trajectory.samples;
+  Json items = Json::array();
+  int jump = 1;
+  for (const std::size_t i : planning::simplify_samples(run.trajectory, kMissionToleranceM)) {
+    const GeoPoint& g = samples[i].geo;
+    items.push_back({{"AMSLAltAboveTerrain", nullptr},
+                     {"Altitude", -g.depth_m},
+                     {"AltitudeMode", 1},
+                     {"autoContinue", true},
+                     {"command", 16},
+                     {"doJumpId", jump++},
+                     {"frame", 3},
+                     {"params", {0, 0, 0, nullptr, g.lat_deg, g.lon_deg, -g.depth_m}},
+                     {"type", "SimpleItem"}});
+  }
+  const GeoPoint home = samples.empty() ? GeoPoint{} : samples.front().geo;
+  const double speed = speed_m_s > 0.0 ? speed_m_s : 1.0;
+  Json plan = {
+      {"fileType", "Plan"},
+      {"geoFence", {{"circles", Json::array()}, {"polygons", Json::array()}, {"version", 2}}},
+      {"groundStation", "QGroundControl"},
+      {"mission",
+       {{"cruiseSpeed", speed},
+        {"firmwareType", 3},
+        {"globalPlanAltitudeMode", 1},
+        {"hoverSpeed", speed},
+        {"items", items},
+        {"plannedHomePosition", {home.lat_deg, home.lon_deg, 0}},
+        {"vehicleType", 12},
+        {"version", 2}}},
+      {"rallyPoints", {{"points", Json::array()}, {"version", 2}}},
+      {"version", 1}};
+  return plan.dump(2) + "\n";
+}
+
 std::string summary_csv(const planning::PlanResult& result) {
   std::string out =
       "algorithm,runs,feasible_runs,success_rate,best_cost,median_cost,worst_cost,mean_cost,"
@@ -453,17 +714,24 @@ void write_plan_results(const std::filesystem::path& dir, const PlanRecord& reco
   const auto& res = record.result;
   // Content first, then files: nothing is written if building any of them throws.
   std::vector<std::pair<std::filesystem::path, std::string>> files;
+  const double speed = record.request.path.vehicle.speed_m_s;
   for (const auto& run : res.runs) {
     const std::filesystem::path folder = dir / run_folder(run.algorithm, run.run);
     files.emplace_back(folder / "path.csv", path_csv(run));
     files.emplace_back(folder / "path.geojson", path_geojson(run));
     files.emplace_back(folder / "trace.csv", trace_csv(run));
+    // A shaped trajectory is not the route: keep it for every run (figures draw them all).
+    if (run.trajectory.shaped) files.emplace_back(folder / "trajectory.csv", trajectory_csv(run, speed));
   }
   if (res.best) {
     const auto& best = res.runs.at(*res.best);
     files.emplace_back(dir / "path.csv", path_csv(best));
     files.emplace_back(dir / "path.geojson", path_geojson(best));
     files.emplace_back(dir / "trace.csv", trace_csv(best));
+    files.emplace_back(dir / "trajectory.csv", trajectory_csv(best, speed));
+    files.emplace_back(dir / "trajectory.kml",
+                       trajectory_kml(best, record.provenance.scenario_name));
+    files.emplace_back(dir / "mission.plan", mission_plan(best, speed));
     files.emplace_back(dir / "summary.csv", summary_csv(res));
     files.emplace_back(dir / "metrics.csv", peers::metrics_csv(res));
     files.emplace_back(dir / "metrics.md", peers::metrics_markdown(res));
@@ -618,12 +886,14 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     run.seconds = run_seconds[i].get<double>();
     read_path_csv(dir / folder / "path.csv", run);
     read_trace_csv(dir / folder / "trace.csv", run);
+    if (jr.contains("trajectory")) read_trajectory(r, jr, p, dir / folder, run);
     const std::uint64_t trace_points = r.unsigned_integer(jr, "trace_points", p);
     if (trace_points != run.trace.size()) {
       throw InputError(fmt::format("{}: error: expected {} trace points (result.json), got {}",
                                    (dir / folder / "trace.csv").string(), trace_points,
                                    run.trace.size()));
     }
+    run.trajectory.horizontal_compression = res.horizontal_compression;
     res.runs.push_back(std::move(run));
   }
   // Not stored (timing is kept apart from the deterministic summary): recomputed from the runs.

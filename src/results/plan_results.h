@@ -13,7 +13,11 @@
 //   DIR/path.csv           the best run's path (also in its run folder)
 //   DIR/path.geojson       the best run's path as GeoJSON
 //   DIR/trace.csv          the best run's convergence trace
+//   DIR/trajectory.csv     the best run's trajectory (planning/trajectory.h), dense samples
+//   DIR/trajectory.kml     the same for Google Earth
+//   DIR/mission.plan       the same as a QGroundControl mission for ArduSub
 //   DIR/runs/<algo>-<NNN>/path.csv, path.geojson, trace.csv   every run (NNN = run index, 0-based)
+//   DIR/runs/<algo>-<NNN>/trajectory.csv   every run, when vehicle limits shaped the trajectory
 //
 // With an invalid start or goal only result.json is written (status and message, no runs).
 // Every value is deterministic for a given scenario, seed and binary except the "timing" object of
@@ -31,6 +35,21 @@
 //
 // path.csv: index,lon_deg,lat_deg,depth_m,x,y,z — start, route points, goal; x, y, z in the
 // planning frame (x east, y north, z up, metres; x and y divided by the horizontal compression).
+// trajectory.csv: lon_deg,lat_deg,depth_m,distance_km,heading_deg,pitch_deg,turn_radius_m,
+// clearance_m,time_s,x,y,z — one row per sample, spaced no farther apart than a quarter grid cell
+// and a quarter of vehicle.min_turn_radius_m; distance real (3D) from the start, heading compass
+// degrees and pitch degrees (up positive) towards the next sample, turn radius of the circle
+// through the sample and its neighbours in real metres ("inf" when straight), clearance above the
+// seabed, time at vehicle.speed_m_s (empty when unknown), then the planning-frame position. With
+// limits off the samples are the route polyline at the final check's spacing.
+// result.json gains, only for plans that use them (so other plans write what they always wrote):
+// request.path.vehicle.{max_pitch_deg, min_turn_radius_m, min_depth_m, speed_m_s},
+// request.path.operators.contracting_rule, request.algorithm_options.amfa.update (when not the
+// default), and per run shaped by vehicle limits cost.{steep_segments, cramped_segments} and a
+// "trajectory" object: waypoints (route point indices kept by the shortcut), fillet_radius_m,
+// samples, length_km, duration_s (with a speed) and the final check limit by limit
+// (pitch_deg, turn_radius_m, shallowest_depth_m, deepest_depth_m, clearance_m: value — null for an
+// infinite turn radius —, along_km, at, limited, holds; feasible).
 // trace.csv: evaluations,best_cost — every improvement of the best-so-far cost E.
 // path.geojson: a FeatureCollection with the path as a LineString and the start and goal as Points.
 // Coordinates are [lon, lat, elevation] as RFC 7946 defines the third element (metres, up
@@ -90,6 +109,21 @@ std::string path_csv(const planning::RunPlan& run);
 std::string trace_csv(const planning::RunPlan& run);
 /// path.geojson text of one run.
 std::string path_geojson(const planning::RunPlan& run);
+/// Mission files stay within this distance (real metres) of the checked trajectory: waypoints are
+/// the samples planning::simplify_samples() keeps at this tolerance.
+inline constexpr double kMissionToleranceM = 1.0;
+
+/// trajectory.csv text of one run: its trajectory's samples (header kTrajectoryHeader below),
+/// time_s from `speed_m_s` (empty when 0), "inf" for a straight stretch's turn radius.
+std::string trajectory_csv(const planning::RunPlan& run, double speed_m_s);
+/// trajectory.kml text of one run: the trajectory as a KML 2.2 LineString (altitudeMode absolute,
+/// depth as negative altitude), start and goal, and the route points in a folder. `name` is the
+/// document's name.
+std::string trajectory_kml(const planning::RunPlan& run, const std::string& name);
+/// mission.plan text of one run: a QGroundControl plan for ArduSub, one waypoint per sample that
+/// planning::simplify_samples() keeps at kMissionToleranceM, altitudes relative to the surface
+/// (negative = depth); cruise speed `speed_m_s` (1 m/s when 0).
+std::string mission_plan(const planning::RunPlan& run, double speed_m_s);
 /// summary.csv text (one row per algorithm).
 std::string summary_csv(const planning::PlanResult& result);
 

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_util.h"
@@ -10,6 +11,7 @@
 #include "figures/contours.h"
 #include "figures/convergence.h"
 #include "figures/profile.h"
+#include "figures/writers.h"
 
 namespace auvplan::figures {
 namespace {
@@ -174,6 +176,41 @@ TEST(FigureLabels, ColormapsAndIntervals) {
   EXPECT_DOUBLE_EQ(nice_contour_interval(5.0, 5.0, 10), 0.0);
   EXPECT_EQ(grid_size_for(2000.0, 1000.0, 512), std::make_pair(512, 256));
   EXPECT_EQ(grid_size_for(10.0, 1000.0, 512), std::make_pair(5, 512));
+}
+
+TEST(PlanFigureData, DrawsTheTrajectoryWithItsRoutePointsWhenLimitsShapedIt) {
+  results::PlanRecord record;
+  record.request.algorithms = {"amfa", "fa"};
+  planning::RunPlan shaped;
+  shaped.algorithm = "amfa";
+  shaped.path = {{0, 0, -100}, {50, 40, -120}, {100, 0, -100}};
+  shaped.trajectory.shaped = true;
+  for (int k = 0; k <= 10; ++k) {
+    planning::TrajectorySample t;
+    t.p = {10.0 * k, 4.0 * (k <= 5 ? k : 10 - k), -100.0 - k};
+    shaped.trajectory.samples.push_back(t);
+  }
+  planning::RunPlan plain;
+  plain.algorithm = "fa";
+  plain.path = {{0, 0, -100}, {50, -40, -110}, {100, 0, -100}};
+  record.result.runs = {shaped, plain};
+  record.result.best = 0;
+  record.result.summaries = {planning::summarize_runs("amfa", std::span(record.result.runs).first(1)),
+                             planning::summarize_runs("fa", std::span(record.result.runs).subspan(1))};
+  const PathFigureData d = plan_figure_data(record);
+  ASSERT_EQ(d.paths.size(), 2u);
+  ASSERT_EQ(d.paths[0].points.size(), 11u);  // the trajectory's samples …
+  EXPECT_EQ(d.paths[0].points[3].y, 12.0);
+  ASSERT_EQ(d.paths[0].route.size(), 3u);  // … with the route points as markers
+  EXPECT_EQ(d.paths[0].route[1].x, 50.0);
+  // Limits off: the route is the path, as before trajectories.
+  ASSERT_EQ(d.paths[1].points.size(), 3u);
+  EXPECT_EQ(d.paths[1].points[1].y, -40.0);
+  EXPECT_TRUE(d.paths[1].route.empty());
+  // The legend says what the markers are.
+  const auto items = path_legend_items(d, 1.0);
+  EXPECT_TRUE(std::any_of(items.begin(), items.end(),
+                          [](const LegendItem& i) { return i.label == "Route points"; }));
 }
 
 }  // namespace

@@ -66,6 +66,20 @@ TEST(PathOptions, ValidateNamesFieldRuleAndValue) {
   o = {};
   o.operators.contracting_sweeps = 0;
   EXPECT_EQ(validate_message(o), "operators.contracting_sweeps must be in [1, 1000], got 0");
+  o = {};
+  o.vehicle.max_pitch_deg = 90.0;
+  EXPECT_EQ(validate_message(o), "vehicle.max_pitch_deg must be in [0, 90) (0 = no limit), got 90");
+  o = {};
+  o.vehicle.min_turn_radius_m = -1.0;
+  EXPECT_EQ(validate_message(o), "vehicle.min_turn_radius_m must be >= 0 (0 = no limit), got -1");
+  o = {};
+  o.vehicle.max_depth_m = 300.0;
+  o.vehicle.min_depth_m = 300.0;
+  EXPECT_EQ(validate_message(o),
+            "vehicle.min_depth_m must be < vehicle.max_depth_m (300), got 300");
+  o = {};
+  o.vehicle.speed_m_s = -2.0;
+  EXPECT_EQ(validate_message(o), "vehicle.speed_m_s must be >= 0 (0 = unknown), got -2");
 }
 
 TEST(PathProblem, BoundsAreRegionBoxAndDepthRange) {
@@ -289,6 +303,7 @@ TEST(ContractingOperator, NeverLengthensAndNeverMovesAPointIntoAnObstacle) {
     PathOptions o = small_options(1 + static_cast<int>(rng.below(40)), 3, 20.0);
     o.operators.resistance = rng.uniform(0.01, 0.99);
     o.operators.contracting_sweeps = 1 + static_cast<int>(rng.below(3));
+    if (set % 2 == 1) o.operators.contracting_rule = ContractingRule::kMidpointFraction;
     const PathProblem p(terrain, {-5000, -2000, -400}, {5000, 2500, -200}, o);
     const auto& b = p.bounds();
     for (int trial = 0; trial < 10; ++trial) {
@@ -334,6 +349,42 @@ TEST(ContractingOperator, SequentialSweepStraightensAZigZag) {
   // Converges to the straight line (slowly: k = 0.9553 over-relaxes, each sweep shrinks the
   // deviation by about 0.91).
   EXPECT_NEAR(length, 8000.0, 1e-3);
+}
+
+// The two readings of k (docs/algorithms.md): one sweep of eq. (10) as printed at the paper's
+// k = 0.9553 moves each point to M − 0.91·(P − M) (M the neighbours' midpoint), so a random
+// zig-zag comes out larger; the fraction-to-midpoint reading removes most of it in one sweep.
+TEST(ContractingOperator, OneSweepAsPrintedGrowsARandomZigZagTheMidpointReadingShrinksIt) {
+  const auto terrain = flat_terrain(2000.0);
+  auto rms_offset = [](const std::vector<double>& x) {
+    double s = 0.0;
+    for (std::size_t i = 1; i < x.size(); i += 3) s += x[i] * x[i];
+    return std::sqrt(s / static_cast<double>(x.size() / 3));
+  };
+  // Mean over 50 random zig-zags of the RMS offset from the straight line after one sweep over the
+  // RMS offset before (scripts/contracting_sweeps.py: 1.08 and 0.56).
+  double ratio[2] = {0.0, 0.0};
+  Rng rng(3);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<double> zigzag;
+    for (int i = 0; i < 30; ++i) {
+      zigzag.push_back(-4000.0 + 8000.0 * (i + 1) / 31.0);
+      zigzag.push_back(rng.uniform(-300.0, 300.0));
+      zigzag.push_back(-500.0);
+    }
+    for (const ContractingRule rule :
+         {ContractingRule::kPairSum, ContractingRule::kMidpointFraction}) {
+      PathOptions o = small_options(30, 3);
+      o.operators.resistance = 0.9553;
+      o.operators.contracting_rule = rule;
+      const PathProblem p(terrain, {-4000, 0, -500}, {4000, 0, -500}, o);
+      std::vector<double> x = zigzag;
+      p.contract(x);
+      ratio[rule == ContractingRule::kPairSum ? 0 : 1] += rms_offset(x) / rms_offset(zigzag) / 50.0;
+    }
+  }
+  EXPECT_GT(ratio[0], 1.0);  // eq. (10) as printed: larger
+  EXPECT_LT(ratio[1], 0.7);  // the midpoint reading: most of it gone
 }
 
 TEST(ContractingOperator, KeepsAPointOnTheSafeSideOfARidge) {

@@ -114,6 +114,43 @@ TEST(Planner, InvalidStartAndGoalAreStatusesNotExceptions) {
   EXPECT_EQ(status_of(ok_start, {0.09, 0.15, 300.0}).first, PlanStatus::kInvalidGoal);
   EXPECT_EQ(status_of(ok_start, {0.09, 0.05, 500.0}, 400.0).second,
             "invalid goal: depth 500 m is deeper than the vehicle's max depth 400 m");
+  PlanRequest shallow = small_request(terrain, {-4000, 0, -300}, {4000, 0, -300});
+  shallow.path.vehicle.min_depth_m = 30.0;
+  shallow.start.depth_m = 10.0;
+  EXPECT_EQ(plan_path(terrain, shallow).message,
+            "invalid start: depth 10 m is shallower than the vehicle's min depth 30 m");
+}
+
+TEST(Planner, WithVehicleLimitsEveryRunEndsInATrajectoryThatKeepsThem) {
+  // Over the ridge, with a 15° pitch limit, 1 km turns and 30 m minimum depth: the route climbs
+  // (the cost counts steep segments), the trajectory keeps every limit and the check says so.
+  const auto terrain = ridge_terrain(100.0);
+  PlanRequest request = small_request(terrain, {-4500, 0, -300}, {4500, 500, -300});
+  request.path.vehicle.max_pitch_deg = 15.0;
+  request.path.vehicle.min_turn_radius_m = 1000.0;
+  request.path.vehicle.min_depth_m = 30.0;
+  request.path.operators.contracting_sweeps = 5;
+  request.runs = 2;
+  const PlanResult r = plan_path(terrain, request);
+  ASSERT_EQ(r.status, PlanStatus::kFeasible) << r.message;
+  EXPECT_EQ(r.message.rfind("feasible trajectory found", 0), 0u) << r.message;
+  for (const RunPlan& run : r.runs) {
+    ASSERT_TRUE(run.trajectory.shaped);
+    const TrajectoryCheck& c = run.trajectory_check;
+    EXPECT_EQ(run.status == PlanStatus::kFeasible, c.feasible);
+    EXPECT_TRUE(c.pitch.limited);
+    EXPECT_EQ(c.pitch.holds, c.pitch.value <= 15.0);
+    EXPECT_EQ(c.turn.holds, c.turn.value >= 1000.0);
+    EXPECT_GE(c.shallowest.value, 0.0);
+    // The run's lengths and dense check are the trajectory's.
+    EXPECT_DOUBLE_EQ(run.length_km, run.trajectory.length_km());
+    EXPECT_EQ(run.check.samples, c.path.samples);
+    EXPECT_EQ(run.trajectory.samples.front().geo.depth_m, 300.0);
+    // The route points it was built from are kept, and the shortcut keeps the ends.
+    EXPECT_EQ(run.path.size(), 10u);
+    EXPECT_EQ(run.trajectory.waypoint_index.front(), 0u);
+    EXPECT_EQ(run.trajectory.waypoint_index.back(), 9u);
+  }
 }
 
 TEST(Planner, SameResultsForAnyThreadCount) {
