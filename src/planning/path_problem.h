@@ -103,7 +103,14 @@ class LimitCounter {
   /// Adds the steep and cramped segments of the polyline of `count` points given by
   /// point(i) (a LocalPoint for i in [0, count)) to `terms`.
   template <typename PointAt>
-  void count(std::size_t count, PointAt point, CostTerms& terms) const;
+  void count(std::size_t count, PointAt point, CostTerms& terms) const {
+    visit(count, point, [&](std::size_t) { ++terms.steep_segments; },
+          [&](std::size_t) { ++terms.cramped_segments; });
+  }
+  /// Calls steep(s) for every steep segment s (from point s to s + 1) and cramped(s) for every
+  /// cramped one, in order.
+  template <typename PointAt, typename Steep, typename Cramped>
+  void visit(std::size_t count, PointAt point, Steep steep, Cramped cramped) const;
 
  private:
   double pitch_slope_;  // tan(max pitch)·c, 0 = unlimited
@@ -206,12 +213,13 @@ struct SearchBox {
 };
 SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limits);
 
-template <typename PointAt>
-void LimitCounter::count(std::size_t count, PointAt point, CostTerms& terms) const {
+template <typename PointAt, typename Steep, typename Cramped>
+void LimitCounter::visit(std::size_t count, PointAt point, Steep steep, Cramped cramped) const {
   if (!active() || count < 2) return;
   // One pass over the segments, keeping the last segment with a horizontal direction: its unit
-  // direction, horizontal length and the tangent length already needed at its start.
+  // direction, horizontal length, index and the tangent length already needed at its start.
   double prev_ux = 0.0, prev_uy = 0.0, prev_h = 0.0, prev_d = 0.0;
+  std::size_t prev_s = 0;
   bool have_prev = false;
   LocalPoint a = point(0);
   for (std::size_t i = 1; i < count; ++i) {
@@ -219,7 +227,7 @@ void LimitCounter::count(std::size_t count, PointAt point, CostTerms& terms) con
     const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
     const double h = std::sqrt(dx * dx + dy * dy);
     a = b;
-    if (pitch_slope_ > 0.0 && std::fabs(dz) > pitch_slope_ * h) ++terms.steep_segments;
+    if (pitch_slope_ > 0.0 && std::fabs(dz) > pitch_slope_ * h) steep(i - 1);
     if (turn_radius_ <= 0.0 || !(h > 0.0)) continue;
     const double ux = dx / h, uy = dy / h;
     if (have_prev) {
@@ -228,14 +236,14 @@ void LimitCounter::count(std::size_t count, PointAt point, CostTerms& terms) con
       const double dot = prev_ux * ux + prev_uy * uy;
       const double d = 1.0 + dot > 0.0 ? turn_radius_ * cross / (1.0 + dot)
                                        : std::numeric_limits<double>::infinity();
-      if (prev_d + d > prev_h) ++terms.cramped_segments;
+      if (prev_d + d > prev_h) cramped(prev_s);
       prev_d = d;
     }
-    prev_ux = ux, prev_uy = uy, prev_h = h;
+    prev_ux = ux, prev_uy = uy, prev_h = h, prev_s = i - 1;
     have_prev = true;
   }
   // The last segment ends at the goal (no tangent needed there).
-  if (have_prev && prev_d > prev_h) ++terms.cramped_segments;
+  if (have_prev && prev_d > prev_h) cramped(prev_s);
 }
 
 /// Polyline length in the planning frame (metres, x and y compressed).

@@ -21,10 +21,10 @@ const schema::Spellings<PlannerProfile>& profile_spellings() {
 
 void apply_profile(PlannerProfile profile, PathOptions& path, optim::AlgorithmOptions& options) {
   if (profile == PlannerProfile::kPaper) return;
-  // Each value below is a row of the measurement tables in docs/algorithms.md ("Profiles").
+  // Each value is justified by the measurement tables of docs/algorithms.md ("Profiles"): ten
+  // sequential sweeps of eq. (10) per evaluation (what makes AMFA's routes straight); PSO's
+  // velocity limit at 2 % of the range (the paper's Vmax = Xmax makes 1,000 km paths).
   path.operators.contracting_sweeps = 10;
-  options.amfa.alpha_begin = 0.2;
-  options.amfa.alpha_end = 0.08;
   options.pso.max_velocity_fraction = 0.02;
 }
 

@@ -92,6 +92,36 @@ std::vector<std::size_t> shortcut(const Obstacles& obstacles, std::span<const Lo
   return kept;
 }
 
+// Step 1, continued: a shortcut can leave a corner its segments are too short to fillet (a
+// cramped segment, as the cost counts them) where the route had none. The route points the
+// shortcut skipped around every cramped segment (from the waypoint before it to the one after)
+// are put back, until no segment is cramped or the route is whole again: a route the cost found
+// free of cramped segments then gives a trajectory whose every arc has the full radius.
+void restore_cramped(const LimitCounter& counter, std::span<const LocalPoint> route,
+                     std::vector<std::size_t>& kept) {
+  while (true) {
+    std::vector<std::size_t> cramped;
+    counter.visit(
+        kept.size(), [&](std::size_t i) { return route[kept[i]]; }, [](std::size_t) {},
+        [&](std::size_t s) { cramped.push_back(s); });
+    std::vector<bool> keep(route.size(), false);
+    for (const std::size_t i : kept) keep[i] = true;
+    bool changed = false;
+    for (const std::size_t s : cramped) {
+      const std::size_t from = kept[s > 0 ? s - 1 : 0];
+      const std::size_t to = kept[std::min(s + 2, kept.size() - 1)];
+      for (std::size_t i = from; i <= to; ++i) {
+        if (!keep[i]) keep[i] = changed = true;
+      }
+    }
+    if (!changed) return;
+    kept.clear();
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      if (keep[i]) kept.push_back(i);
+    }
+  }
+}
+
 // Step 2. One piece of the horizontal track with the route's depth along it: a straight line, or
 // a horizontal circular arc (centre c, radius r, from angle phi0 through the signed sweep).
 struct Piece {
@@ -314,6 +344,10 @@ Trajectory build_trajectory(const Obstacles& obstacles, std::span<const LocalPoi
 
   // 1. Shortcut.
   t.waypoint_index = shortcut(obstacles, route, std::isfinite(slope) ? slope : 0.0, check_step);
+  // The turn limit only: a steep segment is not the shortcut's doing (it keeps none).
+  VehicleLimits turns_only;
+  turns_only.min_turn_radius_m = limits.min_turn_radius_m;
+  restore_cramped(LimitCounter(turns_only, c), route, t.waypoint_index);
   for (const std::size_t i : t.waypoint_index) t.waypoints.push_back(route[i]);
   // 2. Fillet.
   const double radius = limits.min_turn_radius_m / c * (1.0 + kRadiusSlack);

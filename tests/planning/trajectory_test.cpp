@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/rng.h"
 #include "planning/path_problem.h"
 #include "test_terrains.h"
 
@@ -128,6 +129,42 @@ TEST(Trajectory, CornersTooCloseForTheRadiusAreReportedWithWhereTheyAre) {
   EXPECT_TRUE(c.pitch.holds);
   EXPECT_GT(c.turn.along_km, 0.0);
   EXPECT_LT(c.turn.along_km, t.length_km());
+}
+
+// The shortcut must not undo what the cost asked for: a route whose corners all have room for
+// their fillets (no cramped segment) keeps the full turn radius everywhere on its trajectory,
+// even where skipping route points would have made a corner too sharp for its segments.
+TEST(Trajectory, ARouteWithRoomForEveryFilletKeepsTheTurnRadius) {
+  const auto terrain = seamount_terrain();
+  Rng rng(17);
+  int tried = 0, checked = 0;
+  while (checked < 80 && tried < 8000) {
+    ++tried;
+    const double radius = rng.uniform(300.0, 3000.0);
+    VehicleLimits limits = vehicle(0.0, radius);
+    const LimitCounter counter(limits, 1.0);
+    const Obstacles obstacles(terrain, limits);
+    // Round the seamount at a random distance, with random wobbles.
+    const double r0 = rng.uniform(1200.0, 4500.0), a0 = rng.uniform(0.0, 6.28);
+    const double sweep = rng.uniform(1.5, 4.5);
+    const int n = 6 + static_cast<int>(rng.below(12));
+    std::vector<LocalPoint> route;
+    for (int i = 0; i <= n; ++i) {
+      const double a = a0 + sweep * i / n, r = r0 + rng.uniform(-300.0, 300.0);
+      route.push_back({r * std::cos(a), r * std::sin(a), -500.0 + rng.uniform(-50.0, 50.0)});
+    }
+    CostTerms t;
+    counter.count(route.size(), [&](std::size_t i) { return route[i]; }, t);
+    bool clear = true;
+    for (const auto& p : route) clear = clear && !obstacles.inside(p.x, p.y, p.z);
+    if (t.cramped_segments > 0 || !clear) continue;
+    ++checked;
+    const Trajectory traj = build_trajectory(obstacles, route, limits);
+    const TrajectoryCheck c = check_trajectory(terrain, traj, limits);
+    EXPECT_TRUE(c.turn.holds) << "radius " << radius << ", tightest " << c.turn.value << " of "
+                              << traj.waypoints.size() << " waypoints, try " << tried;
+  }
+  EXPECT_EQ(checked, 80);
 }
 
 TEST(Trajectory, SpreadsAClimbOverARidgeToThePitchLimit) {

@@ -257,7 +257,7 @@ TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
   planning::apply_profile(planning::PlannerProfile::kRecommended, path, options);
   // The recommended profile differs from the paper's defaults, or this test could not fail.
   ASSERT_NE(path.operators.contracting_sweeps, paper.path.operators.contracting_sweeps);
-  ASSERT_NE(options.amfa.alpha_begin, paper.planner.options.amfa.alpha_begin);
+  ASSERT_NE(options.pso.max_velocity_fraction, paper.planner.options.pso.max_velocity_fraction);
 
   const Scenario rec =
       parse_scenario(kMinimal + "planner: {profile: recommended}\n", "rec.yaml", ".");
@@ -273,11 +273,11 @@ TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
   const Scenario mixed =
       parse_scenario(kMinimal +
                          "operators: {contracting_sweeps: 2}\n"
-                         "planner: {profile: recommended, amfa: {alpha_begin: 1}}\n",
+                         "planner: {profile: recommended, pso: {inertia: 0.5}}\n",
                      "mixed.yaml", ".");
   EXPECT_EQ(mixed.path.operators.contracting_sweeps, 2);
-  EXPECT_EQ(mixed.planner.options.amfa.alpha_begin, 1.0);
-  EXPECT_EQ(mixed.planner.options.amfa.alpha_end, options.amfa.alpha_end);
+  EXPECT_EQ(mixed.planner.options.pso.inertia, 0.5);
+  EXPECT_EQ(mixed.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
 
   // The paper's experiments keep the paper's profile.
   for (const char* file : {"scenarios/paper-exp1.yaml", "scenarios/paper-exp2.yaml"}) {
