@@ -25,10 +25,24 @@ double distance(double ax, double ay, double az, double bx, double by, double bz
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-// Upper bound of a bicubic cell from 16 samples of it: the samples at t, s ∈ {0, 1/3, 2/3, 1}
-// determine the polynomial, whose Bernstein coefficients b = A⁻¹·V·A⁻ᵀ (A[a][k] = B_k(t_a), the
-// cubic Bernstein basis at the sample positions) bound it from above by the convex-hull property.
-std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain) {
+// Subcells per grid cell along x and y for the seabed bounds: as many as keep the table at 16,384
+// entries or fewer (4 for the paper's 24 × 24 cells, 1 for a 129² synthetic grid), so building it
+// stays a millisecond or two while a small grid of large cells (ETOPO5's 9 km cells, where one
+// reef lifts the bound of the whole cell) gets bounds 16 times as local.
+int subcells_per_cell(const terrain::ElevationGrid& g) {
+  const double cells = static_cast<double>(g.nx - 1) * (g.ny - 1);
+  for (const int s : {4, 2}) {
+    if (cells * s * s <= 16384.0) return s;
+  }
+  return 1;
+}
+
+// Upper bound of each of the s × s sub-patches of every bicubic cell from 16 samples of it: the
+// samples at t, u ∈ {0, 1/3, 2/3, 1} of the sub-patch determine its polynomial (the cell's,
+// restricted), whose Bernstein coefficients b = A⁻¹·V·A⁻ᵀ (A[a][k] = B_k(t_a), the cubic
+// Bernstein basis at the sample positions) bound it from above by the convex-hull property.
+// Row-major over the (nx − 1)·s × (ny − 1)·s sub-patches.
+std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain, int s) {
   const auto& g = terrain.grid();
   Eigen::Matrix4d a;
   for (int r = 0; r < 4; ++r) {
@@ -39,16 +53,18 @@ std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain) {
     a(r, 3) = t * t * t;
   }
   const Eigen::Matrix4d inv = a.inverse();
-  std::vector<double> bounds(static_cast<std::size_t>(g.nx - 1) * (g.ny - 1));
-  for (int j = 0; j < g.ny - 1; ++j) {
-    for (int i = 0; i < g.nx - 1; ++i) {
+  const std::size_t across = static_cast<std::size_t>(g.nx - 1) * s;
+  std::vector<double> bounds(across * static_cast<std::size_t>(g.ny - 1) * s);
+  for (int j = 0; j < (g.ny - 1) * s; ++j) {
+    for (int i = 0; i < (g.nx - 1) * s; ++i) {
       Eigen::Matrix4d v;
       double scale = 0.0;
       for (int r = 0; r < 4; ++r) {
         for (int c = 0; c < 4; ++c) {
-          // Sample positions strictly as the cell's own coordinates (the corners are nodes).
-          const double x = g.x0 + (i + r / 3.0) * g.dx;
-          const double y = g.y0 + (j + c / 3.0) * g.dy;
+          // Sample positions strictly in the cell's own coordinates (a sub-patch's far corners
+          // are the cell's nodes where they coincide).
+          const double x = g.x0 + (i / s + (i % s + r / 3.0) / s) * g.dx;
+          const double y = g.y0 + (j / s + (j % s + c / 3.0) / s) * g.dy;
           v(r, c) = terrain.elevation(x, y);
           scale = std::max(scale, std::abs(v(r, c)));
         }
@@ -56,7 +72,7 @@ std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain) {
       const Eigen::Matrix4d b = inv * v * inv.transpose();
       // Rounding in the samples and the transform is ~1e-12 of the values; 1e-9 relative plus
       // 1e-6 m covers it with a wide margin.
-      bounds[static_cast<std::size_t>(j) * (g.nx - 1) + i] = b.maxCoeff() + 1e-9 * scale + 1e-6;
+      bounds[static_cast<std::size_t>(j) * across + i] = b.maxCoeff() + 1e-9 * scale + 1e-6;
     }
   }
   return bounds;
@@ -71,7 +87,8 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
                                         : -std::numeric_limits<double>::infinity()),
       z_ceiling_(limits.min_depth_m > 0.0 ? -limits.min_depth_m : 0.0) {
   const auto& g = terrain.grid();
-  cell_clear_z_ = cell_upper_bounds(terrain);
+  const int s = subcells_per_cell(g);
+  cell_clear_z_ = cell_upper_bounds(terrain, s);
   double highest = -std::numeric_limits<double>::infinity();
   for (double& b : cell_clear_z_) {
     highest = std::max(highest, b);
@@ -79,11 +96,12 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
   }
   z_always_clear_ = highest + clearance_;
   x0_ = g.x0, y0_ = g.y0;
-  inv_dx_ = 1.0 / g.dx, inv_dy_ = 1.0 / g.dy;
-  // Largest cell index; a coordinate on the far edge maps into the last cell, as in the terrain.
-  u_last_ = std::nextafter(static_cast<double>(g.nx - 1), 0.0);
-  v_last_ = std::nextafter(static_cast<double>(g.ny - 1), 0.0);
-  cells_x_ = static_cast<std::size_t>(g.nx - 1);
+  inv_dx_ = s / g.dx, inv_dy_ = s / g.dy;
+  // Largest sub-patch index; a coordinate on the far edge maps into the last one, as the terrain
+  // maps it into its last cell.
+  u_last_ = std::nextafter(static_cast<double>((g.nx - 1) * s), 0.0);
+  v_last_ = std::nextafter(static_cast<double>((g.ny - 1) * s), 0.0);
+  cells_x_ = static_cast<std::size_t>((g.nx - 1) * s);
 }
 
 LimitCounter::LimitCounter(const VehicleLimits& limits, double horizontal_compression)

@@ -28,7 +28,8 @@ class Obstacles {
 
   /// Whether (x, y, z) is inside an obstacle. Inline because the cost calls it ~400 times per
   /// evaluation. The bicubic seabed lookup (the expensive part) is skipped when z is above an upper
-  /// bound of the seabed over the point's grid cell plus the clearance.
+  /// bound of the seabed over the point's patch of grid cell (a cell, or a half or a quarter of
+  /// one each way on small grids) plus the clearance.
   bool inside(double x, double y, double z) const {
     if (z > z_ceiling_ || z < z_floor_) return true;
     if (z >= z_always_clear_) return false;
@@ -43,9 +44,9 @@ class Obstacles {
   double z_ceiling() const { return z_ceiling_; }
   double clearance() const { return clearance_; }
   const terrain::Terrain& terrain() const { return *terrain_; }
-  /// Upper bound of the seabed elevation over the grid cell holding (x, y) (clamped to the grid,
-  /// as the terrain clamps), metres. Rigorous for the terrain's bicubic cells: the largest
-  /// Bernstein coefficient of the cell's polynomial, plus 1e-6 m for rounding.
+  /// Upper bound of the seabed elevation over the patch of grid cell holding (x, y) (clamped to the
+  /// grid, as the terrain clamps), metres. Rigorous for the terrain's bicubic cells: the largest
+  /// Bernstein coefficient of the patch's polynomial, plus 1e-6 m for rounding.
   double cell_max_elevation(double x, double y) const {
     return cell_clear_z_[cell_index(x, y)] - clearance_;
   }
@@ -65,7 +66,7 @@ class Obstacles {
   double z_floor_;
   double z_ceiling_;
   double z_always_clear_;             // above this z no seabed point is within the clearance
-  std::vector<double> cell_clear_z_;  // per grid cell: seabed upper bound + clearance
+  std::vector<double> cell_clear_z_;  // per patch of grid cell: seabed upper bound + clearance
   double x0_, y0_, inv_dx_, inv_dy_;
   double u_last_, v_last_;  // largest cell index along x and y, as doubles
   std::size_t cells_x_;
