@@ -31,7 +31,7 @@ packages=(
   libompl-dev libpagmo-dev libboost-filesystem-dev libboost-system-dev libboost-serialization-dev
   fonts-dejavu-core
   ferret-datasets
-  python3
+  python3 python3-yaml
 )
 
 missing=()
