@@ -20,7 +20,6 @@
 #include "peers/metrics.h"
 #include "peers/peer_ids.h"
 #include "results/algorithm_json.h"
-#include "scenario/option_spellings.h"
 #include "scenario/scenario.h"
 
 namespace auvplan::results {
@@ -76,7 +75,8 @@ Json path_options_json(const planning::PathOptions& o) {
     j["vehicle"]["speed_m_s"] = o.vehicle.speed_m_s;
   }
   if (o.operators.contracting_rule != planning::ContractingRule::kPairSum) {
-    j["operators"]["contracting_rule"] = scenario::option_name(o.operators.contracting_rule);
+    j["operators"]["contracting_rule"] =
+        std::get<std::string>(planning::operator_fields().at("contracting_rule").get(o.operators));
   }
   return j;
 }
@@ -208,12 +208,12 @@ planning::PathOptions read_path_options(const PlanJsonReader& r, const Json& j, 
   o.operators.contracting_sweeps = static_cast<int>(r.integer(op, "contracting_sweeps", opp));
   if (op.contains("contracting_rule")) {
     const std::string id = r.string(op, "contracting_rule", opp);
-    const auto rule = scenario::parse_option<planning::ContractingRule>(id);
-    if (!rule) {
+    const auto& field = planning::operator_fields().at("contracting_rule");
+    if (std::find(field.choices.begin(), field.choices.end(), id) == field.choices.end()) {
       r.fail(opp + ".contracting_rule",
              fmt::format("unknown value '{}' (expected one of: pair_sum, midpoint_fraction)", id));
     }
-    o.operators.contracting_rule = *rule;
+    field.set(o.operators, id);
   }
   return o;
 }
