@@ -74,8 +74,7 @@ TEST(CheckCommand, InvalidScenarioExitsTwoWithTheMessageOnStderr) {
   EXPECT_EQ(r.err,
             "tests/data/scenarios/invalid/unknown-key.yaml:7:3: error: planner: "
             "unknown key 'populaton' (did you mean 'population'? valid keys: profile, algorithms, "
-            "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)
-");
+            "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)\n");
 }
 
 TEST(CheckCommand, EveryFileIsCheckedEvenAfterAnInvalidOne) {
