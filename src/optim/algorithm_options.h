@@ -3,10 +3,14 @@
 
 #include <cstdint>
 
+#include "core/schema.h"
+
 namespace auvplan::optim {
 
 // Options of every optimizer, with the paper's values (Liu et al. 2015, section 5.1) as defaults.
-// Each struct's validate() throws std::invalid_argument with "<algo>.<field> must be …, got …".
+// Each struct's field table (below) states every field's key, range and meaning once; validate()
+// walks it and throws std::invalid_argument with "<algo>.<field> must be …, got …". The scenario
+// loader, the result files and the docs test walk the same tables.
 
 /// Scaling of AMFA's random step α(t)·s·ε_i (eq. 3; see docs/algorithms.md for measurements).
 enum class AmfaStep {
@@ -39,6 +43,15 @@ enum class FireflyEvaluation {
   kEachMove,   // every move towards one brighter firefly is a candidate, evaluated on its own
   kEachSweep,  // the moves towards all brighter fireflies are chained, then evaluated once
                // (Yang's reference code; m evaluations per generation)
+};
+
+/// Which positions and costs a firefly is attracted to within one generation (the paper does not
+/// say; DESIGN item 16, measured in docs/algorithms.md).
+enum class AmfaUpdate {
+  kGaussSeidel,  // sorted brightest-first, each firefly sees the others as already moved in this
+                 // generation (the brighter ones have moved before it)
+  kJacobi,       // synchronous: every firefly is attracted to the others' positions and costs at
+                 // the start of the generation (its own position still changes under AFS)
 };
 
 /// Fitness transform that turns costs into roulette-wheel weights (roulette needs "bigger is better").
@@ -91,6 +104,7 @@ struct AmfaOptions {
   BrightestMove brightest = BrightestMove::kRandomWalk;
   FireflyEvaluation evaluation = FireflyEvaluation::kEachMove;  // when a move is evaluated
   RepairMemory repair = RepairMemory::kLamarckian;  // what a firefly keeps of a repaired candidate
+  AmfaUpdate update = AmfaUpdate::kGaussSeidel;     // update order within a generation
   void validate() const;
 };
 
@@ -126,5 +140,20 @@ struct AlgorithmOptions {
   GaOptions ga;
   void validate() const;
 };
+
+// Field tables: key (as in scenario files, under planner.), member, range, meaning; the member's
+// initialiser is the default. Enumerations are spelled as in optim/option_spellings.h.
+
+/// The fields of AmfaOptions, named "amfa".
+const schema::Table<AmfaOptions>& amfa_fields();
+/// The fields of FaOptions, named "fa".
+const schema::Table<FaOptions>& fa_fields();
+/// The fields of PsoOptions, named "pso".
+const schema::Table<PsoOptions>& pso_fields();
+/// The fields of GaOptions, named "ga".
+const schema::Table<GaOptions>& ga_fields();
+/// Every field of AlgorithmOptions: population, then amfa.*, fa.*, pso.*, ga.* (the per-algorithm
+/// tables nested under their ids); unnamed, so messages read "population …", "pso.inertia …".
+const schema::Table<AlgorithmOptions>& algorithm_fields();
 
 }  // namespace auvplan::optim

@@ -268,12 +268,8 @@ OmplRun run_ompl_planner(const planning::PathProblem& problem, std::string_view 
   if (plan.trace.empty() || plan.cost.total < plan.trace.back().best) {
     plan.trace.push_back({info.states_checked, plan.cost.total});
   }
-  plan.length_planning = planning::planning_length(plan.path);
-  plan.check = planning::check_path(terrain, plan.path, limits, check_step);
-  plan.status = plan.check.collision_free ? planning::PlanStatus::kFeasible
-                                          : planning::PlanStatus::kInfeasible;
-  plan.geo_path = terrain.frame().geo_from_local(plan.path);
-  plan.length_km = planning::real_length_km(plan.geo_path);
+  // The same trajectory stage and final check as our optimizers' routes.
+  planning::finish_run(problem, plan, check_step);
   plan.evaluations = info.states_checked;
   plan.seconds = seconds_since(t0);
   return out;

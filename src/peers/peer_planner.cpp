@@ -108,6 +108,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
   result.horizontal_compression = terrain.frame().horizontal_compression();
   result.projection = terrain.frame().projection();
   result.scale_error = terrain.frame().scale_error().worst;
+  result.threads = mine.threads;  // OMPL runs one at a time on this thread
   if (!result.start.valid) {
     result.status = planning::PlanStatus::kInvalidStart;
     result.message = "invalid start: " + result.start.reason;
@@ -137,9 +138,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
       OmplRun one = run_ompl_planner(problem, id, static_cast<int>(r), budget, options.ompl,
                                      request.seed, request.check_step);
       // The endpoints are exactly what the user asked for, as in the planner.
-      one.plan.geo_path =
-          planning::geo_path(terrain.frame(), one.plan.path, request.start, request.goal);
-      one.plan.length_km = planning::real_length_km(one.plan.geo_path);
+      planning::locate_run(terrain.frame(), one.plan, request.start, request.goal);
       ++done;
       if (progress) progress(one.plan, done, total);
       peer_runs.push_back(std::move(one.plan));
@@ -171,15 +170,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
   result.best = best;
   const planning::RunPlan& b = result.runs[best];
   result.status = b.status;
-  result.message =
-      b.status == planning::PlanStatus::kFeasible
-          ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
-                        b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
-          : fmt::format(
-                "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, {} of "
-                "{} check samples inside an obstacle",
-                b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
-                b.check.samples);
+  result.message = planning::plan_message(b, request.path.vehicle);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

@@ -7,15 +7,19 @@
 #include <vector>
 
 #include "core/geo.h"
+#include "core/schema.h"
 #include "optim/algorithm_options.h"
 #include "planning/path_options.h"
+#include "planning/profile.h"
 #include "terrain/bathymetry_source.h"
 
 namespace auvplan::scenario {
 
 // Plain value types of a scenario file (docs/scenario-format.md lists every key, unit, default and
 // range). The loader (scenario_loader.h) fills them in and checks every range, so a Scenario it
-// returns is valid; code that builds one by hand is responsible for its own values.
+// returns is valid; code that builds one by hand is responsible for its own values. Each
+// section's field table (at the end) states its keys, ranges and meanings once: the loader's
+// reader and writer and the docs test walk them.
 
 /// Where the 3D view's camera sits, relative to the centre of the rendered scene.
 struct CameraSettings {
@@ -85,6 +89,9 @@ struct OmplSettings {
 
 /// Which optimizers and planners to run on the path problem, with what budget.
 struct PlannerSettings {
+  /// The defaults the options (and the path's operators) start from before the scenario's own
+  /// keys (planning/profile.h); recorded so the resolved scenario says what it was built on.
+  planning::PlannerProfile profile = planning::PlannerProfile::kPaper;
   std::vector<std::string> algorithms = {"amfa"};  // ids from algorithm_ids(), unique, non-empty
   optim::AlgorithmOptions options;    // population and per-algorithm parameters (paper defaults)
   std::uint64_t evaluations = 60000;  // objective evaluations per run, in [population, 1e10]
@@ -113,5 +120,42 @@ struct Scenario {
   PlannerSettings planner;
   RenderSettings render;
 };
+
+// ---- Field tables of the scenario file's sections (core/schema.h), in file order ------------
+// Ranges are what a file accepts; the default is the member's initialiser. The options structs of
+// optim and planning have their own tables (algorithm_fields(), path_fields(), …); the tables
+// below arrange them as the file does.
+
+/// region: the four edges, all required.
+const schema::Table<GeoBox>& region_fields();
+/// start and goal: longitude, latitude, depth, all required.
+const schema::Table<GeoPoint>& point_fields();
+/// frame: horizontal_compression.
+const schema::Table<Scenario>& frame_fields();
+/// path: route_points and cost's samples_per_segment.
+const schema::Table<planning::PathOptions>& path_section_fields();
+/// cost: the weights and the collision cost (cost_fields() without samples_per_segment).
+const schema::Table<planning::CostOptions>& cost_section_fields();
+/// planner.ompl.
+const schema::Table<OmplSettings>& ompl_fields();
+/// planner: algorithms, population, evaluations, runs, seed, use_improve, then amfa.*, fa.*,
+/// pso.*, ga.* (optim's tables) and ompl.*.
+const schema::Table<PlannerSettings>& planner_fields();
+/// render.camera.
+const schema::Table<CameraSettings>& camera_fields();
+/// render, with camera.* after height_px.
+const schema::Table<RenderSettings>& render_fields();
+
+/// One mapping of the scenario file that has a field table: its key path ("planner.amfa") and
+/// each field's description with its default (the value of a default-constructed struct).
+struct SectionSchema {
+  std::string path;
+  std::vector<schema::FieldInfo> fields;
+  std::vector<schema::Value> defaults;  // one per field
+};
+
+/// Every tabled mapping of the file in file order, nested mappings (planner.amfa, render.camera)
+/// as sections of their own: what docs/scenario-format.md must list (the docs test checks it).
+std::vector<SectionSchema> scenario_schema();
 
 }  // namespace auvplan::scenario

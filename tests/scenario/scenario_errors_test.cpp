@@ -40,7 +40,8 @@ const std::vector<Case> kCases = {
     {"infinity", "7:27: error: frame.horizontal_compression: expected a finite number, got '.inf'"},
     {"unknown-key",
      "7:3: error: planner: unknown key 'populaton' (did you mean 'population'? valid keys: "
-     "algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
+     "profile, algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, "
+     "ompl)"},
     {"unknown-key-top-level",
      "4:1: error: unknown key 'strat' (did you mean 'start'? valid keys: name, "
      "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
@@ -95,6 +96,17 @@ const std::vector<Case> kCases = {
      "= 1.2"},
     {"deeper-than-max-depth",
      "5:49: error: goal.depth_m: expected a depth <= vehicle.max_depth_m (400), got 450"},
+    {"shallower-than-min-depth",
+     "4:50: error: start.depth_m: expected a depth >= vehicle.min_depth_m (30), got 10"},
+    {"min-depth-below-max-depth",
+     "8:16: error: vehicle.min_depth_m: expected a depth < vehicle.max_depth_m (400), got 400"},
+    {"pitch-out-of-range",
+     "7:18: error: vehicle.max_pitch_deg: expected a number in [0, 90), got 90"},
+    {"bad-profile",
+     "7:12: error: planner.profile: unknown value 'fast' (expected one of: paper, recommended)"},
+    {"bad-amfa-update",
+     "8:13: error: planner.amfa.update: unknown value 'synchronous' (expected one of: "
+     "gauss_seidel, jacobi)"},
     {"evaluations-below-population",
      "8:16: error: planner.evaluations: expected an integer in [40, 10000000000], "
      "got 10"},
@@ -139,6 +151,25 @@ const std::vector<Case> kCases = {
     {"ompl-negative-states",
      "9:25: error: planner.ompl.max_states_checked: expected an integer in [0, "
      "1000000000000], got -1"},
+    // Near misses (issue 17): a unit suffix left off, letter case, tabs for indentation.
+    {"unit-suffix-left-off",
+     "4:9: error: start: unknown key 'lon' (did you mean 'lon_deg'? valid keys: lon_deg, lat_deg, "
+     "depth_m)"},
+    {"depth-without-unit",
+     "8:3: error: goal: unknown key 'depth' (did you mean 'depth_m'? valid keys: lon_deg, lat_deg, "
+     "depth_m)"},
+    {"key-in-capitals",
+     "7:3: error: planner: unknown key 'SEED' (did you mean 'seed'? valid keys: algorithms, "
+     "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
+    {"id-in-capitals",
+     "7:16: error: planner.algorithms[0]: unknown value 'AMFA' (did you mean 'amfa'? expected one "
+     "of: amfa, fa, pso, ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
+    {"tab-indentation",
+     "7:1: error: invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+     "with spaces)"},
+    {"tab-after-spaces",
+     "9:3: error: invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+     "with spaces)"},
 };
 
 class InvalidScenario : public ::testing::TestWithParam<Case> {};

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scenario/option_spellings.h"
+#include "optim/option_spellings.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -279,6 +279,13 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.path.vehicle.max_depth_m, 3000.0);
   EXPECT_FALSE(s.path.operators.excluding);
   EXPECT_EQ(s.path.operators.contracting_sweeps, 3);
+  EXPECT_EQ(s.path.operators.contracting_rule, planning::ContractingRule::kMidpointFraction);
+  EXPECT_EQ(s.path.vehicle.max_pitch_deg, 25.0);
+  EXPECT_EQ(s.path.vehicle.min_turn_radius_m, 800.0);
+  EXPECT_EQ(s.path.vehicle.min_depth_m, 0.05);
+  EXPECT_EQ(s.path.vehicle.speed_m_s, 1.8);
+  EXPECT_EQ(s.planner.profile, planning::PlannerProfile::kRecommended);
+  EXPECT_EQ(s.planner.options.amfa.update, optim::AmfaUpdate::kJacobi);
   EXPECT_EQ(s.planner.algorithms,
             (std::vector<std::string>{"ga", "pso", "fa", "amfa", "ompl-rrtstar", "ompl-bitstar"}));
   EXPECT_EQ(s.planner.evaluations, 50000u);  // 5e4
@@ -310,6 +317,42 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.render.camera.azimuth_deg, -45.0);
   EXPECT_EQ(s.render.colormap, "viridis");
   EXPECT_FALSE(s.render.show_contours);
+}
+
+TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
+  const Scenario paper = parse_scenario(kMinimal, "paper.yaml", ".");
+  EXPECT_EQ(paper.planner.profile, planning::PlannerProfile::kPaper);
+  planning::PathOptions path;
+  optim::AlgorithmOptions options;
+  planning::apply_profile(planning::PlannerProfile::kRecommended, path, options);
+  // The recommended profile differs from the paper's defaults, or this test could not fail.
+  ASSERT_NE(path.operators.contracting_sweeps, paper.path.operators.contracting_sweeps);
+  ASSERT_NE(options.pso.max_velocity_fraction, paper.planner.options.pso.max_velocity_fraction);
+
+  const Scenario rec =
+      parse_scenario(kMinimal + "planner: {profile: recommended}\n", "rec.yaml", ".");
+  EXPECT_EQ(rec.planner.profile, planning::PlannerProfile::kRecommended);
+  EXPECT_EQ(rec.path.operators.contracting_sweeps, path.operators.contracting_sweeps);
+  EXPECT_EQ(rec.path.operators.contracting_rule, path.operators.contracting_rule);
+  EXPECT_EQ(rec.planner.options.amfa.alpha_begin, options.amfa.alpha_begin);
+  EXPECT_EQ(rec.planner.options.amfa.update, options.amfa.update);
+  EXPECT_EQ(rec.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
+  // Limits are the vehicle's, not the profile's.
+  EXPECT_FALSE(rec.path.vehicle.shapes_trajectory());
+
+  const Scenario mixed =
+      parse_scenario(kMinimal +
+                         "operators: {contracting_sweeps: 2}\n"
+                         "planner: {profile: recommended, pso: {inertia: 0.5}}\n",
+                     "mixed.yaml", ".");
+  EXPECT_EQ(mixed.path.operators.contracting_sweeps, 2);
+  EXPECT_EQ(mixed.planner.options.pso.inertia, 0.5);
+  EXPECT_EQ(mixed.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
+
+  // The paper's experiments keep the paper's profile.
+  for (const char* file : {"scenarios/paper-exp1.yaml", "scenarios/paper-exp2.yaml"}) {
+    EXPECT_EQ(load_scenario(file).planner.profile, planning::PlannerProfile::kPaper) << file;
+  }
 }
 
 TEST(ScenarioLoader, OneWeightFixesTheOtherAndScalarsAreLenient) {
@@ -498,7 +541,7 @@ TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
       error_of(kMinimal + "planner:\n  ompl: {safety_margin_m: -1}\n"),
       "s.yaml:6:27: error: planner.ompl.safety_margin_m: expected a number in [0, 11000], got -1");
   // Every spelling table agrees with the printer: each value prints and reads back.
-  for (const auto& [name, value] : option_spellings<optim::RepairMemory>()) {
+  for (const auto& [name, value] : optim::option_spellings<optim::RepairMemory>()) {
     Scenario t = s;
     t.planner.options.pso.repair = value;
     t.planner.options.amfa.repair = value;
