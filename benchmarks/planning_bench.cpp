@@ -217,7 +217,7 @@ void BM_TrajectoryBuildAndCheck(benchmark::State& state) {
   bool feasible = false;
   for (auto _ : state) {
     const Trajectory t = build_trajectory(r.problem->obstacles(), route, v);
-    const TrajectoryCheck c = check_trajectory(paper_terrain(), t, v);
+    const TrajectoryCheck c = check_trajectory(paper_terrain(false), t, v);
     samples = t.samples.size();
     feasible = c.feasible;
     benchmark::DoNotOptimize(c.pitch.value);
