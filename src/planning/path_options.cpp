@@ -130,7 +130,8 @@ void OperatorOptions::validate() const { schema::validate(operator_fields(), *th
 
 void PathOptions::validate() const {
   schema::validate(path_fields(), *this);
-  cost.validate();  // the rule between the two weights (the fields passed above)
+  cost.validate();     // the rule between the two weights (the fields passed above)
+  vehicle.validate();  // and the one between the two depth limits
 }
 
 }  // namespace auvplan::planning

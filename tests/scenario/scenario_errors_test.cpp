@@ -158,7 +158,7 @@ const std::vector<Case> kCases = {
      "8:3: error: goal: unknown key 'depth' (did you mean 'depth_m'? valid keys: lon_deg, lat_deg, "
      "depth_m)"},
     {"key-in-capitals",
-     "7:3: error: planner: unknown key 'SEED' (did you mean 'seed'? valid keys: algorithms, "
+     "7:3: error: planner: unknown key 'SEED' (did you mean 'seed'? valid keys: profile, algorithms, "
      "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
     {"id-in-capitals",
      "7:16: error: planner.algorithms[0]: unknown value 'AMFA' (did you mean 'amfa'? expected one "
