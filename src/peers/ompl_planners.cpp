@@ -270,6 +270,9 @@ OmplRun run_ompl_planner(const planning::PathProblem& problem, std::string_view 
   }
   // The same trajectory stage and final check as our optimizers' routes.
   planning::finish_run(problem, plan, check_step);
+  // Ends as the frame places them; plan_with_peers pins them to the user's exact endpoints.
+  planning::locate_run(terrain.frame(), plan, terrain.frame().geo_from_local(plan.path.front()),
+                       terrain.frame().geo_from_local(plan.path.back()));
   plan.evaluations = info.states_checked;
   plan.seconds = seconds_since(t0);
   return out;

@@ -153,7 +153,9 @@ void finish_run(const PathProblem& problem, RunPlan& run, double check_step);
 /// Places a finished run in geography: run.geo_path from run.path through `frame` (geo_path(), so
 /// its ends are exactly `start` and `goal`, what the user asked for), the trajectory's end samples
 /// pinned likewise, and — limits off, where the route is the trajectory — run.length_km the
-/// route's geodesic length (real_length_km). Every planner calls it after finish_run().
+/// route's geodesic length (real_length_km). With limits on, the trajectory's lengths, pitch and
+/// turn radii stay those of the planning frame with the compression undone, within the frame's
+/// reported scale error of geodesic ones. Every planner calls it after finish_run().
 void locate_run(const LocalFrame& frame, RunPlan& run, const GeoPoint& start, const GeoPoint& goal);
 
 /// The one-line message of a plan whose best run is `best` (feasible or not). Limits off, the

@@ -9,7 +9,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "core/geodesic.h"
 #include "planning/path_problem.h"
 
 namespace auvplan::planning {
@@ -248,37 +247,39 @@ std::vector<LocalPoint> Trajectory::points() const {
 
 std::vector<TrajectorySample> describe_polyline(const terrain::Terrain& terrain,
                                                 std::span<const LocalPoint> points) {
+  const double c = terrain.frame().horizontal_compression();
   std::vector<TrajectorySample> out(points.size());
+  double along = 0.0;
   for (std::size_t k = 0; k < points.size(); ++k) {
     TrajectorySample& s = out[k];
     s.p = points[k];
     s.geo = terrain.frame().geo_from_local(s.p);
     s.clearance_m = s.p.z - terrain.elevation(s.p.x, s.p.y);
+    if (k > 0) {
+      const LocalPoint& a = points[k - 1];
+      const double dx = c * (s.p.x - a.x), dy = c * (s.p.y - a.y), dz = s.p.z - a.z;
+      along += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    s.along_km = along / 1000.0;
   }
-  // Distance, heading and pitch are real: geodesic legs (WGS84) with their depth change, the one
-  // geometry of every length (issue 13). Heading and pitch are those of the motion towards the
-  // next sample; the last sample keeps the one before.
-  double along = 0.0;
+  // Heading and pitch of the motion towards the next sample; the last keeps the one before.
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
-    const GeoPoint& a = out[k].geo;
-    const GeoPoint& b = out[k + 1].geo;
-    const GeodesicInverse g = geodesic_inverse(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg);
-    const double dz = points[k + 1].z - points[k].z;
+    const LocalPoint& a = points[k];
+    const LocalPoint& b = points[k + 1];
+    const double dx = c * (b.x - a.x), dy = c * (b.y - a.y), dz = b.z - a.z;
+    const double h = std::hypot(dx, dy);
     double heading = k > 0 ? out[k - 1].heading_deg : 0.0;
-    if (g.distance_m > 0.0) {
-      heading = g.azimuth1_deg;
+    if (h > 0.0) {
+      heading = std::atan2(dx, dy) * kDegPerRad;
       if (heading < 0.0) heading += 360.0;
     }
     out[k].heading_deg = heading;
-    out[k].pitch_deg = std::atan2(dz, g.distance_m) * kDegPerRad;
-    along += std::hypot(g.distance_m, dz);
-    out[k + 1].along_km = along / 1000.0;
+    out[k].pitch_deg = std::atan2(dz, h) * kDegPerRad;
   }
   if (points.size() >= 2) {
     out.back().heading_deg = out[out.size() - 2].heading_deg;
     out.back().pitch_deg = out[out.size() - 2].pitch_deg;
   }
-  const double c = terrain.frame().horizontal_compression();
   // Turn radius: circumradius abc / (4·area) of the horizontal triangle of three samples.
   for (std::size_t k = 1; k + 1 < points.size(); ++k) {
     const LocalPoint& p = points[k - 1];
@@ -336,13 +337,9 @@ Trajectory build_trajectory(const Obstacles& obstacles, std::span<const LocalPoi
   const double c = terrain.frame().horizontal_compression();
   const double h = trajectory_step(terrain, limits, step);
   const double check_step = step == 0.0 ? default_check_step(terrain) : step;
-  // Slope in the planning frame: real tan(pitch) times the compression (Δz over Δs/c), narrowed
-  // by the frame's worst scale error, since the check measures pitch over geodesic distances
-  // (which are shorter than the frame's by up to that error).
-  const double scale_margin = 1.0 - terrain.frame().scale_error().worst;
+  // Slope in the planning frame: real tan(pitch) times the compression (Δz over Δs/c).
   const double slope = limits.max_pitch_deg > 0.0
-                           ? std::tan(limits.max_pitch_deg / kDegPerRad) * c * scale_margin *
-                                 (1.0 - kSlopeSlack)
+                           ? std::tan(limits.max_pitch_deg / kDegPerRad) * c * (1.0 - kSlopeSlack)
                            : std::numeric_limits<double>::infinity();
 
   // 1. Shortcut.

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "app/run_plan.h"
+#include "core/geodesic.h"
 #include "core/atomic_file.h"
 #include "results/plan_results.h"
 
@@ -90,20 +91,17 @@ std::vector<Row> read_rows(const fs::path& file) {
   return rows;
 }
 
-// Our own geometry, independent of core/geo's equirectangular frame: great-circle distances and,
-// per sample, east/north metres in the tangent plane at that sample.
-constexpr double kEarth = 6371008.8;
+// Our own geometry, independent of the planning frame: geodesic distances on WGS84 and, per
+// sample, east/north metres in the tangent plane at that sample (geodesic distance and azimuth).
+// The trajectory is measured in the frame, so the two agree within the frame's scale error.
 constexpr double kRad = std::numbers::pi / 180.0;
-double haversine_m(const Row& a, const Row& b) {
-  const double dlat = (b.lat - a.lat) * kRad, dlon = (b.lon - a.lon) * kRad;
-  const double h = std::sin(dlat / 2) * std::sin(dlat / 2) +
-                   std::cos(a.lat * kRad) * std::cos(b.lat * kRad) * std::sin(dlon / 2) *
-                       std::sin(dlon / 2);
-  return 2.0 * kEarth * std::asin(std::sqrt(h));
+double geodesic_m(const Row& a, const Row& b) {
+  return geodesic_inverse(a.lat, a.lon, b.lat, b.lon).distance_m;
 }
 std::pair<double, double> east_north(const Row& origin, const Row& p) {
-  return {(p.lon - origin.lon) * kRad * kEarth * std::cos(origin.lat * kRad),
-          (p.lat - origin.lat) * kRad * kEarth};
+  const GeodesicInverse g = geodesic_inverse(origin.lat, origin.lon, p.lat, p.lon);
+  return {g.distance_m * std::sin(g.azimuth1_deg * kRad),
+          g.distance_m * std::cos(g.azimuth1_deg * kRad)};
 }
 
 double json_value(const nlohmann::json& j) {
@@ -154,7 +152,9 @@ TEST_F(VehiclePlan, TrajectoryCsvReDerivedAloneAgreesWithTheFinalCheck) {
   double along = 0.0;
   const auto& grid = terrain_->grid();
   const double c = terrain_->frame().horizontal_compression();
-  const double spacing_limit = std::min(0.25 * std::min(grid.dx, grid.dy) * c, kRadiusLimit / 4.0);
+  const double scale = 1.0 + terrain_->frame().scale_error().worst;  // frame vs geodesic metres
+  const double spacing_limit =
+      std::min(0.25 * std::min(grid.dx, grid.dy) * c, kRadiusLimit / 4.0) * scale;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     shallowest = std::min(shallowest, r.depth);
@@ -164,13 +164,13 @@ TEST_F(VehiclePlan, TrajectoryCsvReDerivedAloneAgreesWithTheFinalCheck) {
     EXPECT_NEAR(clearance, r.clearance, 1e-6) << "row " << k;
     least_clearance = std::min(least_clearance, clearance);
     if (k + 1 < rows.size()) {
-      const double h = haversine_m(r, rows[k + 1]);
-      EXPECT_LE(h, spacing_limit * (1.0 + 1e-6)) << "row " << k;
+      const double h = geodesic_m(r, rows[k + 1]);
+      EXPECT_LE(h, spacing_limit) << "row " << k;
       const double pitch = std::atan2(r.depth - rows[k + 1].depth, h) / kRad;
       EXPECT_NEAR(pitch, r.pitch, 1e-3) << "row " << k;
       worst_pitch = std::max(worst_pitch, std::fabs(pitch));
       along += std::hypot(h, rows[k + 1].depth - r.depth);
-      EXPECT_NEAR(along / 1000.0, rows[k + 1].distance_km, 1e-6 * along / 1000.0 + 1e-9);
+      EXPECT_NEAR(along / 1000.0, rows[k + 1].distance_km, (scale - 1.0 + 1e-6) * along / 1000.0);
       EXPECT_NEAR(rows[k + 1].time, rows[k + 1].distance_km * 1000.0 / kSpeed, 1e-6);
     }
     if (k > 0 && k + 1 < rows.size()) {
