@@ -8,6 +8,7 @@
 #include "render/renderer.h"
 #include "results/plan_results.h"
 #include "scenario/scenario_loader.h"
+#include "scenario/scenario_request.h"
 #include "terrain/load_terrain.h"
 
 namespace auvplan::app {
@@ -72,7 +73,14 @@ std::vector<std::string> render_folder(const fs::path& dir,
     return written;
   }
   const results::PlanRecord record = results::load_plan_results(dir);
-  const scenario::Scenario sc = plan_scenario(dir, record);
+  scenario::Scenario sc = plan_scenario(dir, record);
+  if (record.legacy_geography) {
+    // Planned before frame.projection and ETOPO5 georeferencing existed: in the legacy frame.
+    sc.projection = Projection::kEquirectangular;
+    if (auto* etopo5 = std::get_if<terrain::Etopo5Source>(&sc.bathymetry)) {
+      etopo5->georeferencing = terrain::Etopo5Georeferencing::kFileAxis;
+    }
+  }
   if (sc.horizontal_compression != record.result.horizontal_compression) {
     throw InputError(fmt::format(
         "{}: error: the recorded scenario's horizontal compression {} differs from the result's "
@@ -82,7 +90,7 @@ std::vector<std::string> render_folder(const fs::path& dir,
   }
   terrain::GridInfo info;
   const terrain::Terrain terrain =
-      terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, &info);
+      terrain::load_terrain(sc.bathymetry, scenario::planning_frame(sc), &info);
   note(info.warnings);
   render::Renderer renderer;
   written = figures::write_plan_figures(tx.staging(), record, terrain, sc.render, options, &renderer);

@@ -111,7 +111,7 @@ void bind_seabed(PlanJob& job, const terrain::Terrain& terrain) {
 
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info) {
   const scenario::Scenario& sc = job.scenario;
-  return terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, info);
+  return terrain::load_terrain(sc.bathymetry, scenario::planning_frame(sc), info);
 }
 
 std::string describe_run(const planning::RunPlan& r) {

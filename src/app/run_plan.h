@@ -65,7 +65,7 @@ std::string seabed_fingerprint(const terrain::Terrain& terrain);
 /// changed, or a file rewritten in place, is planned again).
 void bind_seabed(PlanJob& job, const terrain::Terrain& terrain);
 
-/// The seabed of `job` (terrain::load_terrain over its region and compression); reader notes and
+/// The seabed of `job` (terrain::load_terrain in scenario::planning_frame); reader notes and
 /// warnings go to `info` when given.
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info = nullptr);
 

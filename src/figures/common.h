@@ -21,7 +21,12 @@ namespace auvplan::figures {
 struct FigurePath {
   std::string label;               // legend text ("AMFA"); empty = no legend entry
   render::Color color;             // line / tube colour
-  std::vector<LocalPoint> points;  // start, route points, goal in the planning frame, >= 2
+  std::vector<LocalPoint> points;  // start, route points, goal in the planning frame, >= 2; or
+                                   // the trajectory's samples when `route` is given
+  /// The route points behind a trajectory (start … goal), drawn as markers on the primary path;
+  /// empty when `points` is the route itself (vehicle limits off), whose interior vertices are
+  /// the route points.
+  std::vector<LocalPoint> route{};
 };
 
 /// What the terrain, plan-view and profile figures draw besides the terrain.
@@ -33,6 +38,9 @@ struct PathFigureData {
   double min_clearance_m = 0.0;    // required height above the seabed, metres, >= 0
   std::string credit;              // data credit line ("Bathymetry: ETOPO5, NOAA NGDC 1988")
 };
+
+/// The route-point marker of the primary path in the plan view and the profile.
+render::MarkerStyle route_marker_style(render::Color color, double scale);
 
 /// Colour of an algorithm in every figure, by optimizer id ("amfa", "fa", "pso", "ga"); other ids
 /// (ablation labels such as "amfa-literal-step") get the 11 further palette entries by `index`
@@ -62,12 +70,9 @@ std::string format_latitude(double lat_deg, double step_deg);
 /// square root of the area, so text keeps its share of the image at any size; at least 0.8.
 double figure_scale(int width_px, int height_px);
 
-/// The largest n × m resampling grid of a w × h rectangle with max(n, m) = `max_nodes`, keeping
-/// the aspect ratio (each side >= 2). Precondition: w, h > 0, max_nodes >= 2.
-std::pair<int, int> grid_size_for(double width, double height, int max_nodes);
-
-/// The seabed a map figure draws: the one surface model resampled over the terrain's region on the
-/// largest grid with max(nx, ny) = `max_nodes` (grid_size_for), and its depth range.
+/// The seabed a map figure draws: the one surface model resampled over the terrain's region
+/// rectangle on the largest grid with max(nx, ny) = `max_nodes` (terrain::sample_size), and the
+/// region's one depth range (terrain::region_depth_range), whatever the raster's size.
 struct SeabedRaster {
   terrain::ElevationGrid grid;  // elevations (up positive), planning-frame metres
   double shoalest_m = 0.0;      // smallest depth (negative above the sea surface), metres

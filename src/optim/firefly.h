@@ -34,7 +34,9 @@ class FaOptimizer final : public Optimizer {
 /// firefly's cost. The brightest firefly walks randomly by α(t)·(mean distance to the others)·ε
 /// under AFS. Attraction sign and distance metric are options (ablation). With the problem's
 /// improve() hook, an accepted candidate is kept repaired (Lamarckian, default) or as proposed
-/// (AmfaOptions::repair = kBaldwinian).
+/// (AmfaOptions::repair = kBaldwinian). Fireflies are sorted brightest-first each generation and,
+/// by default, attracted to the others as already moved in it (Gauss–Seidel); AmfaOptions::update
+/// = kJacobi attracts them to the generation's snapshot instead (a synchronous generation).
 class AmfaOptimizer final : public Optimizer {
  public:
   /// `options` must be valid (make_optimizer validates); population >= 2.

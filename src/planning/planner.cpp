@@ -10,9 +10,11 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/geo_format.h"
 #include "core/parallel.h"
 #include "core/rng.h"
 #include "optim/optimizer.h"
+#include "planning/path_geo.h"
 
 namespace auvplan::planning {
 
@@ -116,34 +118,114 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
   EndpointCheck c;
   c.local = terrain.frame().local_from_geo(point);
   const GeoBox& region = terrain.frame().box();
-  const SearchBox box = search_box(terrain, limits);
-  const bool in_region = region.contains(point.lon_deg, point.lat_deg) && c.local.x >= box.x_lo &&
-                         c.local.x <= box.x_hi && c.local.y >= box.y_lo && c.local.y <= box.y_hi;
-  if (!in_region) {
-    c.reason = fmt::format("({:.4f}°, {:.4f}°) is outside the region lon [{}, {}]°, lat [{}, {}]°",
-                           point.lon_deg, point.lat_deg, region.lon_min_deg, region.lon_max_deg,
-                           region.lat_min_deg, region.lat_max_deg);
+  // The region decides, in geography: a point inside it is planned from even where the data end
+  // half a cell short of the region's edge (the surface continues flat there).
+  if (!region.contains(point.lon_deg, point.lat_deg)) {
+    c.reason = fmt::format("{} is outside the region {}",
+                           format_position(point.lon_deg, point.lat_deg), format_box(region));
     return c;
   }
   const double seabed_z = terrain.elevation(c.local.x, c.local.y);
   c.clearance_m = c.local.z - seabed_z;
   if (point.depth_m < 0.0) {
     c.reason = fmt::format("depth {} m is above the sea surface", point.depth_m);
+  } else if (point.depth_m < limits.min_depth_m) {
+    c.reason = fmt::format("depth {} m is shallower than the vehicle's min depth {} m",
+                           point.depth_m, limits.min_depth_m);
   } else if (limits.max_depth_m > 0.0 && point.depth_m > limits.max_depth_m) {
     c.reason = fmt::format("depth {} m is deeper than the vehicle's max depth {} m", point.depth_m,
                            limits.max_depth_m);
+  } else if (seabed_z > 0.0) {
+    c.reason = fmt::format("{} is on land, {:.0f} m above sea level",
+                           format_position(point.lon_deg, point.lat_deg), seabed_z);
   } else if (c.clearance_m < 0.0) {
-    c.reason = fmt::format("depth {} m is below the seabed (seabed at {:.1f} m)", point.depth_m,
-                           -seabed_z);
+    c.reason = fmt::format("depth {} m is below the seabed, which is {:.1f} m deep there",
+                           point.depth_m, -seabed_z);
   } else if (c.clearance_m < limits.min_clearance_m) {
     c.reason = fmt::format(
-        "depth {} m is {:.1f} m above the seabed (at {:.1f} m), less than the required clearance "
-        "{} m",
+        "depth {} m is {:.1f} m above the seabed ({:.1f} m deep there), less than the required "
+        "clearance {} m",
         point.depth_m, c.clearance_m, -seabed_z, limits.min_clearance_m);
   } else {
     c.valid = true;
   }
   return c;
+}
+
+void finish_run(const PathProblem& problem, RunPlan& run, double check_step) {
+  const VehicleLimits& limits = problem.options().vehicle;
+  const terrain::Terrain& terrain = problem.obstacles().terrain();
+  run.trajectory = build_trajectory(problem.obstacles(), run.path, limits, check_step);
+  run.trajectory_check = check_trajectory(terrain, run.trajectory, limits, check_step);
+  run.check = run.trajectory_check.path;
+  if (run.trajectory.shaped) {
+    run.length_planning = planning_length(run.trajectory.points());
+    run.length_km = run.trajectory.length_km();
+  } else {
+    run.length_planning = planning_length(run.path);
+    run.length_km = frame_length_km(run.path, terrain.frame().horizontal_compression());
+  }
+  run.status = run.trajectory_check.feasible ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
+}
+
+void locate_run(const LocalFrame& frame, RunPlan& run, const GeoPoint& start, const GeoPoint& goal) {
+  run.geo_path = geo_path(frame, run.path, start, goal);
+  if (!run.trajectory.shaped) run.length_km = real_length_km(run.geo_path);
+  auto& samples = run.trajectory.samples;
+  if (!samples.empty()) {
+    samples.front().geo = run.geo_path.front();
+    samples.back().geo = run.geo_path.back();
+  }
+}
+
+std::string plan_message(const RunPlan& b, const VehicleLimits& limits) {
+  if (!limits.shapes_trajectory()) {
+    return b.status == PlanStatus::kFeasible
+               ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
+                             b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
+               : fmt::format(
+                     "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, "
+                     "{} of {} check samples inside an obstacle",
+                     b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
+                     b.check.samples);
+  }
+  const TrajectoryCheck& c = b.trajectory_check;
+  if (b.status == PlanStatus::kFeasible) {
+    std::string turn = std::isinf(c.turn.value)
+                           ? std::string("no turns")
+                           : fmt::format("tightest turn {:.0f} m", c.turn.value);
+    return fmt::format(
+        "feasible trajectory found ({} run {}): {:.3f} km, min clearance {:.1f} m, depth {:.1f} to "
+        "{:.1f} m, steepest pitch {:.1f}°, {}",
+        b.algorithm, b.run, b.length_km, c.clearance.value, c.shallowest.value, c.deepest.value,
+        c.pitch.value, turn);
+  }
+  std::vector<std::string> broken;
+  auto at = [](const LimitExtreme& e) { return fmt::format("at {:.2f} km", e.along_km); };
+  if (!c.clearance.holds) {
+    broken.push_back(fmt::format("clearance {:.1f} m < {} m {}", c.clearance.value,
+                                 limits.min_clearance_m, at(c.clearance)));
+  }
+  if (!c.shallowest.holds) {
+    broken.push_back(fmt::format("depth {:.1f} m < {} m {}", c.shallowest.value, limits.min_depth_m,
+                                 at(c.shallowest)));
+  }
+  if (!c.deepest.holds) {
+    broken.push_back(fmt::format("depth {:.1f} m > {} m {}", c.deepest.value, limits.max_depth_m,
+                                 at(c.deepest)));
+  }
+  if (!c.pitch.holds) {
+    broken.push_back(
+        fmt::format("pitch {:.1f}° > {}° {}", c.pitch.value, limits.max_pitch_deg, at(c.pitch)));
+  }
+  if (!c.turn.holds) {
+    broken.push_back(fmt::format("turn radius {:.0f} m < {} m {}", c.turn.value,
+                                 limits.min_turn_radius_m, at(c.turn)));
+  }
+  std::string list;
+  for (const auto& item : broken) list += (list.empty() ? "" : "; ") + item;
+  return fmt::format("no feasible trajectory found; best ({} run {}) breaks {}", b.algorithm, b.run,
+                     list.empty() ? std::string("the dense check") : list);
 }
 
 PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request,
@@ -152,6 +234,8 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   const auto wall_start = std::chrono::steady_clock::now();
   PlanResult result;
   result.horizontal_compression = terrain.frame().horizontal_compression();
+  result.projection = terrain.frame().projection();
+  result.scale_error = terrain.frame().scale_error().worst;
   result.box = search_box(terrain, request.path.vehicle);
   result.start = check_endpoint(terrain, request.start, request.path.vehicle);
   result.goal = check_endpoint(terrain, request.goal, request.path.vehicle);
@@ -194,15 +278,8 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
     optim::RunResult run = optimizers[a]->minimize(problem, settings, rng);
     out.path = problem.decode(run.best_point);
     out.cost = problem.cost_terms(run.best_point);
-    out.length_planning = planning_length(out.path);
-    out.length_km = real_length_km(out.path, result.horizontal_compression);
-    out.check = check_path(terrain, out.path, request.path.vehicle, request.check_step);
-    out.status = out.check.collision_free ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
-    out.geo_path.reserve(out.path.size());
-    for (const auto& p : out.path) out.geo_path.push_back(terrain.frame().geo_from_local(p));
-    // The endpoints are exactly what the user asked for, not a round trip through the frame.
-    out.geo_path.front() = request.start;
-    out.geo_path.back() = request.goal;
+    finish_run(problem, out, request.check_step);
+    locate_run(terrain.frame(), out, request.start, request.goal);
     out.evaluations = run.evaluations;
     out.trace = std::move(run.improvements);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -224,16 +301,7 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   result.best = best;
   const RunPlan& b = result.runs[best];
   result.status = b.status;
-  result.message =
-      b.status == PlanStatus::kFeasible
-          ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
-                        b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
-          : fmt::format(
-                "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, {} of "
-                "{} "
-                "check samples inside an obstacle",
-                b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
-                b.check.samples);
+  result.message = plan_message(b, request.path.vehicle);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
