@@ -178,13 +178,13 @@ TEST(Hardening, APlanKilledWhileWritingLeavesTheOldFolderOrTheNew) {
   fs::remove_all(base);
 }
 
-// A full disk (a 256 KiB tmpfs; needs root): "could not write" has its own status and message, and
+// A full disk (a 2 MiB tmpfs, room for one small plan but not for a second beside it; needs root): "could not write" has its own status and message, and
 // the earlier result folder is left whole.
 TEST(Hardening, AFullDiskExitsThreeAndLeavesTheOldFolder) {
   const fs::path base = make_temp_dir("harden-full");
   const fs::path mnt = base / "tmpfs";
   fs::create_directories(mnt);
-  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=256k") != 0) {
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=2m") != 0) {
     fs::remove_all(base);
     GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
   }
@@ -214,7 +214,7 @@ TEST(Hardening, ReportWithALateInputErrorWritesNothing) {
   const auto r = run_auvplan({"report", "scenarios/tiny-ridge.yaml", (base / "late.yaml").string(),
                               "-o", (base / "report").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("outside the raster's coverage"));
+  EXPECT_THAT(r.err, HasSubstr("not inside the raster's coverage"));
   EXPECT_FALSE(fs::exists(base / "report"));
   fs::remove_all(base);
 }
