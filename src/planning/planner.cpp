@@ -152,6 +152,24 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
   return c;
 }
 
+namespace {
+
+// An endpoint on land in a grid that is mostly land is more likely a grid of depths read as
+// elevations (bathymetry.sign) than a misplaced endpoint: say so.
+std::string sign_hint(const terrain::Terrain& terrain, const EndpointCheck& end) {
+  const double seabed_z = terrain.elevation(end.local.x, end.local.y);
+  if (!(seabed_z > 0.0)) return {};
+  const std::vector<double>& z = terrain.grid().z;
+  const auto land = std::count_if(z.begin(), z.end(), [](double v) { return v > 0.0; });
+  const double share = static_cast<double>(land) / static_cast<double>(z.size());
+  if (share <= 0.5) return {};
+  return fmt::format("; {:.0f} % of the seabed grid is above sea level too: if the file holds "
+                     "depths (positive down), set bathymetry.sign: depth",
+                     std::floor(100.0 * share));
+}
+
+}  // namespace
+
 void finish_run(const PathProblem& problem, RunPlan& run, double check_step) {
   const VehicleLimits& limits = problem.options().vehicle;
   const terrain::Terrain& terrain = problem.obstacles().terrain();
@@ -241,12 +259,12 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   result.goal = check_endpoint(terrain, request.goal, request.path.vehicle);
   if (!result.start.valid) {
     result.status = PlanStatus::kInvalidStart;
-    result.message = "invalid start: " + result.start.reason;
+    result.message = "invalid start: " + result.start.reason + sign_hint(terrain, result.start);
     return result;
   }
   if (!result.goal.valid) {
     result.status = PlanStatus::kInvalidGoal;
-    result.message = "invalid goal: " + result.goal.reason;
+    result.message = "invalid goal: " + result.goal.reason + sign_hint(terrain, result.goal);
     return result;
   }
 

@@ -166,6 +166,27 @@ TEST(Planner, AStartOnLandSaysSo) {
   EXPECT_EQ(r.message, "invalid start: (0.0500°E, 0.0500°N) is on land, 255 m above sea level");
 }
 
+TEST(Planner, AnEndpointOnLandInAGridOfMostlyLandSuggestsTheSign) {
+  // Depths read as elevations: a 1,000 m deep basin with a deep hole in the middle becomes high
+  // land around a 300 m deep pit.
+  const auto flipped = testing::make_terrain(
+      [](double x, double y) { return 1000.0 - 1300.0 * std::exp(-(x * x + y * y) / 2e6); });
+  const std::string hint =
+      " of the seabed grid is above sea level too: if the file holds depths (positive down), set "
+      "bathymetry.sign: depth";
+  PlanRequest request = small_request(flipped, {-4000, 0, -300}, {4000, 0, -300});
+  PlanResult r = plan_path(flipped, request);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidStart);
+  EXPECT_NE(r.message.find("is on land, "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("% " + hint.substr(1)), std::string::npos) << r.message;
+  // The goal gets the same hint; a start in the pit is fine.
+  request.start = flipped.frame().geo_from_local({0, 0, -100});
+  r = plan_path(flipped, request);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidGoal);
+  EXPECT_NE(r.message.find(hint), std::string::npos) << r.message;
+  // A start on an island in a sea (AStartOnLandSaysSo) gets no such hint.
+}
+
 TEST(Planner, AcrossTheAntimeridianEitherConventionPlansTheSame) {
   // 0.1° square across 180° on a flat synthetic seabed in the azimuthal frame.
   const LocalFrame frame(region_from_user(179.95, -179.95, 0.0, 0.1), 1.0,
