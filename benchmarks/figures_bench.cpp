@@ -28,6 +28,7 @@ const GeoBox kPaperRegion{111.0, 113.0, 15.5, 17.5};
 struct Fixture {
   terrain::Terrain terrain = terrain::load_terrain(terrain::Etopo5Source{}, kPaperRegion, 111.12);
   figures::PathFigureData data;
+  figures::FigureSpec spec = figures::FigureSpec{.credit = "Bathymetry: ETOPO5 (NOAA NGDC 1988)"};
   std::vector<figures::ConvergenceSeries> series;
   render::Renderer renderer;
 
@@ -37,7 +38,6 @@ struct Fixture {
     data.start = f.local_from_geo({111.10, 17.07, 300.0});
     data.goal = f.local_from_geo({112.50, 16.69, 300.0});
     data.min_clearance_m = 20.0;
-    data.credit = "Bathymetry: ETOPO5 (NOAA NGDC 1988)";
     // A 30-point route with some wiggle in plan and depth, like a planned path.
     figures::FigurePath p{"AMFA", figures::algorithm_color("amfa", 0), {}};
     for (int k = 0; k <= 31; ++k) {
@@ -101,7 +101,7 @@ std::size_t render_and_encode(const render::Canvas& canvas) {
 void BM_Terrain3d(benchmark::State& state) {
   Fixture& f = fixture();
   ProcessCpu cpu(state);
-  figures::Terrain3dOptions o;
+  figures::FigureSpec o = f.spec;
   o.surface_nodes = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(render_and_encode(figures::terrain3d_figure(f.terrain, f.data, o).canvas));
 }
@@ -110,14 +110,16 @@ BENCHMARK(BM_Terrain3d)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseR
 void BM_PlanView(benchmark::State& state) {
   Fixture& f = fixture();
   ProcessCpu cpu(state);
-  for (auto _ : state) benchmark::DoNotOptimize(render_and_encode(figures::plan_view_figure(f.terrain, f.data).canvas));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        render_and_encode(figures::plan_view_figure(f.terrain, f.data, f.spec).canvas));
 }
 BENCHMARK(BM_PlanView)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DepthProfile(benchmark::State& state) {
   Fixture& f = fixture();
   ProcessCpu cpu(state);
-  const figures::ProfileFigureOptions o{.width_px = 1600, .height_px = 600};
+  const figures::FigureSpec o = f.spec.sized(1600, 600);
   for (auto _ : state) benchmark::DoNotOptimize(render_and_encode(figures::profile_figure(f.terrain, f.data, o).canvas));
 }
 BENCHMARK(BM_DepthProfile)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -125,9 +127,10 @@ BENCHMARK(BM_DepthProfile)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_Convergence(benchmark::State& state) {
   Fixture& f = fixture();
   ProcessCpu cpu(state);
-  figures::ConvergenceFigureOptions o;
-  o.title = "convergence";
-  for (auto _ : state) benchmark::DoNotOptimize(render_and_encode(figures::convergence_figure(f.series, o).canvas));
+  const figures::ConvergenceContent c{.title = "convergence"};
+  const figures::FigureSpec o = f.spec.sized(1600, 900);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(render_and_encode(figures::convergence_figure(f.series, c, o).canvas));
 }
 BENCHMARK(BM_Convergence)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -135,14 +138,14 @@ BENCHMARK(BM_Convergence)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_FourPlanFigures(benchmark::State& state) {
   Fixture& f = fixture();
   ProcessCpu cpu(state);
-  const figures::ProfileFigureOptions po{.width_px = 1600, .height_px = 600};
-  figures::ConvergenceFigureOptions co;
-  co.height_px = 900;
+  const figures::FigureSpec po = f.spec.sized(1600, 600);
+  const figures::FigureSpec co = f.spec.sized(1600, 900);
   for (auto _ : state) {
-    std::size_t bytes = render_and_encode(figures::terrain3d_figure(f.terrain, f.data).canvas);
-    bytes += render_and_encode(figures::plan_view_figure(f.terrain, f.data).canvas);
+    std::size_t bytes =
+        render_and_encode(figures::terrain3d_figure(f.terrain, f.data, f.spec).canvas);
+    bytes += render_and_encode(figures::plan_view_figure(f.terrain, f.data, f.spec).canvas);
     bytes += render_and_encode(figures::profile_figure(f.terrain, f.data, po).canvas);
-    bytes += render_and_encode(figures::convergence_figure({f.series.front()}, co).canvas);
+    bytes += render_and_encode(figures::convergence_figure({f.series.front()}, {}, co).canvas);
     benchmark::DoNotOptimize(bytes);
   }
 }

@@ -246,7 +246,8 @@ class Builder {
         log(fmt::format("figures {}: rendering {}", bench.folder, missing.size()));
         figures::FigureWriteOptions fo;
         if (missing.size() != figures::bench_figure_names().size()) fo.only = missing;
-        const auto names = figures::write_bench_figures(dir, fo, &renderer());
+        const auto names =
+            figures::write_bench_figures(dir, figures::bench_figure_spec(), fo, &renderer());
         for (const auto& n : names) outcome_.written.push_back(with_folder(bench.folder, n));
         step.figures_written = static_cast<int>(names.size());
         progress.finish(fmt::format("{} figures", names.size()));
@@ -315,8 +316,8 @@ class Builder {
       figures::FigureWriteOptions fo;
       fo.timing_figures = true;
       if (missing.size() != expected.size()) fo.only = missing;
-      const auto names = figures::write_plan_figures(dir, *record, load_seabed().get(), job.scenario.render,
-                                            fo, &renderer());
+      const auto names = figures::write_plan_figures(dir, *record, load_seabed().get(),
+                                                     plan_figure_spec(job), fo, &renderer());
       for (const auto& n : names) outcome_.written.push_back(with_folder(plan.folder, n));
       step.figures_written = static_cast<int>(names.size());
       progress.finish(fmt::format("{} figures", names.size()));

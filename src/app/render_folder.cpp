@@ -49,15 +49,17 @@ std::vector<std::string> figure_stems(ResultKind kind) {
   return stems;
 }
 
-std::vector<std::string> render_folder(const fs::path& dir,
+std::vector<std::string> render_folder(const fs::path& dir, const figures::FigureFlags& flags,
                                        const figures::FigureWriteOptions& options,
                                        std::vector<std::string>* warnings) {
   if (result_kind(dir) == ResultKind::kBench) {
+    const figures::FigureSpec spec = figures::bench_figure_spec(flags);
     render::Renderer renderer;
-    return figures::write_bench_figures(dir, options, &renderer);
+    return figures::write_bench_figures(dir, spec, options, &renderer);
   }
   const results::PlanRecord record = results::load_plan_results(dir);
   const scenario::Scenario sc = plan_scenario(dir, record);
+  const figures::FigureSpec spec = figures::plan_figure_spec(sc.render, sc.bathymetry, flags);
   if (sc.horizontal_compression != record.result.horizontal_compression) {
     throw InputError(fmt::format(
         "{}: error: the recorded scenario's horizontal compression {} differs from the result's "
@@ -70,7 +72,7 @@ std::vector<std::string> render_folder(const fs::path& dir,
       terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, &info);
   if (warnings != nullptr) warnings->insert(warnings->end(), info.warnings.begin(), info.warnings.end());
   render::Renderer renderer;
-  return figures::write_plan_figures(dir, record, terrain, sc.render, options, &renderer);
+  return figures::write_plan_figures(dir, record, terrain, spec, options, &renderer);
 }
 
 }  // namespace auvplan::app

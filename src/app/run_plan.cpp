@@ -109,14 +109,18 @@ results::PlanRecord run_plan(const PlanJob& job, const terrain::Terrain& terrain
   return record;
 }
 
+figures::FigureSpec plan_figure_spec(const PlanJob& job, const figures::FigureFlags& flags) {
+  return figures::plan_figure_spec(job.scenario.render, job.scenario.bathymetry, flags);
+}
+
 std::vector<std::string> write_plan_outputs(const fs::path& dir, const results::PlanRecord& record,
                                             const terrain::Terrain& terrain,
-                                            const scenario::RenderSettings& render, bool figures,
+                                            const figures::FigureSpec& spec, bool figures,
                                             const figures::FigureWriteOptions& figure_options,
                                             render::Renderer* renderer) {
   results::write_plan_results(dir, record);
   if (!figures) return {};
-  return figures::write_plan_figures(dir, record, terrain, render, figure_options, renderer);
+  return figures::write_plan_figures(dir, record, terrain, spec, figure_options, renderer);
 }
 
 }  // namespace auvplan::app

@@ -67,13 +67,17 @@ std::string describe_run(const planning::RunPlan& run);
 results::PlanRecord run_plan(const PlanJob& job, const terrain::Terrain& terrain,
                              const ProgressOptions& progress = {});
 
+/// How the figures of `job` are drawn: its scenario's render settings and bathymetry credit with
+/// `flags` applied (figures::plan_figure_spec). Throws std::invalid_argument for bad flags.
+figures::FigureSpec plan_figure_spec(const PlanJob& job, const figures::FigureFlags& flags = {});
+
 /// Writes the result folder of `record` (results::write_plan_results) and, unless `figures` is
-/// false, its figures (figures::write_plan_figures with `figure_options`, through `renderer` when
-/// given). Returns the figure files written.
+/// false, its figures as `spec` says (figures::write_plan_figures with `figure_options`, through
+/// `renderer` when given). Returns the figure files written.
 std::vector<std::string> write_plan_outputs(const std::filesystem::path& dir,
                                             const results::PlanRecord& record,
                                             const terrain::Terrain& terrain,
-                                            const scenario::RenderSettings& render, bool figures,
+                                            const figures::FigureSpec& spec, bool figures,
                                             const figures::FigureWriteOptions& figure_options = {},
                                             render::Renderer* renderer = nullptr);
 

@@ -139,7 +139,8 @@ int run_plan_command(std::span<const std::string> args) {
   const results::PlanRecord record = app::run_plan(job, terrain);
   const auto t_fig = std::chrono::steady_clock::now();
   const bool figures = !parsed.flag("no-figures");
-  const auto written = app::write_plan_outputs(out_dir, record, terrain, sc.render, figures);
+  const auto written =
+      app::write_plan_outputs(out_dir, record, terrain, app::plan_figure_spec(job), figures);
   if (figures) {
     progress_line(fmt::format(
         "figures {} in {:.2f} s", fmt::join(written, ", "),

@@ -42,14 +42,15 @@ int run_render_command(std::span<const std::string> args) {
     return 0;
   }
   const fs::path dir = parsed.positionals()[0];
+  figures::FigureFlags flags;
+  flags.width_px = static_cast<int>(parsed.get_int("width", 0, 16, 16384));
+  flags.height_px = static_cast<int>(parsed.get_int("height", 0, 16, 16384));
   figures::FigureWriteOptions options;
-  options.width_px = static_cast<int>(parsed.get_int("width", 0, 16, 16384));
-  options.height_px = static_cast<int>(parsed.get_int("height", 0, 16, 16384));
   options.only = parsed.get_list("only", {}, app::figure_stems(app::result_kind(dir)));
   options.timing_figures = parsed.flag("timing-figures");
 
   std::vector<std::string> warnings;
-  const std::vector<std::string> written = app::render_folder(dir, options, &warnings);
+  const std::vector<std::string> written = app::render_folder(dir, flags, options, &warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
   std::string text;
   for (const std::string& name : written) text += (dir / name).string() + "\n";

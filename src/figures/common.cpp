@@ -7,34 +7,14 @@
 
 #include <fmt/format.h>
 
-#include "render/ticks.h"
+#include "figures/style.h"
 #include "peers/peer_ids.h"
+#include "render/ticks.h"
 
 namespace auvplan::figures {
 namespace {
 
 using render::Color;
-
-// Okabe–Ito colours first (the four base algorithms), then further distinct ones for ablation
-// variants. Yellow and sky blue are left out: they vanish on white charts and on the light
-// (shallow) end of the depth maps.
-constexpr Color kPalette[] = {
-    Color::hex(0xD55E00),  // vermillion: amfa
-    Color::hex(0x0072B2),  // blue: fa
-    Color::hex(0x009E73),  // bluish green: pso
-    Color::hex(0xCC79A7),  // reddish purple: ga
-    Color::hex(0xE69F00),  // orange
-    Color::hex(0x56B4E9),  // sky blue
-    Color::hex(0x6A3D9A),  // purple
-    Color::hex(0x8C510A),  // brown
-    Color::hex(0x222222),  // near black
-    Color::hex(0xF0027F),  // magenta
-    Color::hex(0x808000),  // olive
-    Color::hex(0x888888),  // grey
-    Color::hex(0x1F3A93),  // navy
-    Color::hex(0xC9A400),  // gold
-};
-constexpr std::size_t kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 
 std::string hemisphere_label(double value, double step, const char* positive, const char* negative) {
   // format_number prints the sign with U+2212; a hemisphere letter replaces it.
@@ -47,16 +27,7 @@ std::string hemisphere_label(double value, double step, const char* positive, co
 }  // namespace
 
 Color algorithm_color(std::string_view id, std::size_t index) {
-  if (id == "amfa") return kPalette[0];
-  if (id == "fa") return kPalette[1];
-  if (id == "pso") return kPalette[2];
-  if (id == "ga") return kPalette[3];
-  // The OMPL peers get fixed colours too, none close to our four (a report shows all eight).
-  if (id == "ompl-rrtconnect") return Color::hex(0x222222);
-  if (id == "ompl-rrtstar") return Color::hex(0xF0027F);
-  if (id == "ompl-informedrrtstar") return Color::hex(0x6A3D9A);
-  if (id == "ompl-bitstar") return Color::hex(0x8C510A);
-  return kPalette[4 + index % (kPaletteSize - 4)];
+  return default_style().palette.of(id, index);
 }
 
 std::string algorithm_label(std::string_view id) {
@@ -127,101 +98,6 @@ void require_drawable_paths(const std::vector<FigurePath>& paths, const std::str
                                               p.label, p.points.size()));
     }
   }
-}
-
-double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
-                   double scale) {
-  const double margin = 14.0 * scale;
-  const double max_w = canvas.width() - 2.0 * margin;
-  double y = margin;
-  // Title and subtitle wrap at spaces onto further lines rather than run off the image.
-  auto draw_wrapped = [&](const std::string& text, const render::TextStyle& ts) {
-    std::vector<std::string> lines{""};
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-      std::size_t end = text.find(' ', pos);
-      if (end == std::string::npos) end = text.size();
-      const std::string word = text.substr(pos, end - pos);
-      const std::string joined = lines.back().empty() ? word : lines.back() + " " + word;
-      if (!lines.back().empty() && canvas.measure_text(joined, ts.size_px).width > max_w) {
-        lines.push_back(word);
-      } else {
-        lines.back() = joined;
-      }
-      pos = end + 1;
-    }
-    for (const std::string& line : lines) {
-      canvas.text({margin, y}, line, ts);
-      y += canvas.measure_text(line, ts.size_px).height() + 4.0 * scale;
-    }
-  };
-  if (!title.empty()) {
-    draw_wrapped(title, {.size_px = 18.0 * scale, .color = Color::hex(0x111111), .valign = render::VAlign::kTop});
-  }
-  if (!subtitle.empty()) {
-    draw_wrapped(subtitle, {.size_px = 13.0 * scale, .color = Color::hex(0x555555), .valign = render::VAlign::kTop});
-  }
-  return y;
-}
-
-render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max_width,
-                             const std::vector<LegendItem>& items, double scale, bool draw) {
-  const double font = 13.0 * scale;
-  const double row_h = canvas.measure_text("Ag", font).height();
-  const double line_gap = 6.0 * scale, item_gap = 18.0 * scale;
-  auto swatch_width = [&](const LegendItem& it) {
-    if (it.line || it.fill || it.gradient) return 28.0 * scale;
-    return it.marker ? std::max(12.0 * scale, it.marker->size_px) : 0.0;
-  };
-  double x = at.x, y = at.y, right = at.x;
-  bool row_used = false;
-  for (const LegendItem& it : items) {
-    const double sw = swatch_width(it);
-    const double w = sw + 6.0 * scale + canvas.measure_text(it.label, font).width;
-    if (row_used && x + w > at.x + max_width) {
-      x = at.x;
-      y += row_h + line_gap;
-    }
-    if (draw) {
-      const double mid = y + 0.5 * row_h;
-      if (it.fill) canvas.fill_rect({x, std::round(mid - 0.4 * font), sw, std::round(0.8 * font)}, *it.fill);
-      if (it.line) canvas.line({x, mid}, {x + sw, mid}, *it.line);
-      if (it.gradient) {
-        const render::Rect r{x, std::round(mid - 0.3 * font), sw, std::round(0.6 * font)};
-        canvas.image(r, it.gradient, render::ImageFilter::kLinear);
-        canvas.stroke_rect({r.x - 0.5, r.y - 0.5, r.width + 1.0, r.height + 1.0},
-                           {.color = Color::hex(0x666666), .width_px = 1.0});
-      }
-      if (it.marker) canvas.marker({x + 0.5 * sw, mid}, *it.marker);
-      canvas.text({x + sw + 6.0 * scale, mid}, it.label,
-                  {.size_px = font, .color = Color::hex(0x222222), .valign = render::VAlign::kMiddle});
-    }
-    right = std::max(right, x + w);
-    x += w + item_gap;
-    row_used = true;
-  }
-  if (items.empty()) return {at.x, at.y, 0.0, 0.0};
-  return {at.x, at.y, right - at.x, y + row_h - at.y};
-}
-
-std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale) {
-  std::vector<LegendItem> items;
-  for (std::size_t k = 0; k < data.paths.size(); ++k) {
-    const FigurePath& p = data.paths[k];
-    if (p.label.empty()) continue;
-    const Color c = p.color;
-    const std::string label = k == 0 && data.paths.size() > 1 ? p.label + " (best)" : p.label;
-    items.push_back({.label = label,
-                     .line = render::LineStyle{.color = c, .width_px = (k == 0 ? 4.0 : 3.0) * scale,
-                                               .cap = render::LineCap::kRound}});
-  }
-  for (const auto& [label, color] : {std::pair{"Start", render::colors::kBlack}, std::pair{"Goal", render::colors::kRed}}) {
-    items.push_back({.label = label,
-                     .marker = render::MarkerStyle{.shape = render::MarkerShape::kCircle, .size_px = 11.0 * scale,
-                                                   .fill = color, .edge = Color::hex(0x666666),
-                                                   .edge_width_px = 0.8 * scale}});
-  }
-  return items;
 }
 
 std::vector<AlgorithmRuns> runs_by_algorithm(const std::vector<std::string>& algorithms,

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Pieces every figure shares: the algorithm palette, depth colour maps, degree labels, the type-size
-// scale, and the plain inputs the plan figures take (paths in the planning frame, endpoints).
+// Pieces every figure shares: the plain inputs the plan figures take (paths in the planning frame,
+// endpoints), algorithm colours and names, depth colour maps, degree labels, the size scale.
 #pragma once
 
-#include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,13 +29,11 @@ struct PathFigureData {
   LocalPoint start;                // planning frame
   LocalPoint goal;                 // planning frame
   double min_clearance_m = 0.0;    // required height above the seabed, metres, >= 0
-  std::string credit;              // data credit line ("Bathymetry: ETOPO5, NOAA NGDC 1988")
 };
 
-/// Colour of an algorithm in every figure, by optimizer id ("amfa", "fa", "pso", "ga"); other ids
-/// (ablation labels such as "amfa-literal-step") get the 11 further palette entries by `index`
-/// (cycling). The four base colours (Okabe–Ito vermillion, blue, bluish green, reddish purple)
-/// stay apart for common colour-vision deficiencies and against the "deep" depth map.
+/// Colour of an algorithm in every figure, by id ("amfa" … "ompl-bitstar"), from the house
+/// style's palette (Palette::of); other ids (ablation labels such as "amfa-literal-step") get
+/// the further palette entries by `index` (cycling).
 render::Color algorithm_color(std::string_view id, std::size_t index);
 
 /// Display name of an algorithm id or experiment label, as the report's tables print it
@@ -78,34 +74,6 @@ SeabedRaster resample_seabed(const terrain::Terrain& terrain, int max_nodes);
 /// Throws std::invalid_argument "FIGURE: path 'LABEL' has N points, needs >= 2" for the first path
 /// of `paths` with fewer than two points.
 void require_drawable_paths(const std::vector<FigurePath>& paths, const std::string& figure);
-
-/// Draws a figure's title (18·scale px) and an optional subtitle (13·scale px, grey), each
-/// wrapped at spaces onto further lines when wider than the canvas, left-aligned at the top of
-/// `canvas`; returns the y below them where the content may start.
-double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
-                   double scale);
-
-/// One entry of a legend row: a line swatch, a marker, a filled box, a colour ramp, or a line
-/// with a marker.
-struct LegendItem {
-  std::string label;                             // text beside the swatch
-  std::optional<render::LineStyle> line{};       // drawn as a short horizontal line
-  std::optional<render::MarkerStyle> marker{};   // drawn centred on the swatch
-  std::optional<render::Color> fill{};           // a filled box (areas such as the seabed)
-  std::shared_ptr<const render::Image> gradient{};  // a colour ramp, left to right (a line
-                                                    // coloured by value)
-};
-
-/// Draws `items` left to right from `at` (top-left of the first row), wrapping onto further
-/// rows so no row is wider than `max_width` px; text 13·scale px. Legends outside the data
-/// area never hide data, which an in-plot legend box can. With `draw` false only measures.
-/// Returns the box the rows cover (zero height for no items).
-render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max_width,
-                             const std::vector<LegendItem>& items, double scale, bool draw = true);
-
-/// The legend of the plan figures: one line per labelled path in its colour (the primary first,
-/// marked "(best)" when there are several), then the start (black) and goal (red) discs.
-std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale);
 
 /// The runs of one algorithm of a plan, with its id, display name and the colour the plan
 /// figures give it at its position in the request.

@@ -8,13 +8,12 @@
 
 #include <fmt/format.h>
 
-#include "render/chart.h"
 #include "figures/common.h"
+#include "figures/furniture.h"
+#include "render/chart.h"
 
 namespace auvplan::figures {
 namespace {
-
-using render::Color;
 
 // Quantile q of sorted values by linear interpolation between order statistics (R's type 7,
 // numpy's default), so two runs give their mean as the median.
@@ -40,18 +39,144 @@ void stairs(const std::vector<double>& x, const std::vector<double>& y, std::vec
   }
 }
 
-void check_size(int v, const char* name) {
-  if (v < 16 || v > 16384) {
-    throw std::invalid_argument(fmt::format("convergence.{} must be in [16, 16384], got {}", name, v));
+// What the series' statistics span: the value the zeros are drawn at (a decade below the
+// smallest positive value, which a log axis cannot show otherwise), the x range and the runs.
+struct ValueRange {
+  double min_positive = std::numeric_limits<double>::infinity();
+  double floor_value = 1.0;
+  double max_x = 0.0;
+  bool any_nonpositive = false;
+  std::size_t max_runs = 0;
+};
+
+ValueRange value_range(const std::vector<ConvergenceStatistics>& stats) {
+  ValueRange v;
+  bool any = false;
+  for (const auto& st : stats) {
+    v.max_runs = std::max(v.max_runs, st.runs);
+    for (std::size_t i = 0; i < st.evaluations.size(); ++i) {
+      any = true;
+      v.max_x = std::max(v.max_x, st.evaluations[i]);
+      for (double x : {st.median[i], st.lower_quartile[i], st.upper_quartile[i]}) {
+        if (x > 0.0 && std::isfinite(x)) v.min_positive = std::min(v.min_positive, x);
+        if (x <= 0.0) v.any_nonpositive = true;
+      }
+    }
+  }
+  if (!any) throw std::invalid_argument("convergence figure: the series have no trace points");
+  if (!std::isfinite(v.min_positive)) v.min_positive = 1.0;  // every value is 0: one decade shown
+  v.floor_value = std::pow(10.0, std::floor(std::log10(v.min_positive)) - 1.0);
+  return v;
+}
+
+// Layout: evaluations on a linear x axis; the best value on a log10 y axis with labelled decades
+// at a 1-2-5 stride (10⁰, 10⁻⁵, 10⁻¹⁰ …) and, when there are zeros, half a decade of room under
+// their line, so a band that reaches it visibly ends there instead of running into the frame.
+// The legend goes in a row above the plot: the bands fill most of a convergence plot, and the
+// zero line runs along its floor.
+render::ChartOptions convergence_chart_options(const std::vector<ConvergenceStatistics>& stats,
+                                               const ValueRange& v, const std::string& y_label,
+                                               const FigureStyle& style) {
+  render::ChartOptions co = style.chart_options();
+  co.x.label = "Evaluations";
+  co.x.min = 0.0;
+  co.x.max = std::max(v.max_x, 1.0);
+  co.x.nice = false;
+  co.y.label = y_label;
+  co.y.scale = render::AxisScale::kLog10;
+  if (v.any_nonpositive) co.y.min = v.floor_value / std::pow(10.0, 0.5);
+  // log_ticks labels every ceil(decades / (target − 1))-th decade, so the target is picked to
+  // give the stride.
+  double max_value = v.min_positive;
+  for (const auto& st : stats) {
+    for (double x : st.upper_quartile) {
+      if (std::isfinite(x)) max_value = std::max(max_value, x);
+    }
+  }
+  const double lo = v.any_nonpositive ? v.floor_value : v.min_positive;
+  const int decades = std::max(1, static_cast<int>(std::ceil(std::log10(max_value) - 1e-9) -
+                                                   std::floor(std::log10(lo) + 1e-9)));
+  int stride = 1;
+  for (int k = 0; decades > 8 * stride; ++k) stride = (k % 3 == 1) ? stride * 5 / 2 : stride * 2;
+  co.y.target_ticks = (decades + stride - 1) / stride + 1;
+  co.legend = render::LegendPlacement::kNone;
+  return co;
+}
+
+// Data layer: the interquartile band of every series with several runs (zeros on the floor line).
+void add_band_layers(render::Chart& chart, const std::vector<ConvergenceSeries>& series,
+                     const std::vector<ConvergenceStatistics>& stats, double floor_value,
+                     bool stairs_drawn, const FigureStyle& style) {
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const ConvergenceStatistics& st = stats[k];
+    if (st.evaluations.empty() || st.runs <= 1) continue;
+    std::vector<double> lo, hi;
+    for (std::size_t i = 0; i < st.evaluations.size(); ++i) {
+      lo.push_back(st.lower_quartile[i] <= 0.0 ? floor_value : st.lower_quartile[i]);
+      hi.push_back(st.upper_quartile[i] <= 0.0 ? floor_value : st.upper_quartile[i]);
+    }
+    render::BandSeries band;
+    std::vector<double> sx, bx, blo, bhi;
+    if (stairs_drawn) {
+      stairs(st.evaluations, lo, &sx, &blo);
+      stairs(st.evaluations, hi, &bx, &bhi);
+    } else {
+      bx = st.evaluations;
+      blo = lo;
+      bhi = hi;
+    }
+    chunk_band(bx, blo, bhi, 24, &band.x, &band.lower, &band.upper);
+    band.color = series[k].color.with_alpha(style.chart.band_alpha);
+    chart.add_band(std::move(band));
   }
 }
 
-}  // namespace
-
-void ConvergenceFigureOptions::validate() const {
-  check_size(width_px, "width_px");
-  check_size(height_px, "height_px");
+// Data layer: the median of every series; returns their legend entries.
+std::vector<LegendItem> add_median_layers(render::Chart& chart,
+                                          const std::vector<ConvergenceSeries>& series,
+                                          const std::vector<ConvergenceStatistics>& stats,
+                                          double floor_value, bool stairs_drawn,
+                                          const FigureStyle& style) {
+  std::vector<LegendItem> legend;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const ConvergenceStatistics& st = stats[k];
+    if (st.evaluations.empty()) continue;
+    std::vector<double> med;
+    for (double v : st.median) med.push_back(v <= 0.0 ? floor_value : v);
+    render::LineSeries line;
+    line.label = series[k].label;
+    if (stairs_drawn) {
+      stairs(st.evaluations, med, &line.x, &line.y);
+    } else {
+      line.x = st.evaluations;
+      line.y = med;
+    }
+    line.style = {.color = series[k].color, .width_px = style.px(style.chart.series_line)};
+    legend.push_back({.label = line.label, .line = line.style});
+    chart.add_line(std::move(line));
+  }
+  return legend;
 }
+
+// Annotation: zeros cannot sit on a log axis, so the line they are drawn on is marked and named.
+LegendItem add_zero_line(render::Chart& chart, const ValueRange& v, const FigureStyle& style) {
+  const std::string floor_text =
+      render::format_power_of_ten(static_cast<int>(std::lround(std::log10(v.floor_value))));
+  render::LineSeries zero;
+  zero.label = fmt::format("value 0 (exact optimum), drawn at {}", floor_text);
+  zero.x = {0.0, std::max(v.max_x, 1.0)};
+  zero.y = {v.floor_value, v.floor_value};
+  std::vector<double> dash;
+  for (double d : style.chart.zero_line_dash) dash.push_back(style.px(d));
+  zero.style = {.color = style.ink.zero_line,
+                .width_px = style.px(style.chart.zero_line_width),
+                .dash = dash};
+  LegendItem item{.label = zero.label, .line = zero.style};
+  chart.add_line(std::move(zero));
+  return item;
+}
+
+}  // namespace
 
 ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series, std::size_t max_points) {
   ConvergenceStatistics st;
@@ -100,137 +225,32 @@ ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series, st
 }
 
 ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& series,
-                                  const ConvergenceFigureOptions& options) {
-  options.validate();
+                                     const ConvergenceContent& content, const FigureSpec& spec) {
+  spec.validate("convergence");
   if (series.empty()) throw std::invalid_argument("convergence figure: no series");
-  const double s = figure_scale(options.width_px, options.height_px);
-
+  const FigureStyle style = spec.scaled_style();
   std::vector<ConvergenceStatistics> stats;
-  double min_positive = std::numeric_limits<double>::infinity();
-  double max_x = 0.0;
-  bool any = false, any_nonpositive = false;
-  std::size_t max_runs = 0;
-  for (const auto& se : series) {
-    stats.push_back(convergence_statistics(se));
-    const auto& st = stats.back();
-    max_runs = std::max(max_runs, st.runs);
-    for (std::size_t i = 0; i < st.evaluations.size(); ++i) {
-      any = true;
-      max_x = std::max(max_x, st.evaluations[i]);
-      for (double v : {st.median[i], st.lower_quartile[i], st.upper_quartile[i]}) {
-        if (v > 0.0 && std::isfinite(v)) min_positive = std::min(min_positive, v);
-        if (v <= 0.0) any_nonpositive = true;
-      }
-    }
-  }
-  if (!any) throw std::invalid_argument("convergence figure: the series have no trace points");
-  if (!std::isfinite(min_positive)) min_positive = 1.0;  // every value is 0: one decade shown
-  const double floor_value = std::pow(10.0, std::floor(std::log10(min_positive)) - 1.0);
-  auto clamp_floor = [&](double v) { return v <= 0.0 ? floor_value : v; };
+  for (const auto& se : series) stats.push_back(convergence_statistics(se));
+  const ValueRange range = value_range(stats);
 
-  render::Canvas canvas(options.width_px, options.height_px);
-  std::string subtitle = options.subtitle;
-  if (max_runs > 1) {
-    const std::string note = fmt::format("lines: median of {} runs; shaded: interquartile range", max_runs);
+  render::Canvas canvas(spec.width_px, spec.height_px);
+  std::string subtitle = content.subtitle;
+  if (range.max_runs > 1) {
+    const std::string note =
+        fmt::format("lines: median of {} runs; shaded: interquartile range", range.max_runs);
     subtitle = subtitle.empty() ? note : subtitle + "; " + note;
   }
-  const std::string floor_text =
-      render::format_power_of_ten(static_cast<int>(std::lround(std::log10(floor_value))));
-  const double top = draw_header(canvas, options.title, subtitle, s);
-
-  render::ChartOptions co;
-  co.tick_font_px = 13.0 * s;
-  co.label_font_px = 14.0 * s;
-  co.title_font_px = 17.0 * s;
-  co.legend_font_px = 13.0 * s;
-  co.x.label = "Evaluations";
-  co.x.min = 0.0;
-  co.x.max = std::max(max_x, 1.0);
-  co.x.nice = false;
-  co.y.label = options.y_label;
-  co.y.scale = render::AxisScale::kLog10;
-  // Half a decade of room under the zero line, so a band that reaches it visibly ends there
-  // instead of running into the frame.
-  if (any_nonpositive) co.y.min = floor_value / std::pow(10.0, 0.5);
-  // Labelled decades at a 1-2-5 stride (10⁰, 10⁻⁵, 10⁻¹⁰ …): log_ticks labels every
-  // ceil(decades / (target − 1))-th decade, so the target is picked to give that stride.
-  {
-    double max_value = min_positive;
-    for (const auto& st : stats) {
-      for (double v : st.upper_quartile) {
-        if (std::isfinite(v)) max_value = std::max(max_value, v);
-      }
-    }
-    const double lo = any_nonpositive ? floor_value : min_positive;
-    const int decades = std::max(1, static_cast<int>(std::ceil(std::log10(max_value) - 1e-9) -
-                                                     std::floor(std::log10(lo) + 1e-9)));
-    int stride = 1;
-    for (int k = 0; decades > 8 * stride; ++k) stride = (k % 3 == 1) ? stride * 5 / 2 : stride * 2;
-    co.y.target_ticks = (decades + stride - 1) / stride + 1;
-  }
-  // The legend goes in a row above the plot: the bands fill most of a convergence plot, and
-  // the zero line runs along its floor.
-  co.legend = render::LegendPlacement::kNone;
-  std::vector<LegendItem> legend;
-  render::Chart chart(co);
-
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const ConvergenceStatistics& st = stats[k];
-    if (st.evaluations.empty()) continue;
-    std::vector<double> lo, hi;
-    for (std::size_t i = 0; i < st.evaluations.size(); ++i) {
-      lo.push_back(clamp_floor(st.lower_quartile[i]));
-      hi.push_back(clamp_floor(st.upper_quartile[i]));
-    }
-    if (st.runs > 1) {
-      render::BandSeries band;
-      std::vector<double> sx;
-      std::vector<double> bx, blo, bhi;
-      if (options.stairs) {
-        stairs(st.evaluations, lo, &sx, &blo);
-        stairs(st.evaluations, hi, &bx, &bhi);
-      } else {
-        bx = st.evaluations;
-        blo = lo;
-        bhi = hi;
-      }
-      chunk_band(bx, blo, bhi, 24, &band.x, &band.lower, &band.upper);
-      band.color = series[k].color.with_alpha(0.22f);
-      chart.add_band(std::move(band));
-    }
-  }
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const ConvergenceStatistics& st = stats[k];
-    if (st.evaluations.empty()) continue;
-    std::vector<double> med;
-    for (double v : st.median) med.push_back(clamp_floor(v));
-    render::LineSeries line;
-    line.label = series[k].label;
-    if (options.stairs) {
-      stairs(st.evaluations, med, &line.x, &line.y);
-    } else {
-      line.x = st.evaluations;
-      line.y = med;
-    }
-    line.style = {.color = series[k].color, .width_px = 2.2 * s};
-    legend.push_back({.label = line.label, .line = line.style});
-    chart.add_line(std::move(line));
-  }
-  if (any_nonpositive) {
-    // Zeros cannot sit on a log axis: the line they are drawn on is marked and named.
-    render::LineSeries zero;
-    zero.label = fmt::format("value 0 (exact optimum), drawn at {}", floor_text);
-    zero.x = {0.0, std::max(max_x, 1.0)};
-    zero.y = {floor_value, floor_value};
-    zero.style = {.color = Color::hex(0x555555), .width_px = 1.2 * s, .dash = {6.0 * s, 4.0 * s}};
-    legend.push_back({.label = zero.label, .line = zero.style});
-    chart.add_line(std::move(zero));
-  }
+  const double top = draw_header(canvas, content.title, subtitle, style);
+  render::Chart chart(convergence_chart_options(stats, range, content.y_label, style));
+  add_band_layers(chart, series, stats, range.floor_value, content.stairs, style);
+  std::vector<LegendItem> legend =
+      add_median_layers(chart, series, stats, range.floor_value, content.stairs, style);
+  if (range.any_nonpositive) legend.push_back(add_zero_line(chart, range, style));
   const double chart_top =
-      top + draw_legend_row(canvas, {14.0 * s, top + 2.0 * s}, options.width_px - 28.0 * s, legend, s).height +
-      4.0 * s;
-  render::ChartLayout layout = chart.draw(
-      canvas, {10.0 * s, chart_top, options.width_px - 20.0 * s, options.height_px - chart_top - 10.0 * s});
+      top + draw_page_legend(canvas, top, legend, style).height + style.px(style.page.below_legend);
+  const double margin = style.px(style.page.chart_margin);
+  render::ChartLayout layout = chart.draw(canvas, {margin, chart_top, spec.width_px - 2.0 * margin,
+                                                   spec.height_px - chart_top - margin});
   return {std::move(canvas), std::move(layout)};
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "figures/spec.h"
 #include "optim/evaluator.h"
 #include "render/canvas.h"
 #include "render/chart.h"
@@ -40,17 +41,14 @@ struct ConvergenceStatistics {
 ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series,
                                              std::size_t max_points = 1000);
 
-/// Options of a convergence figure.
-struct ConvergenceFigureOptions {
-  int width_px = 1600;                  // image size, pixels, each in [16, 16384]
-  int height_px = 900;
+/// What a convergence figure says: its texts and how its traces are joined.
+struct ConvergenceContent {
   std::string title{};                  // e.g. "Figure 5: Sphere, small range"
   std::string subtitle{};               // smaller second line, e.g. "D = 30, 30 runs; median and IQR"
   std::string y_label = "Best cost";    // with units where there are any
   bool stairs = true;                   // traces list every improvement (exact step functions,
                                         // drawn as stairs); false: they are checkpoint samples,
                                         // joined by straight lines
-  void validate() const;
 };
 
 /// A built convergence figure: the canvas and the chart layout.
@@ -64,8 +62,10 @@ struct ConvergenceFigure {
 /// interquartile range shaded), a legend row above the plot. Values <= 0 (exact optima) cannot
 /// sit on a log axis: they are drawn on a dashed line one decade below the smallest positive
 /// value, named in the legend, with half a decade of axis below it (a band reaching 0 ends on
-/// that line, not at the frame). Throws std::invalid_argument for bad options, no series, or no trace points at all.
+/// that line, not at the frame). Throws std::invalid_argument for a bad spec, no series, or no
+/// trace points at all.
 ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& series,
-                                  const ConvergenceFigureOptions& options = {});
+                                     const ConvergenceContent& content = {},
+                                     const FigureSpec& spec = FigureSpec{}.sized(1600, 900));
 
 }  // namespace auvplan::figures

@@ -7,41 +7,34 @@
 
 #include <fmt/format.h>
 
+#include "figures/common.h"
+#include "figures/furniture.h"
 #include "planning/path_problem.h"
 #include "render/ticks.h"
-#include "figures/common.h"
 
 namespace auvplan::figures {
 namespace {
-
-using render::Color;
 
 // result.json keeps seconds to the microsecond: shorter runs read as 0, which a log axis
 // cannot show.
 constexpr double kMinSeconds = 1e-6;
 
-void check_size(int v, const char* name) {
-  if (v < 16 || v > 16384) {
-    throw std::invalid_argument(
-        fmt::format("length_time.{} must be in [16, 16384], got {}", name, v));
-  }
-}
-
-render::MarkerStyle marker_style(const LengthTimeSeries& s, bool feasible, double scale) {
+render::MarkerStyle marker_style(render::MarkerShape shape, render::Color color, bool feasible,
+                                 const FigureStyle& style) {
   // Infeasible runs are hollow: the same shape and colour, so they stay with their algorithm,
   // but clearly not a usable path. A white edge keeps filled markers apart where they overlap.
   if (feasible) {
-    return {.shape = s.shape,
-            .size_px = 11.0 * scale,
-            .fill = s.color,
+    return {.shape = shape,
+            .size_px = style.px(style.chart.scatter_size),
+            .fill = color,
             .edge = render::colors::kWhite,
-            .edge_width_px = 1.0 * scale};
+            .edge_width_px = style.px(style.chart.scatter_edge)};
   }
-  return {.shape = s.shape,
-          .size_px = 11.0 * scale,
+  return {.shape = shape,
+          .size_px = style.px(style.chart.scatter_size),
           .fill = render::colors::kTransparent,
-          .edge = s.color,
-          .edge_width_px = 2.0 * scale};
+          .edge = color,
+          .edge_width_px = style.px(style.chart.hollow_edge)};
 }
 
 // A time tick in the unit that keeps it a plain number: "200 µs", "5 ms", "0.5 s" → "500 ms",
@@ -52,22 +45,20 @@ std::string format_seconds(double v, double step) {
   return render::format_number(v, step) + " s";
 }
 
-}  // namespace
+// What the runs span, checked: time and length ranges, how many runs, how many were drawn at
+// the 1 µs floor and how many are infeasible.
+struct RunRange {
+  double t_lo = 1e300, t_hi = -1e300, l_lo = 0.0, l_hi = 0.0;
+  std::size_t count = 0, clamped = 0, infeasible = 0;
+};
 
-void LengthTimeOptions::validate() const {
-  check_size(width_px, "width_px");
-  check_size(height_px, "height_px");
-}
-
-LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series, double straight_km,
-                                    const LengthTimeOptions& options) {
-  options.validate();
+RunRange run_range(const std::vector<LengthTimeSeries>& series, double straight_km) {
   if (!std::isfinite(straight_km) || straight_km < 0.0) {
     throw std::invalid_argument(
         fmt::format("length_time: straight_km must be finite and >= 0, got {}", straight_km));
   }
-  double t_lo = 1e300, t_hi = -1e300, l_lo = straight_km, l_hi = straight_km;
-  std::size_t count = 0, clamped = 0, infeasible = 0;
+  RunRange r;
+  r.l_lo = r.l_hi = straight_km;
   for (const LengthTimeSeries& s : series) {
     if (s.seconds.size() != s.length_km.size() || s.seconds.size() != s.feasible.size()) {
       throw std::invalid_argument(
@@ -81,81 +72,77 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
             "length_time: series '{}' run {}: time {} s and length {} km must be finite and >= 0",
             s.label, i, t, l));
       }
-      if (t < kMinSeconds) ++clamped;
-      if (!s.feasible[i]) ++infeasible;
-      t_lo = std::min(t_lo, std::max(t, kMinSeconds));
-      t_hi = std::max(t_hi, std::max(t, kMinSeconds));
-      l_lo = std::min(l_lo, l);
-      l_hi = std::max(l_hi, l);
-      ++count;
+      if (t < kMinSeconds) ++r.clamped;
+      if (!s.feasible[i]) ++r.infeasible;
+      r.t_lo = std::min(r.t_lo, std::max(t, kMinSeconds));
+      r.t_hi = std::max(r.t_hi, std::max(t, kMinSeconds));
+      r.l_lo = std::min(r.l_lo, l);
+      r.l_hi = std::max(r.l_hi, l);
+      ++r.count;
     }
   }
-  if (count == 0) throw std::invalid_argument("length_time: no runs to draw");
-  const double s = figure_scale(options.width_px, options.height_px);
+  if (r.count == 0) throw std::invalid_argument("length_time: no runs to draw");
+  return r;
+}
 
-  LengthTimeFigure fig{render::Canvas(options.width_px, options.height_px), {}, {}};
-  render::Canvas& canvas = fig.canvas;
-  std::string subtitle = options.subtitle;
-  auto note = [&](const std::string& text) { subtitle += (subtitle.empty() ? "" : "; ") + text; };
-  note("wall-clock seconds of this machine");
-  if (clamped > 0)
-    note(fmt::format("{} run{} under 1 \u00B5s drawn at 1 \u00B5s", clamped,
-                     clamped == 1 ? "" : "s"));
-  const double header_bottom = draw_header(canvas, options.title, subtitle, s);
-
-  // A factor of two of room on either side (whole decades can leave most of the axis empty),
-  // and at least one decade, so there is a labelled power of ten.
-  double x_lo = t_lo / 2.0, x_hi = t_hi * 2.0;
+// Layout: a log10 time axis with a factor of two of room on either side (whole decades can leave
+// most of the axis empty) and at least one decade, so there is a labelled power of ten; a linear
+// length axis from the data and the straight line, padded so no marker sits on the frame.
+render::ChartOptions length_time_chart_options(const RunRange& r, const FigureStyle& style) {
+  double x_lo = r.t_lo / 2.0, x_hi = r.t_hi * 2.0;
   if (x_hi < x_lo * 10.0) {
     const double mid = std::sqrt(x_lo * x_hi);
     x_lo = mid / std::sqrt(10.0);
     x_hi = mid * std::sqrt(10.0);
   }
-
-  render::ChartOptions co;
-  co.tick_font_px = 13.0 * s;
-  co.label_font_px = 14.0 * s;
-  co.legend_font_px = 13.0 * s;
+  render::ChartOptions co = style.chart_options();
   co.x = {.label = "Wall time per run (log scale)",
           .scale = render::AxisScale::kLog10,
           .min = x_lo,
           .max = x_hi,
           .nice = false,
           .step_format = format_seconds};
-  // Linear length axis from the data and the straight line, padded so no marker sits on the frame.
-  const auto [y_lo, y_hi] = render::nice_bounds(std::max(0.0, l_lo - 0.06 * (l_hi - l_lo + 1e-9)),
-                                                l_hi + 0.06 * (l_hi - l_lo + 1e-9), 6);
+  const auto [y_lo, y_hi] =
+      render::nice_bounds(std::max(0.0, r.l_lo - 0.06 * (r.l_hi - r.l_lo + 1e-9)),
+                          r.l_hi + 0.06 * (r.l_hi - r.l_lo + 1e-9), 6);
   co.y = {.label = "Real path length (km)", .min = y_lo, .max = y_hi, .nice = false};
   co.legend = render::LegendPlacement::kNone;  // a row above the plot
-  render::Chart chart(co);
+  return co;
+}
 
+render::LineStyle straight_line_style(const FigureStyle& style) {
+  std::vector<double> dash;
+  for (double d : style.chart.reference_dash) dash.push_back(style.px(d));
+  return {.color = style.ink.reference,
+          .width_px = style.px(style.chart.reference_width),
+          .dash = dash};
+}
+
+// Data layers: the straight line, then the runs, infeasible (hollow) markers first so a filled
+// one on top of them stays whole. Returns the legend entries.
+std::vector<LegendItem> add_run_layers(render::Chart& chart,
+                                       const std::vector<LengthTimeSeries>& series,
+                                       double straight_km, const RunRange& r,
+                                       const FigureStyle& style) {
   std::vector<LegendItem> legend;
   for (const LengthTimeSeries& se : series) {
     if (se.seconds.empty()) continue;
-    legend.push_back({.label = se.label, .marker = marker_style(se, true, s)});
+    legend.push_back({.label = se.label, .marker = marker_style(se.shape, se.color, true, style)});
   }
-  if (infeasible > 0) {
-    legend.push_back({.label = "hollow: infeasible run (fails the final check)",
-                      .marker = render::MarkerStyle{.shape = render::MarkerShape::kCircle,
-                                                    .size_px = 11.0 * s,
-                                                    .fill = render::colors::kTransparent,
-                                                    .edge = Color::hex(0x444444),
-                                                    .edge_width_px = 2.0 * s}});
+  if (r.infeasible > 0) {
+    legend.push_back(
+        {.label = "hollow: infeasible run (fails the final check)",
+         .marker = marker_style(render::MarkerShape::kCircle, style.ink.reference, false, style)});
   }
-  const render::LineStyle straight_style{
-      .color = Color::hex(0x444444), .width_px = 1.5 * s, .dash = {7.0 * s, 5.0 * s}};
-  legend.push_back({.label = "straight line start\u2013goal", .line = straight_style});
-
-  render::LineSeries straight;
-  straight.x = {x_lo, x_hi};
-  straight.y = {straight_km, straight_km};
-  straight.style = straight_style;
-  chart.add_line(std::move(straight));
-  // Infeasible (hollow) markers first, so a filled one on top of them stays whole.
+  legend.push_back({.label = "straight line start\u2013goal", .line = straight_line_style(style)});
+  const render::ChartOptions& co = chart.options();
+  chart.add_line({.x = {*co.x.min, *co.x.max},
+                  .y = {straight_km, straight_km},
+                  .style = straight_line_style(style)});
   for (const bool feasible_pass : {false, true}) {
     for (const LengthTimeSeries& se : series) {
       render::ScatterSeries sc;
-      sc.style = marker_style(se, feasible_pass, s);
+      sc.style = marker_style(se.shape, se.color, feasible_pass, style);
       for (std::size_t i = 0; i < se.seconds.size(); ++i) {
         if (se.feasible[i] != feasible_pass) continue;
         sc.x.push_back(std::max(se.seconds[i], kMinSeconds));
@@ -164,29 +151,19 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
       if (!sc.x.empty()) chart.add_scatter(std::move(sc));
     }
   }
+  return legend;
+}
 
-  const double legend_h = draw_legend_row(canvas, {14.0 * s, header_bottom + 2.0 * s},
-                                          options.width_px - 28.0 * s, legend, s)
-                              .height;
-  const double chart_top = header_bottom + legend_h + 4.0 * s;
-  fig.layout = chart.draw(canvas, {10.0 * s, chart_top, options.width_px - 20.0 * s,
-                                   options.height_px - chart_top - 10.0 * s});
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const LengthTimeSeries& se = series[k];
-    for (std::size_t i = 0; i < se.seconds.size(); ++i) {
-      fig.points.push_back(
-          {.series = k,
-           .run = i,
-           .px = fig.layout.to_px(std::max(se.seconds[i], kMinSeconds), se.length_km[i]),
-           .style = marker_style(se, se.feasible[i], s)});
-    }
-  }
-  // The straight line's value beside it, at whichever end (above, else below) no marker is.
+// Annotation: the straight line's value beside it, at whichever end (above, else below) no
+// marker is.
+void draw_straight_line_label(render::Canvas& canvas, const LengthTimeFigure& fig,
+                              double straight_km, const FigureStyle& style) {
   const std::string text =
       fmt::format("straight line {} km", render::format_number(straight_km, 0.1));
   const render::Rect plot = fig.layout.plot;
   const double line_y = fig.layout.y_to_px(straight_km);
-  const double pad = 6.0 * s;
+  const double pad = style.px(style.chart.line_label_pad),
+               rise = style.px(style.chart.line_label_rise);
   struct Spot {
     double x;
     render::HAlign h;
@@ -198,10 +175,10 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
                         {plot.left() + pad, render::HAlign::kLeft, render::VAlign::kTop}};
   for (const Spot& spot : spots) {
     const render::Vec2 at{spot.x,
-                          spot.v == render::VAlign::kBottom ? line_y - 3.0 * s : line_y + 3.0 * s};
-    const render::TextStyle ts{
-        .size_px = 12.0 * s, .color = Color::hex(0x333333), .halign = spot.h, .valign = spot.v};
-    const render::Rect box = canvas.text_bounds(at, text, ts).inset(-2.0 * s);
+                          spot.v == render::VAlign::kBottom ? line_y - rise : line_y + rise};
+    const render::TextStyle ts = style.text(TextRole::kLineLabel, spot.h, spot.v);
+    const render::Rect box =
+        canvas.text_bounds(at, text, ts).inset(-style.px(style.chart.line_label_clearance));
     const bool inside = box.top() >= plot.top() && box.bottom() <= plot.bottom();
     const bool clear = std::none_of(
         fig.points.begin(), fig.points.end(),
@@ -211,6 +188,45 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
       break;
     }
   }
+}
+
+}  // namespace
+
+LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series, double straight_km,
+                                    const LengthTimeContent& content, const FigureSpec& spec) {
+  spec.validate("length_time");
+  const RunRange range = run_range(series, straight_km);
+  const FigureStyle style = spec.scaled_style();
+
+  LengthTimeFigure fig{render::Canvas(spec.width_px, spec.height_px), {}, {}};
+  render::Canvas& canvas = fig.canvas;
+  std::string subtitle = content.subtitle;
+  auto note = [&](const std::string& text) { subtitle += (subtitle.empty() ? "" : "; ") + text; };
+  note("wall-clock seconds of this machine");
+  if (range.clamped > 0) {
+    note(fmt::format("{} run{} under 1 \u00B5s drawn at 1 \u00B5s", range.clamped,
+                     range.clamped == 1 ? "" : "s"));
+  }
+  const double header_bottom = draw_header(canvas, content.title, subtitle, style);
+  render::Chart chart(length_time_chart_options(range, style));
+  const std::vector<LegendItem> legend = add_run_layers(chart, series, straight_km, range, style);
+  const double chart_top = header_bottom +
+                           draw_page_legend(canvas, header_bottom, legend, style).height +
+                           style.px(style.page.below_legend);
+  const double margin = style.px(style.page.chart_margin);
+  fig.layout = chart.draw(canvas, {margin, chart_top, spec.width_px - 2.0 * margin,
+                                   spec.height_px - chart_top - margin});
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const LengthTimeSeries& se = series[k];
+    for (std::size_t i = 0; i < se.seconds.size(); ++i) {
+      fig.points.push_back(
+          {.series = k,
+           .run = i,
+           .px = fig.layout.to_px(std::max(se.seconds[i], kMinSeconds), se.length_km[i]),
+           .style = marker_style(se.shape, se.color, se.feasible[i], style)});
+    }
+  }
+  draw_straight_line_label(canvas, fig, straight_km, style);
   return fig;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "figures/spec.h"
 #include "render/canvas.h"
 #include "render/chart.h"
 #include "results/plan_results.h"
@@ -23,14 +24,10 @@ struct LengthTimeSeries {
   std::vector<bool> feasible{};     // whether each run passed the final check
 };
 
-/// Options of the length–time figure.
-struct LengthTimeOptions {
-  int width_px = 1600;  // image size, pixels, each in [16, 16384]
-  int height_px = 900;
+/// What the length–time figure says besides its data.
+struct LengthTimeContent {
   std::string title{};     // e.g. "tiny-ridge: path length against run time"
   std::string subtitle{};  // smaller second line
-  /// Throws std::invalid_argument naming the field ("length_time.width_px must be …").
-  void validate() const;
 };
 
 /// One drawn marker, for tests and callers: where it is and how it looks.
@@ -52,11 +49,12 @@ struct LengthTimeFigure {
 /// km): one colour and marker shape per series, feasible runs filled, infeasible runs hollow (the
 /// legend says so), the straight-line distance `straight_km` as a labelled dashed horizontal line,
 /// the legend in a row above the plot. Run times below 1 µs (the resolution of result.json) are
-/// drawn at 1 µs and the subtitle says how many. Throws std::invalid_argument for bad options, no
+/// drawn at 1 µs and the subtitle says how many. Throws std::invalid_argument for a bad spec, no
 /// runs at all, arrays of different lengths, or a non-finite or negative length, time or
 /// `straight_km`.
 LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series, double straight_km,
-                                    const LengthTimeOptions& options = {});
+                                    const LengthTimeContent& content = {},
+                                    const FigureSpec& spec = FigureSpec{}.sized(1600, 900));
 
 /// One series per algorithm of `record` (request order, colours as the other plan figures,
 /// shapes cycling circle, square, diamond, triangle up, triangle down), with every run that has

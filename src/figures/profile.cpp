@@ -5,30 +5,152 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
+#include "figures/furniture.h"
 #include "render/chart.h"
 #include "render/ticks.h"
 
 namespace auvplan::figures {
 namespace {
 
-using render::Color;
+// Layout: along-track distance on x (a little room at both ends so the start and goal markers are
+// not cut by the frame), depth growing downwards on y, with room below the deepest seabed so the
+// fill reads as rock, rounded to a whole tick. The legend goes outside the plot: inside, every
+// corner holds the seabed fill, the path or an endpoint marker on some profile.
+render::ChartOptions profile_chart_options(const DepthProfile& p, const FigureStyle& style) {
+  render::ChartOptions co = style.chart_options();
+  co.x.label = "Along-track distance (km)";
+  co.x.nice = false;
+  co.x.min = -0.012 * std::max(p.length_km, 1e-6);
+  co.x.max = 1.012 * std::max(p.length_km, 1e-6);
+  co.x.grid = true;
+  co.y.label = "Depth (m)";
+  co.y.reversed = true;
+  co.y.min = 0.0;
+  double deepest = 0.0;
+  for (std::size_t i = 0; i < p.along_km.size(); ++i) {
+    deepest = std::max({deepest, p.seabed_depth_m[i], p.path_depth_m[i]});
+  }
+  co.y.max = render::nice_bounds(0.0, deepest * 1.08 + 1.0, 6).second;
+  co.legend = render::LegendPlacement::kNone;
+  return co;
+}
 
-void check_size(int v, const char* name) {
-  if (v < 16 || v > 16384) {
-    throw std::invalid_argument(fmt::format("profile.{} must be in [16, 16384], got {}", name, v));
+// Data layers, bottom to top: the seabed (the profile closed along the bottom of the axis), the
+// band closer than the required clearance, the path, its route points (where the optimizer's
+// decision variables are), start and goal. Returns the legend entries.
+std::vector<LegendItem> add_profile_layers(render::Chart& chart, const DepthProfile& p,
+                                           const PathFigureData& data, double floor_depth,
+                                           const FigureStyle& style) {
+  const FigurePath& primary = data.paths.front();
+  std::vector<LegendItem> legend;
+  render::PolygonSeries seabed{.label = "Seabed", .color = style.chart.seabed};
+  chunk_fill_to(p.along_km, p.seabed_depth_m, floor_depth, 32, &seabed.x, &seabed.y);
+  legend.push_back({.label = seabed.label, .fill = seabed.color});
+  chart.add_polygon(std::move(seabed));
+  if (data.min_clearance_m > 0.0) {
+    render::BandSeries band;
+    band.label = fmt::format(
+        "Within {} m of the seabed",
+        render::format_number(data.min_clearance_m, data.min_clearance_m < 10 ? 0.1 : 1.0));
+    band.color = style.chart.clearance_band;
+    std::vector<double> lower;
+    lower.reserve(p.seabed_depth_m.size());
+    for (double d : p.seabed_depth_m) lower.push_back(std::max(0.0, d - data.min_clearance_m));
+    chunk_band(p.along_km, lower, p.seabed_depth_m, 32, &band.x, &band.lower, &band.upper);
+    legend.push_back({.label = band.label, .fill = band.color});
+    chart.add_band(std::move(band));
+  }
+  render::LineSeries line{
+      .label = primary.label.empty() ? "Path" : fmt::format("Path ({})", primary.label),
+      .x = p.along_km,
+      .y = p.path_depth_m,
+      .style = {.color = primary.color,
+                .width_px = style.px(style.chart.profile_line),
+                .cap = render::LineCap::kRound}};
+  legend.push_back({.label = line.label, .line = line.style});
+  chart.add_line(std::move(line));
+  render::ScatterSeries vertices{
+      .label = "Route points",
+      .style = {.shape = render::MarkerShape::kCircle,
+                .size_px = style.px(style.chart.route_point),
+                .fill = render::colors::kWhite,
+                .edge = primary.color,
+                .edge_width_px = style.px(style.chart.route_point_edge)}};
+  for (std::size_t k = 1; k + 1 < primary.points.size(); ++k) {
+    vertices.x.push_back(p.vertex_along_km[k]);
+    vertices.y.push_back(-primary.points[k].z);
+  }
+  if (!vertices.x.empty()) {
+    legend.push_back({.label = vertices.label, .marker = vertices.style});
+    chart.add_scatter(std::move(vertices));
+  }
+  for (const auto& [label, end, x, y] :
+       {std::tuple{"Start", Endpoint::kStart, 0.0, -primary.points.front().z},
+        std::tuple{"Goal", Endpoint::kGoal, p.length_km, -primary.points.back().z}}) {
+    render::ScatterSeries m{.label = label,
+                            .x = {x},
+                            .y = {y},
+                            .style = style.endpoint_marker(end, MarkerPlace::kChart)};
+    legend.push_back({.label = m.label, .marker = m.style});
+    chart.add_scatter(std::move(m));
+  }
+  return legend;
+}
+
+// Annotation: the minimum clearance as a bracket from the path down to the seabed, and its value
+// in a callout at the first spot, searching outwards from the bracket, that touches neither the
+// path nor the seabed line nor the legend (left out when there is none: the subtitle says it).
+void draw_clearance_callout(render::Canvas& canvas, const render::ChartLayout& layout,
+                            const DepthProfile& p, const FigureStyle& style) {
+  const double x = p.min_clearance_along_km;
+  const render::Vec2 top = layout.to_px(x, p.min_clearance_depth_m);
+  const render::Vec2 bottom = layout.to_px(x, p.min_clearance_depth_m + p.min_clearance_m);
+  const render::LineStyle bracket{.color = style.callout.bracket,
+                                  .width_px = style.px(style.callout.bracket_width)};
+  canvas.push_clip(layout.plot);
+  canvas.line(top, bottom, bracket);
+  const double tick = style.px(style.callout.bracket_tick);
+  canvas.line({top.x - tick, top.y}, {top.x + tick, top.y}, bracket);
+  canvas.line({bottom.x - tick, bottom.y}, {bottom.x + tick, bottom.y}, bracket);
+  canvas.pop_clip();
+  const std::string text = fmt::format("Minimum clearance {:.1f} m", p.min_clearance_m);
+  std::vector<render::Vec2> curve;
+  for (std::size_t i = 0; i < p.along_km.size(); ++i) {
+    curve.push_back(layout.to_px(p.along_km[i], p.path_depth_m[i]));
+    curve.push_back(layout.to_px(p.along_km[i], p.seabed_depth_m[i]));
+  }
+  const render::Vec2 mid{top.x, 0.5 * (top.y + bottom.y)};
+  const render::Rect inner = layout.plot.inset(style.px(style.callout.clearance));
+  auto clear = [&](const render::Rect& box) {
+    if (box.left() < inner.left() || box.right() > inner.right() || box.top() < inner.top() ||
+        box.bottom() > inner.bottom()) {
+      return false;
+    }
+    if (layout.legend_box && layout.legend_box->overlaps(box)) return false;
+    return std::none_of(curve.begin(), curve.end(),
+                        [&](const render::Vec2& q) { return box.contains(q); });
+  };
+  for (int ring = 1; ring <= 24; ++ring) {
+    const double r = ring * style.callout.ring_step * style.scale;
+    // Above first (water), then the sides, then below.
+    static constexpr double kAngles[] = {90,  60, 120, 30,  150, 0,   180, 45,
+                                         135, 15, 165, 300, 240, 270, 330, 210};
+    for (const double deg : kAngles) {
+      const double a = deg * std::numbers::pi / 180.0;
+      const render::Vec2 c{mid.x + 1.6 * r * std::cos(a), mid.y - r * std::sin(a)};
+      if (clear(callout_box(canvas, c, text, style))) {
+        draw_callout(canvas, c, mid, text, style);
+        return;
+      }
+    }
   }
 }
 
 }  // namespace
-
-void ProfileFigureOptions::validate() const {
-  check_size(width_px, "width_px");
-  check_size(height_px, "height_px");
-  if (samples < 2) throw std::invalid_argument(fmt::format("profile.samples must be >= 2, got {}", samples));
-}
 
 DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const LocalPoint> path,
                            int samples) {
@@ -79,15 +201,15 @@ DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const Loca
 }
 
 ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureData& data,
-                              const ProfileFigureOptions& options) {
-  options.validate();
+                             const FigureSpec& spec) {
+  spec.validate("profile");
   if (data.paths.empty()) throw std::invalid_argument("profile figure: no path to draw");
-  const FigurePath& primary = data.paths.front();
-  ProfileFigure fig{render::Canvas(options.width_px, options.height_px), {},
-                    depth_profile(terrain, primary.points, options.samples)};
+  ProfileFigure fig{render::Canvas(spec.width_px, spec.height_px),
+                    {},
+                    depth_profile(terrain, data.paths.front().points, spec.profile_samples)};
   const DepthProfile& p = fig.profile;
   render::Canvas& canvas = fig.canvas;
-  const double s = figure_scale(options.width_px, options.height_px);
+  const FigureStyle style = spec.scaled_style();
 
   const std::string title = data.title.empty() ? "Depth profile along the path"
                                                : fmt::format("{}: depth profile along the path", data.title);
@@ -98,177 +220,34 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   // Said here as well as at its bracket: on a small plot there may be no clear spot for the
   // label, which then is left out rather than drawn over the data.
   subtitle += fmt::format("; minimum clearance {:.1f} m at {:.1f} km", p.min_clearance_m, p.min_clearance_along_km);
-  const double header_bottom = draw_header(canvas, title, subtitle, s);
-  render::ChartOptions co;
-  co.tick_font_px = 13.0 * s;
-  co.label_font_px = 14.0 * s;
-  co.title_font_px = 17.0 * s;
-  co.legend_font_px = 13.0 * s;
-  co.x.label = "Along-track distance (km)";
-  co.x.nice = false;
-  // A little room at both ends so the start and goal markers are not cut by the frame.
-  co.x.min = -0.012 * std::max(p.length_km, 1e-6);
-  co.x.max = 1.012 * std::max(p.length_km, 1e-6);
-  co.x.grid = true;
-  co.y.label = "Depth (m)";
-  co.y.reversed = true;  // depth grows downwards
-  co.y.min = 0.0;
-  double deepest = 0.0;
-  for (std::size_t i = 0; i < p.along_km.size(); ++i) {
-    deepest = std::max({deepest, p.seabed_depth_m[i], p.path_depth_m[i]});
-  }
-  // Room below the deepest seabed so the fill reads as rock, rounded to a whole tick.
-  co.y.max = render::nice_bounds(0.0, deepest * 1.08 + 1.0, 6).second;
-  // The legend goes in a row above the plot: inside, every corner holds the seabed fill, the
-  // path or an endpoint marker on some profile.
-  co.legend = render::LegendPlacement::kNone;
-  std::vector<LegendItem> legend;
-  render::Chart chart(co);
+  const double header_bottom = draw_header(canvas, title, subtitle, style);
+  render::Chart chart(profile_chart_options(p, style));
+  const std::vector<LegendItem> legend =
+      add_profile_layers(chart, p, data, *chart.options().y.max, style);
 
-  // Seabed: the profile closed along the bottom of the axis.
-  render::PolygonSeries seabed;
-  seabed.label = "Seabed";
-  seabed.color = Color::hex(0x9C8A6E);
-  chunk_fill_to(p.along_km, p.seabed_depth_m, *co.y.max, 32, &seabed.x, &seabed.y);
-  legend.push_back({.label = seabed.label, .fill = seabed.color});
-  chart.add_polygon(std::move(seabed));
-
-  if (data.min_clearance_m > 0.0) {
-    render::BandSeries band;
-    band.label = fmt::format("Within {} m of the seabed",
-                             render::format_number(data.min_clearance_m, data.min_clearance_m < 10 ? 0.1 : 1.0));
-    band.color = Color::hex(0xE69F00, 0.45f);
-    std::vector<double> lower;
-    lower.reserve(p.seabed_depth_m.size());
-    for (double d : p.seabed_depth_m) lower.push_back(std::max(0.0, d - data.min_clearance_m));
-    chunk_band(p.along_km, lower, p.seabed_depth_m, 32, &band.x, &band.lower, &band.upper);
-    legend.push_back({.label = band.label, .fill = band.color});
-    chart.add_band(std::move(band));
-  }
-
-  render::LineSeries line;
-  line.label = primary.label.empty() ? "Path" : fmt::format("Path ({})", primary.label);
-  line.x = p.along_km;
-  line.y = p.path_depth_m;
-  line.style = {.color = primary.color, .width_px = 2.4 * s, .cap = render::LineCap::kRound};
-  legend.push_back({.label = line.label, .line = line.style});
-  chart.add_line(std::move(line));
-
-  // Route points as small markers on the line: where the optimizer's decision variables are.
-  render::ScatterSeries vertices;
-  for (std::size_t k = 1; k + 1 < primary.points.size(); ++k) {
-    vertices.x.push_back(p.vertex_along_km[k]);
-    vertices.y.push_back(-primary.points[k].z);
-  }
-  vertices.label = "Route points";
-  vertices.style = {.shape = render::MarkerShape::kCircle, .size_px = 5.0 * s, .fill = render::colors::kWhite,
-                    .edge = primary.color, .edge_width_px = 1.3 * s};
-  if (!vertices.x.empty()) {
-    legend.push_back({.label = vertices.label, .marker = vertices.style});
-    chart.add_scatter(std::move(vertices));
-  }
-
-  render::ScatterSeries start;
-  start.label = "Start";
-  start.x = {0.0};
-  start.y = {-primary.points.front().z};
-  start.style = {.shape = render::MarkerShape::kCircle, .size_px = 11.0 * s, .fill = render::colors::kBlack,
-                 .edge = render::colors::kWhite, .edge_width_px = 1.2 * s};
-  legend.push_back({.label = start.label, .marker = start.style});
-  chart.add_scatter(std::move(start));
-  render::ScatterSeries goal;
-  goal.label = "Goal";
-  goal.x = {p.length_km};
-  goal.y = {-primary.points.back().z};
-  goal.style = {.shape = render::MarkerShape::kCircle, .size_px = 11.0 * s, .fill = render::colors::kRed,
-                .edge = render::colors::kWhite, .edge_width_px = 1.2 * s};
-  legend.push_back({.label = goal.label, .marker = goal.style});
-  chart.add_scatter(std::move(goal));
-
-  // A column beside the plot (profiles are wide), or a row above it when the column would be
-  // taller than the plot area (small images).
-  const render::Rect column = draw_legend_row(canvas, {0.0, 0.0}, 0.0, legend, s, false);
-  const double full_h = options.height_px - header_bottom - 10.0 * s;
-  const bool as_column = column.height <= full_h - 40.0 * s && column.width < 0.35 * options.width_px;
+  // A legend column beside the plot (profiles are wide), or a row above it when the column would
+  // be taller than the plot area (small images).
+  const double margin = style.px(style.page.chart_margin),
+               gap = style.px(style.chart.legend_column_gap);
+  const render::Rect column = draw_legend_row(canvas, {0.0, 0.0}, 0.0, legend, style, false);
+  const double full_h = spec.height_px - header_bottom - margin;
+  const bool as_column = column.height <= full_h - style.px(style.chart.legend_column_slack) &&
+                         column.width < style.chart.legend_column_max_fraction * spec.width_px;
   double chart_top = header_bottom;
-  double chart_w = options.width_px - 20.0 * s;
+  double chart_w = spec.width_px - 2.0 * margin;
   if (as_column) {
-    chart_w -= column.width + 14.0 * s;
+    chart_w -= column.width + gap;
   } else {
-    fig.legend_box = draw_legend_row(canvas, {14.0 * s, header_bottom + 2.0 * s}, options.width_px - 28.0 * s,
-                                     legend, s);
-    chart_top += fig.legend_box.height + 4.0 * s;
+    fig.legend_box = draw_page_legend(canvas, header_bottom, legend, style);
+    chart_top += fig.legend_box.height + style.px(style.page.below_legend);
   }
-  const render::Rect area{10.0 * s, chart_top, chart_w, options.height_px - chart_top - 10.0 * s};
+  const render::Rect area{margin, chart_top, chart_w, spec.height_px - chart_top - margin};
   fig.layout = chart.draw(canvas, area);
-  const render::ChartLayout& layout = fig.layout;
   if (as_column) {
-    fig.legend_box = draw_legend_row(canvas, {area.right() + 14.0 * s, layout.plot.top()}, 0.0, legend, s);
+    fig.legend_box =
+        draw_legend_row(canvas, {area.right() + gap, fig.layout.plot.top()}, 0.0, legend, style);
   }
-
-  // Minimum clearance: a bracket from the path down to the seabed and its value beside it.
-  const double x = p.min_clearance_along_km;
-  const render::Vec2 top = layout.to_px(x, p.min_clearance_depth_m);
-  const render::Vec2 bottom = layout.to_px(x, p.min_clearance_depth_m + p.min_clearance_m);
-  const render::LineStyle bracket{.color = Color::hex(0x222222), .width_px = 1.4 * s};
-  canvas.push_clip(layout.plot);
-  canvas.line(top, bottom, bracket);
-  const double tick = 5.0 * s;
-  canvas.line({top.x - tick, top.y}, {top.x + tick, top.y}, bracket);
-  canvas.line({bottom.x - tick, bottom.y}, {bottom.x + tick, bottom.y}, bracket);
-  canvas.pop_clip();
-  const std::string text = fmt::format("Minimum clearance {:.1f} m", p.min_clearance_m);
-  const double font = 13.0 * s;
-  const render::TextStyle ts{.size_px = font, .color = Color::hex(0x222222),
-                             .halign = render::HAlign::kCenter, .valign = render::VAlign::kMiddle};
-  const render::TextMetrics tm = canvas.measure_text(text, font);
-  // The first spot, searching outwards from the bracket, where the label touches neither the
-  // path nor the seabed line nor the legend; a leader line joins them.
-  std::vector<render::Vec2> curve;
-  for (std::size_t i = 0; i < p.along_km.size(); ++i) {
-    curve.push_back(layout.to_px(p.along_km[i], p.path_depth_m[i]));
-    curve.push_back(layout.to_px(p.along_km[i], p.seabed_depth_m[i]));
-  }
-  const render::Vec2 mid{top.x, 0.5 * (top.y + bottom.y)};
-  const render::Rect inner = layout.plot.inset(4.0 * s);
-  auto clear = [&](const render::Rect& box) {
-    if (box.left() < inner.left() || box.right() > inner.right() || box.top() < inner.top() ||
-        box.bottom() > inner.bottom()) {
-      return false;
-    }
-    if (layout.legend_box && layout.legend_box->overlaps(box)) return false;
-    for (const render::Vec2& q : curve) {
-      if (box.contains(q)) return false;
-    }
-    return true;
-  };
-  render::Vec2 anchor{mid.x, mid.y - 40.0 * s};
-  bool found = false;
-  for (int ring = 1; ring <= 24 && !found; ++ring) {
-    const double r = ring * 16.0 * s;
-    for (int k = 0; k < 16 && !found; ++k) {
-      // Above first (water), then the sides, then below.
-      static constexpr double kAngles[] = {90, 60, 120, 30, 150, 0, 180, 45, 135, 15, 165, 300, 240, 270, 330, 210};
-      const double a = kAngles[k] * std::numbers::pi / 180.0;
-      const render::Vec2 c{mid.x + 1.6 * r * std::cos(a), mid.y - r * std::sin(a)};
-      const render::Rect box{c.x - 0.5 * tm.width - 4.0 * s, c.y - 0.5 * tm.height() - 3.0 * s,
-                             tm.width + 8.0 * s, tm.height() + 6.0 * s};
-      if (clear(box)) {
-        anchor = c;
-        found = true;
-      }
-    }
-  }
-  const render::Rect box{anchor.x - 0.5 * tm.width - 4.0 * s, anchor.y - 0.5 * tm.height() - 3.0 * s,
-                         tm.width + 8.0 * s, tm.height() + 6.0 * s};
-  // Leader from the box edge nearest the bracket.
-  const render::Vec2 from{std::clamp(mid.x, box.left(), box.right()), std::clamp(mid.y, box.top(), box.bottom())};
-  if (found) {
-    canvas.line(from, mid, {.color = Color::hex(0x555555), .width_px = 1.0 * s});
-    canvas.fill_rect(box, Color::hex(0xFFFFFF, 0.9f));
-    canvas.stroke_rect(box, {.color = Color::hex(0x888888), .width_px = 0.8 * s});
-    canvas.text(anchor, text, ts);
-  }
+  draw_clearance_callout(canvas, fig.layout, p, style);
   return fig;
 }
 

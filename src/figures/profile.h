@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "core/geo.h"
+#include "figures/common.h"
+#include "figures/spec.h"
 #include "render/canvas.h"
 #include "render/chart.h"
-#include "figures/common.h"
 #include "terrain/terrain.h"
 
 namespace auvplan::figures {
@@ -33,14 +34,6 @@ struct DepthProfile {
 DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const LocalPoint> path,
                            int samples = 1200);
 
-/// Options of the profile figure.
-struct ProfileFigureOptions {
-  int width_px = 1600;   // image size, pixels, each in [16, 16384]
-  int height_px = 750;
-  int samples = 1200;    // profile samples along the primary path, >= 2 (about one per pixel)
-  void validate() const;
-};
-
 /// A built profile figure: the canvas, the chart layout (km/depth → pixels) and the profile.
 struct ProfileFigure {
   render::Canvas canvas;
@@ -54,9 +47,10 @@ struct ProfileFigure {
 /// it shaded, start and goal marked, the minimum clearance given in the subtitle and bracketed
 /// in the plot (with its value beside the bracket where that covers no data),
 /// the legend in a column right of the plot (or a row above it when the column does not fit).
-/// Only the primary path is drawn: another path lies over a different seabed. Throws std::invalid_argument for bad options or when
-/// data.paths is empty or its first path has fewer than 2 points.
+/// Only the primary path is drawn: another path lies over a different seabed. Sampled at
+/// spec.profile_samples points. Throws std::invalid_argument for a bad spec or when data.paths is
+/// empty or its first path has fewer than 2 points.
 ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureData& data,
-                              const ProfileFigureOptions& options = {});
+                             const FigureSpec& spec = FigureSpec{}.sized(1600, 750));
 
 }  // namespace auvplan::figures

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "figures/furniture.h"
 #include "render/axes3d.h"
 #include "render/chart.h"
 #include "render/ticks.h"
@@ -91,9 +92,10 @@ Rect drawn_extent(const render::Canvas& canvas, const render::Scene& scene, cons
 }
 
 // Side walls from the seabed's edge down to the box floor, so the surface reads as a block.
-render::Mesh side_walls(const terrain::ElevationGrid& g, double floor_z, double z_scale) {
+render::Mesh side_walls(const terrain::ElevationGrid& g, double floor_z, double z_scale,
+                        Color color) {
   render::Mesh m;
-  m.color = Color::hex(0xD9D1C1);
+  m.color = color;
   auto wall = [&](int count, auto node, Vec3 normal) {
     const auto first = static_cast<std::uint32_t>(m.positions.size());
     for (int k = 0; k < count; ++k) {
@@ -123,255 +125,222 @@ render::Mesh side_walls(const terrain::ElevationGrid& g, double floor_z, double 
   return m;
 }
 
-void check_size(int v, const char* name) {
-  if (v < 16 || v > 16384) {
-    throw std::invalid_argument(fmt::format("terrain3d.{} must be in [16, 16384], got {}", name, v));
-  }
-}
+// The block's vertical extent and scale: the deepest of seabed, paths and endpoints, rounded to a
+// whole depth tick, and the exaggeration (the spec's, else a round one making the box about 30 %
+// as deep as it is wide).
+struct BlockDepth {
+  double floor_depth = 0.0;
+  double exaggeration = 1.0;
+};
 
-}  // namespace
-
-void Terrain3dOptions::validate() const {
-  check_size(width_px, "width_px");
-  check_size(height_px, "height_px");
-  if (!(elevation_deg >= 0.0 && elevation_deg <= 90.0)) {
-    throw std::invalid_argument(fmt::format("terrain3d.elevation_deg must be in [0, 90], got {}", elevation_deg));
-  }
-  if (!std::isfinite(azimuth_deg)) {
-    throw std::invalid_argument(fmt::format("terrain3d.azimuth_deg must be finite, got {}", azimuth_deg));
-  }
-  if (!(distance > 0.0) || !std::isfinite(distance)) {
-    throw std::invalid_argument(fmt::format("terrain3d.distance must be > 0, got {}", distance));
-  }
-  if (!(vertical_exaggeration >= 0.0) || !std::isfinite(vertical_exaggeration)) {
-    throw std::invalid_argument(
-        fmt::format("terrain3d.vertical_exaggeration must be >= 0, got {}", vertical_exaggeration));
-  }
-  if (!(contour_interval_m >= 0.0) || !std::isfinite(contour_interval_m)) {
-    throw std::invalid_argument(
-        fmt::format("terrain3d.contour_interval_m must be >= 0, got {}", contour_interval_m));
-  }
-  if (surface_nodes < 2 || surface_nodes > 2048) {
-    throw std::invalid_argument(fmt::format("terrain3d.surface_nodes must be in [2, 2048], got {}", surface_nodes));
-  }
-  depth_colormap(colormap);  // throws for an unknown id
-}
-
-Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigureData& data,
-                                 const Terrain3dOptions& options) {
-  options.validate();
-  require_drawable_paths(data.paths, "terrain3d");
-  const double s = figure_scale(options.width_px, options.height_px);
-  const LocalFrame& frame = terrain.frame();
-  const GeoBox& geo = frame.box();
-  const double compression = frame.horizontal_compression();
-  const terrain::Rect region = terrain.region();
-  const double width = region.x_max - region.x_min, height = region.y_max - region.y_min;
-
-  // The planner's surface, resampled finer than the data grid.
-  const SeabedRaster seabed = resample_seabed(terrain, options.surface_nodes);
-  const terrain::ElevationGrid& grid = seabed.grid;
-  const double shoalest = seabed.shoalest_m, deepest_seabed = seabed.deepest_m;
-  double deepest = deepest_seabed;
+BlockDepth block_depth(const terrain::Terrain& terrain, const SeabedRaster& seabed,
+                       const PathFigureData& data, const FigureSpec& spec) {
+  double deepest = seabed.deepest_m;
   for (const FigurePath& p : data.paths) {
     for (const LocalPoint& q : p.points) deepest = std::max(deepest, -q.z);
   }
   deepest = std::max({deepest, -data.start.z, -data.goal.z, 1.0});
-  const double floor_depth = render::nice_bounds(0.0, deepest, 5).second;
-
-  double exaggeration = options.vertical_exaggeration;
-  if (exaggeration <= 0.0) {
-    exaggeration = nice_floor(0.3 * std::max(width, height) * compression / floor_depth);
+  BlockDepth b{render::nice_bounds(0.0, deepest, 5).second, spec.vertical_exaggeration};
+  if (b.exaggeration <= 0.0) {
+    const terrain::Rect region = terrain.region();
+    const double extent = std::max(region.x_max - region.x_min, region.y_max - region.y_min);
+    b.exaggeration =
+        nice_floor(0.3 * extent * terrain.frame().horizontal_compression() / b.floor_depth);
   }
+  return b;
+}
 
-  auto scene = std::make_shared<render::Scene>();
-  scene->scale = {1.0, 1.0, exaggeration / compression};
-
-  // Surface coloured by depth, with depth contours from the fragment shader.
-  const render::Colormap cmap = depth_colormap(options.colormap);
+// Data layer: the planner's surface coloured by depth, with depth contours from the fragment
+// shader, and the block's side walls. Returns the contour interval drawn (0 = none).
+double add_seabed_layer(render::Scene& scene, const SeabedRaster& seabed, double floor_depth,
+                        const FigureSpec& spec, const FigureStyle& style) {
+  const terrain::ElevationGrid& grid = seabed.grid;
+  const render::Colormap cmap = depth_colormap(spec.colormap);
   std::vector<Color> node_colors(grid.z.size());
   std::vector<double> node_depths(grid.z.size());
   for (std::size_t k = 0; k < grid.z.size(); ++k) {
     node_depths[k] = -grid.z[k];
-    node_colors[k] = cmap.map(node_depths[k], shoalest, deepest_seabed);
+    node_colors[k] = cmap.map(node_depths[k], seabed.shoalest_m, seabed.deepest_m);
   }
   render::HeightField field{.nx = grid.nx, .ny = grid.ny, .x0 = grid.x0, .y0 = grid.y0,
                             .dx = grid.dx, .dy = grid.dy, .z = grid.z};
-  double contour_interval = 0.0;
-  if (options.show_contours) {
-    contour_interval = options.contour_interval_m > 0.0
-                           ? options.contour_interval_m
-                           : nice_contour_interval(shoalest, deepest_seabed, 8);
+  double interval = 0.0;
+  if (spec.show_contours) {
+    interval = spec.contour_interval_m > 0.0
+                   ? spec.contour_interval_m
+                   : nice_contour_interval(seabed.shoalest_m, seabed.deepest_m, 8);
   }
-  scene->add_mesh(render::height_field_mesh(field, node_colors, node_depths),
-                  {.interval = contour_interval, .offset = 0.0, .width_px = 1.0 * s,
-                   .color = Color{0.0f, 0.0f, 0.0f, 0.33f}});
-  scene->add_mesh(side_walls(grid, -floor_depth, scene->scale.z));
+  scene.add_mesh(render::height_field_mesh(field, node_colors, node_depths),
+                 {.interval = interval,
+                  .offset = 0.0,
+                  .width_px = style.px(style.block.contour_width),
+                  .color = style.block.contour});
+  scene.add_mesh(side_walls(grid, -floor_depth, scene.scale.z, style.block.wall));
+  return interval;
+}
 
-  // Paths: a lit tube, depth tested, plus a faint on-top trace that shows through ridges.
+// Data layer: every path as a lit tube with a faint on-top trace that shows through ridges; drop
+// lines from the featured path's route points to the seabed show its height above it, which a
+// tube alone does not (a path at 300 m over a 1000 m seabed looks as if it lay on it) — for every
+// path they would hide the seabed. Endpoints last and on top: findable from any view.
+void add_path_layers(render::Scene& scene, const terrain::Terrain& terrain,
+                     const PathFigureData& data, const FigureStyle& style) {
+  const FigureStyle::ScenePaths& sp = style.scene_path;
   for (std::size_t n = 0; n < data.paths.size(); ++n) {
     const FigurePath& p = data.paths[n];
     std::vector<Vec3> pts;
     pts.reserve(p.points.size());
     for (const LocalPoint& q : p.points) pts.push_back({q.x, q.y, q.z});
-    // Drop lines from the route points to the seabed show the height above it, which a tube
-    // alone does not (a path at 300 m over a 1000 m seabed looks as if it lay on it). Only for the
-    // primary path: for every path they would hide the seabed.
     for (std::size_t k = 1; n == 0 && k + 1 < p.points.size(); ++k) {
       const LocalPoint& q = p.points[k];
-      scene->add_line({{q.x, q.y, q.z}, {q.x, q.y, terrain.elevation(q.x, q.y)}},
-                      {.color = Color{0.15f, 0.15f, 0.15f, 0.55f}, .width_px = 1.0 * s});
+      scene.add_line({{q.x, q.y, q.z}, {q.x, q.y, terrain.elevation(q.x, q.y)}},
+                     {.color = sp.drop_line, .width_px = style.px(sp.drop_line_width)});
     }
-    scene->add_tube(pts, {.radius = 3.2 * s, .unit = render::SizeUnit::kPixels, .sides = 14, .color = p.color});
-    scene->add_line(pts, {.color = p.color.with_alpha(0.45f), .width_px = 1.6 * s, .on_top = true});
+    scene.add_tube(pts, {.radius = style.px(sp.tube_radius),
+                         .unit = render::SizeUnit::kPixels,
+                         .sides = sp.tube_sides,
+                         .color = p.color});
+    scene.add_line(pts, {.color = p.color.with_alpha(sp.trace_alpha),
+                         .width_px = style.px(sp.trace_width),
+                         .on_top = true});
   }
-  // Endpoints drawn last and on top: they must be findable from any view.
-  scene->add_sphere({data.start.x, data.start.y, data.start.z},
-                    {.radius = 7.0 * s, .unit = render::SizeUnit::kPixels, .color = render::colors::kBlack, .on_top = true});
-  scene->add_sphere({data.goal.x, data.goal.y, data.goal.z},
-                    {.radius = 7.0 * s, .unit = render::SizeUnit::kPixels, .color = render::colors::kRed, .on_top = true});
+  for (const auto& [at, color] :
+       {std::pair{data.start, style.endpoint.start}, std::pair{data.goal, style.endpoint.goal}}) {
+    scene.add_sphere({at.x, at.y, at.z}, {.radius = style.px(sp.endpoint_radius),
+                                          .unit = render::SizeUnit::kPixels,
+                                          .color = color,
+                                          .on_top = true});
+  }
+}
 
-  render::Camera camera;
-  camera.azimuth_deg = options.azimuth_deg;
-  camera.elevation_deg = std::min(options.elevation_deg, 89.5);
-  camera.fov_y_deg = kFovDeg;
-  scene->camera = camera;
+// The edges of the axes box nearest the eye, where add_axes_box puts the ticks.
+struct NearEdges {
+  double x_near, y_near, x_vert;  // x_vert: the vertical edge carrying the depth ticks
+  double x_out, y_out;            // outward directions of the near edges (±1)
+};
 
-  // Axes: ticks at round longitudes, latitudes and depths, placed at their planning-frame values.
-  render::Box3 box;
-  box.extend(Vec3{region.x_min, region.y_min, -floor_depth});
-  box.extend(Vec3{region.x_max, region.y_max, 0.0});
+NearEdges near_edges(const render::Box3& box, double azimuth_deg) {
+  const double az_rad = azimuth_deg * kDegToRad;
+  NearEdges e{};
+  e.y_near = std::cos(az_rad) >= 0.0 ? box.max.y : box.min.y;
+  e.x_near = std::sin(az_rad) >= 0.0 ? box.max.x : box.min.x;
+  e.x_vert = e.x_near == box.max.x ? box.min.x : box.max.x;
+  e.y_out = std::cos(az_rad) >= 0.0 ? 1.0 : -1.0;
+  e.x_out = std::sin(az_rad) >= 0.0 ? 1.0 : -1.0;
+  return e;
+}
+
+// Layout: longitude and latitude ticks at round values, placed at their planning-frame values.
+render::AxesBoxOptions horizontal_axes(const LocalFrame& frame, const terrain::Rect& region,
+                                       const FigureStyle& style) {
+  const GeoBox& geo = frame.box();
+  const double width = region.x_max - region.x_min, height = region.y_max - region.y_min;
   render::AxesBoxOptions axes;
-  axes.color = Color::hex(0x555555);
-  axes.line_width_px = 1.1 * s;
-  axes.tick_style.size_px = 12.5 * s;
-  axes.label_style.size_px = 14.0 * s;
-  const auto lon_ticks = render::linear_ticks(geo.lon_min_deg, geo.lon_max_deg, 5);
-  const auto lat_ticks = render::linear_ticks(geo.lat_min_deg, geo.lat_max_deg, 5);
+  axes.color = style.ink.outline;
+  axes.line_width_px = style.px(style.block.axis_width);
+  axes.tick_style.size_px = style.px(style.font.axis3d_tick);
+  axes.label_style.size_px = style.px(style.font.axis3d_label);
   const double lon_step = render::linear_tick_step(geo.lon_min_deg, geo.lon_max_deg, 5);
   const double lat_step = render::linear_tick_step(geo.lat_min_deg, geo.lat_max_deg, 5);
-  auto lon_of_x = [&](double x) {
+  auto lon_of_x = [=](double x) {
     return geo.lon_min_deg + (x - region.x_min) / width * (geo.lon_max_deg - geo.lon_min_deg);
   };
-  auto lat_of_y = [&](double y) {
+  auto lat_of_y = [=](double y) {
     return geo.lat_min_deg + (y - region.y_min) / height * (geo.lat_max_deg - geo.lat_min_deg);
   };
-  for (const auto& t : lon_ticks) axes.x.ticks.push_back(frame.local_from_geo({t.value, geo.center_lat_deg(), 0.0}).x);
-  for (const auto& t : lat_ticks) axes.y.ticks.push_back(frame.local_from_geo({geo.center_lon_deg(), t.value, 0.0}).y);
+  for (const auto& t : render::linear_ticks(geo.lon_min_deg, geo.lon_max_deg, 5)) {
+    axes.x.ticks.push_back(frame.local_from_geo({t.value, geo.center_lat_deg(), 0.0}).x);
+  }
+  for (const auto& t : render::linear_ticks(geo.lat_min_deg, geo.lat_max_deg, 5)) {
+    axes.y.ticks.push_back(frame.local_from_geo({geo.center_lon_deg(), t.value, 0.0}).y);
+  }
   axes.x.format = [=](double x) { return format_longitude(lon_of_x(x), lon_step); };
   axes.y.format = [=](double y) { return format_latitude(lat_of_y(y), lat_step); };
   axes.x.label = "Longitude";
   axes.y.label = "Latitude";
-  // The vertical edge carrying the depth ticks sits where add_axes_box puts it: at the far end
-  // of the bottom x edge nearest the eye.
-  const double az_rad = camera.azimuth_deg * kDegToRad;
-  const double y_near = std::cos(az_rad) >= 0.0 ? box.max.y : box.min.y;
-  const double x_near = std::sin(az_rad) >= 0.0 ? box.max.x : box.min.x;
-  const double x_vert = x_near == box.max.x ? box.min.x : box.max.x;
+  return axes;
+}
 
-  // Page layout: header, legend row, the scene, the colour bar on the right, credit below.
-  Terrain3dFigure fig{render::Canvas(options.width_px, options.height_px), nullptr, {}, exaggeration};
-  render::Canvas& canvas = fig.canvas;
-  const std::string title = data.title.empty() ? "Seabed and planned path (3D view)"
-                                               : fmt::format("{}: seabed and planned path (3D view)", data.title);
-  std::string subtitle = fmt::format("Vertical exaggeration {}\u00D7; camera bearing {}\u00B0, {}\u00B0 above the horizon",
-                                     render::format_number(exaggeration, exaggeration < 1 ? 0.01 : 1.0),
-                                     render::format_number(options.azimuth_deg, 1.0),
-                                     render::format_number(camera.elevation_deg, 0.5));
-  if (contour_interval > 0.0) {
-    subtitle += fmt::format("; contours every {} m", render::format_number(contour_interval, contour_interval));
+// Layout: depth ticks as dense as the vertical edge's length on screen allows (it is short at
+// small exaggerations), measured with the camera fitted to the box before the axes exist. Returns
+// whether there is a depth axis at all.
+bool set_depth_ticks(render::AxesBoxOptions& axes, double edge_px, double floor_depth) {
+  const double min_gap = 2.0 * axes.tick_style.size_px;
+  int target = 6;
+  for (; target > 2; --target) {
+    const double step = render::linear_tick_step(0.0, floor_depth, target);
+    if (edge_px * step / floor_depth >= min_gap) break;
   }
-  double y = draw_header(canvas, title, subtitle, s);
-  const double margin = 14.0 * s;
-  y += draw_legend_row(canvas, {margin, y + 2.0 * s}, options.width_px - 2.0 * margin,
-                       path_legend_items(data, s), s)
-           .height +
-       8.0 * s;
-
-  const double credit_h = data.credit.empty() ? 0.0 : canvas.measure_text("Ag", 11.0 * s).height() + 4.0 * s;
-  render::ColorBarOptions bar{.colormap = depth_colormap_render_id(options.colormap),
-                              .min = shoalest, .max = deepest_seabed, .min_at_top = true,
-                              .label = "Seabed depth (m)", .width_px = 16.0 * s};
-  const double tick_px = 12.5 * s, label_px = 14.0 * s;
-  const double bar_w = render::color_bar_width(canvas, bar, tick_px, label_px);
-  const Rect viewport{margin, y, options.width_px - 2.0 * margin - bar_w - 10.0 * s,
-                      options.height_px - y - margin - credit_h};
-  if (viewport.width < 16.0 || viewport.height < 16.0) {
-    throw std::invalid_argument(fmt::format("terrain3d: {}x{} px is too small for the figure",
-                                            options.width_px, options.height_px));
+  const double depth_step = render::linear_tick_step(0.0, floor_depth, target);
+  for (const auto& t : render::linear_ticks(0.0, floor_depth, target))
+    axes.z.ticks.push_back(-t.value);
+  if (axes.z.ticks.size() > 2 && edge_px * depth_step / floor_depth < min_gap) {
+    axes.z.ticks = {0.0, -floor_depth};  // too short for round steps: the two ends only
   }
-
-  // Depth ticks as dense as the vertical edge's length on screen allows (it is short at small
-  // exaggerations): measured with the camera fitted to the box before the axes exist.
-  const double aspect = viewport.width / viewport.height;
-  scene->fit_camera(aspect, 0.06);
-  bool show_depth_axis = true;
-  {
-    const Projector project(*scene, viewport);
-    const auto a = project({x_vert, y_near, -floor_depth}), b = project({x_vert, y_near, 0.0});
-    const double edge_px = (a && b) ? std::hypot(a->x - b->x, a->y - b->y) : 0.0;
-    const double min_gap = 2.0 * axes.tick_style.size_px;
-    int target = 6;
-    for (; target > 2; --target) {
-      const double step = render::linear_tick_step(0.0, floor_depth, target);
-      if (edge_px * step / floor_depth >= min_gap) break;
-    }
-    const double depth_step = render::linear_tick_step(0.0, floor_depth, target);
-    for (const auto& t : render::linear_ticks(0.0, floor_depth, target)) axes.z.ticks.push_back(-t.value);
-    if (axes.z.ticks.size() > 2 && edge_px * depth_step / floor_depth < min_gap) {
-      axes.z.ticks = {0.0, -floor_depth};  // too short for round steps: the two ends only
-    }
-    if (edge_px < 3.0 * axes.tick_style.size_px) {
-      // Seen from (nearly) straight above the edge is a dot: no depth axis at all. An empty list
-      // would mean automatic ticks, so the one tick lies outside the box, where none is drawn.
-      show_depth_axis = false;
-      axes.z.ticks = {1e300};
-    }
-    axes.z.step_format = [](double z, double step) { return render::format_number(std::abs(z), step); };
-
-    // Where the nearest corner holds a longitude and a latitude tick, their labels can meet
-    // (views along the box diagonal): then the latitude one goes.
-    const double size = std::max(width * scene->scale.x, height * scene->scale.y);
-    const double y_out = std::cos(az_rad) >= 0.0 ? 1.0 : -1.0, x_out = std::sin(az_rad) >= 0.0 ? 1.0 : -1.0;
-    auto corner_box = [&](Vec3 at, const std::string& text) -> std::optional<Rect> {
-      const auto q = project(at);
-      if (!q) return std::nullopt;
-      return canvas.text_bounds(*q, text, axes.tick_style);
-    };
-    const auto near = [](double u, double v, double span) { return std::abs(u - v) <= 1e-9 * span; };
-    const auto lon_corner = std::find_if(axes.x.ticks.begin(), axes.x.ticks.end(),
-                                         [&](double v) { return near(v, x_near, width); });
-    const auto lat_corner = std::find_if(axes.y.ticks.begin(), axes.y.ticks.end(),
-                                         [&](double v) { return near(v, y_near, height); });
-    if (lon_corner != axes.x.ticks.end() && lat_corner != axes.y.ticks.end()) {
-      const auto bx = corner_box({x_near, y_near + y_out * axes.label_fraction * size / scene->scale.y, box.min.z},
-                                 axes.x.format(x_near));
-      const auto by = corner_box({x_near + x_out * axes.label_fraction * size / scene->scale.x, y_near, box.min.z},
-                                 axes.y.format(y_near));
-      if (bx && by && bx->inset(-3.0 * s).overlaps(*by)) axes.y.ticks.erase(lat_corner);
-    }
+  axes.z.step_format = [](double z, double step) {
+    return render::format_number(std::abs(z), step);
+  };
+  if (edge_px < 3.0 * axes.tick_style.size_px) {
+    // Seen from (nearly) straight above the edge is a dot: no depth axis at all. An empty list
+    // would mean automatic ticks, so the one tick lies outside the box, where none is drawn.
+    axes.z.ticks = {1e300};
+    return false;
   }
-  if (show_depth_axis) axes.z.label = "Depth (m)";
-  axes.z_title_on_top = true;
-  render::add_axes_box(*scene, box, axes);
+  return true;
+}
 
-  // Fit the box, then re-centre and shrink until its labels are inside the viewport too.
-  scene->fit_camera(aspect, 0.02);
+// Where the nearest corner holds a longitude and a latitude tick, their labels can meet (views
+// along the box diagonal): then the latitude one goes.
+void drop_clashing_corner_tick(render::AxesBoxOptions& axes, const render::Canvas& canvas,
+                               const Projector& project, const render::Scene& scene,
+                               const render::Box3& box, const NearEdges& e,
+                               const FigureStyle& style) {
+  const double width = box.max.x - box.min.x, height = box.max.y - box.min.y;
+  const double size = std::max(width * scene.scale.x, height * scene.scale.y);
+  auto corner_box = [&](Vec3 at, const std::string& text) -> std::optional<Rect> {
+    const auto q = project(at);
+    if (!q) return std::nullopt;
+    return canvas.text_bounds(*q, text, axes.tick_style);
+  };
+  const auto near = [](double u, double v, double span) { return std::abs(u - v) <= 1e-9 * span; };
+  const auto lon_corner = std::find_if(axes.x.ticks.begin(), axes.x.ticks.end(),
+                                       [&](double v) { return near(v, e.x_near, width); });
+  const auto lat_corner = std::find_if(axes.y.ticks.begin(), axes.y.ticks.end(),
+                                       [&](double v) { return near(v, e.y_near, height); });
+  if (lon_corner == axes.x.ticks.end() || lat_corner == axes.y.ticks.end()) return;
+  const auto bx = corner_box(
+      {e.x_near, e.y_near + e.y_out * axes.label_fraction * size / scene.scale.y, box.min.z},
+      axes.x.format(e.x_near));
+  const auto by = corner_box(
+      {e.x_near + e.x_out * axes.label_fraction * size / scene.scale.x, e.y_near, box.min.z},
+      axes.y.format(e.y_near));
+  if (bx && by && bx->inset(-style.px(style.block.label_clearance)).overlaps(*by))
+    axes.y.ticks.erase(lat_corner);
+}
+
+// Layout: fits the box, then re-centres and shrinks until its labels are inside the viewport
+// too; finally applies the spec's zoom.
+void fit_view(render::Scene& scene, const render::Canvas& canvas, const Rect& viewport,
+              const render::Box3& box, double distance, const FigureStyle& style) {
+  scene.fit_camera(viewport.width / viewport.height, 0.02);
+  const double tolerance = style.px(style.block.fit_inset);
   for (int iter = 0; iter < 6; ++iter) {
-    const Rect u = drawn_extent(canvas, *scene, viewport, box);
-    const Rect inner = viewport.inset(2.0 * s);
+    const Rect u = drawn_extent(canvas, scene, viewport, box);
+    const Rect inner = viewport.inset(tolerance);
     const bool inside = u.left() >= inner.left() && u.right() <= inner.right() && u.top() >= inner.top() &&
                         u.bottom() <= inner.bottom();
     const double du = u.center().x - viewport.center().x, dv = u.center().y - viewport.center().y;
-    if (inside && std::abs(du) < 2.0 * s && std::abs(dv) < 2.0 * s) break;
+    if (inside && std::abs(du) < tolerance && std::abs(dv) < tolerance) break;
     // Move the target by the offset of the drawn extent (in world units at the target).
-    const double az = scene->camera.azimuth_deg * kDegToRad, el = scene->camera.elevation_deg * kDegToRad;
+    const double az = scene.camera.azimuth_deg * kDegToRad,
+                 el = scene.camera.elevation_deg * kDegToRad;
     const Vec3 right{-std::cos(az), std::sin(az), 0.0};
     const Vec3 fwd{-std::cos(el) * std::sin(az), -std::cos(el) * std::cos(az), -std::sin(el)};
     const Vec3 up{right.y * fwd.z - right.z * fwd.y, right.z * fwd.x - right.x * fwd.z,
                   right.x * fwd.y - right.y * fwd.x};
-    const double wpp = 2.0 * scene->camera.distance * std::tan(0.5 * kFovDeg * kDegToRad) / viewport.height;
-    render::Camera& cam = scene->camera;
+    const double wpp =
+        2.0 * scene.camera.distance * std::tan(0.5 * kFovDeg * kDegToRad) / viewport.height;
+    render::Camera& cam = scene.camera;
     cam.target = {cam.target.x + (right.x * du - up.x * dv) * wpp, cam.target.y + (right.y * du - up.y * dv) * wpp,
                   cam.target.z + (right.z * du - up.z * dv) * wpp};
     // Scale so the (centred) extent fits, with a little slack.
@@ -379,24 +348,107 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
     const double f = std::min(fx, fy);
     if (f < 1.0) cam.distance /= f * 0.99;
   }
-  scene->camera.distance *= options.distance / kDefaultDistance;
-  const Rect drawn = drawn_extent(canvas, *scene, viewport, box);
+  scene.camera.distance *= distance / kDefaultDistance;
+}
 
+std::string terrain3d_subtitle(double exaggeration, double contour_interval, const FigureSpec& spec,
+                               double elevation_deg) {
+  std::string subtitle = fmt::format(
+      "Vertical exaggeration {}\u00D7; camera bearing {}\u00B0, {}\u00B0 above the horizon",
+      render::format_number(exaggeration, exaggeration < 1 ? 0.01 : 1.0),
+      render::format_number(spec.camera.azimuth_deg, 1.0),
+      render::format_number(elevation_deg, 0.5));
+  if (contour_interval > 0.0) {
+    subtitle += fmt::format("; contours every {} m",
+                            render::format_number(contour_interval, contour_interval));
+  }
+  return subtitle;
+}
+
+}  // namespace
+
+Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigureData& data,
+                                 const FigureSpec& spec) {
+  spec.validate("terrain3d");
+  require_drawable_paths(data.paths, "terrain3d");
+  const FigureStyle style = spec.scaled_style();
+  const terrain::Rect region = terrain.region();
+
+  // Data layers in a scene scaled by the exaggeration.
+  const SeabedRaster seabed = resample_seabed(terrain, spec.surface_nodes);
+  const BlockDepth depth = block_depth(terrain, seabed, data, spec);
+  auto scene = std::make_shared<render::Scene>();
+  scene->scale = {1.0, 1.0, depth.exaggeration / terrain.frame().horizontal_compression()};
+  const double contour_interval = add_seabed_layer(*scene, seabed, depth.floor_depth, spec, style);
+  add_path_layers(*scene, terrain, data, style);
+  scene->camera.azimuth_deg = spec.camera.azimuth_deg;
+  scene->camera.elevation_deg = std::min(spec.camera.elevation_deg, 89.5);
+  scene->camera.fov_y_deg = kFovDeg;
+
+  // Page layout: header, legend row, the scene, the colour bar on the right, credit below.
+  Terrain3dFigure fig{
+      render::Canvas(spec.width_px, spec.height_px), nullptr, {}, depth.exaggeration};
+  render::Canvas& canvas = fig.canvas;
+  const std::string title = data.title.empty()
+                                ? "Seabed and planned path (3D view)"
+                                : fmt::format("{}: seabed and planned path (3D view)", data.title);
+  double y = draw_header(
+      canvas, title,
+      terrain3d_subtitle(depth.exaggeration, contour_interval, spec, scene->camera.elevation_deg),
+      style);
+  y += draw_page_legend(canvas, y, path_legend_items(data, style), style).height +
+       style.px(style.page.below_legend_3d);
+  const double margin = style.px(style.page.margin);
+  const render::ColorBarOptions bar{.colormap = depth_colormap_render_id(spec.colormap),
+                                    .min = seabed.shoalest_m,
+                                    .max = seabed.deepest_m,
+                                    .min_at_top = true,
+                                    .label = "Seabed depth (m)",
+                                    .width_px = style.px(style.block.color_bar_width)};
+  const double tick_px = style.px(style.font.axis3d_tick),
+               label_px = style.px(style.font.axis3d_label);
+  const double bar_w = render::color_bar_width(canvas, bar, tick_px, label_px);
+  const Rect viewport{margin, y,
+                      spec.width_px - 2.0 * margin - bar_w - style.px(style.block.color_bar_gap),
+                      spec.height_px - y - margin - credit_height(canvas, spec.credit, style)};
+  if (viewport.width < 16.0 || viewport.height < 16.0) {
+    throw std::invalid_argument(fmt::format("terrain3d: {}x{} px is too small for the figure",
+                                            spec.width_px, spec.height_px));
+  }
+
+  // Axes, with depth ticks fitted to the vertical edge as first seen.
+  render::Box3 box;
+  box.extend(Vec3{region.x_min, region.y_min, -depth.floor_depth});
+  box.extend(Vec3{region.x_max, region.y_max, 0.0});
+  render::AxesBoxOptions axes = horizontal_axes(terrain.frame(), region, style);
+  const NearEdges edges = near_edges(box, scene->camera.azimuth_deg);
+  scene->fit_camera(viewport.width / viewport.height, 0.06);
+  bool show_depth_axis = true;
+  {
+    const Projector project(*scene, viewport);
+    const auto a = project({edges.x_vert, edges.y_near, -depth.floor_depth});
+    const auto b = project({edges.x_vert, edges.y_near, 0.0});
+    show_depth_axis = set_depth_ticks(axes, (a && b) ? std::hypot(a->x - b->x, a->y - b->y) : 0.0,
+                                      depth.floor_depth);
+    drop_clashing_corner_tick(axes, canvas, project, *scene, box, edges, style);
+  }
+  if (show_depth_axis) axes.z.label = "Depth (m)";
+  axes.z_title_on_top = true;
+  render::add_axes_box(*scene, box, axes);
+  fit_view(*scene, canvas, viewport, box, spec.camera.distance, style);
+  const Rect drawn = drawn_extent(canvas, *scene, viewport, box);
   fig.viewport = viewport;
   fig.scene = scene;
   canvas.scene(scene, viewport);
 
-  const double bar_h = std::min(0.6 * viewport.height, 520.0 * s);
-  // The colour bar sits close to what the scene covers, not at the page edge.
-  const double bar_x = std::clamp(drawn.right() + 30.0 * s, viewport.right() - 0.25 * viewport.width,
-                                  options.width_px - margin - bar_w);
-  const Rect bar_rect{bar_x, viewport.center().y - 0.5 * bar_h, bar.width_px, bar_h};
-  render::draw_color_bar(canvas, bar_rect, bar, tick_px, label_px);
-  if (!data.credit.empty()) {
-    canvas.text({options.width_px - margin, options.height_px - margin}, data.credit,
-                {.size_px = 11.0 * s, .color = Color::hex(0x777777), .halign = render::HAlign::kRight,
-                 .valign = render::VAlign::kBottom});
-  }
+  // Annotations: the colour bar close to what the scene covers (not at the page edge), the credit.
+  const double bar_h = std::min(0.6 * viewport.height, style.px(style.block.color_bar_max_height));
+  const double bar_x =
+      std::clamp(drawn.right() + style.px(style.block.color_bar_offset),
+                 viewport.right() - 0.25 * viewport.width, spec.width_px - margin - bar_w);
+  render::draw_color_bar(canvas, {bar_x, viewport.center().y - 0.5 * bar_h, bar.width_px, bar_h},
+                         bar, tick_px, label_px);
+  draw_credit(canvas, spec.credit, margin, style);
   return fig;
 }
 

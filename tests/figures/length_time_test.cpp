@@ -31,17 +31,12 @@ std::vector<LengthTimeSeries> two_series() {
   return {amfa, rrt};
 }
 
-LengthTimeOptions small() {
-  LengthTimeOptions o;
-  o.width_px = 640;
-  o.height_px = 400;
-  o.title = "test: path length against run time";
-  return o;
-}
+const LengthTimeContent kContent{.title = "test: path length against run time"};
+const FigureSpec kSmall = FigureSpec{}.sized(640, 400);
 
 TEST(LengthTimeFigure, MarkersSitAtTheirTimeAndLength) {
   const auto series = two_series();
-  const LengthTimeFigure fig = length_time_figure(series, 10.0, small());
+  const LengthTimeFigure fig = length_time_figure(series, 10.0, kContent, kSmall);
   ASSERT_EQ(fig.points.size(), 5u);
   // The longest run (RRT-Connect run 0, 19 km) is the top-most marker, the shortest the lowest.
   const auto top = std::min_element(fig.points.begin(), fig.points.end(),
@@ -75,7 +70,7 @@ TEST(LengthTimeFigure, MarkersSitAtTheirTimeAndLength) {
 
 TEST(LengthTimeFigure, InfeasibleRunsAreHollowAndLookDifferent) {
   const auto series = two_series();
-  const LengthTimeFigure fig = length_time_figure(series, 10.0, small());
+  const LengthTimeFigure fig = length_time_figure(series, 10.0, kContent, kSmall);
   const LengthTimePoint& feasible = fig.points[0];
   const LengthTimePoint& infeasible = fig.points[2];
   EXPECT_EQ(infeasible.style.fill.a, 0.0f);
@@ -97,28 +92,28 @@ TEST(LengthTimeFigure, InfeasibleRunsAreHollowAndLookDifferent) {
 TEST(LengthTimeFigure, SameInputSameBytes) {
   const auto series = two_series();
   const render::Image a =
-      testing::renderer().render(length_time_figure(series, 10.0, small()).canvas);
+      testing::renderer().render(length_time_figure(series, 10.0, kContent, kSmall).canvas);
   const render::Image b =
-      testing::renderer().render(length_time_figure(series, 10.0, small()).canvas);
+      testing::renderer().render(length_time_figure(series, 10.0, kContent, kSmall).canvas);
   EXPECT_EQ(render::encode_png(a), render::encode_png(b));
 }
 
 TEST(LengthTimeFigure, RejectsBadInput) {
-  EXPECT_THROW(length_time_figure({}, 1.0, small()), std::invalid_argument);
+  EXPECT_THROW(length_time_figure({}, 1.0, kContent, kSmall), std::invalid_argument);
   auto series = two_series();
   series[0].feasible.pop_back();
-  EXPECT_THROW(length_time_figure(series, 1.0, small()), std::invalid_argument);
+  EXPECT_THROW(length_time_figure(series, 1.0, kContent, kSmall), std::invalid_argument);
   series = two_series();
   series[1].seconds[0] = -1.0;
-  EXPECT_THROW(length_time_figure(series, 1.0, small()), std::invalid_argument);
-  EXPECT_THROW(length_time_figure(two_series(), std::nan(""), small()), std::invalid_argument);
-  LengthTimeOptions o = small();
-  o.width_px = 8;
-  EXPECT_THROW(length_time_figure(two_series(), 1.0, o), std::invalid_argument);
+  EXPECT_THROW(length_time_figure(series, 1.0, kContent, kSmall), std::invalid_argument);
+  EXPECT_THROW(length_time_figure(two_series(), std::nan(""), kContent, kSmall),
+               std::invalid_argument);
+  EXPECT_THROW(length_time_figure(two_series(), 1.0, kContent, kSmall.sized(8, 400)),
+               std::invalid_argument);
   // Zero seconds (a run under the microsecond resolution) is drawn at 1 µs, not dropped.
   series = two_series();
   series[1].seconds[0] = 0.0;
-  const LengthTimeFigure fig = length_time_figure(series, 10.0, small());
+  const LengthTimeFigure fig = length_time_figure(series, 10.0, kContent, kSmall);
   EXPECT_EQ(fig.points.size(), 5u);
   EXPECT_DOUBLE_EQ(fig.layout.x_min, 0.5e-6);
 }

@@ -57,9 +57,7 @@ struct Seamount {
 
 TEST(Terrain3dFigure, StartProjectsBlackAndGoalRed) {
   const Seamount s;
-  Terrain3dOptions o;
-  o.width_px = 480;
-  o.height_px = 360;
+  const FigureSpec o = FigureSpec{}.sized(480, 360);
   const Terrain3dFigure fig = terrain3d_figure(s.terrain, s.data, o);
   const render::Image img = testing::renderer().render(fig.canvas);
   const auto ps = fig.scene->project({s.data.start.x, s.data.start.y, s.data.start.z}, fig.viewport);
@@ -75,9 +73,7 @@ TEST(Terrain3dFigure, StartProjectsBlackAndGoalRed) {
 
 TEST(Terrain3dFigure, AutomaticExaggerationAndDeterministicBytes) {
   const Seamount s;
-  Terrain3dOptions o;
-  o.width_px = 320;
-  o.height_px = 240;
+  FigureSpec o = FigureSpec{}.sized(320, 240);
   o.surface_nodes = 96;
   const Terrain3dFigure a = terrain3d_figure(s.terrain, s.data, o);
   // 0.3 × ~17 km / 1500 m floor ≈ 3.4 → 2 (the largest 1-2-5 value not above it).
@@ -92,14 +88,14 @@ TEST(Terrain3dFigure, AutomaticExaggerationAndDeterministicBytes) {
 
 TEST(Terrain3dFigure, RejectsBadOptions) {
   const Seamount s;
-  Terrain3dOptions o;
-  o.distance = 0.0;
+  FigureSpec o;
+  o.camera.distance = 0.0;
   EXPECT_THROW(terrain3d_figure(s.terrain, s.data, o), std::invalid_argument);
   o = {};
   o.colormap = "rainbow";
   EXPECT_THROW(terrain3d_figure(s.terrain, s.data, o), std::invalid_argument);
   o = {};
-  o.elevation_deg = 95.0;
+  o.camera.elevation_deg = 95.0;
   EXPECT_THROW(terrain3d_figure(s.terrain, s.data, o), std::invalid_argument);
 }
 
@@ -109,9 +105,7 @@ TEST(PlanViewFigure, FlatSeabedIsOneColour) {
   PathFigureData data;
   data.start = {r.x_min + 100.0, r.y_min + 100.0, -300.0};
   data.goal = {r.x_max - 100.0, r.y_max - 100.0, -300.0};
-  PlanViewOptions o;
-  o.width_px = 480;
-  o.height_px = 400;
+  const FigureSpec o = FigureSpec{}.sized(480, 400);
   const PlanViewFigure fig = plan_view_figure(t, data, o);
   const render::Image img = testing::renderer().render(fig.canvas);
   // The middle half of the map holds nothing but seabed (furniture sits in the corners).
@@ -130,9 +124,7 @@ TEST(PlanViewFigure, FlatSeabedIsOneColour) {
 
 TEST(PlanViewFigure, APathOnTheRegionEdgeIsDrawnWholeInsideTheFrame) {
   const Seamount s;
-  PlanViewOptions o;
-  o.width_px = 640;
-  o.height_px = 480;
+  const FigureSpec o = FigureSpec{}.sized(640, 480);
   const GeoBox& geo = s.terrain.frame().box();
   // Inside the region: the view is the region, and the legend sits above the map.
   const PlanViewFigure inside = plan_view_figure(s.terrain, s.data, o);
@@ -154,9 +146,7 @@ TEST(PlanViewFigure, APathOnTheRegionEdgeIsDrawnWholeInsideTheFrame) {
 
 TEST(PlanViewFigure, EndpointsAreBlackAndRed) {
   const Seamount s;
-  PlanViewOptions o;
-  o.width_px = 640;
-  o.height_px = 480;
+  const FigureSpec o = FigureSpec{}.sized(640, 480);
   const PlanViewFigure fig = plan_view_figure(s.terrain, s.data, o);
   const render::Image img = testing::renderer().render(fig.canvas);
   const GeoPoint a = s.terrain.frame().geo_from_local(s.data.start);
@@ -170,9 +160,7 @@ TEST(PlanViewFigure, EndpointsAreBlackAndRed) {
 
 TEST(ProfileFigure, SeabedFillLiesBelowThePath) {
   const Seamount s;
-  ProfileFigureOptions o;
-  o.width_px = 960;
-  o.height_px = 320;
+  const FigureSpec o = FigureSpec{}.sized(960, 320);
   const ProfileFigure fig = profile_figure(s.terrain, s.data, o);
   const render::Image img = testing::renderer().render(fig.canvas);
   const Color seabed = Color::hex(0x9C8A6E);
@@ -204,10 +192,7 @@ TEST(ConvergenceFigure, LogAxisHasTicksAtPowersOfTen) {
   ConvergenceSeries a{"AMFA", algorithm_color("amfa", 0), {{{1, 1e4}, {500, 30.0}, {900, 0.02}}}, 1000};
   ConvergenceSeries b{"PSO", algorithm_color("pso", 0),
                       {{{1, 2e4}, {700, 5.0}}, {{1, 9e3}, {600, 1.0}}, {{1, 3e4}, {300, 2.0}}}, 1000};
-  ConvergenceFigureOptions o;
-  o.width_px = 640;
-  o.height_px = 400;
-  const ConvergenceFigure fig = convergence_figure({a, b}, o);
+  const ConvergenceFigure fig = convergence_figure({a, b}, {}, FigureSpec{}.sized(640, 400));
   ASSERT_EQ(fig.layout.y_scale, render::AxisScale::kLog10);
   int majors = 0;
   for (const render::Tick& t : fig.layout.y_ticks) {

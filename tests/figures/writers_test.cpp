@@ -114,9 +114,8 @@ TEST(BenchFigures, WritesOnePngPerFunctionAndRangeWithProvenance) {
                         "runs": 2, "seed": 77, "population": 40},
                         "algorithms": [{"label": "amfa", "name": "AMFA", "options": {"population": 40, "beta0": 1.0}}]})"));
   FigureWriteOptions o;
-  o.width_px = 400;
-  o.height_px = 300;
-  const auto names = write_bench_figures(dir, o, &testing::renderer());
+  const FigureSpec spec = bench_figure_spec({.width_px = 400, .height_px = 300});
+  const auto names = write_bench_figures(dir, spec, o, &testing::renderer());
   EXPECT_THAT(names, ::testing::ElementsAre("fig05_sphere_small.png", "fig15_ackley_wide.png"));
   EXPECT_THAT(pngs_in(dir), ::testing::ElementsAre("fig05_sphere_small.png", "fig15_ackley_wide.png"));
   const fs::path png = dir / "fig05_sphere_small.png";
@@ -132,16 +131,17 @@ TEST(BenchFigures, WritesOnePngPerFunctionAndRangeWithProvenance) {
 
   // Same input, same bytes.
   const std::string first = read_file(png);
-  write_bench_figures(dir, o, &testing::renderer());
+  write_bench_figures(dir, spec, o, &testing::renderer());
   EXPECT_EQ(read_file(png), first);
 
   o.only = {"fig15_ackley_wide"};
   fs::remove(dir / "fig15_ackley_wide.png");
   fs::remove(png);
-  EXPECT_THAT(write_bench_figures(dir, o, &testing::renderer()), ::testing::ElementsAre("fig15_ackley_wide.png"));
+  EXPECT_THAT(write_bench_figures(dir, spec, o, &testing::renderer()),
+              ::testing::ElementsAre("fig15_ackley_wide.png"));
   EXPECT_FALSE(fs::exists(png));
   o.only = {"fig99"};
-  EXPECT_THROW(write_bench_figures(dir, o, &testing::renderer()), std::invalid_argument);
+  EXPECT_THROW(write_bench_figures(dir, spec, o, &testing::renderer()), std::invalid_argument);
 }
 
 TEST(BenchFigures, BadTracesWriteNothing) {
@@ -149,7 +149,7 @@ TEST(BenchFigures, BadTracesWriteNothing) {
   write_file_atomically(dir / "traces.csv",
                         std::string("algorithm,function,range,run,evaluations,best\n"
                                     "amfa,sphere,small,0,100,1\namfa,sphere,small,0,200,oops\n"));
-  EXPECT_THROW(write_bench_figures(dir, {}, &testing::renderer()), InputError);
+  EXPECT_THROW(write_bench_figures(dir, bench_figure_spec(), {}, &testing::renderer()), InputError);
   EXPECT_TRUE(pngs_in(dir).empty());
 }
 
@@ -216,9 +216,7 @@ TEST(PlanFigures, TimingFiguresOnlyWhenAskedFor) {
   results::PlanRecord rec = seamount_record(t);
   rec.result.runs[0].seconds = 0.25;
   rec.result.runs[1].seconds = 0.0004;
-  scenario::RenderSettings settings;
-  settings.width_px = 400;
-  settings.height_px = 300;
+  const FigureSpec settings = FigureSpec{}.sized(400, 300);
   const fs::path dir = fresh_dir("plan_timing");
   FigureWriteOptions o;
   o.timing_figures = true;
@@ -250,9 +248,7 @@ TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
   EXPECT_EQ(d.min_clearance_m, 40.0);
 
   const fs::path dir = fresh_dir("plan");
-  scenario::RenderSettings settings;
-  settings.width_px = 400;
-  settings.height_px = 300;
+  const FigureSpec settings = FigureSpec{}.sized(400, 300);
   const auto names = write_plan_figures(dir, rec, t, settings, {}, &testing::renderer());
   EXPECT_THAT(names, ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png", "convergence.png"));
   EXPECT_EQ(render::read_png(dir / "depth_profile.png").height(), 240);  // H/2 = 150 is too flat
@@ -279,9 +275,42 @@ TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
   FigureWriteOptions bad;
   bad.only = {"terrain"};
   EXPECT_THROW(write_plan_figures(dir2, rec, t, settings, bad, &testing::renderer()), std::invalid_argument);
-  bad = {};
-  bad.width_px = 8;
-  EXPECT_THROW(write_plan_figures(dir2, rec, t, settings, bad, &testing::renderer()), std::invalid_argument);
+  EXPECT_THROW(write_plan_figures(dir2, rec, t, settings.sized(8, 300), {}, &testing::renderer()),
+               std::invalid_argument);
+}
+
+TEST(FigureSpec, ResolvedOnceFromRenderSettingsFlagsAndBathymetry) {
+  scenario::RenderSettings render;
+  render.width_px = 800;
+  render.height_px = 600;
+  render.camera = {.azimuth_deg = 135.0, .elevation_deg = 50.0, .distance = 3.0};
+  render.vertical_exaggeration = 12.0;
+  render.colormap = "haxby";
+  render.contour_interval_m = 250.0;
+  render.show_contours = false;
+  const FigureSpec spec = plan_figure_spec(render, terrain::Etopo5Source{});
+  EXPECT_EQ(spec.width_px, 800);
+  EXPECT_EQ(spec.height_px, 600);
+  EXPECT_EQ(spec.camera.azimuth_deg, 135.0);
+  EXPECT_EQ(spec.camera.elevation_deg, 50.0);
+  EXPECT_EQ(spec.camera.distance, 3.0);
+  EXPECT_EQ(spec.vertical_exaggeration, 12.0);
+  EXPECT_EQ(spec.colormap, "haxby");
+  EXPECT_EQ(spec.contour_interval_m, 250.0);
+  EXPECT_FALSE(spec.show_contours);
+  EXPECT_EQ(spec.credit, "Bathymetry: ETOPO5 (NOAA NGDC 1988)");
+  // Flags override the size only where set.
+  const FigureSpec wide =
+      plan_figure_spec(render, terrain::SyntheticSource{.seed = 9}, {.width_px = 400});
+  EXPECT_EQ(wide.width_px, 400);
+  EXPECT_EQ(wide.height_px, 600);
+  EXPECT_EQ(wide.credit, "Synthetic seabed (seed 9)");
+  EXPECT_EQ(bench_figure_spec().width_px, 1200);
+  EXPECT_EQ(bench_figure_spec().height_px, 800);
+  EXPECT_EQ(bench_figure_spec({.height_px = 500}).height_px, 500);
+  EXPECT_THROW(plan_figure_spec(render, terrain::Etopo5Source{}, {.width_px = 8}),
+               std::invalid_argument);
+  EXPECT_THROW(bench_figure_spec({.height_px = 20000}), std::invalid_argument);
 }
 
 }  // namespace
