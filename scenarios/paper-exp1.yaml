@@ -19,3 +19,5 @@ planner:
   algorithms: [amfa]
   population: 40                   # 40 fireflies
   evaluations: 60000
+render:
+  featured: amfa                   # Figures 17-18 show the paper's algorithm, whichever run is best

@@ -19,3 +19,5 @@ planner:
   algorithms: [amfa]
   population: 40
   evaluations: 60000
+render:
+  featured: amfa                   # Figures 17-18 show the paper's algorithm, whichever run is best

@@ -19,6 +19,7 @@ uniform float u_contour_width;        // framebuffer pixels
 uniform float u_contour_major_width;  // framebuffer pixels
 uniform int u_contour_major_every;    // 0 = no major lines
 uniform vec4 u_contour_color;
+uniform float u_opacity;  // 1 = opaque
 
 out vec4 frag_color;
 
@@ -42,5 +43,5 @@ void main() {
     float a = clamp(0.5 * width + 0.5 - dist, 0.0, 1.0) * u_contour_color.a;
     color = mix(color, u_contour_color.rgb, a);
   }
-  frag_color = vec4(clamp(color, 0.0, 1.0), 1.0);
+  frag_color = vec4(clamp(color, 0.0, 1.0), u_opacity);
 }

@@ -247,7 +247,7 @@ class Builder {
         figures::FigureWriteOptions fo;
         if (missing.size() != figures::bench_figure_names().size()) fo.only = missing;
         const auto names =
-            figures::write_bench_figures(dir, figures::bench_figure_spec(), fo, &renderer());
+            figures::write_bench_figures(dir, figures::bench_figure_spec(o_.figure_flags), fo, &renderer());
         for (const auto& n : names) outcome_.written.push_back(with_folder(bench.folder, n));
         step.figures_written = static_cast<int>(names.size());
         progress.finish(fmt::format("{} figures", names.size()));
@@ -316,8 +316,10 @@ class Builder {
       figures::FigureWriteOptions fo;
       fo.timing_figures = true;
       if (missing.size() != expected.size()) fo.only = missing;
-      const auto names = figures::write_plan_figures(dir, *record, load_seabed().get(),
-                                                     plan_figure_spec(job), fo, &renderer());
+      // The report's figures carry its inputs key, so a figure says which inputs it shows.
+      figures::FigureSpec spec = plan_figure_spec(job, o_.figure_flags);
+      spec.inputs_key = job.inputs.key();
+      const auto names = figures::write_plan_figures(dir, *record, load_seabed().get(), spec, fo, &renderer());
       for (const auto& n : names) outcome_.written.push_back(with_folder(plan.folder, n));
       step.figures_written = static_cast<int>(names.size());
       progress.finish(fmt::format("{} figures", names.size()));

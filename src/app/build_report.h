@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/progress.h"
+#include "figures/spec.h"
 #include "report/model.h"
 #include "scenario/scenario.h"
 
@@ -53,6 +54,7 @@ struct ReportOptions {
   int runs = 0;                      // runs per algorithm of every plan and benchmark,
                                      // >= 0; 0 = each one's default
   bool force = false;                // recompute even when a folder could be reused
+  figures::FigureFlags figure_flags{};  // --format, --width-mm, --dpi of every figure
   ProgressOptions progress;          // where and how progress is shown
   std::string command;               // the command line, shown on the page
   /// Throws UsageError: no scenario and no `paper`, an empty output folder, negative runs.

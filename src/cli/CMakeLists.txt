@@ -1,5 +1,5 @@
 # The auvplan binary: main plus one thin file per subcommand (flags in, app:: pipeline, summary out).
-add_library(auvplan_cli STATIC args.cpp
+add_library(auvplan_cli STATIC args.cpp figure_flags.cpp
   check_command.cpp plan_command.cpp bench_command.cpp render_command.cpp report_command.cpp
   compare_command.cpp)
 target_include_directories(auvplan_cli PRIVATE "${PROJECT_BINARY_DIR}/include-private/cli")

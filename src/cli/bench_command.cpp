@@ -11,6 +11,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/figure_flags.h"
 #include "core/error.h"
 #include "app/run_bench.h"
 #include "core/parallel.h"
@@ -33,8 +34,7 @@ const CommandSpec& bench_spec() {
       "paper's values beside ours, and one convergence figure per function and range (the paper's\n"
       "Figures 5-16: fig05_sphere_small.png ... fig16_zakharov_wide.png). Results are identical "
       "for\n"
-      "any --threads.",
-      {
+      "any --threads.", with_figure_flags({
           {"functions", 0, "LIST",
            "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
           {"ranges", 0, "LIST", "small (Table 1), wide (Table 3) or both (default: small,wide)"},
@@ -54,7 +54,7 @@ const CommandSpec& bench_spec() {
           {"output", 'o', "DIR", "output folder (default: reports/bench)"},
           {"no-figures", 0, "",
            "write tables and traces only; render later with 'auvplan render DIR'"},
-      });
+      }));
   return spec;
 }
 
@@ -68,6 +68,7 @@ int run_bench_command(std::span<const std::string> words) {
     return 0;
   }
 
+  const figures::FigureSpec bench_spec = figures::bench_figure_spec(figure_flags(args));
   app::BenchSettings settings;
   std::vector<std::string> function_ids;
   for (const auto f : optim::all_test_functions())
@@ -128,7 +129,7 @@ int run_bench_command(std::span<const std::string> words) {
   std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);
   for (const auto& f : files) std::printf("wrote %s\n", (out_dir / f).string().c_str());
   if (!args.flag("no-figures")) {
-    for (const auto& f : figures::write_bench_figures(out_dir)) {
+    for (const auto& f : figures::write_bench_figures(out_dir, bench_spec)) {
       std::printf("wrote %s\n", (out_dir / f).string().c_str());
     }
   }

@@ -12,6 +12,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/figure_flags.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/progress.h"
@@ -49,8 +50,7 @@ int run_plan_command(std::span<const std::string> args) {
       "--threads.\n"
       "Exit status: 0 when the best path is collision-free; 1 when no collision-free path was\n"
       "found or the start or goal is invalid (result.json says which); 2 for bad input, in which\n"
-      "case nothing is written.",
-      {{.name = "output",
+      "case nothing is written.", with_figure_flags({{.name = "output",
         .short_name = 'o',
         .value_name = "DIR",
         .help = "result folder (default reports/<scenario name>)"},
@@ -86,13 +86,14 @@ int run_plan_command(std::span<const std::string> args) {
        {.name = "ompl-simplify",
         .help = "apply OMPL's path simplifier to OMPL paths (planner.ompl.simplify: true)"},
        {.name = "no-figures",
-        .help = "write results only; render later with 'auvplan render DIR'"}});
+        .help = "write results only; render later with 'auvplan render DIR'"}}));
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
     return 0;
   }
   const std::string scenario_file = parsed.positionals()[0];
+  const figures::FigureFlags figure_options = figure_flags(parsed);
 
   // --- all input is read and validated before anything is written
   // ---------------------------------
@@ -140,7 +141,7 @@ int run_plan_command(std::span<const std::string> args) {
   const auto t_fig = std::chrono::steady_clock::now();
   const bool figures = !parsed.flag("no-figures");
   const auto written =
-      app::write_plan_outputs(out_dir, record, terrain, app::plan_figure_spec(job), figures);
+      app::write_plan_outputs(out_dir, record, terrain, app::plan_figure_spec(job, figure_options), figures);
   if (figures) {
     progress_line(fmt::format(
         "figures {} in {:.2f} s", fmt::join(written, ", "),

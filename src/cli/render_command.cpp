@@ -9,6 +9,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/figure_flags.h"
 #include "app/render_folder.h"
 #include "core/error.h"
 
@@ -27,22 +28,21 @@ int run_render_command(std::span<const std::string> args) {
       "... fig16_zakharov_wide.png (the paper's Figures 5-16). Existing figures are replaced.\n"
       "With --timing-figures a plan folder also gets length_time.png (path length against wall\n"
       "time per run), which depends on the machine's speed and is left out by default.\n"
-      "Exit status: 0 on success, 2 for bad input (nothing is written), 1 when rendering fails.",
-      {{.name = "only", .short_name = 0, .value_name = "NAME[,NAME...]",
+      "Exit status: 0 on success, 2 for bad input (nothing is written), 1 when rendering fails.", with_figure_flags({{.name = "only", .short_name = 0, .value_name = "NAME[,NAME...]",
         .help = "figures to write, by file name without .png (default: all)"},
        {.name = "width", .short_name = 'W', .value_name = "W",
         .help = "image width in pixels (default: the scenario's, 1200 for benchmark figures)"},
        {.name = "height", .short_name = 'H', .value_name = "H",
         .help = "image height in pixels (default: the scenario's, 800 for benchmark figures)"},
        {.name = "timing-figures",
-        .help = "plan folders: also write the wall-clock figures (length_time)"}});
+        .help = "plan folders: also write the wall-clock figures (length_time)"}}));
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
     return 0;
   }
   const fs::path dir = parsed.positionals()[0];
-  figures::FigureFlags flags;
+  figures::FigureFlags flags = figure_flags(parsed);
   flags.width_px = static_cast<int>(parsed.get_int("width", 0, 16, 16384));
   flags.height_px = static_cast<int>(parsed.get_int("height", 0, 16, 16384));
   figures::FigureWriteOptions options;

@@ -8,6 +8,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/figure_flags.h"
 #include "core/progress.h"
 #include "app/build_report.h"
 
@@ -47,8 +48,7 @@ int run_report_command(std::span<const std::string> args) {
       "scenarios/paper-exp2.yaml under the current folder (the repository root).\n"
       "Progress goes to stderr, a summary to stdout.\n"
       "Exit status: 0 when the report was written (whatever the plans found; the page says),\n"
-      "1 on failure, 2 for bad input, in which case nothing is written.",
-      {{.name = "paper",
+      "1 on failure, 2 for bad input, in which case nothing is written.", with_figure_flags({{.name = "paper",
         .short_name = 0,
         .value_name = "",
         .help = "add the paper's Tables 2 and 4, Figures 5-18 and the AMFA ablation"},
@@ -67,7 +67,7 @@ int run_report_command(std::span<const std::string> args) {
        {.name = "force",
         .short_name = 0,
         .value_name = "",
-        .help = "recompute everything, even folders whose inputs are unchanged"}});
+        .help = "recompute everything, even folders whose inputs are unchanged"}}));
   const Args parsed = spec.parse(args, 0, 1000);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -81,6 +81,7 @@ int run_report_command(std::span<const std::string> args) {
   options.threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
   options.runs = static_cast<int>(parsed.get_int("runs", 0, 1, 10000));
   options.force = parsed.flag("force");
+  options.figure_flags = figure_flags(parsed);
   options.progress = {.style = ProgressStyle::kAuto, .out = stderr};
   options.command = command_line(args);
 

@@ -95,6 +95,7 @@ BenchSummary read_bench_summary(const fs::path& summary_file) {
     add(fmt::format("D = {}", d->get<long>()));
   if (auto p = setting("population"); p && p->is_number())
     add(fmt::format("population {}", p->get<long>()));
+  if (auto r = setting("runs"); r && r->is_number()) add(fmt::format("{} runs", r->get<long>()));
   if (auto e = setting("evaluations"); e && e->is_number())
     add(fmt::format("{} evaluations", e->get<std::uint64_t>()));
   if (auto sh = setting("shifted"); sh && sh->is_boolean() && sh->get<bool>())
@@ -177,7 +178,9 @@ std::vector<BenchTraceSet> load_bench_traces(const fs::path& traces_csv) {
       ConvergenceSeries s;
       s.label = algorithm_label(label);
       const bool base = label == "amfa" || label == "fa" || label == "pso" || label == "ga";
-      s.color = algorithm_color(label, base ? 0 : extra++);
+      const SeriesLook look = default_style().palette.look(label, base ? 0 : extra++);
+      s.color = look.color;
+      s.dash = look.dash;
       for (auto& trace : runs) {
         if (!trace.empty())
           s.end_evaluations = std::max(s.end_evaluations, trace.back().evaluations);
@@ -198,7 +201,7 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
   const BenchSummary summary = read_bench_summary(bench_dir / "summary.json");
   std::optional<render::Renderer> own;
   if (renderer == nullptr) renderer = &own.emplace();
-  std::vector<detail::PendingPng> pending;
+  std::vector<detail::PendingFigure> pending;
   for (BenchTraceSet& set : sets) {
     const std::string stem = bench_stem(set.function, set.range);
     if (!detail::wanted(options, stem)) continue;
@@ -215,8 +218,8 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
         .y_label = "Best function value",
         .stairs = false};  // traces.csv holds checkpoint samples, not every improvement
     const ConvergenceFigure fig = convergence_figure(set.series, content, spec);
-    pending.push_back({stem + ".png", renderer->render(fig.canvas),
-                       bench_provenance(set, content.title, summary)});
+    pending.push_back(detail::render_figure(stem, fig.canvas, spec, bench_provenance(set, content.title, summary),
+                                            fig.caption, *renderer));
   }
   return detail::write_all(bench_dir, pending);
 }

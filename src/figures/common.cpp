@@ -91,6 +91,24 @@ SeabedRaster resample_seabed(const terrain::Terrain& terrain, int max_nodes) {
   return out;
 }
 
+std::vector<LocalPoint> collision_points(const terrain::Terrain& terrain,
+                                         const std::vector<LocalPoint>& path, double min_clearance_m,
+                                         double step) {
+  std::vector<LocalPoint> out;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const LocalPoint& a = path[k];
+    const LocalPoint& b = path[k + 1];
+    const double len = std::hypot(b.x - a.x, b.y - a.y, b.z - a.z);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      const LocalPoint q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+      if (q.z - terrain.elevation(q.x, q.y) < min_clearance_m) out.push_back(q);
+    }
+  }
+  return out;
+}
+
 void require_drawable_paths(const std::vector<FigurePath>& paths, const std::string& figure) {
   for (const FigurePath& p : paths) {
     if (p.points.size() < 2) {
@@ -104,7 +122,8 @@ std::vector<AlgorithmRuns> runs_by_algorithm(const std::vector<std::string>& alg
                                              const planning::PlanResult& result) {
   std::vector<AlgorithmRuns> out;
   for (std::size_t a = 0; a < algorithms.size(); ++a) {
-    AlgorithmRuns g{algorithms[a], algorithm_label(algorithms[a]), algorithm_color(algorithms[a], a), {}};
+    const SeriesLook look = default_style().palette.look(algorithms[a], a);
+    AlgorithmRuns g{algorithms[a], algorithm_label(algorithms[a]), look.color, {}, look.dash, look.marker};
     for (const planning::RunPlan& run : result.runs) {
       if (run.algorithm == algorithms[a]) g.runs.push_back(&run);
     }
@@ -155,6 +174,14 @@ void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, d
     out_x->push_back(x[start]);
     out_y->push_back(base);
   }
+}
+
+std::string format_clearance(double value_m, double required_m) {
+  for (int decimals = 1; decimals < 4; ++decimals) {
+    const std::string text = fmt::format("{:.{}f}", value_m, decimals);
+    if (!(value_m < required_m) || std::stod(text) < required_m) return text;
+  }
+  return fmt::format("{:.4f}", value_m);
 }
 
 double nice_contour_interval(double lo, double hi, int target_lines) {

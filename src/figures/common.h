@@ -20,16 +20,30 @@ struct FigurePath {
   std::string label;               // legend text ("AMFA"); empty = no legend entry
   render::Color color;             // line / tube colour
   std::vector<LocalPoint> points;  // start, route points, goal in the planning frame, >= 2
+  std::vector<double> dash{};      // its series' dash pattern (theme units); empty = solid
+  bool feasible = true;            // passed the final check; false: drawn and labelled as failing
 };
 
 /// What the terrain, plan-view and profile figures draw besides the terrain.
 struct PathFigureData {
   std::string title;               // figure title prefix, e.g. the scenario name
-  std::vector<FigurePath> paths;   // the first one is the primary path (depth-coded, profiled)
+  std::vector<FigurePath> paths;   // the first one is the featured path (drawn last and most
+                                   // visible, depth-coded when alone, profiled); the others muted
   LocalPoint start;                // planning frame
   LocalPoint goal;                 // planning frame
   double min_clearance_m = 0.0;    // required height above the seabed, metres, >= 0
+  std::string featured_note = "best";  // why paths[0] is featured, for its legend entry: "best"
+                                       // (the best run) or e.g. "the paper's algorithm"
+  std::string start_problem{};     // non-empty: the start is invalid, and why ("inside the seabed")
+  std::string goal_problem{};      // the same for the goal
+  std::string footer{};            // provenance line at the bottom left (runs, seed, inputs key)
 };
+
+/// Points of `path` (planning frame) closer to the seabed than `min_clearance_m` (or below it),
+/// sampled every `step` planning-frame metres along it, at most one per `step`: where a failing
+/// path collides. Empty for a clear path.
+std::vector<LocalPoint> collision_points(const terrain::Terrain& terrain, const std::vector<LocalPoint>& path,
+                                         double min_clearance_m, double step);
 
 /// Colour of an algorithm in every figure, by id ("amfa" … "ompl-bitstar"), from the house
 /// style's palette (Palette::of); other ids (ablation labels such as "amfa-literal-step") get
@@ -82,6 +96,8 @@ struct AlgorithmRuns {
   std::string label;                           // algorithm_label(id)
   render::Color color;                         // algorithm_color(id, index)
   std::vector<const planning::RunPlan*> runs;  // its runs in `result`, in run order
+  std::vector<double> dash{};                  // its series' dash (theme units)
+  render::MarkerShape marker = render::MarkerShape::kCircle;  // its series' marker
 };
 
 /// The runs of `result` grouped by the algorithms in `algorithms` (request order).
@@ -100,6 +116,11 @@ void chunk_band(const std::vector<double>& x, const std::vector<double>& lower,
 /// horizontal line y = base, for a PolygonSeries.
 void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base, std::size_t chunk,
                    std::vector<double>* out_x, std::vector<double>* out_y);
+
+/// A clearance in metres with one decimal, or as many more (up to four) as it takes for a value
+/// below `required_m` not to print as the limit itself (19.993 next to a 20 m rule prints
+/// "19.993", never "20.0").
+std::string format_clearance(double value_m, double required_m);
 
 /// A "nice" contour interval (1, 2, 2.5 or 5 × 10^k metres) giving about `target_lines` lines over
 /// [lo, hi] metres; 0 when the range is empty.

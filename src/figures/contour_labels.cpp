@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 
+#include <fmt/format.h>
+
 #include "render/ticks.h"
 
 namespace auvplan::figures {
@@ -110,7 +112,10 @@ std::vector<ContourLabel> place_contour_labels(const render::Canvas& canvas,
     if (per_level[contour.level] >= 2) continue;
     const PixelLine line = pixel_line(layout, contour);
     const double length = line.cum.back();
-    const std::string text = render::format_number(contour.level, interval);
+    // The coast (0 m) needs no label; land contours read as heights, "+500".
+    if (contour.level == 0.0) continue;
+    const std::string text = contour.level < 0.0 ? fmt::format("+{}", render::format_number(-contour.level, interval))
+                                                 : render::format_number(contour.level, interval);
     const double w = canvas.measure_text(text, font).width;
     if (length < std::max(style.px(style.map.contour_label_min_line), 4.0 * w)) continue;
     const int count = length > style.px(style.map.contour_label_long_line) ? 2 : 1;

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/ranges.h>
+
 #include <fmt/format.h>
 
 #include "figures/common.h"
@@ -47,6 +49,7 @@ struct ValueRange {
   double max_x = 0.0;
   bool any_nonpositive = false;
   std::size_t max_runs = 0;
+  bool hit_ceiling = false;  // some value sits on the ceiling (set by the caller)
 };
 
 ValueRange value_range(const std::vector<ConvergenceStatistics>& stats) {
@@ -69,6 +72,28 @@ ValueRange value_range(const std::vector<ConvergenceStatistics>& stats) {
   return v;
 }
 
+// Values above `ceiling` (collision penalties) drawn on the ceiling line.
+void clamp_to_ceiling(std::vector<ConvergenceStatistics>& stats, double ceiling) {
+  for (auto& st : stats) {
+    for (auto* v : {&st.median, &st.lower_quartile, &st.upper_quartile}) {
+      for (double& x : *v) x = std::min(x, ceiling);
+    }
+  }
+}
+
+// Whether some median loses more than half of its decades within the first 2 % of the x range.
+bool early_drop(const std::vector<ConvergenceStatistics>& stats, double max_x) {
+  for (const auto& st : stats) {
+    if (st.median.size() < 2 || !(st.median.front() > 0.0) || !(st.median.back() > 0.0)) continue;
+    const double total = std::log10(st.median.front()) - std::log10(st.median.back());
+    if (total < 1.0) continue;
+    for (std::size_t i = 0; i < st.evaluations.size() && st.evaluations[i] <= 0.02 * max_x; ++i) {
+      if (st.median[i] > 0.0 && std::log10(st.median.front()) - std::log10(st.median[i]) > 0.5 * total) return true;
+    }
+  }
+  return false;
+}
+
 // Layout: evaluations on a linear x axis; the best value on a log10 y axis with labelled decades
 // at a 1-2-5 stride (10⁰, 10⁻⁵, 10⁻¹⁰ …) and, when there are zeros, half a decade of room under
 // their line, so a band that reaches it visibly ends there instead of running into the frame.
@@ -76,11 +101,12 @@ ValueRange value_range(const std::vector<ConvergenceStatistics>& stats) {
 // zero line runs along its floor.
 render::ChartOptions convergence_chart_options(const std::vector<ConvergenceStatistics>& stats,
                                                const ValueRange& v, const std::string& y_label,
-                                               const FigureStyle& style) {
+                                               bool log_x, const FigureStyle& style) {
   render::ChartOptions co = style.chart_options();
-  co.x.label = "Evaluations";
-  co.x.min = 0.0;
-  co.x.max = std::max(v.max_x, 1.0);
+  co.x.label = log_x ? "Evaluations (log scale)" : "Evaluations";
+  co.x.scale = log_x ? render::AxisScale::kLog10 : render::AxisScale::kLinear;
+  co.x.min = log_x ? 1.0 : 0.0;
+  co.x.max = std::max(v.max_x, 10.0);
   co.x.nice = false;
   co.y.label = y_label;
   co.y.scale = render::AxisScale::kLog10;
@@ -151,7 +177,8 @@ std::vector<LegendItem> add_median_layers(render::Chart& chart,
       line.x = st.evaluations;
       line.y = med;
     }
-    line.style = {.color = series[k].color, .width_px = style.px(style.chart.series_line)};
+    line.style = {.color = series[k].color, .width_px = style.px(style.chart.series_line),
+                  .dash = style.dash_px(series[k].dash)};
     legend.push_back({.label = line.label, .line = line.style});
     chart.add_line(std::move(line));
   }
@@ -159,12 +186,12 @@ std::vector<LegendItem> add_median_layers(render::Chart& chart,
 }
 
 // Annotation: zeros cannot sit on a log axis, so the line they are drawn on is marked and named.
-LegendItem add_zero_line(render::Chart& chart, const ValueRange& v, const FigureStyle& style) {
+LegendItem add_zero_line(render::Chart& chart, const ValueRange& v, bool log_x, const FigureStyle& style) {
   const std::string floor_text =
       render::format_power_of_ten(static_cast<int>(std::lround(std::log10(v.floor_value))));
   render::LineSeries zero;
   zero.label = fmt::format("value 0 (exact optimum), drawn at {}", floor_text);
-  zero.x = {0.0, std::max(v.max_x, 1.0)};
+  zero.x = {log_x ? 1.0 : 0.0, std::max(v.max_x, 10.0)};
   zero.y = {v.floor_value, v.floor_value};
   std::vector<double> dash;
   for (double d : style.chart.zero_line_dash) dash.push_back(style.px(d));
@@ -231,7 +258,13 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   const FigureStyle style = spec.scaled_style();
   std::vector<ConvergenceStatistics> stats;
   for (const auto& se : series) stats.push_back(convergence_statistics(se));
-  const ValueRange range = value_range(stats);
+  if (content.ceiling) clamp_to_ceiling(stats, *content.ceiling);
+  ValueRange range = value_range(stats);
+  for (const auto& st : stats) {
+    for (double x : st.upper_quartile) range.hit_ceiling = range.hit_ceiling || (content.ceiling && x >= *content.ceiling);
+  }
+  const bool log_x = content.x_axis == ConvergenceContent::XAxis::kLog ||
+                     (content.x_axis == ConvergenceContent::XAxis::kAuto && early_drop(stats, range.max_x));
 
   render::Canvas canvas(spec.width_px, spec.height_px);
   std::string subtitle = content.subtitle;
@@ -241,17 +274,34 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     subtitle = subtitle.empty() ? note : subtitle + "; " + note;
   }
   const double top = draw_header(canvas, content.title, subtitle, style);
-  render::Chart chart(convergence_chart_options(stats, range, content.y_label, style));
+  render::Chart chart(convergence_chart_options(stats, range, content.y_label, log_x, style));
   add_band_layers(chart, series, stats, range.floor_value, content.stairs, style);
   std::vector<LegendItem> legend =
       add_median_layers(chart, series, stats, range.floor_value, content.stairs, style);
-  if (range.any_nonpositive) legend.push_back(add_zero_line(chart, range, style));
+  if (range.any_nonpositive) legend.push_back(add_zero_line(chart, range, log_x, style));
+  if (content.ceiling && range.hit_ceiling) {
+    render::LineSeries top_line{.x = {log_x ? 1.0 : 0.0, std::max(range.max_x, 10.0)},
+                                .y = {*content.ceiling, *content.ceiling},
+                                .style = {.color = style.ink.zero_line, .width_px = style.px(style.chart.zero_line_width),
+                                          .dash = style.dash_px(style.chart.zero_line_dash)}};
+    legend.push_back({.label = content.ceiling_label, .line = top_line.style});
+    chart.add_line(std::move(top_line));
+  }
   const double chart_top =
       top + draw_page_legend(canvas, top, legend, style).height + style.px(style.page.below_legend);
   const double margin = style.px(style.page.chart_margin);
   render::ChartLayout layout = chart.draw(canvas, {margin, chart_top, spec.width_px - 2.0 * margin,
                                                    spec.height_px - chart_top - margin});
-  return {std::move(canvas), std::move(layout)};
+  std::string caption = fmt::format("{} against evaluations{}, log scale", content.what.empty() ? "Best value" : content.what,
+                                    log_x ? " (both axes log scale: most of the progress comes in the first evaluations)" : "");
+  caption += range.max_runs > 1 ? fmt::format("; lines: median of {} runs per algorithm, shaded: interquartile range", range.max_runs)
+                                : "; one run per algorithm";
+  std::vector<std::string> names;
+  for (const auto& se : series) names.push_back(se.label);
+  caption += fmt::format("; {} series ({}) in colour and dash pattern", series.size(), fmt::join(names, ", "));
+  if (range.any_nonpositive) caption += "; exact zeros on the dashed line a decade below the smallest value";
+  if (content.ceiling && range.hit_ceiling) caption += fmt::format("; values {} on the dashed line at the top", content.ceiling_label);
+  return {std::move(canvas), std::move(layout), caption + "."};
 }
 
 }  // namespace auvplan::figures

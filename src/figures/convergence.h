@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct ConvergenceSeries {
   std::vector<std::vector<optim::TracePoint>> runs;
   /// Evaluations each run used (the line is extended to the largest); 0 = the last trace point.
   std::uint64_t end_evaluations = 0;
+  std::vector<double> dash{};  // the series' dash pattern (theme units); empty = solid
 };
 
 /// Median and quartiles of several step-function traces at the evaluation counts where any of
@@ -49,12 +51,20 @@ struct ConvergenceContent {
   bool stairs = true;                   // traces list every improvement (exact step functions,
                                         // drawn as stairs); false: they are checkpoint samples,
                                         // joined by straight lines
+  /// The evaluations axis: linear, log10, or automatic — log10 when some median loses more than
+  /// half of its decades within the first 2 % of the evaluations (Zakharov's first 500), which a
+  /// linear axis crushes against the frame.
+  enum class XAxis { kAuto, kLinear, kLog } x_axis = XAxis::kAuto;
+  std::optional<double> ceiling{};  // values above it are drawn on a dashed line at it
+  std::string ceiling_label{};      // its legend entry ("includes a collision penalty")
+  std::string what{};               // what the values are, for the caption ("the path's excess length")
 };
 
 /// A built convergence figure: the canvas and the chart layout.
 struct ConvergenceFigure {
   render::Canvas canvas;
   render::ChartLayout layout;
+  std::string caption{};  // what the figure draws (for reports)
 };
 
 /// Best value against evaluations, log10 y axis with ticks at powers of ten, linear x axis; one

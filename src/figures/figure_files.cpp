@@ -8,7 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "core/atomic_file.h"
 #include "core/version.h"
+#include "render/svg.h"
 
 namespace auvplan::figures::detail {
 
@@ -41,14 +43,38 @@ std::string ascii(std::string s) {
   return out;
 }
 
+PendingFigure render_figure(const std::string& stem, const render::Canvas& canvas,
+                            const FigureSpec& spec, std::vector<render::PngText> text,
+                            const std::string& caption, render::Renderer& renderer) {
+  PendingFigure f{.stem = stem, .image = std::nullopt, .svg = {}, .text = std::move(text), .dpi = spec.dpi};
+  if (!caption.empty()) f.text.emplace_back("Description", ascii(caption));
+  const auto has = [&](const char* format) {
+    return std::find(spec.formats.begin(), spec.formats.end(), format) != spec.formats.end();
+  };
+  if (has("png")) f.image = renderer.render(canvas);
+  if (has("svg")) {
+    const std::string title = f.text.empty() ? std::string() : f.text.front().second;
+    f.svg = render::svg_document(canvas, [&](const render::Canvas& c) { return renderer.render(c); },
+                                 {.title = title, .description = caption, .dpi = spec.dpi});
+  }
+  return f;
+}
+
 std::vector<std::string> write_all(const std::filesystem::path& dir,
-                                   std::vector<PendingPng>& pending) {
+                                   std::vector<PendingFigure>& pending) {
   std::vector<std::string> names;
-  for (PendingPng& p : pending) {
-    render::PngOptions png;
-    png.text = std::move(p.text);
-    render::write_png(dir / p.name, p.image, png);
-    names.push_back(p.name);
+  for (PendingFigure& p : pending) {
+    if (p.image) {
+      render::PngOptions png;
+      png.text = std::move(p.text);
+      png.dpi = p.dpi;
+      render::write_png(dir / (p.stem + ".png"), *p.image, png);
+      names.push_back(p.stem + ".png");
+    }
+    if (!p.svg.empty()) {
+      write_file_atomically(dir / (p.stem + ".svg"), p.svg);
+      names.push_back(p.stem + ".svg");
+    }
   }
   return names;
 }

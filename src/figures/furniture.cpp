@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace auvplan::figures {
 
@@ -99,15 +100,21 @@ std::vector<LegendItem> path_legend_items(const PathFigureData& data, const Figu
   for (std::size_t k = 0; k < data.paths.size(); ++k) {
     const FigurePath& p = data.paths[k];
     if (p.label.empty()) continue;
-    const std::string label = k == 0 && data.paths.size() > 1 ? p.label + " (best)" : p.label;
-    items.push_back(
-        {.label = label,
-         .line = style.legend_path_line(k == 0 ? PathRole::kFeatured : PathRole::kMuted, p.color)});
+    std::string label = p.label;
+    if (k == 0 && data.paths.size() > 1) label += " (" + data.featured_note + ")";
+    if (!p.feasible) label += k == 0 ? ", fails the final check" : " (fails)";
+    const PathRole role = k == 0 ? PathRole::kFeatured : PathRole::kMuted;
+    items.push_back({.label = label, .line = style.legend_path_line(role, p.color, p.dash)});
   }
-  items.push_back(
-      {.label = "Start", .marker = style.endpoint_marker(Endpoint::kStart, MarkerPlace::kLegend)});
-  items.push_back(
-      {.label = "Goal", .marker = style.endpoint_marker(Endpoint::kGoal, MarkerPlace::kLegend)});
+  for (const auto& [end, name, problem] :
+       {std::tuple{Endpoint::kStart, "Start", data.start_problem}, std::tuple{Endpoint::kGoal, "Goal", data.goal_problem}}) {
+    if (problem.empty()) {
+      items.push_back({.label = name, .marker = style.endpoint_marker(end, MarkerPlace::kLegend)});
+    } else {
+      items.push_back({.label = std::string(name) + " (invalid: " + problem + ")",
+                       .marker = style.invalid_endpoint_marker(end, MarkerPlace::kLegend)});
+    }
+  }
   return items;
 }
 
@@ -123,6 +130,28 @@ void draw_credit(render::Canvas& canvas, const std::string& credit, double margi
   if (credit.empty()) return;
   canvas.text({canvas.width() - margin, canvas.height() - margin}, credit,
               style.text(TextRole::kCredit, render::HAlign::kRight, render::VAlign::kBottom));
+}
+
+double footer_height(const render::Canvas& canvas, const std::string& credit, const std::string& footer,
+                     const FigureStyle& style) {
+  return credit_height(canvas, credit.empty() ? footer : credit, style);
+}
+
+void draw_footer(render::Canvas& canvas, const std::string& credit, const std::string& footer, double margin,
+                 const FigureStyle& style) {
+  draw_credit(canvas, credit, margin, style);
+  if (footer.empty()) return;
+  // Shortened with an ellipsis rather than run into the credit.
+  const double room = canvas.width() - 2.0 * margin -
+                      (credit.empty() ? 0.0 : canvas.measure_text(credit, style.font_px(TextRole::kCredit)).width + 2.0 * margin);
+  std::string text = footer;
+  while (text.size() > 4 && canvas.measure_text(text, style.font_px(TextRole::kCredit)).width > room) {
+    text.resize(text.size() - 4);
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+    text += "\u2026";
+  }
+  canvas.text({margin, canvas.height() - margin}, text,
+              style.text(TextRole::kCredit, render::HAlign::kLeft, render::VAlign::kBottom));
 }
 
 render::Rect callout_box(const render::Canvas& canvas, render::Vec2 center, const std::string& text,

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/ranges.h>
+
 #include <fmt/format.h>
 
 #include "figures/common.h"
@@ -14,6 +16,12 @@
 
 namespace auvplan::figures {
 namespace {
+
+// Excess of a length over the straight line, %, floored at 0.01 % (a log axis has no 0).
+double excess_of(double length_km, double straight_km) {
+  if (!(straight_km > 0.0)) return 0.01;
+  return std::max(0.01, (length_km / straight_km - 1.0) * 100.0);
+}
 
 // result.json keeps seconds to the microsecond: shorter runs read as 0, which a log axis
 // cannot show.
@@ -48,7 +56,7 @@ std::string format_seconds(double v, double step) {
 // What the runs span, checked: time and length ranges, how many runs, how many were drawn at
 // the 1 µs floor and how many are infeasible.
 struct RunRange {
-  double t_lo = 1e300, t_hi = -1e300, l_lo = 0.0, l_hi = 0.0;
+  double t_lo = 1e300, t_hi = -1e300, l_lo = 1e300, l_hi = 0.0, straight = 0.0;
   std::size_t count = 0, clamped = 0, infeasible = 0;
 };
 
@@ -58,7 +66,7 @@ RunRange run_range(const std::vector<LengthTimeSeries>& series, double straight_
         fmt::format("length_time: straight_km must be finite and >= 0, got {}", straight_km));
   }
   RunRange r;
-  r.l_lo = r.l_hi = straight_km;
+  r.straight = straight_km;
   for (const LengthTimeSeries& s : series) {
     if (s.seconds.size() != s.length_km.size() || s.seconds.size() != s.feasible.size()) {
       throw std::invalid_argument(
@@ -102,21 +110,17 @@ render::ChartOptions length_time_chart_options(const RunRange& r, const FigureSt
           .max = x_hi,
           .nice = false,
           .step_format = format_seconds};
-  const auto [y_lo, y_hi] =
-      render::nice_bounds(std::max(0.0, r.l_lo - 0.06 * (r.l_hi - r.l_lo + 1e-9)),
-                          r.l_hi + 0.06 * (r.l_hi - r.l_lo + 1e-9), 6);
-  co.y = {.label = "Real path length (km)", .min = y_lo, .max = y_hi, .nice = false};
+  // Excess length over the straight line on a log axis: 0.5 % and PSO's 1,000 % runaways both
+  // readable; exactly straight paths sit on the axis floor (0.01 %).
+  co.y = {.label = "Excess length over the straight line (%, log scale)",
+          .scale = render::AxisScale::kLog10,
+          .min = std::pow(10.0, std::floor(std::log10(excess_of(r.l_lo, r.straight)))),
+          .max = std::pow(10.0, std::ceil(std::log10(excess_of(r.l_hi, r.straight)) + 1e-9)),
+          .nice = false};
   co.legend = render::LegendPlacement::kNone;  // a row above the plot
   return co;
 }
 
-render::LineStyle straight_line_style(const FigureStyle& style) {
-  std::vector<double> dash;
-  for (double d : style.chart.reference_dash) dash.push_back(style.px(d));
-  return {.color = style.ink.reference,
-          .width_px = style.px(style.chart.reference_width),
-          .dash = dash};
-}
 
 // Data layers: the straight line, then the runs, infeasible (hollow) markers first so a filled
 // one on top of them stays whole. Returns the legend entries.
@@ -134,11 +138,8 @@ std::vector<LegendItem> add_run_layers(render::Chart& chart,
         {.label = "hollow: infeasible run (fails the final check)",
          .marker = marker_style(render::MarkerShape::kCircle, style.ink.reference, false, style)});
   }
-  legend.push_back({.label = "straight line start\u2013goal", .line = straight_line_style(style)});
-  const render::ChartOptions& co = chart.options();
-  chart.add_line({.x = {*co.x.min, *co.x.max},
-                  .y = {straight_km, straight_km},
-                  .style = straight_line_style(style)});
+
+
   for (const bool feasible_pass : {false, true}) {
     for (const LengthTimeSeries& se : series) {
       render::ScatterSeries sc;
@@ -146,7 +147,7 @@ std::vector<LegendItem> add_run_layers(render::Chart& chart,
       for (std::size_t i = 0; i < se.seconds.size(); ++i) {
         if (se.feasible[i] != feasible_pass) continue;
         sc.x.push_back(std::max(se.seconds[i], kMinSeconds));
-        sc.y.push_back(se.length_km[i]);
+        sc.y.push_back(excess_of(se.length_km[i], straight_km));
       }
       if (!sc.x.empty()) chart.add_scatter(std::move(sc));
     }
@@ -154,40 +155,19 @@ std::vector<LegendItem> add_run_layers(render::Chart& chart,
   return legend;
 }
 
-// Annotation: the straight line's value beside it, at whichever end (above, else below) no
-// marker is.
-void draw_straight_line_label(render::Canvas& canvas, const LengthTimeFigure& fig,
-                              double straight_km, const FigureStyle& style) {
-  const std::string text =
-      fmt::format("straight line {} km", render::format_number(straight_km, 0.1));
-  const render::Rect plot = fig.layout.plot;
-  const double line_y = fig.layout.y_to_px(straight_km);
-  const double pad = style.px(style.chart.line_label_pad),
-               rise = style.px(style.chart.line_label_rise);
-  struct Spot {
-    double x;
-    render::HAlign h;
-    render::VAlign v;
-  };
-  const Spot spots[] = {{plot.right() - pad, render::HAlign::kRight, render::VAlign::kBottom},
-                        {plot.left() + pad, render::HAlign::kLeft, render::VAlign::kBottom},
-                        {plot.right() - pad, render::HAlign::kRight, render::VAlign::kTop},
-                        {plot.left() + pad, render::HAlign::kLeft, render::VAlign::kTop}};
-  for (const Spot& spot : spots) {
-    const render::Vec2 at{spot.x,
-                          spot.v == render::VAlign::kBottom ? line_y - rise : line_y + rise};
-    const render::TextStyle ts = style.text(TextRole::kLineLabel, spot.h, spot.v);
-    const render::Rect box =
-        canvas.text_bounds(at, text, ts).inset(-style.px(style.chart.line_label_clearance));
-    const bool inside = box.top() >= plot.top() && box.bottom() <= plot.bottom();
-    const bool clear = std::none_of(
-        fig.points.begin(), fig.points.end(),
-        [&](const LengthTimePoint& p) { return box.inset(-0.5 * p.style.size_px).contains(p.px); });
-    if ((inside && clear) || &spot == &spots[std::size(spots) - 1]) {
-      canvas.text(at, text, ts);
-      break;
-    }
+
+std::string length_time_figure_caption(const std::vector<LengthTimeSeries>& series, double straight_km,
+                                       const RunRange& r) {
+  std::vector<std::string> names;
+  for (const auto& s : series) {
+    if (!s.seconds.empty()) names.push_back(s.label);
   }
+  std::string c = fmt::format("Every run's excess path length over the straight start\u2013goal line ({} km), in %, "
+                              "against its wall time, both on log axes; one colour and marker shape per algorithm ({})",
+                              render::format_number(straight_km, 0.1), fmt::join(names, ", "));
+  if (r.infeasible > 0) c += fmt::format("; {} infeasible run{} hollow", r.infeasible, r.infeasible == 1 ? "" : "s");
+  if (r.clamped > 0) c += fmt::format("; {} run{} under 1 \u00B5s drawn at 1 \u00B5s", r.clamped, r.clamped == 1 ? "" : "s");
+  return c + ". Wall times depend on the machine and its load.";
 }
 
 }  // namespace
@@ -222,22 +202,20 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
       fig.points.push_back(
           {.series = k,
            .run = i,
-           .px = fig.layout.to_px(std::max(se.seconds[i], kMinSeconds), se.length_km[i]),
+           .px = fig.layout.to_px(std::max(se.seconds[i], kMinSeconds), excess_of(se.length_km[i], straight_km)),
            .style = marker_style(se.shape, se.color, se.feasible[i], style)});
     }
   }
-  draw_straight_line_label(canvas, fig, straight_km, style);
+  fig.caption = length_time_figure_caption(series, straight_km, range);
   return fig;
 }
 
 std::vector<LengthTimeSeries> plan_length_time_series(const results::PlanRecord& record) {
-  static constexpr render::MarkerShape kShapes[] = {
-      render::MarkerShape::kCircle, render::MarkerShape::kSquare, render::MarkerShape::kDiamond,
-      render::MarkerShape::kTriangleUp, render::MarkerShape::kTriangleDown};
+
   std::vector<LengthTimeSeries> out;
   for (const AlgorithmRuns& g : runs_by_algorithm(record.request.algorithms, record.result)) {
     LengthTimeSeries s{
-        .label = g.label, .color = g.color, .shape = kShapes[out.size() % std::size(kShapes)]};
+        .label = g.label, .color = g.color, .shape = g.marker};
     for (const planning::RunPlan* run : g.runs) {
       if (run->path.size() < 2) continue;
       s.seconds.push_back(run->seconds);

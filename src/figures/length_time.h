@@ -41,8 +41,9 @@ struct LengthTimePoint {
 /// A built length–time figure.
 struct LengthTimeFigure {
   render::Canvas canvas;
-  render::ChartLayout layout;           // x = seconds (log10), y = kilometres
+  render::ChartLayout layout;           // x = seconds (log10), y = excess length, % (log10)
   std::vector<LengthTimePoint> points;  // every drawn marker, in series and run order
+  std::string caption{};                // what the figure draws (for reports)
 };
 
 /// Wall time per run (log10 x axis, ticks labelled in µs, ms or s) against real path length (y,

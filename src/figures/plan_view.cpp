@@ -5,12 +5,14 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
 #include "figures/contour_labels.h"
 #include "figures/contours.h"
 #include "figures/furniture.h"
+#include "figures/relief.h"
 #include "render/ticks.h"
 
 namespace auvplan::figures {
@@ -76,20 +78,20 @@ MapView map_view(const LocalFrame& frame, const terrain::Rect& region,
   return v;
 }
 
-// Depth colours, row 0 at the north edge, optionally hill-shaded.
+// Relief colours (land on a scale of its own), row 0 at the north edge, optionally hill-shaded.
 std::shared_ptr<render::Image> depth_raster(const SeabedRaster& seabed, double region_extent,
-                                            double compression, const FigureSpec& spec) {
+                                            double compression, const FigureSpec& spec,
+                                            const ReliefColors& colors) {
   const terrain::ElevationGrid& grid = seabed.grid;
   const int nx = grid.nx, ny = grid.ny;
   const double shoalest = seabed.shoalest_m, deepest = seabed.deepest_m;
-  const render::Colormap cmap = depth_colormap(spec.colormap);
   auto raster = std::make_shared<render::Image>(nx, ny);
   const double relief = deepest - shoalest;
   const double z_factor =
       relief > 0.0 ? std::max(1.0, kShadeRelief * region_extent * compression / relief) : 1.0;
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      Color c = cmap.map(-grid.at(i, j), shoalest, deepest);
+      Color c = colors.at_depth(-grid.at(i, j));
       if (spec.hillshade && relief > 0.0) {
         const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
         const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
@@ -107,25 +109,57 @@ std::shared_ptr<render::Image> depth_raster(const SeabedRaster& seabed, double r
   return raster;
 }
 
-std::string plan_view_subtitle(const SeabedRaster& seabed, double contour_interval,
-                               const PathFigureData& data, bool on_edge) {
-  const double shoalest = seabed.shoalest_m, deepest = seabed.deepest_m;
+// What the map shows, said once for the subtitle and the caption (so they cannot disagree with
+// what is drawn).
+struct MapFacts {
+  double shoalest, deepest, contour_interval;
+  bool on_edge, depth_coded, has_muted, collisions;
+};
+
+std::string plan_view_subtitle(const MapFacts& f) {
   // Land (negative depth) is named as such rather than printed as a negative depth.
   std::string subtitle =
-      shoalest >= 0.0 ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m", shoalest, deepest)
-                      : fmt::format("Seabed from {:.0f} m above the sea surface to {:.0f} m deep",
-                                    -shoalest, deepest);
-  if (contour_interval > 0.0) {
-    subtitle += fmt::format("; contours every {} m", render::format_number(contour_interval, contour_interval));
+      f.shoalest >= 0.0 ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m", f.shoalest, f.deepest)
+                        : fmt::format("Land up to {:.0f} m (heavy line: coast), seabed to {:.0f} m deep",
+                                      -f.shoalest, f.deepest);
+  if (f.contour_interval > 0.0) {
+    subtitle += fmt::format("; contours every {} m", render::format_number(f.contour_interval, f.contour_interval));
   }
-  if (data.paths.size() == 1) subtitle += "; path coloured by its depth";
-  if (data.paths.size() > 1) subtitle += "; best path of each algorithm";
-  if (on_edge) subtitle += "; grey: outside the region, whose edge bounds the search";
+  if (f.on_edge) subtitle += "; grey: outside the region, whose edge bounds the search";
   return subtitle;
 }
 
-render::ChartOptions map_chart_options(const MapView& view, const SeabedRaster& seabed,
-                                       const FigureSpec& spec, const FigureStyle& style) {
+std::string plan_view_caption(const PathFigureData& data, const MapFacts& f) {
+  std::vector<std::string> parts;
+  parts.push_back(f.shoalest >= 0.0
+                      ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m in colour, hill-shaded", f.shoalest, f.deepest)
+                      : fmt::format("Relief in colour, hill-shaded: the sea by depth to {:.0f} m, land on a scale of "
+                                    "its own up to {:.0f} m, the coast as a heavy line",
+                                    f.deepest, -f.shoalest));
+  if (f.contour_interval > 0.0) {
+    parts.push_back(fmt::format("contours every {} m", render::format_number(f.contour_interval, f.contour_interval)));
+  }
+  if (!data.paths.empty()) {
+    const FigurePath& p = data.paths.front();
+    std::string featured = fmt::format("the featured path ({}, {}) {}", p.label.empty() ? "path" : p.label,
+                                       data.featured_note, f.depth_coded ? "coloured by its own depth" : "in its colour, drawn on top");
+    if (f.collisions) featured += fmt::format(", red crosses where it is closer than {} m to the seabed",
+                                              render::format_number(data.min_clearance_m, 0.1));
+    parts.push_back(featured);
+  }
+  if (f.has_muted) parts.push_back("the best path of each other algorithm thin and dashed beneath it");
+  std::string ends = "start black, goal red";
+  if (!data.start_problem.empty()) ends += fmt::format("; the start is invalid ({}), drawn hollow", data.start_problem);
+  if (!data.goal_problem.empty()) ends += fmt::format("; the goal is invalid ({}), drawn hollow", data.goal_problem);
+  parts.push_back(ends);
+  if (f.on_edge) parts.push_back("grey outside the region, whose edge bounds the search");
+  std::string caption = "Plan view";
+  for (std::size_t i = 0; i < parts.size(); ++i) caption += (i == 0 ? ": " : "; ") + parts[i];
+  return caption + ".";
+}
+
+render::ChartOptions map_chart_options(const MapView& view, const ReliefColors& relief,
+                                       const FigureStyle& style) {
   render::ChartOptions co = style.chart_options();
   co.x = {.label = "Longitude",
           .min = view.lon0,
@@ -145,12 +179,7 @@ render::ChartOptions map_chart_options(const MapView& view, const SeabedRaster& 
               view.x_per_deg;  // true shape: a degree of latitude is longer than one of longitude
   co.legend = render::LegendPlacement::kNone;  // a row under the title: a map has no empty corner
   co.plot_background = style.map.background;
-  co.color_bar = render::ColorBarOptions{.colormap = depth_colormap_render_id(spec.colormap),
-                                         .min = seabed.shoalest_m,
-                                         .max = seabed.deepest_m,
-                                         .min_at_top = true,
-                                         .label = "Seabed depth (m)",
-                                         .width_px = style.px(style.map.color_bar_width)};
+  co.color_bar = relief.color_bar(style.px(style.map.color_bar_width));
   return co;
 }
 
@@ -179,7 +208,11 @@ std::vector<ContourLine> add_contour_layer(render::Chart& chart, const SeabedRas
       ls.x.push_back(c.x.front());
       ls.y.push_back(c.y.front());
     }
-    ls.style = {.color = style.map.contour, .width_px = style.px(style.map.contour_width)};
+    // The 0 m line is the coast: heavy, as on a chart.
+    ls.style = c.level == 0.0 ? render::LineStyle{.color = style.land.coastline,
+                                                  .width_px = style.px(style.land.coastline_width)}
+                              : render::LineStyle{.color = style.map.contour,
+                                                  .width_px = style.px(style.map.contour_width)};
     chart.add_line(std::move(ls));
   }
   return contours;
@@ -190,57 +223,87 @@ struct DepthRange {
   double lo = 0.0, hi = 0.0;
 };
 
-// The paths, each on a white casing. One path: coloured by its own depth. Several (a comparison):
-// each in its algorithm's colour, as in the other figures, since a depth-coded line beside
-// coloured ones reads as another algorithm. The featured path is drawn first and widest, the
-// others thinner on top of it: where two paths coincide (near-straight paths of different
-// algorithms often do) both stay visible. Returns the depth range of a depth-coded path.
-DepthRange add_path_layers(render::Chart& chart, const LocalFrame& frame,
-                           const PathFigureData& data, const FigureStyle& style) {
-  const bool depth_coded = data.paths.size() == 1;
-  const render::Colormap path_map = style.path_depth_colormap();
-  DepthRange range;
-  for (std::size_t k = 0; k < data.paths.size(); ++k) {
-    const PathRole role = k == 0 ? PathRole::kFeatured : PathRole::kMuted;
-    std::vector<double> lon, lat, depth;
-    for (const LocalPoint& q : data.paths[k].points) {
-      const GeoPoint g = frame.geo_from_local(q);
-      lon.push_back(g.lon_deg);
-      lat.push_back(g.lat_deg);
-      depth.push_back(g.depth_m);
-    }
-    chart.add_line({.x = lon, .y = lat, .style = style.map_path_casing(role, depth_coded)});
-    render::LineSeries line{
-        .x = lon, .y = lat, .style = style.map_path_line(role, data.paths[k].color, depth_coded)};
-    if (k == 0 && depth_coded) {
-      range = {*std::min_element(depth.begin(), depth.end()),
-               *std::max_element(depth.begin(), depth.end())};
-      if (range.hi - range.lo < 1.0) range = {range.lo - 0.5, range.hi + 0.5};
-      for (double d : depth) line.colors.push_back(path_map.map(d, range.lo, range.hi));
-      line.style.color = path_map.at(0.5);
-    }
-    chart.add_line(std::move(line));
+// Geographic coordinates of a path.
+struct GeoLine {
+  std::vector<double> lon, lat, depth;
+};
+
+GeoLine geo_line(const LocalFrame& frame, const std::vector<LocalPoint>& points) {
+  GeoLine l;
+  for (const LocalPoint& q : points) {
+    const GeoPoint g = frame.geo_from_local(q);
+    l.lon.push_back(g.lon_deg);
+    l.lat.push_back(g.lat_deg);
+    l.depth.push_back(g.depth_m);
   }
+  return l;
+}
+
+// The paths: the others first, thin, dashed in their series' pattern and a little translucent;
+// the featured one last, widest, on a white casing, so it is the one seen. Alone it is coloured by
+// its own depth (a depth-coded line beside coloured ones would read as another algorithm).
+// Returns the depth range of a depth-coded path.
+DepthRange add_path_layers(render::Chart& chart, const LocalFrame& frame, const PathFigureData& data,
+                           const FigureStyle& style) {
+  const bool depth_coded = data.paths.size() == 1;
+  for (std::size_t k = 1; k < data.paths.size(); ++k) {
+    const GeoLine l = geo_line(frame, data.paths[k].points);
+    chart.add_line({.x = l.lon, .y = l.lat, .style = style.map_path_casing(PathRole::kMuted)});
+    render::LineStyle line = style.map_path_line(PathRole::kMuted, data.paths[k].color.with_alpha(style.map_path.muted_alpha));
+    line.dash = style.dash_px(data.paths[k].dash);
+    if (!line.dash.empty()) line.cap = render::LineCap::kButt;
+    chart.add_line({.x = l.lon, .y = l.lat, .style = line});
+  }
+  DepthRange range;
+  if (data.paths.empty()) return range;
+  const GeoLine l = geo_line(frame, data.paths.front().points);
+  chart.add_line({.x = l.lon, .y = l.lat, .style = style.map_path_casing(PathRole::kFeatured, depth_coded)});
+  render::LineSeries line{.x = l.lon, .y = l.lat,
+                          .style = style.map_path_line(PathRole::kFeatured, data.paths.front().color, depth_coded)};
+  if (depth_coded) {
+    const render::Colormap path_map = style.path_depth_colormap();
+    range = {*std::min_element(l.depth.begin(), l.depth.end()), *std::max_element(l.depth.begin(), l.depth.end())};
+    if (range.hi - range.lo < 1.0) range = {range.lo - 0.5, range.hi + 0.5};
+    for (double d : l.depth) line.colors.push_back(path_map.map(d, range.lo, range.hi));
+    line.style.color = path_map.at(0.5);
+  }
+  chart.add_line(std::move(line));
   return range;
 }
 
-void add_endpoint_layers(render::Chart& chart, const GeoPoint& start, const GeoPoint& goal,
+// Crosses where the featured path is closer to the seabed than required (a failing path).
+bool add_collision_layer(render::Chart& chart, const terrain::Terrain& terrain, const PathFigureData& data,
+                         const MapView& view, const FigureStyle& style) {
+  if (data.paths.empty() || data.paths.front().feasible) return false;
+  // About one cross per 1 % of the view's width.
+  const double step = 0.01 * (view.lon1 - view.lon0) * view.x_per_deg;
+  const std::vector<LocalPoint> hits = collision_points(terrain, data.paths.front().points, data.min_clearance_m, step);
+  if (hits.empty()) return false;
+  const GeoLine l = geo_line(terrain.frame(), hits);
+  chart.add_scatter({.label = "Too close to the seabed", .x = l.lon, .y = l.lat, .style = style.collision_marker()});
+  return true;
+}
+
+void add_endpoint_layers(render::Chart& chart, const LocalFrame& frame, const PathFigureData& data,
                          const FigureStyle& style) {
-  chart.add_scatter({.label = "Start",
-                     .x = {start.lon_deg},
-                     .y = {start.lat_deg},
-                     .style = style.endpoint_marker(Endpoint::kStart, MarkerPlace::kMap)});
-  chart.add_scatter({.label = "Goal",
-                     .x = {goal.lon_deg},
-                     .y = {goal.lat_deg},
-                     .style = style.endpoint_marker(Endpoint::kGoal, MarkerPlace::kMap)});
+  for (const auto& [at, end, problem] :
+       {std::tuple{data.start, Endpoint::kStart, data.start_problem}, std::tuple{data.goal, Endpoint::kGoal, data.goal_problem}}) {
+    const GeoPoint g = frame.geo_from_local(at);
+    chart.add_scatter({.x = {g.lon_deg}, .y = {g.lat_deg},
+                       .style = problem.empty() ? style.endpoint_marker(end, MarkerPlace::kMap)
+                                                : style.invalid_endpoint_marker(end, MarkerPlace::kMap)});
+  }
 }
 
 // The legend: the paths' lines, or for one depth-coded path its depth key as a ramp, shallow end
 // left (in the map it would cover the seabed, and on small maps the scale bar).
-std::vector<LegendItem> plan_view_legend(const PathFigureData& data, DepthRange range,
+std::vector<LegendItem> plan_view_legend(const PathFigureData& data, DepthRange range, bool collisions,
                                          const FigureStyle& style) {
   std::vector<LegendItem> legend = path_legend_items(data, style);
+  if (collisions) {
+    legend.push_back({.label = fmt::format("closer than {} m to the seabed", render::format_number(data.min_clearance_m, 0.1)),
+                      .marker = style.collision_marker()});
+  }
   if (data.paths.size() == 1 && !legend.empty() && legend.front().line) {
     const render::Colormap path_map = style.path_depth_colormap();
     auto ramp = std::make_shared<render::Image>(64, 1);
@@ -304,72 +367,62 @@ void add_path_keepouts(const render::ChartLayout& layout, const LocalFrame& fram
   }
 }
 
-}  // namespace
-
-PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigureData& data,
-                                const FigureSpec& spec) {
-  spec.validate("plan_view");
-  require_drawable_paths(data.paths, "plan view");
+// The whole figure at the spec's size. Layout, data layers, annotations.
+PlanViewFigure draw_plan_view(const terrain::Terrain& terrain, const PathFigureData& data, const FigureSpec& spec,
+                              const SeabedRaster& seabed, const std::shared_ptr<render::Image>& raster) {
   const FigureStyle style = spec.scaled_style();
   const LocalFrame& frame = terrain.frame();
   const GeoBox& geo = frame.box();
-  const terrain::Rect region = terrain.region();
-
-  // Layout: the view, the header and the chart's axes.
-  const SeabedRaster seabed = resample_seabed(terrain, spec.raster_nodes);
-  const MapView view = map_view(frame, region, data.paths);
-  double contour_interval = 0.0;
+  const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, style);
+  const MapView view = map_view(frame, terrain.region(), data.paths);
+  MapFacts facts{seabed.shoalest_m, seabed.deepest_m, 0.0, view.on_edge, data.paths.size() == 1,
+                 data.paths.size() > 1, false};
   if (spec.show_contours) {
-    contour_interval = spec.contour_interval_m > 0.0
-                           ? spec.contour_interval_m
-                           : nice_contour_interval(seabed.shoalest_m, seabed.deepest_m, 10);
+    facts.contour_interval = spec.contour_interval_m > 0.0
+                                 ? spec.contour_interval_m
+                                 : nice_contour_interval(seabed.shoalest_m, seabed.deepest_m, 10);
   }
-  render::Canvas canvas(spec.width_px, spec.height_px);
-  const std::string title =
-      data.title.empty() ? "Plan view of the path" : fmt::format("{}: plan view", data.title);
-  const double top = draw_header(
-      canvas, title, plan_view_subtitle(seabed, contour_interval, data, view.on_edge), style);
-  render::Chart chart(map_chart_options(view, seabed, spec, style));
+  render::Chart chart(map_chart_options(view, relief, style));
 
-  // Data layers, bottom to top: depth colours, contours, paths, the region's outline, endpoints.
-  const double extent = std::max(region.x_max - region.x_min, region.y_max - region.y_min);
-  chart.add_raster({.image = depth_raster(seabed, extent, frame.horizontal_compression(), spec),
-                    .x_min = geo.lon_min_deg,
-                    .x_max = geo.lon_max_deg,
-                    .y_min = geo.lat_min_deg,
-                    .y_max = geo.lat_max_deg});
-  const std::vector<ContourLine> contours =
-      add_contour_layer(chart, seabed, geo, contour_interval, style);
+  // Data layers, bottom to top: relief, contours and coast, the other paths, the featured path,
+  // collisions, the region's outline, endpoints.
+  chart.add_raster({.image = raster, .x_min = geo.lon_min_deg, .x_max = geo.lon_max_deg,
+                    .y_min = geo.lat_min_deg, .y_max = geo.lat_max_deg});
+  const std::vector<ContourLine> contours = add_contour_layer(chart, seabed, geo, facts.contour_interval, style);
   const DepthRange path_depths = add_path_layers(chart, frame, data, style);
+  facts.collisions = add_collision_layer(chart, terrain, data, view, style);
   if (view.on_edge) {
     // The region's outline, so the edge the paths run along is visible against the grey.
-    std::vector<double> dash;
-    for (double d : style.map.outline_dash) dash.push_back(style.px(d));
     chart.add_line(
         {.x = {geo.lon_min_deg, geo.lon_max_deg, geo.lon_max_deg, geo.lon_min_deg, geo.lon_min_deg},
          .y = {geo.lat_min_deg, geo.lat_min_deg, geo.lat_max_deg, geo.lat_max_deg, geo.lat_min_deg},
-         .style = {.color = style.ink.outline,
-                   .width_px = style.px(style.map.outline_width),
-                   .dash = dash}});
+         .style = {.color = style.ink.outline, .width_px = style.px(style.map.outline_width),
+                   .dash = style.dash_px(style.map.outline_dash)}});
   }
-  add_endpoint_layers(chart, frame.geo_from_local(data.start), frame.geo_from_local(data.goal),
-                      style);
+  add_endpoint_layers(chart, frame, data, style);
 
+  // Layout of the page: header, legend row, the map, footer.
+  render::Canvas canvas(spec.width_px, spec.height_px);
+  const std::string title = data.title.empty() ? "Plan view of the path" : fmt::format("{}: plan view", data.title);
+  const double top = draw_header(canvas, title, plan_view_subtitle(facts), style);
   const double margin = style.px(style.page.chart_margin);
   const Rect legend_box =
-      draw_page_legend(canvas, top, plan_view_legend(data, path_depths, style), style);
+      draw_page_legend(canvas, top, plan_view_legend(data, path_depths, facts.collisions, style), style);
   const double chart_top = top + legend_box.height + style.px(style.page.below_legend_map);
-  const Rect area{margin, chart_top, spec.width_px - 2.0 * margin,
-                  spec.height_px - chart_top - margin - credit_height(canvas, spec.credit, style)};
-  PlanViewFigure fig{std::move(canvas), {}, legend_box};
+  const double foot = footer_height(canvas, spec.credit, data.footer, style);
+  const Rect area{margin, chart_top, spec.width_px - 2.0 * margin, spec.height_px - chart_top - margin - foot};
+  PlanViewFigure fig{std::move(canvas), {}, legend_box, plan_view_caption(data, facts), 0.0};
   render::Canvas& cv = fig.canvas;
   fig.layout = chart.draw(cv, area);
+  double bottom = fig.layout.plot.bottom();
+  for (const Rect& r : fig.layout.x_label_boxes) bottom = std::max(bottom, r.bottom());
+  for (const Rect& r : fig.layout.text_boxes) bottom = std::max(bottom, r.bottom());
+  fig.used_bottom = bottom + margin + foot;
 
   // Annotations inside the plot: scale bar (bottom left), north arrow (top left), contour labels
-  // clear of both, of the paths and of the endpoints.
+  // clear of both, of the paths and of the endpoints; credit and provenance below.
   const Rect plot = fig.layout.plot;
-  const double km_across =
-      (view.lon1 - view.lon0) * view.x_per_deg * frame.horizontal_compression() / 1000.0;
+  const double km_across = (view.lon1 - view.lon0) * view.x_per_deg * frame.horizontal_compression() / 1000.0;
   const Vec2 bar_origin{plot.left() + style.px(style.map.scale_bar_inset_x),
                         plot.bottom() - style.px(style.map.scale_bar_inset_y)};
   std::vector<Rect> taken{render::draw_scale_bar(
@@ -378,12 +431,31 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
       style.px(style.font.scale_bar))};
   taken.push_back(draw_north_arrow(cv, plot, style));
   add_path_keepouts(fig.layout, frame, data, style, taken);
-  if (contour_interval > 0.0) {
-    draw_contour_labels(
-        cv, plot, place_contour_labels(cv, fig.layout, contours, contour_interval, style, taken),
-        style);
+  if (facts.contour_interval > 0.0) {
+    draw_contour_labels(cv, plot, place_contour_labels(cv, fig.layout, contours, facts.contour_interval, style, taken),
+                        style);
   }
-  draw_credit(cv, spec.credit, margin, style);
+  draw_footer(cv, spec.credit, data.footer, margin, style);
+  return fig;
+}
+
+}  // namespace
+
+PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigureData& data,
+                                const FigureSpec& spec) {
+  spec.validate("plan_view");
+  require_drawable_paths(data.paths, "plan view");
+  const SeabedRaster seabed = resample_seabed(terrain, spec.raster_nodes);
+  const terrain::Rect region = terrain.region();
+  const double extent = std::max(region.x_max - region.x_min, region.y_max - region.y_min);
+  const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, spec.scaled_style());
+  const auto raster = depth_raster(seabed, extent, terrain.frame().horizontal_compression(), spec, relief);
+  // The canvas follows the map's aspect ratio: drawn once at the spec's size to see how tall the
+  // map needs to be at this width, then again at that height (never taller than asked for).
+  PlanViewFigure fig = draw_plan_view(terrain, data, spec, seabed, raster);
+  const double used = fig.used_bottom;
+  const int fitted = std::clamp(static_cast<int>(std::ceil(used)), 16, spec.height_px);
+  if (fitted < spec.height_px - 2) fig = draw_plan_view(terrain, data, spec.sized(spec.width_px, fitted), seabed, raster);
   return fig;
 }
 

@@ -17,16 +17,21 @@ struct PlanViewFigure {
   render::Canvas canvas;
   render::ChartLayout layout;  // x = longitude, y = latitude (degrees)
   render::Rect legend_box{};   // the legend row, above the map (never on it)
+  std::string caption{};       // what the figure draws, in a sentence or two (for reports)
+  double used_bottom = 0.0;    // the lowest pixel row the content needs (incl. margin, footer)
 };
 
 /// The region as a map: longitude and latitude axes in degrees (labels like 111.5°E, true
 /// aspect), the seabed sampled through Terrain::elevation and coloured by depth (a flat seabed is
-/// one colour), labelled contour lines, a single path coloured by its own depth on a white casing
-/// with a small colour key (several paths: each in its colour, the primary on top), start (black)
-/// and goal (red), a scale bar in true kilometres, a north arrow, a legend row above the map, the
+/// one colour; land on a scale of its own, the coast heavy, the colour bar then in elevation),
+/// labelled contour lines, a single path coloured by its own depth on a white casing with a small
+/// colour key (several paths: the featured one in its colour drawn last, the others thin and
+/// dashed beneath), crosses where a failing featured path is too close to the seabed, start
+/// (black) and goal (red; hollow when invalid), a scale bar in true kilometres, a north arrow, a legend row above the map, the
 /// depth colour bar, a title and the spec's credit. The view is the region, grown (grey outside it,
 /// the region outlined) when a path runs on or beyond its edge, so no path is cut by the frame.
-/// Throws std::invalid_argument for a bad spec or a path with fewer than 2 points.
+/// The canvas is the spec's width and no taller than the map needs (a wide region gets a wide
+/// figure). Throws std::invalid_argument for a bad spec or a path with fewer than 2 points.
 PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigureData& data,
                                 const FigureSpec& spec = {});
 

@@ -29,11 +29,13 @@ render::ChartOptions profile_chart_options(const DepthProfile& p, const FigureSt
   co.x.grid = true;
   co.y.label = "Depth (m)";
   co.y.reversed = true;
-  co.y.min = 0.0;
-  double deepest = 0.0;
+  double deepest = 0.0, highest = 0.0;
   for (std::size_t i = 0; i < p.along_km.size(); ++i) {
     deepest = std::max({deepest, p.seabed_depth_m[i], p.path_depth_m[i]});
+    highest = std::min({highest, p.seabed_depth_m[i], p.path_depth_m[i]});
   }
+  // Land and anything above the sea surface stay inside the axis, not cut off at 0 m.
+  co.y.min = highest < 0.0 ? -render::nice_bounds(0.0, -highest * 1.08 + 1.0, 6).second : 0.0;
   co.y.max = render::nice_bounds(0.0, deepest * 1.08 + 1.0, 6).second;
   co.legend = render::LegendPlacement::kNone;
   return co;
@@ -105,7 +107,7 @@ std::vector<LegendItem> add_profile_layers(render::Chart& chart, const DepthProf
 // in a callout at the first spot, searching outwards from the bracket, that touches neither the
 // path nor the seabed line nor the legend (left out when there is none: the subtitle says it).
 void draw_clearance_callout(render::Canvas& canvas, const render::ChartLayout& layout,
-                            const DepthProfile& p, const FigureStyle& style) {
+                            const DepthProfile& p, double required, const FigureStyle& style) {
   const double x = p.min_clearance_along_km;
   const render::Vec2 top = layout.to_px(x, p.min_clearance_depth_m);
   const render::Vec2 bottom = layout.to_px(x, p.min_clearance_depth_m + p.min_clearance_m);
@@ -117,7 +119,12 @@ void draw_clearance_callout(render::Canvas& canvas, const render::ChartLayout& l
   canvas.line({top.x - tick, top.y}, {top.x + tick, top.y}, bracket);
   canvas.line({bottom.x - tick, bottom.y}, {bottom.x + tick, bottom.y}, bracket);
   canvas.pop_clip();
-  const std::string text = fmt::format("Minimum clearance {:.1f} m", p.min_clearance_m);
+  std::string text = fmt::format("Minimum clearance {} m", format_clearance(p.min_clearance_m, required));
+  if (p.min_clearance_m < 0.0) {
+    text += " (below the seabed)";
+  } else if (p.min_clearance_m < required) {
+    text += fmt::format(" (< {} m required)", render::format_number(required, 0.1));
+  }
   std::vector<render::Vec2> curve;
   for (std::size_t i = 0; i < p.along_km.size(); ++i) {
     curve.push_back(layout.to_px(p.along_km[i], p.path_depth_m[i]));
@@ -148,6 +155,24 @@ void draw_clearance_callout(render::Canvas& canvas, const render::ChartLayout& l
       }
     }
   }
+}
+
+std::string profile_caption(const PathFigureData& data, const DepthProfile& p, bool above_sea) {
+  const FigurePath& f = data.paths.front();
+  std::string c = fmt::format("Depth profile along the featured path ({}, {}): its depth against along-track "
+                              "distance, the seabed under it filled",
+                              f.label.empty() ? "path" : f.label, data.featured_note);
+  if (data.min_clearance_m > 0.0) {
+    c += fmt::format(", the band within {} m of the seabed shaded", render::format_number(data.min_clearance_m, 0.1));
+  }
+  c += ", route points as small circles";
+  if (p.min_clearance_m < data.min_clearance_m) {
+    c += fmt::format("; red where it is closer than {} m to the seabed", render::format_number(data.min_clearance_m, 0.1));
+  }
+  if (above_sea) c += "; the sea surface at 0 m";
+  c += fmt::format("; the minimum clearance, {} m at {:.1f} km, bracketed.",
+                   format_clearance(p.min_clearance_m, data.min_clearance_m), p.min_clearance_along_km);
+  return c;
 }
 
 }  // namespace
@@ -219,7 +244,8 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   }
   // Said here as well as at its bracket: on a small plot there may be no clear spot for the
   // label, which then is left out rather than drawn over the data.
-  subtitle += fmt::format("; minimum clearance {:.1f} m at {:.1f} km", p.min_clearance_m, p.min_clearance_along_km);
+  subtitle += fmt::format("; minimum clearance {} m at {:.1f} km", format_clearance(p.min_clearance_m, data.min_clearance_m),
+                          p.min_clearance_along_km);
   const double header_bottom = draw_header(canvas, title, subtitle, style);
   render::Chart chart(profile_chart_options(p, style));
   const std::vector<LegendItem> legend =
@@ -247,7 +273,8 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
     fig.legend_box =
         draw_legend_row(canvas, {area.right() + gap, fig.layout.plot.top()}, 0.0, legend, style);
   }
-  draw_clearance_callout(canvas, fig.layout, p, style);
+  draw_clearance_callout(canvas, fig.layout, p, data.min_clearance_m, style);
+  fig.caption = profile_caption(data, p, *chart.options().y.min < 0.0);
   return fig;
 }
 

@@ -40,6 +40,7 @@ struct ProfileFigure {
   render::ChartLayout layout;
   DepthProfile profile;
   render::Rect legend_box{};  // where the legend went: beside or above the plot, never on it
+  std::string caption{};      // what the figure draws (for reports)
 };
 
 /// The depth profile of data.paths[0] (the primary path): along-track distance (km) on x, depth

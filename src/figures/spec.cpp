@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "figures/spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <variant>
@@ -38,7 +39,40 @@ void FigureFlags::validate() const {
           fmt::format("figures.{} must be 0 or in [16, 16384], got {}", name, v));
     }
   }
+  if (width_mm != 0.0 && !(width_mm >= 10.0 && width_mm <= 2000.0)) {
+    throw std::invalid_argument(
+        fmt::format("figures.width_mm must be 0 or in [10, 2000], got {}", width_mm));
+  }
+  if (dpi != 0.0 && !(dpi >= 50.0 && dpi <= 2400.0)) {
+    throw std::invalid_argument(fmt::format("figures.dpi must be 0 or in [50, 2400], got {}", dpi));
+  }
+  for (const std::string& f : formats) {
+    if (f != "png" && f != "svg") {
+      throw std::invalid_argument(
+          fmt::format("figures.formats: unknown format '{}' (expected png, svg)", f));
+    }
+  }
 }
+
+double print_scale_for(double dpi) { return dpi / 72.0 * 8.0 / 13.0; }
+
+int print_width_px(double width_mm, double dpi) {
+  return static_cast<int>(std::lround(width_mm / 25.4 * dpi));
+}
+
+namespace {
+
+// Print size from the flags or the settings: the width in pixels from millimetres and dpi, the
+// height keeping the settings' aspect ratio, text sized in points.
+void apply_print(FigureSpec& s, double width_mm, double dpi, double aspect) {
+  s.dpi = dpi;
+  if (width_mm <= 0.0) return;
+  s.width_px = std::clamp(print_width_px(width_mm, dpi), 16, 16384);
+  s.height_px = std::clamp(static_cast<int>(std::lround(s.width_px * aspect)), 16, 16384);
+  s.print_scale = print_scale_for(dpi);
+}
+
+}  // namespace
 
 FigureSpec FigureSpec::sized(int width, int height) const {
   FigureSpec s = *this;
@@ -48,6 +82,7 @@ FigureSpec FigureSpec::sized(int width, int height) const {
 }
 
 FigureStyle FigureSpec::scaled_style() const {
+  if (print_scale > 0.0) return style.scaled(print_scale);
   return style.scaled(figure_scale(width_px, height_px));
 }
 
@@ -97,6 +132,12 @@ FigureSpec plan_figure_spec(const scenario::RenderSettings& render,
   s.contour_interval_m = render.contour_interval_m;
   s.show_contours = render.show_contours;
   s.credit = bathymetry_credit(bathymetry);
+  s.featured = render.featured;
+  s.other_paths = render.other_paths;
+  s.formats = flags.formats.empty() ? render.formats : flags.formats;
+  apply_print(s, flags.width_mm > 0.0 ? flags.width_mm : render.width_mm,
+              flags.dpi > 0.0 ? flags.dpi : render.dpi,
+              static_cast<double>(render.height_px) / render.width_px);
   return s;
 }
 
@@ -105,6 +146,9 @@ FigureSpec bench_figure_spec(const FigureFlags& flags) {
   FigureSpec s;
   s.width_px = flags.width_px > 0 ? flags.width_px : kBenchWidth;
   s.height_px = flags.height_px > 0 ? flags.height_px : kBenchHeight;
+  if (!flags.formats.empty()) s.formats = flags.formats;
+  apply_print(s, flags.width_mm, flags.dpi > 0.0 ? flags.dpi : s.dpi,
+              static_cast<double>(s.height_px) / s.width_px);
   return s;
 }
 

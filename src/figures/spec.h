@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "figures/style.h"
 #include "scenario/scenario.h"
@@ -18,6 +19,9 @@ struct FigureFlags {
   int width_px = 0;   // image width, pixels, 0 or [16, 16384]; 0 = the scenario's render.width_px
                       // for plans, 1200 for benchmark figures
   int height_px = 0;  // image height, pixels, as width_px (benchmark default 800)
+  double width_mm = 0.0;  // print width, millimetres, 0 or [10, 2000]; 0 = the scenario's
+  double dpi = 0.0;       // print resolution, 0 or [50, 2400]; 0 = the scenario's (300)
+  std::vector<std::string> formats{};  // figure files (png, svg); empty = the scenario's
   /// Throws std::invalid_argument naming the field ("figures.width_px must be …").
   void validate() const;
 };
@@ -47,6 +51,15 @@ struct FigureSpec {
   int raster_nodes = 512;      // largest side of the plan view's depth raster, [2, 4096]
   int profile_samples = 1200;  // samples along the profiled path, >= 2 (about one per pixel)
   bool hillshade = true;       // plan view: shade depth colours by a light from the north-west
+  std::string featured = "best";  // the featured path: "best" or an algorithm id (its best run)
+  bool other_paths = true;        // draw the other algorithms' best paths, muted
+  double dpi = 300.0;             // resolution written into the PNGs (pHYs), dots per inch
+  double print_scale = 0.0;       // > 0: the theme's lengths are multiplied by this (print:
+                                  // text sized in points, see print_scale_for()); 0 = by
+                                  // figure_scale() of the canvas
+  std::vector<std::string> formats{"png"};  // files per figure: "png", "svg"
+  std::string inputs_key{};  // the report's inputs key of the result (results::ResultInputs),
+                             // shown in the figures' provenance footer; empty = none
   FigureStyle style{};         // the theme (at scale 1; figures scale it to their canvas)
 
   /// This spec with another canvas size.
@@ -57,6 +70,13 @@ struct FigureSpec {
   /// got 0"); `figure` prefixes the field names.
   void validate(const std::string& figure) const;
 };
+
+/// The theme scale of a print figure at `dpi`: body text (13 units) at 8 pt, so the smallest
+/// text (11 units) is 6.8 pt — journals ask for at least 6 pt at print size.
+double print_scale_for(double dpi);
+
+/// Width in pixels of a figure `width_mm` wide at `dpi`.
+int print_width_px(double width_mm, double dpi);
 
 /// The spec of a plan's figures: the scenario's render settings with `flags` applied, and the
 /// credit of its bathymetry source. Throws std::invalid_argument for bad flags.

@@ -5,7 +5,7 @@ namespace auvplan::figures {
 
 using render::Color;
 
-Color Palette::of(std::string_view id, std::size_t index) const {
+SeriesLook Palette::look(std::string_view id, std::size_t index) const {
   if (id == "amfa") return amfa;
   if (id == "fa") return fa;
   if (id == "pso") return pso;
@@ -14,7 +14,8 @@ Color Palette::of(std::string_view id, std::size_t index) const {
   if (id == "ompl-rrtstar") return ompl_rrtstar;
   if (id == "ompl-informedrrtstar") return ompl_informedrrtstar;
   if (id == "ompl-bitstar") return ompl_bitstar;
-  return extra[index % extra.size()];
+  return {extra[index % extra.size()], extra_dash[index % extra_dash.size()],
+          extra_marker[index % extra_marker.size()]};
 }
 
 FigureStyle FigureStyle::scaled(double figure_scale) const {
@@ -94,9 +95,33 @@ render::LineStyle FigureStyle::map_path_casing(PathRole role, bool depth_coded) 
   return {.color = map_path.casing, .width_px = px(w), .cap = render::LineCap::kRound};
 }
 
-render::LineStyle FigureStyle::legend_path_line(PathRole role, Color color) const {
+render::LineStyle FigureStyle::legend_path_line(PathRole role, Color color,
+                                                const std::vector<double>& dash) const {
   const double w = role == PathRole::kFeatured ? legend.featured_line : legend.muted_line;
-  return {.color = color, .width_px = px(w), .cap = render::LineCap::kRound};
+  return {.color = color,
+          .width_px = px(w),
+          .dash = role == PathRole::kMuted ? dash_px(dash) : std::vector<double>{},
+          .cap = dash.empty() || role == PathRole::kFeatured ? render::LineCap::kRound : render::LineCap::kButt};
+}
+
+std::vector<double> FigureStyle::dash_px(const std::vector<double>& dash) const {
+  std::vector<double> out;
+  for (double d : dash) out.push_back(px(d));
+  return out;
+}
+
+render::MarkerStyle FigureStyle::collision_marker() const {
+  return {.shape = render::MarkerShape::kCross, .size_px = px(map_path.collision_marker),
+          .fill = map_path.collision, .edge = map_path.collision,
+          .edge_width_px = px(map_path.collision_marker_edge)};
+}
+
+render::MarkerStyle FigureStyle::invalid_endpoint_marker(Endpoint end, MarkerPlace place) const {
+  render::MarkerStyle m = endpoint_marker(end, place);
+  m.edge = m.fill;
+  m.fill = render::colors::kWhite;
+  m.edge_width_px = px(0.25 * endpoint.map_size);
+  return m;
 }
 
 render::MarkerStyle FigureStyle::endpoint_marker(Endpoint end, MarkerPlace place) const {

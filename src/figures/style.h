@@ -44,29 +44,44 @@ enum class MarkerPlace {
   kLegend,  // a legend swatch
 };
 
-/// Colours of the series (algorithms) in every figure.
-struct Palette {
-  // Okabe–Ito vermillion, blue, bluish green, reddish purple: apart for common colour-vision
-  // deficiencies and against the "deep" depth map.
-  render::Color amfa = render::Color::hex(0xD55E00);
-  render::Color fa = render::Color::hex(0x0072B2);
-  render::Color pso = render::Color::hex(0x009E73);
-  render::Color ga = render::Color::hex(0xCC79A7);
-  // The OMPL peers, none close to the four above (a report shows all eight).
-  render::Color ompl_rrtconnect = render::Color::hex(0x222222);
-  render::Color ompl_rrtstar = render::Color::hex(0xF0027F);
-  render::Color ompl_informedrrtstar = render::Color::hex(0x6A3D9A);
-  render::Color ompl_bitstar = render::Color::hex(0x8C510A);
-  /// Other labels (ablation variants) by index, cycling. Yellow and sky blue are left out of the
-  /// base four: they vanish on white charts and on the light (shallow) end of the depth maps.
-  std::vector<render::Color> extra = {render::Color::hex(0xE69F00), render::Color::hex(0x56B4E9),
-                                      render::Color::hex(0x6A3D9A), render::Color::hex(0x8C510A),
-                                      render::Color::hex(0x222222), render::Color::hex(0xF0027F),
-                                      render::Color::hex(0x808000), render::Color::hex(0x888888),
-                                      render::Color::hex(0x1F3A93), render::Color::hex(0xC9A400)};
+/// How one series (an algorithm) looks in every figure: colour, dash pattern (lengths in theme
+/// units, empty = solid) and marker shape. Colour, dash and marker together keep the eight series
+/// of a report apart for colour-blind readers (tests/figures/style_test.cpp checks every pair).
+struct SeriesLook {
+  render::Color color;
+  std::vector<double> dash{};
+  render::MarkerShape marker = render::MarkerShape::kCircle;
+};
 
-  /// The colour of algorithm `id` ("amfa" … "ompl-bitstar"); other ids get extra[index % size].
-  render::Color of(std::string_view id, std::size_t index) const;
+/// The looks of the series.
+struct Palette {
+  // Okabe–Ito vermillion, blue, bluish green, reddish purple for our four optimizers; Okabe–Ito
+  // orange and sky blue, Tol's wine and a brown for the OMPL peers. No black (the start marker
+  // is black); every pair is ΔE ≥ 10 apart under simulated protanopia and deuteranopia too.
+  SeriesLook amfa{render::Color::hex(0xD55E00), {}, render::MarkerShape::kCircle};
+  SeriesLook fa{render::Color::hex(0x0072B2), {8.0, 3.0}, render::MarkerShape::kSquare};
+  SeriesLook pso{render::Color::hex(0x009E73), {2.0, 2.5}, render::MarkerShape::kDiamond};
+  SeriesLook ga{render::Color::hex(0xCC79A7), {10.0, 3.0, 2.0, 3.0}, render::MarkerShape::kTriangleUp};
+  SeriesLook ompl_rrtconnect{render::Color::hex(0xE69F00), {5.0, 2.5}, render::MarkerShape::kTriangleDown};
+  SeriesLook ompl_rrtstar{render::Color::hex(0x56B4E9), {12.0, 3.0}, render::MarkerShape::kSquare};
+  SeriesLook ompl_informedrrtstar{render::Color::hex(0x882255), {6.0, 2.0, 2.0, 2.0},
+                                  render::MarkerShape::kDiamond};
+  SeriesLook ompl_bitstar{render::Color::hex(0x8C510A), {2.0, 4.0}, render::MarkerShape::kTriangleUp};
+  /// Other labels (ablation variants) by index, cycling through colours, dashes and markers.
+  std::vector<render::Color> extra = {
+      render::Color::hex(0xE69F00), render::Color::hex(0x56B4E9), render::Color::hex(0x882255),
+      render::Color::hex(0x8C510A), render::Color::hex(0x332288), render::Color::hex(0x999933),
+      render::Color::hex(0x808080), render::Color::hex(0x44AA99)};
+  std::vector<std::vector<double>> extra_dash = {{8.0, 3.0}, {2.0, 2.5}, {10.0, 3.0, 2.0, 3.0},
+                                                 {5.0, 2.5}, {12.0, 3.0}, {6.0, 2.0, 2.0, 2.0}};
+  std::vector<render::MarkerShape> extra_marker = {
+      render::MarkerShape::kSquare, render::MarkerShape::kDiamond, render::MarkerShape::kTriangleUp,
+      render::MarkerShape::kTriangleDown, render::MarkerShape::kPlus, render::MarkerShape::kCross};
+
+  /// The look of algorithm `id` ("amfa" … "ompl-bitstar"); other ids get the extras by `index`.
+  SeriesLook look(std::string_view id, std::size_t index) const;
+  /// look(id, index).color.
+  render::Color of(std::string_view id, std::size_t index) const { return look(id, index).color; }
 };
 
 /// The theme. Lengths are pixels of a 1000 × 750 figure, multiplied by `scale` (see scaled()),
@@ -139,6 +154,10 @@ struct FigureStyle {
     double depth_coded_casing = 6.5;
     double muted = 2.0;
     double muted_casing = 3.0;
+    float muted_alpha = 0.85f;         // muted paths let the seabed show through a little
+    double collision_marker = 9.0;     // a cross where the path is too close to the seabed
+    double collision_marker_edge = 2.2;
+    render::Color collision = render::Color::hex(0xD00000);
     render::Color casing = render::Color{1.0f, 1.0f, 1.0f, 0.9f};
     /// The path's own depth scale: warm hues the seabed maps do not use.
     std::vector<render::Color> depth_ramp = {
@@ -155,6 +174,14 @@ struct FigureStyle {
     double drop_line_width = 1.0;
     render::Color drop_line = render::Color{0.15f, 0.15f, 0.15f, 0.55f};
     double endpoint_radius = 7.0;
+    double muted_width = 2.0;          // the other paths: thin lines, not tubes
+    float muted_alpha = 0.8f;
+    float curtain_alpha = 0.28f;       // the featured path's curtain down to the seabed
+    render::Color shadow = render::Color{0.05f, 0.05f, 0.08f, 0.55f};  // its trace on the seabed
+    double shadow_width = 1.6;
+    render::Color sea = render::Color::hex(0x9ECAE1);  // the translucent sea surface at 0 m
+    float sea_alpha = 0.18f;
+    double collision_radius = 4.5;
   } scene_path;
 
   /// Endpoint markers (start black, goal red).
@@ -204,6 +231,18 @@ struct FigureStyle {
     double path_keepout_step = 6.0;        // their spacing along a path
     double endpoint_keepout = 12.0;        // half side of the box around an endpoint
   } map;
+
+  /// Land above the sea surface: a colour scale of its own (as GMT's relief maps) and a heavy
+  /// coastline at 0 m.
+  struct Land {
+    std::vector<render::Color> ramp = {render::Color::hex(0x4E8F3A), render::Color::hex(0xA9C46C),
+                                       render::Color::hex(0xE3D28F), render::Color::hex(0xB0814F),
+                                       render::Color::hex(0x7A5535), render::Color::hex(0xF4F1EC)};
+    render::Color coastline = render::Color::hex(0x111111);
+    double coastline_width = 1.8;
+    render::Color sea_level = render::Color::hex(0x2B8CBE);  // the 0 m line of a profile
+    double sea_level_width = 1.2;
+  } land;
 
   /// The 3D view's block and axes.
   struct Block {
@@ -278,8 +317,15 @@ struct FigureStyle {
                                   bool depth_coded = false) const;
   /// The white casing under a map path, so it reads on any depth colour.
   render::LineStyle map_path_casing(PathRole role, bool depth_coded = false) const;
-  /// A path's line swatch in a legend.
-  render::LineStyle legend_path_line(PathRole role, render::Color color) const;
+  /// A path's line swatch in a legend (muted ones with their series' dash).
+  render::LineStyle legend_path_line(PathRole role, render::Color color,
+                                     const std::vector<double>& dash = {}) const;
+  /// A dash pattern of the theme at this scale (each length × scale).
+  std::vector<double> dash_px(const std::vector<double>& dash) const;
+  /// A cross marking where a path collides (closer to the seabed than required).
+  render::MarkerStyle collision_marker() const;
+  /// An invalid endpoint: hollow, in its colour, with a heavy edge.
+  render::MarkerStyle invalid_endpoint_marker(Endpoint end, MarkerPlace place) const;
   /// The start or goal marker at `place`.
   render::MarkerStyle endpoint_marker(Endpoint end, MarkerPlace place) const;
   /// The path's depth colour scale (shallow first).

@@ -6,10 +6,12 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
 #include "figures/furniture.h"
+#include "figures/relief.h"
 #include "render/axes3d.h"
 #include "render/chart.h"
 #include "render/ticks.h"
@@ -126,11 +128,12 @@ render::Mesh side_walls(const terrain::ElevationGrid& g, double floor_z, double 
 }
 
 // The block's vertical extent and scale: the deepest of seabed, paths and endpoints, rounded to a
-// whole depth tick, and the exaggeration (the spec's, else a round one making the box about 30 %
-// as deep as it is wide).
+// whole depth tick; the top at the highest land (relief above the sea surface is not cut off);
+// the exaggeration (the spec's, else a round one making the box about 30 % as deep as it is wide).
 struct BlockDepth {
   double floor_depth = 0.0;
   double exaggeration = 1.0;
+  double top_z = 0.0;  // the box's top: 0 (the sea surface) or the highest land
 };
 
 BlockDepth block_depth(const terrain::Terrain& terrain, const SeabedRaster& seabed,
@@ -140,27 +143,29 @@ BlockDepth block_depth(const terrain::Terrain& terrain, const SeabedRaster& seab
     for (const LocalPoint& q : p.points) deepest = std::max(deepest, -q.z);
   }
   deepest = std::max({deepest, -data.start.z, -data.goal.z, 1.0});
-  BlockDepth b{render::nice_bounds(0.0, deepest, 5).second, spec.vertical_exaggeration};
+  BlockDepth b{render::nice_bounds(0.0, deepest, 5).second, spec.vertical_exaggeration,
+               std::max(0.0, -seabed.shoalest_m)};
   if (b.exaggeration <= 0.0) {
     const terrain::Rect region = terrain.region();
     const double extent = std::max(region.x_max - region.x_min, region.y_max - region.y_min);
-    b.exaggeration =
-        nice_floor(0.3 * extent * terrain.frame().horizontal_compression() / b.floor_depth);
+    b.exaggeration = nice_floor(0.3 * extent * terrain.frame().horizontal_compression() /
+                                (b.floor_depth + b.top_z));
   }
   return b;
 }
 
-// Data layer: the planner's surface coloured by depth, with depth contours from the fragment
-// shader, and the block's side walls. Returns the contour interval drawn (0 = none).
+// Data layer: the planner's surface coloured as relief (land on its own scale), with depth
+// contours from the fragment shader, the block's side walls, and a translucent sea surface at
+// 0 m, so depth reads as depth below it. Returns the contour interval drawn (0 = none).
 double add_seabed_layer(render::Scene& scene, const SeabedRaster& seabed, double floor_depth,
                         const FigureSpec& spec, const FigureStyle& style) {
   const terrain::ElevationGrid& grid = seabed.grid;
-  const render::Colormap cmap = depth_colormap(spec.colormap);
+  const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, style);
   std::vector<Color> node_colors(grid.z.size());
   std::vector<double> node_depths(grid.z.size());
   for (std::size_t k = 0; k < grid.z.size(); ++k) {
     node_depths[k] = -grid.z[k];
-    node_colors[k] = cmap.map(node_depths[k], seabed.shoalest_m, seabed.deepest_m);
+    node_colors[k] = relief.at_depth(node_depths[k]);
   }
   render::HeightField field{.nx = grid.nx, .ny = grid.ny, .x0 = grid.x0, .y0 = grid.y0,
                             .dx = grid.dx, .dy = grid.dy, .z = grid.z};
@@ -171,46 +176,117 @@ double add_seabed_layer(render::Scene& scene, const SeabedRaster& seabed, double
                    : nice_contour_interval(seabed.shoalest_m, seabed.deepest_m, 8);
   }
   scene.add_mesh(render::height_field_mesh(field, node_colors, node_depths),
-                 {.interval = interval,
-                  .offset = 0.0,
-                  .width_px = style.px(style.block.contour_width),
+                 {.interval = interval, .offset = 0.0, .width_px = style.px(style.block.contour_width),
                   .color = style.block.contour});
   scene.add_mesh(side_walls(grid, -floor_depth, scene.scale.z, style.block.wall));
+  const double x1 = grid.x0 + (grid.nx - 1) * grid.dx, y1 = grid.y0 + (grid.ny - 1) * grid.dy;
+  render::Mesh sea;
+  sea.positions = {{grid.x0, grid.y0, 0.0}, {x1, grid.y0, 0.0}, {x1, y1, 0.0}, {grid.x0, y1, 0.0}};
+  sea.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  sea.indices = {0, 1, 2, 0, 2, 3};
+  sea.color = style.scene_path.sea;
+  sea.opacity = style.scene_path.sea_alpha;
+  scene.add_mesh(std::move(sea));
   return interval;
 }
 
-// Data layer: every path as a lit tube with a faint on-top trace that shows through ridges; drop
-// lines from the featured path's route points to the seabed show its height above it, which a
-// tube alone does not (a path at 300 m over a 1000 m seabed looks as if it lay on it) — for every
-// path they would hide the seabed. Endpoints last and on top: findable from any view.
-void add_path_layers(render::Scene& scene, const terrain::Terrain& terrain,
-                     const PathFigureData& data, const FigureStyle& style) {
-  const FigureStyle::ScenePaths& sp = style.scene_path;
-  for (std::size_t n = 0; n < data.paths.size(); ++n) {
-    const FigurePath& p = data.paths[n];
-    std::vector<Vec3> pts;
-    pts.reserve(p.points.size());
-    for (const LocalPoint& q : p.points) pts.push_back({q.x, q.y, q.z});
-    for (std::size_t k = 1; n == 0 && k + 1 < p.points.size(); ++k) {
-      const LocalPoint& q = p.points[k];
-      scene.add_line({{q.x, q.y, q.z}, {q.x, q.y, terrain.elevation(q.x, q.y)}},
-                     {.color = sp.drop_line, .width_px = style.px(sp.drop_line_width)});
+// Points along `path` about `step` apart (every vertex kept), for lines that follow the seabed.
+std::vector<LocalPoint> densify(const std::vector<LocalPoint>& path, double step) {
+  std::vector<LocalPoint> out;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const LocalPoint& a = path[k];
+    const LocalPoint& b = path[k + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / step)));
+    for (int i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) / n;
+      out.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)});
     }
-    scene.add_tube(pts, {.radius = style.px(sp.tube_radius),
-                         .unit = render::SizeUnit::kPixels,
-                         .sides = sp.tube_sides,
-                         .color = p.color});
-    scene.add_line(pts, {.color = p.color.with_alpha(sp.trace_alpha),
-                         .width_px = style.px(sp.trace_width),
+  }
+  out.push_back(path.back());
+  return out;
+}
+
+// Depth cues of the featured path: a translucent curtain down to the seabed, its shadow (trace)
+// on the seabed, and drop lines from the route points (the optimizer's variables).
+void add_depth_cues(render::Scene& scene, const terrain::Terrain& terrain, const FigurePath& p,
+                    const FigureStyle& style) {
+  const FigureStyle::ScenePaths& sp = style.scene_path;
+  const terrain::Rect region = terrain.region();
+  const std::vector<LocalPoint> dense =
+      densify(p.points, 0.004 * std::max(region.x_max - region.x_min, region.y_max - region.y_min));
+  render::Mesh curtain;
+  std::vector<Vec3> shadow;
+  for (const LocalPoint& q : dense) {
+    const double bed = terrain.elevation(q.x, q.y);
+    curtain.positions.push_back({q.x, q.y, q.z});
+    curtain.positions.push_back({q.x, q.y, std::min(q.z, bed)});
+    shadow.push_back({q.x, q.y, bed});
+  }
+  for (std::uint32_t k = 0; k + 1 < dense.size(); ++k) {
+    const std::uint32_t a = 2 * k;
+    curtain.indices.insert(curtain.indices.end(), {a, a + 1, a + 3, a, a + 3, a + 2});
+  }
+  curtain.color = p.color;
+  curtain.opacity = sp.curtain_alpha;
+  scene.add_mesh(std::move(curtain));
+  scene.add_line(shadow, {.color = sp.shadow, .width_px = style.px(sp.shadow_width)});
+  for (std::size_t k = 1; k + 1 < p.points.size(); ++k) {
+    const LocalPoint& q = p.points[k];
+    scene.add_line({{q.x, q.y, q.z}, {q.x, q.y, terrain.elevation(q.x, q.y)}},
+                   {.color = sp.drop_line, .width_px = style.px(sp.drop_line_width)});
+  }
+}
+
+// Data layers: the other paths as thin translucent lines (their runaways must not fill the
+// view); the featured path as a lit tube with its depth cues and a faint on-top trace that shows
+// through ridges; red spheres where a failing featured path is too close to the seabed; the
+// endpoints last and on top, findable from any view (an invalid one labelled).
+bool add_path_layers(render::Scene& scene, const terrain::Terrain& terrain, const PathFigureData& data,
+                     const FigureStyle& style) {
+  const FigureStyle::ScenePaths& sp = style.scene_path;
+  auto points3 = [](const std::vector<LocalPoint>& pts) {
+    std::vector<Vec3> out;
+    out.reserve(pts.size());
+    for (const LocalPoint& q : pts) out.push_back({q.x, q.y, q.z});
+    return out;
+  };
+  for (std::size_t n = 1; n < data.paths.size(); ++n) {
+    scene.add_line(points3(data.paths[n].points),
+                   {.color = data.paths[n].color.with_alpha(sp.muted_alpha), .width_px = style.px(sp.muted_width)});
+  }
+  bool collisions = false;
+  if (!data.paths.empty()) {
+    const FigurePath& p = data.paths.front();
+    add_depth_cues(scene, terrain, p, style);
+    const std::vector<Vec3> pts = points3(p.points);
+    scene.add_tube(pts, {.radius = style.px(sp.tube_radius), .unit = render::SizeUnit::kPixels,
+                         .sides = sp.tube_sides, .color = p.color});
+    scene.add_line(pts, {.color = p.color.with_alpha(sp.trace_alpha), .width_px = style.px(sp.trace_width),
                          .on_top = true});
+    if (!p.feasible) {
+      const terrain::Rect region = terrain.region();
+      const std::vector<LocalPoint> hits = collision_points(
+          terrain, p.points, data.min_clearance_m, 0.01 * std::max(region.x_max - region.x_min, region.y_max - region.y_min));
+      for (const LocalPoint& q : hits) {
+        scene.add_sphere({q.x, q.y, q.z}, {.radius = style.px(sp.collision_radius), .unit = render::SizeUnit::kPixels,
+                                           .color = style.map_path.collision, .on_top = true});
+      }
+      collisions = !hits.empty();
+    }
   }
-  for (const auto& [at, color] :
-       {std::pair{data.start, style.endpoint.start}, std::pair{data.goal, style.endpoint.goal}}) {
-    scene.add_sphere({at.x, at.y, at.z}, {.radius = style.px(sp.endpoint_radius),
-                                          .unit = render::SizeUnit::kPixels,
-                                          .color = color,
-                                          .on_top = true});
+  for (const auto& [at, color, name, problem] :
+       {std::tuple{data.start, style.endpoint.start, "start", data.start_problem},
+        std::tuple{data.goal, style.endpoint.goal, "goal", data.goal_problem}}) {
+    scene.add_sphere({at.x, at.y, at.z},
+                     {.radius = style.px(sp.endpoint_radius), .unit = render::SizeUnit::kPixels, .color = color,
+                      .on_top = true});
+    if (!problem.empty()) {
+      scene.add_label({at.x, at.y, at.z}, fmt::format("invalid {}", name),
+                      style.text(TextRole::kCallout, render::HAlign::kCenter, render::VAlign::kBottom),
+                      {0.0, -style.px(2.0 * sp.endpoint_radius)});
+    }
   }
+  return collisions;
 }
 
 // The edges of the axes box nearest the eye, where add_axes_box puts the ticks.
@@ -365,61 +441,75 @@ std::string terrain3d_subtitle(double exaggeration, double contour_interval, con
   return subtitle;
 }
 
-}  // namespace
+std::string terrain3d_caption(const PathFigureData& data, double exaggeration, bool land, bool collisions) {
+  std::string c = fmt::format("3D view of the seabed{} under a translucent sea surface at 0 m, depth exaggerated {}\u00D7",
+                              land ? " and land (a colour scale of its own)" : "",
+                              render::format_number(exaggeration, exaggeration < 1 ? 0.01 : 1.0));
+  if (!data.paths.empty()) {
+    const FigurePath& p = data.paths.front();
+    c += fmt::format("; the featured path ({}, {}) as a tube, with a translucent curtain and drop lines down to the "
+                     "seabed and its trace on it",
+                     p.label.empty() ? "path" : p.label, data.featured_note);
+    if (collisions) c += ", red spheres where it is too close to the seabed";
+  }
+  if (data.paths.size() > 1) c += "; the best path of each other algorithm as a thin line";
+  c += "; start black, goal red";
+  if (!data.start_problem.empty()) c += fmt::format(" (the start is invalid: {})", data.start_problem);
+  if (!data.goal_problem.empty()) c += fmt::format(" (the goal is invalid: {})", data.goal_problem);
+  return c + ".";
+}
 
-Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigureData& data,
-                                 const FigureSpec& spec) {
-  spec.validate("terrain3d");
-  require_drawable_paths(data.paths, "terrain3d");
+// The whole figure at the spec's size.
+Terrain3dFigure draw_terrain3d(const terrain::Terrain& terrain, const PathFigureData& data,
+                               const FigureSpec& spec, const SeabedRaster& seabed) {
   const FigureStyle style = spec.scaled_style();
   const terrain::Rect region = terrain.region();
 
   // Data layers in a scene scaled by the exaggeration.
-  const SeabedRaster seabed = resample_seabed(terrain, spec.surface_nodes);
   const BlockDepth depth = block_depth(terrain, seabed, data, spec);
   auto scene = std::make_shared<render::Scene>();
   scene->scale = {1.0, 1.0, depth.exaggeration / terrain.frame().horizontal_compression()};
   const double contour_interval = add_seabed_layer(*scene, seabed, depth.floor_depth, spec, style);
-  add_path_layers(*scene, terrain, data, style);
+  const bool collisions = add_path_layers(*scene, terrain, data, style);
   scene->camera.azimuth_deg = spec.camera.azimuth_deg;
   scene->camera.elevation_deg = std::min(spec.camera.elevation_deg, 89.5);
   scene->camera.fov_y_deg = kFovDeg;
+  const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, style);
 
-  // Page layout: header, legend row, the scene, the colour bar on the right, credit below.
-  Terrain3dFigure fig{
-      render::Canvas(spec.width_px, spec.height_px), nullptr, {}, depth.exaggeration};
+  // Page layout: header, legend row, the scene, the colour bar on the right, footer below.
+  Terrain3dFigure fig{render::Canvas(spec.width_px, spec.height_px), nullptr, {}, depth.exaggeration,
+                      terrain3d_caption(data, depth.exaggeration, relief.has_land(), collisions), 0.0};
   render::Canvas& canvas = fig.canvas;
   const std::string title = data.title.empty()
                                 ? "Seabed and planned path (3D view)"
                                 : fmt::format("{}: seabed and planned path (3D view)", data.title);
   double y = draw_header(
       canvas, title,
-      terrain3d_subtitle(depth.exaggeration, contour_interval, spec, scene->camera.elevation_deg),
-      style);
-  y += draw_page_legend(canvas, y, path_legend_items(data, style), style).height +
-       style.px(style.page.below_legend_3d);
+      terrain3d_subtitle(depth.exaggeration, contour_interval, spec, scene->camera.elevation_deg), style);
+  std::vector<LegendItem> legend = path_legend_items(data, style);
+  if (collisions) {
+    legend.push_back({.label = "too close to the seabed",
+                      .marker = render::MarkerStyle{.shape = render::MarkerShape::kCircle,
+                                                    .size_px = style.px(2.0 * style.scene_path.collision_radius),
+                                                    .fill = style.map_path.collision}});
+  }
+  y += draw_page_legend(canvas, y, legend, style).height + style.px(style.page.below_legend_3d);
   const double margin = style.px(style.page.margin);
-  const render::ColorBarOptions bar{.colormap = depth_colormap_render_id(spec.colormap),
-                                    .min = seabed.shoalest_m,
-                                    .max = seabed.deepest_m,
-                                    .min_at_top = true,
-                                    .label = "Seabed depth (m)",
-                                    .width_px = style.px(style.block.color_bar_width)};
-  const double tick_px = style.px(style.font.axis3d_tick),
-               label_px = style.px(style.font.axis3d_label);
+  const render::ColorBarOptions bar = relief.color_bar(style.px(style.block.color_bar_width));
+  const double tick_px = style.px(style.font.axis3d_tick), label_px = style.px(style.font.axis3d_label);
   const double bar_w = render::color_bar_width(canvas, bar, tick_px, label_px);
-  const Rect viewport{margin, y,
-                      spec.width_px - 2.0 * margin - bar_w - style.px(style.block.color_bar_gap),
-                      spec.height_px - y - margin - credit_height(canvas, spec.credit, style)};
+  const double foot = footer_height(canvas, spec.credit, data.footer, style);
+  const Rect viewport{margin, y, spec.width_px - 2.0 * margin - bar_w - style.px(style.block.color_bar_gap),
+                      spec.height_px - y - margin - foot};
   if (viewport.width < 16.0 || viewport.height < 16.0) {
-    throw std::invalid_argument(fmt::format("terrain3d: {}x{} px is too small for the figure",
-                                            spec.width_px, spec.height_px));
+    throw std::invalid_argument(
+        fmt::format("terrain3d: {}x{} px is too small for the figure", spec.width_px, spec.height_px));
   }
 
   // Axes, with depth ticks fitted to the vertical edge as first seen.
   render::Box3 box;
   box.extend(Vec3{region.x_min, region.y_min, -depth.floor_depth});
-  box.extend(Vec3{region.x_max, region.y_max, 0.0});
+  box.extend(Vec3{region.x_max, region.y_max, depth.top_z});
   render::AxesBoxOptions axes = horizontal_axes(terrain.frame(), region, style);
   const NearEdges edges = near_edges(box, scene->camera.azimuth_deg);
   scene->fit_camera(viewport.width / viewport.height, 0.06);
@@ -428,8 +518,8 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
     const Projector project(*scene, viewport);
     const auto a = project({edges.x_vert, edges.y_near, -depth.floor_depth});
     const auto b = project({edges.x_vert, edges.y_near, 0.0});
-    show_depth_axis = set_depth_ticks(axes, (a && b) ? std::hypot(a->x - b->x, a->y - b->y) : 0.0,
-                                      depth.floor_depth);
+    show_depth_axis =
+        set_depth_ticks(axes, (a && b) ? std::hypot(a->x - b->x, a->y - b->y) : 0.0, depth.floor_depth);
     drop_clashing_corner_tick(axes, canvas, project, *scene, box, edges, style);
   }
   if (show_depth_axis) axes.z.label = "Depth (m)";
@@ -441,14 +531,30 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   fig.scene = scene;
   canvas.scene(scene, viewport);
 
-  // Annotations: the colour bar close to what the scene covers (not at the page edge), the credit.
-  const double bar_h = std::min(0.6 * viewport.height, style.px(style.block.color_bar_max_height));
-  const double bar_x =
-      std::clamp(drawn.right() + style.px(style.block.color_bar_offset),
-                 viewport.right() - 0.25 * viewport.width, spec.width_px - margin - bar_w);
-  render::draw_color_bar(canvas, {bar_x, viewport.center().y - 0.5 * bar_h, bar.width_px, bar_h},
-                         bar, tick_px, label_px);
-  draw_credit(canvas, spec.credit, margin, style);
+  // Annotations: the colour bar close to what the scene covers (not at the page edge), the footer.
+  const double bar_h = std::min({0.6 * viewport.height, style.px(style.block.color_bar_max_height),
+                                 std::max(drawn.height, 0.3 * viewport.height)});
+  const double bar_x = std::clamp(drawn.right() + style.px(style.block.color_bar_offset),
+                                  viewport.right() - 0.25 * viewport.width, spec.width_px - margin - bar_w);
+  const double bar_y = std::clamp(drawn.center().y - 0.5 * bar_h, viewport.top(), viewport.bottom() - bar_h);
+  render::draw_color_bar(canvas, {bar_x, bar_y, bar.width_px, bar_h}, bar, tick_px, label_px);
+  draw_footer(canvas, spec.credit, data.footer, margin, style);
+  fig.used_bottom = std::max(drawn.bottom(), bar_y + bar_h) + style.px(style.block.fit_inset) + margin + foot;
+  return fig;
+}
+
+}  // namespace
+
+Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigureData& data,
+                                 const FigureSpec& spec) {
+  spec.validate("terrain3d");
+  require_drawable_paths(data.paths, "terrain3d");
+  const SeabedRaster seabed = resample_seabed(terrain, spec.surface_nodes);
+  // The canvas follows the block's shape: drawn at the spec's size, then again no taller than
+  // the block and its labels need (a wide, flat block gets a wide figure).
+  Terrain3dFigure fig = draw_terrain3d(terrain, data, spec, seabed);
+  const int fitted = std::clamp(static_cast<int>(std::ceil(fig.used_bottom)), 16, spec.height_px);
+  if (fitted < spec.height_px - 8) fig = draw_terrain3d(terrain, data, spec.sized(spec.width_px, fitted), seabed);
   return fig;
 }
 

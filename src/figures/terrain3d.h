@@ -19,6 +19,8 @@ struct Terrain3dFigure {
   std::shared_ptr<const render::Scene> scene;  // in planning-frame data coordinates
   render::Rect viewport;                       // where the scene is drawn on the canvas
   double vertical_exaggeration = 1.0;          // the one used (relative to true metres)
+  std::string caption{};                       // what the figure draws (for reports)
+  double used_bottom = 0.0;                    // the lowest pixel row the content needs
 };
 
 /// The seabed of the terrain's region resampled through Terrain::elevation (the planner's exact

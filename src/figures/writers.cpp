@@ -43,7 +43,7 @@ std::vector<render::PngText> plan_provenance(const results::PlanRecord& record) 
 
 ConvergenceContent plan_convergence_content(const results::PlanRecord& record) {
   ConvergenceContent c;
-  c.title = fmt::format("{}: convergence of the path cost", record.provenance.scenario_name);
+  c.title = fmt::format("{}: convergence of the path length", record.provenance.scenario_name);
   c.subtitle = fmt::format("{} evaluations per run, seed {}", record.request.max_evaluations,
                            record.request.seed);
   const bool peers_left_out =
@@ -51,7 +51,9 @@ ConvergenceContent plan_convergence_content(const results::PlanRecord& record) {
                   [](const std::string& id) { return peers::is_peer_planner(id); });
   if (peers_left_out)
     c.subtitle += "; OMPL planners not shown (they count states checked, not evaluations)";
-  c.y_label = "Best path cost E (eq. 6)";
+  c.y_label = "Excess length over the straight line (%)";
+  c.what = "The best path's excess length over the straight start\u2013goal line (from its cost E, eq. 6)";
+  c.ceiling_label = "cost includes a collision penalty (infeasible)";
   return c;
 }
 
@@ -67,32 +69,48 @@ const std::vector<std::string>& timing_figure_names() {
   return kNames;
 }
 
-PathFigureData plan_figure_data(const results::PlanRecord& record) {
+PathFigureData plan_figure_data(const results::PlanRecord& record, const FigureSpec& spec) {
   const planning::PlanResult& res = record.result;
   PathFigureData d;
   d.title = record.provenance.scenario_name;
   d.start = res.start.local;
   d.goal = res.goal.local;
   d.min_clearance_m = record.request.path.vehicle.min_clearance_m;
-  // Colours by the algorithm's place in the request, as in the convergence and timing figures
-  // (not by the order the paths are drawn in, which puts the best first).
+  if (!res.start.valid) d.start_problem = res.start.reason.empty() ? "invalid" : res.start.reason;
+  if (!res.goal.valid) d.goal_problem = res.goal.reason.empty() ? "invalid" : res.goal.reason;
+  d.footer = fmt::format("{} run{} per algorithm, {} evaluations per run, seed {}", record.request.runs,
+                         record.request.runs == 1 ? "" : "s", record.request.max_evaluations, record.request.seed);
+  if (!spec.inputs_key.empty()) d.footer += fmt::format("; report inputs {}", spec.inputs_key.substr(0, 12));
+  // Looks by the algorithm's place in the request, as in the convergence and timing figures
+  // (not by the order the paths are drawn in).
   auto add = [&](const planning::RunPlan& run) {
     const auto& ids = record.request.algorithms;
     const auto at = static_cast<std::size_t>(std::find(ids.begin(), ids.end(), run.algorithm) - ids.begin());
-    FigurePath p;
-    p.label = algorithm_label(run.algorithm);
-    p.color = algorithm_color(run.algorithm, at);
-    p.points = run.path;
+    const SeriesLook look = spec.style.palette.look(run.algorithm, at);
+    FigurePath p{.label = algorithm_label(run.algorithm), .color = look.color, .points = run.path, .dash = look.dash,
+                 .feasible = run.status == planning::PlanStatus::kFeasible};
     if (p.points.size() >= 2) d.paths.push_back(std::move(p));
   };
-  std::optional<std::string> primary;
-  if (res.best && *res.best < res.runs.size()) {
-    add(res.runs[*res.best]);
-    primary = res.runs[*res.best].algorithm;
+  // The featured run: the named algorithm's best (the paper's AMFA for its Figures 17–18), else
+  // the overall best.
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t featured = res.best && *res.best < res.runs.size() ? *res.best : kNone;
+  const std::size_t best = featured;
+  if (spec.featured != "best") {
+    for (const planning::AlgorithmSummary& s : res.summaries) {
+      if (s.algorithm != spec.featured) continue;
+      for (std::size_t i = 0; i < res.runs.size(); ++i) {
+        if (res.runs[i].algorithm == s.algorithm && res.runs[i].run == s.best_run) {
+          featured = i;
+          d.featured_note = i == best ? "featured, best" : "featured";
+        }
+      }
+    }
   }
-  for (std::size_t a = 0; a < res.summaries.size(); ++a) {
-    const planning::AlgorithmSummary& s = res.summaries[a];
-    if (primary && s.algorithm == *primary) continue;
+  if (featured != kNone) add(res.runs[featured]);
+  if (!spec.other_paths) return d;
+  for (const planning::AlgorithmSummary& s : res.summaries) {
+    if (featured != kNone && s.algorithm == res.runs[featured].algorithm) continue;
     for (const planning::RunPlan& run : res.runs) {
       if (run.algorithm == s.algorithm && run.run == s.best_run) add(run);
     }
@@ -106,7 +124,7 @@ std::vector<ConvergenceSeries> plan_convergence_series(const results::PlanRecord
     // OMPL planners count checked states, not cost evaluations: on one axis with the
     // optimizers' budgets (hundreds of thousands against thousands) they would flatten them.
     if (peers::is_peer_planner(g.id)) continue;
-    ConvergenceSeries s{g.label, g.color, {}, 0};
+    ConvergenceSeries s{g.label, g.color, {}, 0, g.dash};
     for (const planning::RunPlan* run : g.runs) {
       s.runs.push_back(run->trace);
       s.end_evaluations = std::max(s.end_evaluations, run->evaluations);
@@ -116,60 +134,90 @@ std::vector<ConvergenceSeries> plan_convergence_series(const results::PlanRecord
   return out;
 }
 
-std::vector<std::string> write_plan_figures(const fs::path& result_dir,
-                                            const results::PlanRecord& record,
+std::vector<ConvergenceSeries> excess_length_series(const results::PlanRecord& record,
+                                                    std::vector<ConvergenceSeries> series, double* ceiling) {
+  // E = ω1·E_L + ω2·C·(k1 + k2), eq. (6)–(8): without a collision E/ω1 is the path's length in the
+  // planning frame. A cost of at least ω2·C carries a collision penalty: drawn on the ceiling.
+  const double w1 = record.request.path.cost.length_weight, w2 = record.request.path.cost.danger_weight;
+  const LocalPoint& a = record.result.start.local;
+  const LocalPoint& b = record.result.goal.local;
+  const double straight = std::hypot(b.x - a.x, b.y - a.y, b.z - a.z);
+  const double penalty = w2 * record.result.collision_cost;
+  double worst = 1.0;
+  auto excess = [&](double cost) { return std::max(1e-3, (cost / (w1 * straight) - 1.0) * 100.0); };
+  for (auto& s : series) {
+    for (auto& run : s.runs) {
+      for (auto& t : run) {
+        if (t.best < penalty) worst = std::max(worst, excess(t.best));
+      }
+    }
+  }
+  *ceiling = std::pow(10.0, std::ceil(std::log10(worst) + 0.5));
+  for (auto& s : series) {
+    for (auto& run : s.runs) {
+      for (auto& t : run) t.best = t.best >= penalty ? *ceiling * 10.0 : excess(t.best);
+    }
+  }
+  return series;
+}
+
+std::vector<std::string> write_plan_figures(const fs::path& result_dir, const results::PlanRecord& record,
                                             const terrain::Terrain& terrain, const FigureSpec& spec,
-                                            const FigureWriteOptions& options,
-                                            render::Renderer* renderer) {
+                                            const FigureWriteOptions& options, render::Renderer* renderer) {
   std::vector<std::string> known = plan_figure_names();
   known.insert(known.end(), timing_figure_names().begin(), timing_figure_names().end());
   detail::check_only(options, known);
-  const PathFigureData data = plan_figure_data(record);
+  const PathFigureData data = plan_figure_data(record, spec);
   std::optional<render::Renderer> own;
   if (renderer == nullptr) renderer = &own.emplace();
   const std::vector<render::PngText> provenance = plan_provenance(record);
   const std::string& name = record.provenance.scenario_name;
-  auto add = [&](std::vector<detail::PendingPng>& pending, const std::string& stem,
-                 const render::Canvas& canvas, const std::string& title) {
+  std::vector<detail::PendingFigure> pending;
+  auto add = [&](const std::string& stem, const render::Canvas& canvas, const std::string& title,
+                 const std::string& caption, const FigureSpec& sized) {
     std::vector<render::PngText> text = detail::common_text(title);
     text.insert(text.end(), provenance.begin(), provenance.end());
-    pending.push_back({stem + ".png", renderer->render(canvas), std::move(text)});
+    pending.push_back(detail::render_figure(stem, canvas, sized, std::move(text), caption, *renderer));
   };
 
-  std::vector<detail::PendingPng> pending;
   const int w = spec.width_px, h = spec.height_px;
-  if (detail::wanted(options, "terrain3d"))
-    add(pending, "terrain3d", terrain3d_figure(terrain, data, spec).canvas, name + ": 3D view");
-  if (detail::wanted(options, "plan_view"))
-    add(pending, "plan_view", plan_view_figure(terrain, data, spec).canvas, name + ": plan view");
+  if (detail::wanted(options, "terrain3d")) {
+    const Terrain3dFigure fig = terrain3d_figure(terrain, data, spec);
+    add("terrain3d", fig.canvas, name + ": 3D view", fig.caption, spec);
+  }
+  if (detail::wanted(options, "plan_view")) {
+    const PlanViewFigure fig = plan_view_figure(terrain, data, spec);
+    add("plan_view", fig.canvas, name + ": plan view", fig.caption, spec);
+  }
   if (!data.paths.empty() && detail::wanted(options, "depth_profile")) {
     // Half the height, but not under 240 px (or H): below that, a title, a legend row and the
     // axis labels leave no room for the profile itself.
     const FigureSpec sized = spec.sized(w, std::max({16, h / 2, std::min(h, 240)}));
-    add(pending, "depth_profile", profile_figure(terrain, data, sized).canvas,
-        name + ": depth profile");
+    const ProfileFigure fig = profile_figure(terrain, data, sized);
+    add("depth_profile", fig.canvas, name + ": depth profile", fig.caption, sized);
   }
   const std::vector<ConvergenceSeries> series = plan_convergence_series(record);
   const bool any_trace = std::any_of(series.begin(), series.end(), [](const ConvergenceSeries& s) {
     return std::any_of(s.runs.begin(), s.runs.end(), [](const auto& r) { return !r.empty(); });
   });
+  const FigureSpec chart_spec = spec.sized(w, std::max(16, h * 3 / 4));
   if (any_trace && detail::wanted(options, "convergence")) {
-    const ConvergenceContent content = plan_convergence_content(record);
-    add(pending, "convergence",
-        convergence_figure(series, content, spec.sized(w, std::max(16, h * 3 / 4))).canvas,
-        content.title);
+    ConvergenceContent content = plan_convergence_content(record);
+    double ceiling = 0.0;
+    const std::vector<ConvergenceSeries> excess = excess_length_series(record, series, &ceiling);
+    content.ceiling = ceiling;
+    const ConvergenceFigure fig = convergence_figure(excess, content, chart_spec);
+    add("convergence", fig.canvas, content.title, fig.caption, chart_spec);
   }
   const bool named = std::find(options.only.begin(), options.only.end(), "length_time") != options.only.end();
   if (!record.result.runs.empty() && (named || (options.timing_figures && options.only.empty()))) {
     const LengthTimeContent content{
         .title = length_time_title(record),
-        .subtitle =
-            fmt::format("{} runs per algorithm, {} evaluations per run, seed {}",
-                        record.request.runs, record.request.max_evaluations, record.request.seed)};
+        .subtitle = fmt::format("{} runs per algorithm, {} evaluations per run, seed {}", record.request.runs,
+                                record.request.max_evaluations, record.request.seed)};
     const LengthTimeFigure fig =
-        length_time_figure(plan_length_time_series(record), straight_line_km(record), content,
-                           spec.sized(w, std::max(16, h * 3 / 4)));
-    add(pending, "length_time", fig.canvas, content.title);
+        length_time_figure(plan_length_time_series(record), straight_line_km(record), content, chart_spec);
+    add("length_time", fig.canvas, content.title, fig.caption, chart_spec);
   }
   return detail::write_all(result_dir, pending);
 }

@@ -38,9 +38,11 @@ const std::vector<std::string>& timing_figure_names();
 /// (Figures 5–10, small ranges), fig11_sphere_wide … fig16_zakharov_wide (Figures 11–16).
 const std::vector<std::string>& bench_figure_names();
 
-/// The figure inputs of a plan record: the overall best run first (primary), then the best run of
-/// every other algorithm; endpoints from the endpoint checks; title and clearance.
-PathFigureData plan_figure_data(const results::PlanRecord& record);
+/// The figure inputs of a plan record: the featured run first (spec.featured's best run, else the
+/// overall best), then — unless spec.other_paths is false — the best run of every other
+/// algorithm, each in its series look; endpoints and their problems from the endpoint checks;
+/// title, clearance and the provenance footer (runs, evaluations, seed, spec.inputs_key).
+PathFigureData plan_figure_data(const results::PlanRecord& record, const FigureSpec& spec = {});
 
 /// One convergence series per optimizer of a plan record (every run's improvement trace); OMPL
 /// planners are left out, as their traces count states checked rather than cost evaluations.
@@ -64,6 +66,13 @@ std::vector<std::string> write_plan_figures(const std::filesystem::path& result_
                                             const terrain::Terrain& terrain, const FigureSpec& spec,
                                             const FigureWriteOptions& options = {},
                                             render::Renderer* renderer = nullptr);
+
+/// `series` with each best cost E turned into the path's excess length over the straight
+/// start–goal line in % ((E / (ω1 · |goal − start|) − 1) · 100, eq. 6 with E_D = 0); a cost carrying
+/// a collision penalty (E ≥ ω2 · C) is set above `*ceiling`, a power of ten over every feasible
+/// value, where the convergence figure draws it on its ceiling line.
+std::vector<ConvergenceSeries> excess_length_series(const results::PlanRecord& record,
+                                                    std::vector<ConvergenceSeries> series, double* ceiling);
 
 /// The convergence traces of one benchmark function and range (a traces.csv group).
 struct BenchTraceSet {

@@ -648,7 +648,7 @@ std::vector<Rect> draw_color_bar(Canvas& canvas, const Rect& bar, const ColorBar
   for (int r = 0; r < n; ++r) {
     const double f = (r + 0.5) / n;
     const double v = o.min_at_top ? lo + f * (hi - lo) : hi - f * (hi - lo);
-    img->set(0, r, o.hinge ? map.map_hinged(v, lo, *o.hinge, hi) : map.map(v, lo, hi));
+    img->set(0, r, o.color_of ? o.color_of(v) : o.hinge ? map.map_hinged(v, lo, *o.hinge, hi) : map.map(v, lo, hi));
   }
   canvas.image(bar, img, ImageFilter::kNearest);
   const LineStyle axis{.color = Color::hex(0x444444), .width_px = 1.0};

@@ -99,6 +99,9 @@ struct ColorBarOptions {
   int target_ticks = 6;
   std::function<std::string(double)> format{};
   double width_px = 14.0;
+  /// The colour of a value, instead of the colormap (e.g. one scale for land and another for the
+  /// sea); null = the colormap.
+  std::function<Color(double)> color_of{};
 };
 
 /// Look of a chart and its text.

@@ -58,6 +58,20 @@ std::vector<std::uint8_t> make_text_chunk(const PngText& entry) {
   return chunk;
 }
 
+// pHYs: pixels per unit in x and y, unit 1 = metre.
+std::vector<std::uint8_t> make_phys_chunk(double dpi) {
+  const auto ppm = static_cast<std::uint32_t>(std::lround(dpi / 0.0254));
+  std::vector<std::uint8_t> body{'p', 'H', 'Y', 's'};
+  append_be32(body, ppm);
+  append_be32(body, ppm);
+  body.push_back(1);
+  std::vector<std::uint8_t> chunk;
+  append_be32(chunk, 9);
+  chunk.insert(chunk.end(), body.begin(), body.end());
+  append_be32(chunk, crc32(body));
+  return chunk;
+}
+
 }  // namespace
 
 Image::Image(int width, int height, Color fill) : width_(width), height_(height) {
@@ -100,6 +114,7 @@ void PngOptions::validate() const {
     throw std::invalid_argument(
         fmt::format("png.compression_level must be in [1, 9], got {}", compression_level));
   }
+  if (!(dpi >= 0.0) || dpi > 1e6) throw std::invalid_argument(fmt::format("png.dpi must be in [0, 1e6], got {}", dpi));
 }
 
 std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
@@ -121,6 +136,7 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
   options.validate();
   if (image.empty()) throw std::invalid_argument("cannot encode an empty image as PNG");
   std::vector<std::vector<std::uint8_t>> chunks;
+  if (options.dpi > 0.0) chunks.push_back(make_phys_chunk(options.dpi));
   for (const PngText& t : options.text) chunks.push_back(make_text_chunk(t));
 
   std::vector<std::uint8_t> png =

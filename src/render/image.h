@@ -51,6 +51,9 @@ struct PngOptions {
   int compression_level = 5;
   /// tEXt chunks (provenance: tool version, command, scenario hash …), inserted after IHDR in order.
   std::vector<PngText> text{};
+  /// > 0: a pHYs chunk saying the image is meant at this many dots per inch (pixels per metre =
+  /// dpi / 0.0254, rounded), so it prints at its intended size; 0 = none.
+  double dpi = 0.0;
 
   /// Throws std::invalid_argument naming the field ("png.compression_level must be in [1, 9], got 0").
   void validate() const;

@@ -231,6 +231,9 @@ void Scene::add_mesh(Mesh mesh, const ContourStyle& contours) {
     throw std::invalid_argument(fmt::format("mesh scalars: expected {} values, got {}", n, mesh.scalars.size()));
   }
   if (mesh.indices.size() % 3 != 0) throw std::invalid_argument("mesh indices must come in threes");
+  if (!(mesh.opacity > 0.0f && mesh.opacity <= 1.0f)) {
+    throw std::invalid_argument(fmt::format("mesh opacity must be in (0, 1], got {}", mesh.opacity));
+  }
   for (std::uint32_t i : mesh.indices) {
     if (i >= n) throw std::invalid_argument(fmt::format("mesh index {} out of range (n = {})", i, n));
   }

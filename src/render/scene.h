@@ -72,6 +72,9 @@ struct Mesh {
   Color color = Color::hex(0xB0B0B0);
   std::vector<float> scalars{};       ///< per vertex, for contour lines; empty = no contours
   std::vector<std::uint32_t> indices{};  ///< three per triangle (both sides are lit)
+  /// Opacity, (0, 1]: below 1 the mesh is drawn after the opaque meshes and lines, blended and
+  /// without writing depth (a translucent sea surface, a curtain under a path).
+  float opacity = 1.0f;
 };
 
 /// A regular grid of heights: node (i, j) is at (x0 + i·dx, y0 + j·dy, z[j·nx + i]). NaN heights

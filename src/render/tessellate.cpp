@@ -454,6 +454,7 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
                                       m.scalars.empty() ? 0.0f : m.scalars[i]);
     }
     batch.indices = m.indices;
+    batch.opacity = m.opacity;
     g.meshes.push_back(std::move(batch));
   }
 

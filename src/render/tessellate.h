@@ -93,6 +93,7 @@ struct MeshBatch {
   ContourStyle contours;  ///< interval 0 = none
   bool on_top = false;
   bool headlight = false;  ///< lit by SceneGeometry::headlight_dir (tubes, spheres)
+  float opacity = 1.0f;    ///< < 1: blended after the opaque geometry
 };
 
 /// Screen-space thick line vertex: the point, its neighbours (equal at the ends), which side of

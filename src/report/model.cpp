@@ -16,6 +16,7 @@
 #include "peers/peer_ids.h"
 #include "figures/length_time.h"
 #include "figures/writers.h"
+#include "render/image.h"
 #include "scenario/scenario_loader.h"
 
 namespace auvplan::report {
@@ -107,7 +108,9 @@ ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
     }
     // Without runs (invalid start or goal) only the maps exist; the others are not expected.
     if (!ran && (stem == "depth_profile" || stem == "convergence")) continue;
-    s.figures.push_back(make_figure_ref(report_dir, join_path(folder, stem + ".png"), t, caption));
+    FigureRef ref = make_figure_ref(report_dir, join_path(folder, stem + ".png"), t, caption);
+    ref.alt = fmt::format("{} of {}", t, s.record.provenance.scenario_name);
+    s.figures.push_back(std::move(ref));
   }
   return s;
 }
@@ -180,7 +183,22 @@ FigureRef make_figure_ref(const std::filesystem::path& report_dir, const std::st
     f.exists = true;
     f.width_px = size->first;
     f.height_px = size->second;
+    // The figure says what it draws in its Description chunk: that, not a fixed sentence, so the
+    // caption cannot drift from the picture.
+    try {
+      const std::string bytes = read_file(report_dir / file);
+      for (const auto& [key, text] : render::read_png_text(
+               std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), file)) {
+        if (key == "Description" && !text.empty()) f.caption = text;
+      }
+    } catch (const std::exception&) {
+      // An unreadable PNG keeps the fixed caption; the page shows the image as it is.
+    }
   }
+  std::filesystem::path svg = report_dir / file;
+  svg.replace_extension(".svg");
+  f.has_svg = std::filesystem::exists(svg);
+  f.alt = f.title;
   return f;
 }
 

@@ -20,7 +20,10 @@ struct FigureRef {
   std::string
       file;  // path relative to the report folder, '/'-separated ("paper-exp1/plan_view.png")
   std::string title;    // "Figure 17: terrain and path in 3D"
-  std::string caption;  // one sentence on what it shows
+  std::string caption;  // what it shows: the figure's own Description (written from what it
+                        // draws), else a fixed sentence
+  std::string alt;      // the image's alt text, naming the figure and its subject
+  bool has_svg = false;  // a vector copy (same stem, .svg) lies beside it
   int width_px = 0;     // the PNG's size (from its header); 0 when the file is missing
   int height_px = 0;
   bool exists =

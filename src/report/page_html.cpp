@@ -166,7 +166,8 @@ void write_figures(Html& h, const std::vector<FigureRef>& figures, bool pairs) {
       h.raw(
           fmt::format("<a href=\"{0}\"><img src=\"{0}\" width=\"{1}\" height=\"{2}\" alt=\"{3}\" "
                       "loading=\"lazy\"></a>",
-                      url_path(f.file), f.width_px, f.height_px, html_escape(f.title)));
+                      url_path(f.file), f.width_px, f.height_px,
+                      html_escape(f.alt.empty() ? f.title : f.alt)));
     } else {
       h.raw("<div class=\"missing\">");
       h.text(fmt::format("missing: {}", f.file));
@@ -181,7 +182,12 @@ void write_figures(Html& h, const std::vector<FigureRef>& figures, bool pairs) {
     }
     h.raw(fmt::format(" <a href=\"{}\">", url_path(f.file)));
     h.text(f.file);
-    h.raw("</a></figcaption></figure>\n");
+    h.raw("</a>");
+    if (f.has_svg) {
+      std::string svg = f.file.substr(0, f.file.size() - 4) + ".svg";
+      h.raw(fmt::format(" (<a href=\"{}\">SVG</a>)", url_path(svg)));
+    }
+    h.raw("</figcaption></figure>\n");
   }
   h.raw("</div>\n");
 }

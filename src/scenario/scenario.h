@@ -40,7 +40,22 @@ struct RenderSettings {
   std::string colormap = "deep";       // one of colormap_names()
   double contour_interval_m = 0.0;  // depth between contour lines, metres, in [0, 10000]; 0 = auto
   bool show_contours = true;        // draw depth contours in plan views
+  std::string featured = "best";    // the path the figures feature: "best" (the best run) or an
+                                    // algorithm id of planner.algorithms (its best run)
+  bool other_paths = true;          // also draw the other algorithms' best paths, muted
+  double width_mm = 0.0;            // print width, millimetres, in [0, 2000]; 0 = width_px as
+                                    // given. Set: width_px = width_mm / 25.4 · dpi and text is
+                                    // sized in points
+  double dpi = 300.0;               // print resolution, dots per inch, in [50, 2400]; also
+                                    // written into every PNG (pHYs)
+  std::vector<std::string> formats = {"png"};  // figure files: any of png, svg (one each)
 };
+
+/// Figure file formats render.formats may name.
+inline const std::vector<std::string>& figure_format_names() {
+  static const std::vector<std::string> kNames = {"png", "svg"};
+  return kNames;
+}
 
 /// Optimizer ids a scenario may name, in report order (the optimizer factory's ids).
 inline const std::vector<std::string>& optimizer_ids() {

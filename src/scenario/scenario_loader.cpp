@@ -802,12 +802,33 @@ PlannerSettings read_planner(const MapReader& root) {
   return planner;
 }
 
-RenderSettings read_render(const MapReader& root) {
+std::vector<std::string> read_formats(const Context& ctx, const Value& v) {
+  const auto table = string_table<std::string>(figure_format_names());
+  if (v.node.IsScalar()) return {read_enum(ctx, v, table)};  // a single format is a one-item list
+  if (!v.node.IsSequence() || v.node.size() == 0) {
+    ctx.fail(v, "expected a list of figure formats (" + join(figure_format_names()) + "), got " +
+                    describe(v.node));
+  }
+  std::vector<std::string> formats;
+  std::size_t i = 0;
+  for (const auto& item : v.node) {
+    const Value element = make_value(item, v.mark, fmt::format("{}[{}]", v.path, i++));
+    std::string f = read_enum(ctx, element, table);
+    if (std::find(formats.begin(), formats.end(), f) != formats.end()) {
+      ctx.fail(element, fmt::format("expected each format once, got '{}' again", f));
+    }
+    formats.push_back(std::move(f));
+  }
+  return formats;
+}
+
+RenderSettings read_render(const MapReader& root, const std::vector<std::string>& algorithms) {
   RenderSettings r;
   const auto m = root.section("render");
   if (!m) return r;
   m->allow({"width_px", "height_px", "camera", "vertical_exaggeration", "colormap",
-            "contour_interval_m", "show_contours"});
+            "contour_interval_m", "show_contours", "featured", "other_paths", "width_mm", "dpi",
+            "formats"});
   r.width_px = m->integer("width_px", r.width_px, 16, 8192);
   r.height_px = m->integer("height_px", r.height_px, 16, 8192);
   if (const auto c = m->section("camera")) {
@@ -821,6 +842,20 @@ RenderSettings read_render(const MapReader& root) {
   r.colormap = m->enumeration("colormap", r.colormap, string_table<std::string>(colormap_names()));
   r.contour_interval_m = m->number("contour_interval_m", r.contour_interval_m, closed(0, 10000));
   r.show_contours = m->boolean("show_contours", r.show_contours);
+  if (const auto f = m->find("featured")) {
+    std::vector<std::string> ids = algorithm_ids();
+    ids.insert(ids.begin(), "best");
+    r.featured = read_enum(m->ctx(), *f, string_table<std::string>(ids));
+    if (r.featured != "best" &&
+        std::find(algorithms.begin(), algorithms.end(), r.featured) == algorithms.end()) {
+      m->ctx().fail(*f, fmt::format("expected \"best\" or an algorithm of planner.algorithms ({}), got {}",
+                                    join(algorithms), quote(r.featured)));
+    }
+  }
+  r.other_paths = m->boolean("other_paths", r.other_paths);
+  r.width_mm = m->number("width_mm", r.width_mm, closed(0, 2000));
+  r.dpi = m->number("dpi", r.dpi, closed(50, 2400));
+  if (const auto f = m->find("formats")) r.formats = read_formats(m->ctx(), *f);
   return r;
 }
 
@@ -964,7 +999,7 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   }
   read_path(root, s.path);
   s.planner = read_planner(root);
-  s.render = read_render(root);
+  s.render = read_render(root, s.planner.algorithms);
 
   check_inside(ctx, start, s.region);
   check_inside(ctx, goal, s.region);
@@ -1141,6 +1176,11 @@ std::string to_yaml(const Scenario& s) {
   line("  colormap: " + r.colormap);
   line("  contour_interval_m: " + num(r.contour_interval_m));
   line(fmt::format("  show_contours: {}", yaml_bool(r.show_contours)));
+  line("  featured: " + r.featured);
+  line(fmt::format("  other_paths: {}", yaml_bool(r.other_paths)));
+  line("  width_mm: " + num(r.width_mm));
+  line("  dpi: " + num(r.dpi));
+  line(fmt::format("  formats: [{}]", join(r.formats)));
   return y;
 }
 

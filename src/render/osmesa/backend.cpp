@@ -248,16 +248,24 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
   const Lighting& l = scene.lighting;
   glBindVertexArray(vao_.id());
 
-  auto draw_meshes = [&](bool on_top) {
+  // `translucent`: the meshes with opacity < 1, blended over what is drawn, without writing depth.
+  auto draw_meshes = [&](bool on_top, bool translucent = false) {
     glUseProgram(mesh_program_.id());
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
+    if (translucent) {
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+    } else {
+      glDisable(GL_BLEND);
+      glDepthMask(GL_TRUE);
+    }
     glUniformMatrix4fv(gl::uniform(mesh_program_, "u_view_projection"), 1, GL_FALSE, view_proj);
     glUniform3fv(gl::uniform(mesh_program_, "u_view_dir"), 1, g.view_dir);
     glUniform1f(gl::uniform(mesh_program_, "u_ambient"), static_cast<float>(l.ambient));
     glUniform1f(gl::uniform(mesh_program_, "u_diffuse"), static_cast<float>(l.diffuse));
     for (const MeshBatch& m : g.meshes) {
-      if (m.on_top != on_top || m.indices.empty()) continue;
+      if (m.on_top != on_top || m.indices.empty() || (m.opacity < 1.0f) != translucent) continue;
+      glUniform1f(gl::uniform(mesh_program_, "u_opacity"), translucent ? m.opacity : 1.0f);
       glUniform3fv(gl::uniform(mesh_program_, "u_light_dir"), 1, m.headlight ? g.headlight_dir : g.light_dir);
       glUniform1f(gl::uniform(mesh_program_, "u_specular"),
                   static_cast<float>(m.headlight ? l.marker_specular : l.specular));
@@ -321,6 +329,7 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
   };
   draw_meshes(false);
   draw_lines(false);
+  draw_meshes(false, true);
   glDepthMask(GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
   draw_meshes(true);
