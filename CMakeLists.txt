@@ -24,6 +24,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(GDAL CONFIG REQUIRED)
+find_package(PROJ CONFIG REQUIRED)  # the planning frame and geodesics (core); GDAL depends on it too
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -47,3 +48,16 @@ if(AUVPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()
+
+# `cmake --install`: the auvplan binary, every module library with its public headers
+# (include/auvplan/<module>/), and a CMake package: find_package(auvplan) → auvplan::<module>.
+include(CMakePackageConfigHelpers)
+install(EXPORT auvplanTargets NAMESPACE auvplan:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/auvplan")
+configure_package_config_file(cmake/auvplanConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/auvplanConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/auvplan")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/auvplanConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/auvplanConfig.cmake"
+              "${PROJECT_BINARY_DIR}/auvplanConfigVersion.cmake"
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/auvplan")

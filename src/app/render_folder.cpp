@@ -7,6 +7,7 @@
 #include "render/renderer.h"
 #include "results/plan_results.h"
 #include "scenario/scenario_loader.h"
+#include "scenario/scenario_request.h"
 #include "terrain/load_terrain.h"
 
 namespace auvplan::app {
@@ -58,7 +59,14 @@ std::vector<std::string> render_folder(const fs::path& dir, const figures::Figur
     return figures::write_bench_figures(dir, spec, options, &renderer);
   }
   const results::PlanRecord record = results::load_plan_results(dir);
-  const scenario::Scenario sc = plan_scenario(dir, record);
+  scenario::Scenario sc = plan_scenario(dir, record);
+  if (record.legacy_geography) {
+    // Planned before frame.projection and ETOPO5 georeferencing existed: in the legacy frame.
+    sc.projection = Projection::kEquirectangular;
+    if (auto* etopo5 = std::get_if<terrain::Etopo5Source>(&sc.bathymetry)) {
+      etopo5->georeferencing = terrain::Etopo5Georeferencing::kFileAxis;
+    }
+  }
   const figures::FigureSpec spec = figures::plan_figure_spec(sc.render, sc.bathymetry, flags);
   if (sc.horizontal_compression != record.result.horizontal_compression) {
     throw InputError(fmt::format(
@@ -69,7 +77,7 @@ std::vector<std::string> render_folder(const fs::path& dir, const figures::Figur
   }
   terrain::GridInfo info;
   const terrain::Terrain terrain =
-      terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, &info);
+      terrain::load_terrain(sc.bathymetry, scenario::planning_frame(sc), &info);
   if (warnings != nullptr) warnings->insert(warnings->end(), info.warnings.begin(), info.warnings.end());
   render::Renderer renderer;
   return figures::write_plan_figures(dir, record, terrain, spec, options, &renderer);

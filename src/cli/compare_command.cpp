@@ -20,17 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split_list(const std::string& option, const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (item.empty()) throw UsageError(fmt::format("--{}: empty item in '{}'", option, text));
-    items.push_back(item);
-  }
-  if (items.empty()) throw UsageError(fmt::format("--{}: expected a comma-separated list", option));
-  return items;
-}
-
 // --update takes an optional list, which the generic parser cannot express: it
 // is taken out of the words here. "--update=LIST" names figures; a bare "--update" names the next
 // word when that word is neither an option nor an existing folder (GOLDEN and NEW are folders),
@@ -107,7 +96,7 @@ int run_compare_command(std::span<const std::string> args) {
       "no names every failing\n"
       "or new-only entry, else the named ones (relative path, file name or "
       "glob, e.g.\n"
-      "--update=tiny-ridge/terrain.png,'*.json'), and prints each file it "
+      "--update=tiny-ridge/terrain3d.png,'*.json'), and prints each file it "
       "copied.\n"
       "Exit status: 0 when everything passes (or every failure was updated), 1 "
       "when anything\n"

@@ -14,12 +14,15 @@
 #include "cli/commands.h"
 #include "cli/figure_flags.h"
 #include "core/error.h"
+#include "core/geo_format.h"
 #include "core/parallel.h"
 #include "core/progress.h"
 #include "core/version.h"
 #include "app/run_plan.h"
+#include "peers/peer_ids.h"
 #include "results/plan_results.h"
 #include "scenario/scenario.h"
+#include "terrain/terrain.h"
 
 namespace auvplan::cli {
 namespace {
@@ -31,6 +34,33 @@ void progress_line(const std::string& line) {
   std::fflush(stderr);
 }
 
+// What will run: "amfa,ga x 5 run(s), 60000 evaluations each; ompl-rrtstar x 5 run(s), the wall
+// time of amfa's run each; 2 thread(s)". OMPL planners have a time budget, not an evaluation one,
+// and run one at a time.
+std::string runs_line(const app::PlanJob& job, unsigned threads) {
+  const planning::PlanRequest& q = job.request;
+  std::vector<std::string> ours, omplids;
+  for (const auto& id : q.algorithms) (peers::is_peer_planner(id) ? omplids : ours).push_back(id);
+  std::vector<std::string> parts;
+  if (!ours.empty()) {
+    parts.push_back(fmt::format("{} x {} run(s), {} evaluations each", fmt::join(ours, ","),
+                                q.runs, q.max_evaluations));
+  }
+  if (!omplids.empty()) {
+    const auto& ompl = job.scenario.planner.ompl;
+    const std::string budget = ompl.match_time_of.empty()
+                                   ? fmt::format("{:g} s wall time", ompl.time_limit_s)
+                                   : fmt::format("the wall time of {}'s run", ompl.match_time_of);
+    parts.push_back(
+        fmt::format("{} x {} run(s), {} each", fmt::join(omplids, ","), q.runs, budget));
+  }
+  const std::size_t parallel_runs = ours.size() * static_cast<std::size_t>(q.runs);
+  parts.push_back(fmt::format(
+      "{} thread(s)",
+      std::max<std::size_t>(1, std::min<std::size_t>(resolve_thread_count(threads), parallel_runs))));
+  return fmt::format("{}", fmt::join(parts, "; "));
+}
+
 }  // namespace
 
 int run_plan_command(std::span<const std::string> args) {
@@ -38,13 +68,17 @@ int run_plan_command(std::span<const std::string> args) {
       "plan",
       "auvplan plan SCENARIO [-o DIR] [--algorithm ID[,ID...]] [--runs N] [--seed S] "
       "[--threads T] [--evaluations N]",
-      "Plans a path for SCENARIO with each algorithm, N runs each, checks every path against the\n"
-      "seabed at fine resolution, and writes DIR/result.json (status, cost and its terms,\n"
-      "lengths, clearance, parameters, provenance), DIR/summary.csv, the best path as\n"
-      "DIR/path.csv and DIR/path.geojson, its convergence trace as DIR/trace.csv, the same\n"
-      "files for every run under DIR/runs/ALGO-NNN/ (run folders of an earlier plan into DIR\n"
-      "that this one did not write are removed), every run's metrics as DIR/metrics.csv and\n"
-      "DIR/metrics.md, and the figures terrain3d.png,\n"
+      "Plans a path for SCENARIO with each algorithm, N runs each, turns every route into a\n"
+      "trajectory that respects the vehicle's limits (the route itself when none is set), checks\n"
+      "it against the seabed and the limits at fine resolution, and writes DIR/result.json\n"
+      "(status, cost and its terms, lengths, clearance, each limit, parameters, provenance),\n"
+      "DIR/summary.csv, the best route as DIR/path.csv and DIR/path.geojson, its trajectory as\n"
+      "DIR/trajectory.csv, DIR/trajectory.kml and the ArduSub mission DIR/mission.plan\n"
+      "(QGroundControl), its convergence trace as DIR/trace.csv, path.csv, path.geojson and\n"
+      "trace.csv (and trajectory.csv, with vehicle limits) for every run under\n"
+      "DIR/runs/ALGO-NNN/ (run folders of an earlier plan into DIR that this one did not write\n"
+      "are removed), every run's metrics as DIR/metrics.csv and DIR/metrics.md, and the\n"
+      "figures terrain3d.png,\n"
       "plan_view.png, depth_profile.png and convergence.png. Options override the scenario's planner\n"
       "settings. Progress goes to stderr, a summary to stdout. Results do not depend on "
       "--threads.\n"
@@ -109,7 +143,6 @@ int run_plan_command(std::span<const std::string> args) {
   const auto threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
   const app::PlanJob job = app::prepare_plan(scenario_file, overrides, threads);
   const scenario::Scenario& sc = job.scenario;
-  const planning::PlanRequest& request = job.request;
   const fs::path out_dir = parsed.has("output")
                                ? fs::path(parsed.get("output", ""))
                                : fs::path("reports") / results::scenario_folder_name(sc.name);
@@ -124,16 +157,14 @@ int run_plan_command(std::span<const std::string> args) {
   const auto t0 = std::chrono::steady_clock::now();
   const terrain::Terrain terrain = app::load_plan_terrain(job, &info);
   for (const auto& w : info.warnings) std::fprintf(stderr, "%s\n", w.c_str());
+  // The region's one depth range, as the figures show it (not the grid's margin).
+  const terrain::DepthRange range = terrain::region_depth_range(terrain);
   progress_line(fmt::format(
-      "terrain {} x {} nodes, seabed {:.0f} to {:.0f} m deep, loaded in {:.2f} s{}",
-      terrain.grid().nx, terrain.grid().ny, -terrain.max_elevation(), -terrain.min_elevation(),
+      "terrain {} x {} nodes, {}, loaded in {:.2f} s{}", terrain.grid().nx, terrain.grid().ny,
+      format_depth_range(range.shoalest_m, range.deepest_m),
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
       info.description.empty() ? "" : " (" + info.description + ")"));
-  progress_line(fmt::format(
-      "{} x {} run(s), {} evaluations each, {} thread(s)", fmt::join(request.algorithms, ","),
-      request.runs, request.max_evaluations,
-      std::min<std::size_t>(resolve_thread_count(threads),
-                            request.algorithms.size() * static_cast<std::size_t>(request.runs))));
+  progress_line(runs_line(job, threads));
 
   // --- plan, then write
   // ----------------------------------------------------------------------------
@@ -152,11 +183,13 @@ int run_plan_command(std::span<const std::string> args) {
   // ---------------------------------------------------------------------------
   const auto& res = record.result;
   std::string text = fmt::format("{}: {}\n", planning::to_string(res.status), res.message);
+  std::size_t width = 0;
+  for (const auto& s : res.summaries) width = std::max(width, s.algorithm.size());
   for (const auto& s : res.summaries) {
     text += fmt::format(
-        "  {:<5} {} run(s): {} feasible; cost best {:.6g}, median {:.6g}, worst {:.6g}; "
+        "  {:<{}} {} run(s): {} feasible; cost best {:.6g}, median {:.6g}, worst {:.6g}; "
         "best length {:.3f} km\n",
-        s.algorithm, s.runs, s.feasible_runs, s.best_cost, s.median_cost, s.worst_cost,
+        s.algorithm, width, s.runs, s.feasible_runs, s.best_cost, s.median_cost, s.worst_cost,
         s.best_length_km);
   }
   text += fmt::format("results in {}\n", out_dir.string());

@@ -106,6 +106,9 @@ std::vector<LegendItem> path_legend_items(const PathFigureData& data, const Figu
     const PathRole role = k == 0 ? PathRole::kFeatured : PathRole::kMuted;
     items.push_back({.label = label, .line = style.legend_path_line(role, p.color, p.dash)});
   }
+  if (!data.paths.empty() && !data.paths.front().route.empty()) {
+    items.push_back({.label = "Route points", .marker = style.route_point_marker(data.paths.front().color)});
+  }
   for (const auto& [end, name, problem] :
        {std::tuple{Endpoint::kStart, "Start", data.start_problem}, std::tuple{Endpoint::kGoal, "Goal", data.goal_problem}}) {
     if (problem.empty()) {

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/geodesic.h"
 #include "figures/contour_labels.h"
 #include "figures/contours.h"
 #include "figures/furniture.h"
@@ -40,21 +41,37 @@ Color shade(Color c, double f) {
 struct MapView {
   double lon0, lon1, lat0, lat1;  // the view, degrees
   bool on_edge = false;           // a path touches the region's edge: the view is grown
-  double x_per_deg, y_per_deg;    // planning-frame units per degree
+  double x_per_deg, y_per_deg;    // planning-frame units per degree (at the centre if projected)
+  double m_per_deg_lon, m_per_deg_lat;  // ground metres per degree at the centre (geodesic)
 };
+
+// Ground metres per degree at the region's centre, on the ellipsoid: the scale bar's and, in a
+// projected frame, the map's shape.
+std::pair<double, double> metres_per_degree(const GeoBox& geo) {
+  const double lon_c = geo.center_lon_deg(), lat_c = geo.center_lat_deg();
+  return {geodesic_distance_m({lon_c - 0.005, lat_c, 0.0}, {lon_c + 0.005, lat_c, 0.0}) / 0.01,
+          geodesic_distance_m({lon_c, lat_c - 0.005, 0.0}, {lon_c, lat_c + 0.005, 0.0}) / 0.01};
+}
 
 MapView map_view(const LocalFrame& frame, const terrain::Rect& region,
                  const std::vector<FigurePath>& paths) {
   const GeoBox& geo = frame.box();
   const double lon_span = geo.lon_max_deg - geo.lon_min_deg,
                lat_span = geo.lat_max_deg - geo.lat_min_deg;
+  const auto [m_lon, m_lat] = metres_per_degree(geo);
+  // The map is drawn in longitude and latitude: in the equirectangular frame that is the frame's
+  // own rectangle; in a projected one a degree is as long as on the ground at the centre.
+  const double c = frame.horizontal_compression();
+  const bool projected = !frame.axis_aligned();
   MapView v{geo.lon_min_deg,
             geo.lon_max_deg,
             geo.lat_min_deg,
             geo.lat_max_deg,
             false,
-            (region.x_max - region.x_min) / lon_span,
-            (region.y_max - region.y_min) / lat_span};
+            projected ? m_lon / c : (region.x_max - region.x_min) / lon_span,
+            projected ? m_lat / c : (region.y_max - region.y_min) / lat_span,
+            m_lon,
+            m_lat};
   const double tol = 0.004 * std::max(lon_span, lat_span);
   for (const FigurePath& p : paths) {
     for (const LocalPoint& q : p.points) {
@@ -79,8 +96,10 @@ MapView map_view(const LocalFrame& frame, const terrain::Rect& region,
 }
 
 // Relief colours (land on a scale of its own), row 0 at the north edge, optionally hill-shaded.
-std::shared_ptr<render::Image> depth_raster(const SeabedRaster& seabed, double region_extent,
-                                            double compression, const FigureSpec& spec,
+// `ground_extent_m` is the region's larger side and `m_per_x`, `m_per_y` the ground metres per unit
+// of the raster's x and y (planning-frame units × compression, or degrees × metres per degree).
+std::shared_ptr<render::Image> depth_raster(const SeabedRaster& seabed, double ground_extent_m,
+                                            double m_per_x, double m_per_y, const FigureSpec& spec,
                                             const ReliefColors& colors) {
   const terrain::ElevationGrid& grid = seabed.grid;
   const int nx = grid.nx, ny = grid.ny;
@@ -88,15 +107,15 @@ std::shared_ptr<render::Image> depth_raster(const SeabedRaster& seabed, double r
   auto raster = std::make_shared<render::Image>(nx, ny);
   const double relief = deepest - shoalest;
   const double z_factor =
-      relief > 0.0 ? std::max(1.0, kShadeRelief * region_extent * compression / relief) : 1.0;
+      relief > 0.0 ? std::max(1.0, kShadeRelief * ground_extent_m / relief) : 1.0;
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       Color c = colors.at_depth(-grid.at(i, j));
       if (spec.hillshade && relief > 0.0) {
         const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
         const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
-        const double gx = (grid.at(i1, j) - grid.at(i0, j)) / ((i1 - i0) * grid.dx * compression) * z_factor;
-        const double gy = (grid.at(i, j1) - grid.at(i, j0)) / ((j1 - j0) * grid.dy * compression) * z_factor;
+        const double gx = (grid.at(i1, j) - grid.at(i0, j)) / ((i1 - i0) * grid.dx * m_per_x) * z_factor;
+        const double gy = (grid.at(i, j1) - grid.at(i, j0)) / ((j1 - j0) * grid.dy * m_per_y) * z_factor;
         const double norm = std::sqrt(gx * gx + gy * gy + 1.0);
         const double lambert = (-gx * kLight[0] - gy * kLight[1] + kLight[2]) / norm;
         // 1 on flat ground, so a flat seabed keeps exactly its colour.
@@ -120,8 +139,9 @@ std::string plan_view_subtitle(const MapFacts& f) {
   // Land (negative depth) is named as such rather than printed as a negative depth.
   std::string subtitle =
       f.shoalest >= 0.0 ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m", f.shoalest, f.deepest)
-                        : fmt::format("Land up to {:.0f} m (heavy line: coast), seabed to {:.0f} m deep",
-                                      -f.shoalest, f.deepest);
+                        : fmt::format("Seabed down to {:.0f} m deep, land up to {:.0f} m above sea level "
+                                      "(heavy line: coast)",
+                                      f.deepest, -f.shoalest);
   if (f.contour_interval > 0.0) {
     subtitle += fmt::format("; contours every {} m", render::format_number(f.contour_interval, f.contour_interval));
   }
@@ -268,6 +288,14 @@ DepthRange add_path_layers(render::Chart& chart, const LocalFrame& frame, const 
     line.style.color = path_map.at(0.5);
   }
   chart.add_line(std::move(line));
+  // A trajectory's route points as markers (the optimizer's decision variables).
+  const FigurePath& featured = data.paths.front();
+  if (featured.route.size() > 2) {
+    const std::vector<LocalPoint> inner(featured.route.begin() + 1, featured.route.end() - 1);
+    const GeoLine r = geo_line(frame, inner);
+    chart.add_scatter({.label = "Route points", .x = r.lon, .y = r.lat,
+                       .style = style.route_point_marker(featured.color)});
+  }
   return range;
 }
 
@@ -422,7 +450,8 @@ PlanViewFigure draw_plan_view(const terrain::Terrain& terrain, const PathFigureD
   // Annotations inside the plot: scale bar (bottom left), north arrow (top left), contour labels
   // clear of both, of the paths and of the endpoints; credit and provenance below.
   const Rect plot = fig.layout.plot;
-  const double km_across = (view.lon1 - view.lon0) * view.x_per_deg * frame.horizontal_compression() / 1000.0;
+  // Real kilometres (geodesic) across the plot at the region's centre latitude.
+  const double km_across = (view.lon1 - view.lon0) * view.m_per_deg_lon / 1000.0;
   const Vec2 bar_origin{plot.left() + style.px(style.map.scale_bar_inset_x),
                         plot.bottom() - style.px(style.map.scale_bar_inset_y)};
   std::vector<Rect> taken{render::draw_scale_bar(
@@ -445,11 +474,24 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
                                 const FigureSpec& spec) {
   spec.validate("plan_view");
   require_drawable_paths(data.paths, "plan view");
-  const SeabedRaster seabed = resample_seabed(terrain, spec.raster_nodes);
+  const LocalFrame& frame = terrain.frame();
+  const double c = frame.horizontal_compression();
   const terrain::Rect region = terrain.region();
-  const double extent = std::max(region.x_max - region.x_min, region.y_max - region.y_min);
+  const double extent_m = std::max(region.x_max - region.x_min, region.y_max - region.y_min) * c;
+  SeabedRaster seabed = resample_seabed(terrain, spec.raster_nodes);
+  double m_per_x = c, m_per_y = c;
+  if (!frame.axis_aligned()) {
+    // A projected frame's x/y rectangle is another shape than the region's lon/lat box, which the
+    // map draws: the raster samples that box through the frame.
+    const GeoBox& geo = frame.box();
+    std::tie(m_per_x, m_per_y) = metres_per_degree(geo);
+    const auto [gnx, gny] =
+        terrain::sample_size((geo.lon_max_deg - geo.lon_min_deg) * m_per_x,
+                             (geo.lat_max_deg - geo.lat_min_deg) * m_per_y, spec.raster_nodes);
+    seabed.grid = terrain::resample_geographic(terrain, gnx, gny);
+  }
   const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, spec.scaled_style());
-  const auto raster = depth_raster(seabed, extent, terrain.frame().horizontal_compression(), spec, relief);
+  const auto raster = depth_raster(seabed, extent_m, m_per_x, m_per_y, spec, relief);
   // The canvas follows the map's aspect ratio: drawn once at the spec's size to see how tall the
   // map needs to be at this width, then again at that height (never taller than asked for).
   PlanViewFigure fig = draw_plan_view(terrain, data, spec, seabed, raster);

@@ -124,6 +124,14 @@ render::MarkerStyle FigureStyle::invalid_endpoint_marker(Endpoint end, MarkerPla
   return m;
 }
 
+render::MarkerStyle FigureStyle::route_point_marker(Color color) const {
+  return {.shape = render::MarkerShape::kCircle,
+          .size_px = px(chart.route_point),
+          .fill = render::colors::kWhite,
+          .edge = color,
+          .edge_width_px = px(chart.route_point_edge)};
+}
+
 render::MarkerStyle FigureStyle::endpoint_marker(Endpoint end, MarkerPlace place) const {
   const Color fill = end == Endpoint::kStart ? endpoint.start : endpoint.goal;
   switch (place) {

@@ -172,6 +172,7 @@ struct FigureStyle {
     double trace_width = 1.6;  // the faint always-on-top trace through ridges
     float trace_alpha = 0.45f;
     double drop_line_width = 1.0;
+    double route_point_radius = 3.5;  // white spheres on a trajectory's route points
     render::Color drop_line = render::Color{0.15f, 0.15f, 0.15f, 0.55f};
     double endpoint_radius = 7.0;
     double muted_width = 2.0;          // the other paths: thin lines, not tubes
@@ -263,7 +264,7 @@ struct FigureStyle {
     double profile_line = 2.4;  // the path in the depth profile
     double series_line = 2.2;   // a convergence median
     float band_alpha = 0.22f;   // interquartile bands
-    double route_point = 5.0;   // route-point markers on the profile
+    double route_point = 5.0;   // route-point markers (profile, plan view, legend)
     double route_point_edge = 1.3;
     render::Color seabed = render::Color::hex(0x9C8A6E);
     render::Color clearance_band = render::Color::hex(0xE69F00, 0.45f);
@@ -328,6 +329,8 @@ struct FigureStyle {
   render::MarkerStyle invalid_endpoint_marker(Endpoint end, MarkerPlace place) const;
   /// The start or goal marker at `place`.
   render::MarkerStyle endpoint_marker(Endpoint end, MarkerPlace place) const;
+  /// A route point (the optimizer's decision variable) on the featured path, in its colour.
+  render::MarkerStyle route_point_marker(render::Color color) const;
   /// The path's depth colour scale (shallow first).
   render::Colormap path_depth_colormap() const;
 };

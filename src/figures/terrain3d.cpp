@@ -230,10 +230,17 @@ void add_depth_cues(render::Scene& scene, const terrain::Terrain& terrain, const
   curtain.opacity = sp.curtain_alpha;
   scene.add_mesh(std::move(curtain));
   scene.add_line(shadow, {.color = sp.shadow, .width_px = style.px(sp.shadow_width)});
-  for (std::size_t k = 1; k + 1 < p.points.size(); ++k) {
-    const LocalPoint& q = p.points[k];
+  // On a trajectory the drop lines start at the route points, which are also marked.
+  const std::vector<LocalPoint>& vertices = p.route.empty() ? p.points : p.route;
+  for (std::size_t k = 1; k + 1 < vertices.size(); ++k) {
+    const LocalPoint& q = vertices[k];
     scene.add_line({{q.x, q.y, q.z}, {q.x, q.y, terrain.elevation(q.x, q.y)}},
                    {.color = sp.drop_line, .width_px = style.px(sp.drop_line_width)});
+    if (!p.route.empty()) {
+      scene.add_sphere({q.x, q.y, q.z}, {.radius = style.px(sp.route_point_radius),
+                                         .unit = render::SizeUnit::kPixels,
+                                         .color = render::colors::kWhite});
+    }
   }
 }
 
@@ -324,14 +331,35 @@ render::AxesBoxOptions horizontal_axes(const LocalFrame& frame, const terrain::R
   auto lat_of_y = [=](double y) {
     return geo.lat_min_deg + (y - region.y_min) / height * (geo.lat_max_deg - geo.lat_min_deg);
   };
+  std::vector<double> lon_values, lat_values;
   for (const auto& t : render::linear_ticks(geo.lon_min_deg, geo.lon_max_deg, 5)) {
     axes.x.ticks.push_back(frame.local_from_geo({t.value, geo.center_lat_deg(), 0.0}).x);
+    lon_values.push_back(t.value);
   }
   for (const auto& t : render::linear_ticks(geo.lat_min_deg, geo.lat_max_deg, 5)) {
     axes.y.ticks.push_back(frame.local_from_geo({geo.center_lon_deg(), t.value, 0.0}).y);
+    lat_values.push_back(t.value);
   }
-  axes.x.format = [=](double x) { return format_longitude(lon_of_x(x), lon_step); };
-  axes.y.format = [=](double y) { return format_latitude(lat_of_y(y), lat_step); };
+  // In a projected frame meridians and parallels are not straight: a tick marks where its line
+  // crosses the region's centre line and is labelled with its own value.
+  auto value_at = [](const std::vector<double>& at, const std::vector<double>& values, double v) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < at.size(); ++k) {
+      if (std::abs(at[k] - v) < std::abs(at[best] - v)) best = k;
+    }
+    return values[best];
+  };
+  if (frame.axis_aligned()) {
+    axes.x.format = [=](double x) { return format_longitude(lon_of_x(x), lon_step); };
+    axes.y.format = [=](double y) { return format_latitude(lat_of_y(y), lat_step); };
+  } else {
+    axes.x.format = [=, xs = axes.x.ticks](double x) {
+      return format_longitude(value_at(xs, lon_values, x), lon_step);
+    };
+    axes.y.format = [=, ys = axes.y.ticks](double y) {
+      return format_latitude(value_at(ys, lat_values, y), lat_step);
+    };
+  }
   axes.x.label = "Longitude";
   axes.y.label = "Latitude";
   return axes;

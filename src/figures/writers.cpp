@@ -89,6 +89,11 @@ PathFigureData plan_figure_data(const results::PlanRecord& record, const FigureS
     const SeriesLook look = spec.style.palette.look(run.algorithm, at);
     FigurePath p{.label = algorithm_label(run.algorithm), .color = look.color, .points = run.path, .dash = look.dash,
                  .feasible = run.status == planning::PlanStatus::kFeasible};
+    // What the vehicle flies: with vehicle limits the trajectory, its route points as markers.
+    if (run.trajectory.shaped && run.trajectory.samples.size() >= 2) {
+      p.points = run.trajectory.points();
+      p.route = run.path;
+    }
     if (p.points.size() >= 2) d.paths.push_back(std::move(p));
   };
   // The featured run: the named algorithm's best (the paper's AMFA for its Figures 17–18), else

@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace auvplan::planning {
@@ -24,10 +25,24 @@ double distance(double ax, double ay, double az, double bx, double by, double bz
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-// Upper bound of a bicubic cell from 16 samples of it: the samples at t, s ∈ {0, 1/3, 2/3, 1}
-// determine the polynomial, whose Bernstein coefficients b = A⁻¹·V·A⁻ᵀ (A[a][k] = B_k(t_a), the
-// cubic Bernstein basis at the sample positions) bound it from above by the convex-hull property.
-std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain) {
+// Subcells per grid cell along x and y for the seabed bounds: as many as keep the table at 16,384
+// entries or fewer (4 for the paper's 24 × 24 cells, 1 for a 129² synthetic grid), so building it
+// stays a millisecond or two while a small grid of large cells (ETOPO5's 9 km cells, where one
+// reef lifts the bound of the whole cell) gets bounds 16 times as local.
+int subcells_per_cell(const terrain::ElevationGrid& g) {
+  const double cells = static_cast<double>(g.nx - 1) * (g.ny - 1);
+  for (const int s : {4, 2}) {
+    if (cells * s * s <= 16384.0) return s;
+  }
+  return 1;
+}
+
+// Upper bound of each of the s × s sub-patches of every bicubic cell from 16 samples of it: the
+// samples at t, u ∈ {0, 1/3, 2/3, 1} of the sub-patch determine its polynomial (the cell's,
+// restricted), whose Bernstein coefficients b = A⁻¹·V·A⁻ᵀ (A[a][k] = B_k(t_a), the cubic
+// Bernstein basis at the sample positions) bound it from above by the convex-hull property.
+// Row-major over the (nx − 1)·s × (ny − 1)·s sub-patches.
+std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain, int s) {
   const auto& g = terrain.grid();
   Eigen::Matrix4d a;
   for (int r = 0; r < 4; ++r) {
@@ -38,16 +53,18 @@ std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain) {
     a(r, 3) = t * t * t;
   }
   const Eigen::Matrix4d inv = a.inverse();
-  std::vector<double> bounds(static_cast<std::size_t>(g.nx - 1) * (g.ny - 1));
-  for (int j = 0; j < g.ny - 1; ++j) {
-    for (int i = 0; i < g.nx - 1; ++i) {
+  const std::size_t across = static_cast<std::size_t>(g.nx - 1) * s;
+  std::vector<double> bounds(across * static_cast<std::size_t>(g.ny - 1) * s);
+  for (int j = 0; j < (g.ny - 1) * s; ++j) {
+    for (int i = 0; i < (g.nx - 1) * s; ++i) {
       Eigen::Matrix4d v;
       double scale = 0.0;
       for (int r = 0; r < 4; ++r) {
         for (int c = 0; c < 4; ++c) {
-          // Sample positions strictly as the cell's own coordinates (the corners are nodes).
-          const double x = g.x0 + (i + r / 3.0) * g.dx;
-          const double y = g.y0 + (j + c / 3.0) * g.dy;
+          // Sample positions strictly in the cell's own coordinates (a sub-patch's far corners
+          // are the cell's nodes where they coincide).
+          const double x = g.x0 + (i / s + (i % s + r / 3.0) / s) * g.dx;
+          const double y = g.y0 + (j / s + (j % s + c / 3.0) / s) * g.dy;
           v(r, c) = terrain.elevation(x, y);
           scale = std::max(scale, std::abs(v(r, c)));
         }
@@ -55,7 +72,7 @@ std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain) {
       const Eigen::Matrix4d b = inv * v * inv.transpose();
       // Rounding in the samples and the transform is ~1e-12 of the values; 1e-9 relative plus
       // 1e-6 m covers it with a wide margin.
-      bounds[static_cast<std::size_t>(j) * (g.nx - 1) + i] = b.maxCoeff() + 1e-9 * scale + 1e-6;
+      bounds[static_cast<std::size_t>(j) * across + i] = b.maxCoeff() + 1e-9 * scale + 1e-6;
     }
   }
   return bounds;
@@ -67,9 +84,11 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
     : terrain_(&terrain),
       clearance_(limits.min_clearance_m),
       z_floor_(limits.max_depth_m > 0.0 ? -limits.max_depth_m
-                                        : -std::numeric_limits<double>::infinity()) {
+                                        : -std::numeric_limits<double>::infinity()),
+      z_ceiling_(limits.min_depth_m > 0.0 ? -limits.min_depth_m : 0.0) {
   const auto& g = terrain.grid();
-  cell_clear_z_ = cell_upper_bounds(terrain);
+  const int s = subcells_per_cell(g);
+  cell_clear_z_ = cell_upper_bounds(terrain, s);
   double highest = -std::numeric_limits<double>::infinity();
   for (double& b : cell_clear_z_) {
     highest = std::max(highest, b);
@@ -77,26 +96,31 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
   }
   z_always_clear_ = highest + clearance_;
   x0_ = g.x0, y0_ = g.y0;
-  inv_dx_ = 1.0 / g.dx, inv_dy_ = 1.0 / g.dy;
-  // Largest cell index; a coordinate on the far edge maps into the last cell, as in the terrain.
-  u_last_ = std::nextafter(static_cast<double>(g.nx - 1), 0.0);
-  v_last_ = std::nextafter(static_cast<double>(g.ny - 1), 0.0);
-  cells_x_ = static_cast<std::size_t>(g.nx - 1);
+  inv_dx_ = s / g.dx, inv_dy_ = s / g.dy;
+  // Largest sub-patch index; a coordinate on the far edge maps into the last one, as the terrain
+  // maps it into its last cell.
+  u_last_ = std::nextafter(static_cast<double>((g.nx - 1) * s), 0.0);
+  v_last_ = std::nextafter(static_cast<double>((g.ny - 1) * s), 0.0);
+  cells_x_ = static_cast<std::size_t>((g.nx - 1) * s);
 }
 
+LimitCounter::LimitCounter(const VehicleLimits& limits, double horizontal_compression)
+    : pitch_slope_(limits.max_pitch_deg > 0.0
+                       ? std::tan(limits.max_pitch_deg * (std::numbers::pi / 180.0)) *
+                             horizontal_compression
+                       : 0.0),
+      turn_radius_(limits.min_turn_radius_m / horizontal_compression) {}
+
 SearchBox search_box(const terrain::Terrain& terrain, const VehicleLimits& limits) {
-  const LocalFrame& frame = terrain.frame();
-  const GeoBox& box = frame.box();
-  // The frame is equirectangular: x depends on longitude only and y on latitude only.
-  const LocalPoint sw = frame.local_from_geo({box.lon_min_deg, box.lat_min_deg, 0.0});
-  const LocalPoint ne = frame.local_from_geo({box.lon_max_deg, box.lat_max_deg, 0.0});
+  const PlaneRect region = terrain.frame().region_rect();
   const auto& grid = terrain.grid();
   SearchBox b{};
-  b.x_lo = std::max(sw.x, grid.x0);
-  b.x_hi = std::min(ne.x, grid.x_max());
-  b.y_lo = std::max(sw.y, grid.y0);
-  b.y_hi = std::min(ne.y, grid.y_max());
-  b.z_hi = 0.0;
+  b.x_lo = std::max(region.x_min, grid.x0);
+  b.x_hi = std::min(region.x_max, grid.x_max());
+  b.y_lo = std::max(region.y_min, grid.y0);
+  b.y_hi = std::min(region.y_max, grid.y_max());
+  // +0.0 without a min depth, not −0.0: a coordinate clamped to the surface must stay +0.0.
+  b.z_hi = limits.min_depth_m > 0.0 ? -limits.min_depth_m : 0.0;
   b.z_lo = terrain.min_elevation();
   if (limits.max_depth_m > 0.0) b.z_lo = std::max(b.z_lo, -limits.max_depth_m);
   if (!(b.x_lo < b.x_hi) || !(b.y_lo < b.y_hi)) {
@@ -117,7 +141,8 @@ PathProblem::PathProblem(const terrain::Terrain& terrain, LocalPoint start, Loca
       start_(start),
       goal_(goal),
       options_(options),
-      obstacles_(terrain, options.vehicle) {
+      obstacles_(terrain, options.vehicle),
+      limits_(options.vehicle, terrain.frame().horizontal_compression()) {
   options_.validate();
   const SearchBox box = search_box(terrain, options_.vehicle);
   x_lo_ = box.x_lo, x_hi_ = box.x_hi, y_lo_ = box.y_lo, y_hi_ = box.y_hi;
@@ -167,7 +192,15 @@ CostTerms PathProblem::cost_terms(std::span<const double> x) const {
   terms.length = length;
   terms.route_points_inside = k1;
   terms.evaluating_points_inside = k2;
-  terms.danger = collision_cost_ * (k1 + k2);
+  limits_.count(
+      n + 2,
+      [&](std::size_t i) {
+        if (i == 0) return start_;
+        if (i == n + 1) return goal_;
+        return LocalPoint{x[3 * (i - 1)], x[3 * (i - 1) + 1], x[3 * (i - 1) + 2]};
+      },
+      terms);
+  terms.danger = collision_cost_ * (k1 + k2 + terms.steep_segments + terms.cramped_segments);
   terms.total = options_.cost.length_weight * length + options_.cost.danger_weight * terms.danger;
   return terms;
 }
@@ -224,7 +257,11 @@ void PathProblem::exclude(std::span<double> x) const {
 
 void PathProblem::contract(std::span<double> x) const {
   const auto n = static_cast<std::size_t>(options_.route_points);
-  const double k = options_.operators.resistance;
+  // Both rules as S = kk·((P_{i−1} − P_i) + (P_{i+1} − P_i)): the fraction k of the way to the
+  // midpoint is half of eq. (10)'s k.
+  const double k = options_.operators.contracting_rule == ContractingRule::kMidpointFraction
+                       ? 0.5 * options_.operators.resistance
+                       : options_.operators.resistance;
   for (int sweep = 0; sweep < options_.operators.contracting_sweeps; ++sweep) {
     for (std::size_t i = 0; i < n; ++i) {
       const double* prev = i == 0 ? nullptr : &x[3 * (i - 1)];
@@ -290,17 +327,6 @@ double planning_length(std::span<const LocalPoint> path) {
     total += distance(path[i - 1].x, path[i - 1].y, path[i - 1].z, path[i].x, path[i].y, path[i].z);
   }
   return total;
-}
-
-double real_length_km(std::span<const LocalPoint> path, double horizontal_compression) {
-  double total = 0.0;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const double dx = (path[i].x - path[i - 1].x) * horizontal_compression;
-    const double dy = (path[i].y - path[i - 1].y) * horizontal_compression;
-    const double dz = path[i].z - path[i - 1].z;
-    total += std::sqrt(dx * dx + dy * dy + dz * dz);
-  }
-  return total / 1000.0;
 }
 
 }  // namespace auvplan::planning

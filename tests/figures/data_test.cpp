@@ -3,13 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "test_util.h"
+#include "core/geodesic.h"
 #include "figures/common.h"
 #include "figures/contours.h"
 #include "figures/convergence.h"
 #include "figures/profile.h"
+#include "figures/writers.h"
 
 namespace auvplan::figures {
 namespace {
@@ -70,15 +73,23 @@ TEST(DepthProfile, FlatSeabedStraightPathInTrueKilometres) {
   const LocalPoint b{r.x_min + 10100.0, r.y_min + 100.0, -500.0};
   const auto path = testing::straight_path(a, b, 3);
   const DepthProfile p = depth_profile(t, path, 101);
-  EXPECT_NEAR(p.length_km, 10.0, 1e-9);
+  // Distances are geodesic: the legs' geodesics, within the frame's scale error of its 10 km.
+  double real_km = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    real_km += geodesic_distance_m(t.frame().geo_from_local(path[k - 1]),
+                                   t.frame().geo_from_local(path[k])) /
+               1000.0;
+  }
+  EXPECT_NEAR(p.length_km, real_km, 1e-9);
+  EXPECT_NEAR(p.length_km / 10.0, 1.0, 1.001 * t.frame().scale_error().worst);
   ASSERT_EQ(p.vertex_along_km.size(), 5u);
-  EXPECT_NEAR(p.vertex_along_km[2], 5.0, 1e-9);
+  EXPECT_NEAR(p.vertex_along_km[2], real_km / 2.0, 1e-6);
   EXPECT_DOUBLE_EQ(p.along_km.front(), 0.0);
-  EXPECT_NEAR(p.along_km.back(), 10.0, 1e-9);
+  EXPECT_NEAR(p.along_km.back(), real_km, 1e-9);
   for (double d : p.seabed_depth_m) EXPECT_NEAR(d, 1000.0, 1e-6);
   // Deepest point of the path is the goal: 500 m clearance there.
   EXPECT_NEAR(p.min_clearance_m, 500.0, 1e-6);
-  EXPECT_NEAR(p.min_clearance_along_km, 10.0, 1e-9);
+  EXPECT_NEAR(p.min_clearance_along_km, real_km, 1e-9);
   EXPECT_GE(p.along_km.size(), 101u);
 }
 
@@ -87,7 +98,9 @@ TEST(DepthProfile, CompressionIsUndone) {
   const terrain::Rect r = t.region();
   const std::vector<LocalPoint> path{{r.x_min, r.y_min, -100.0},
                                      {r.x_min + 30.0, r.y_min + 40.0, -100.0}};
-  EXPECT_NEAR(depth_profile(t, path).length_km, 5.0, 1e-9);  // 50 planning units × 100 m
+  // 50 planning units × 100 m = 5 km in the frame, the geodesic within its scale error.
+  EXPECT_NEAR(depth_profile(t, path).length_km / 5.0, 1.0, 1.001 * t.frame().scale_error().worst);
+  EXPECT_GT(depth_profile(t, path).length_km, 4.9);
 }
 
 TEST(DepthProfile, RejectsShortPaths) {
@@ -172,8 +185,43 @@ TEST(FigureLabels, ColormapsAndIntervals) {
   EXPECT_DOUBLE_EQ(nice_contour_interval(0.0, 3000.0, 10), 500.0);
   EXPECT_DOUBLE_EQ(nice_contour_interval(0.0, 230.0, 10), 25.0);
   EXPECT_DOUBLE_EQ(nice_contour_interval(5.0, 5.0, 10), 0.0);
-  EXPECT_EQ(grid_size_for(2000.0, 1000.0, 512), std::make_pair(512, 256));
-  EXPECT_EQ(grid_size_for(10.0, 1000.0, 512), std::make_pair(5, 512));
+  EXPECT_EQ(terrain::sample_size(2000.0, 1000.0, 512), std::make_pair(512, 256));
+  EXPECT_EQ(terrain::sample_size(10.0, 1000.0, 512), std::make_pair(5, 512));
+}
+
+TEST(PlanFigureData, DrawsTheTrajectoryWithItsRoutePointsWhenLimitsShapedIt) {
+  results::PlanRecord record;
+  record.request.algorithms = {"amfa", "fa"};
+  planning::RunPlan shaped;
+  shaped.algorithm = "amfa";
+  shaped.path = {{0, 0, -100}, {50, 40, -120}, {100, 0, -100}};
+  shaped.trajectory.shaped = true;
+  for (int k = 0; k <= 10; ++k) {
+    planning::TrajectorySample t;
+    t.p = {10.0 * k, 4.0 * (k <= 5 ? k : 10 - k), -100.0 - k};
+    shaped.trajectory.samples.push_back(t);
+  }
+  planning::RunPlan plain;
+  plain.algorithm = "fa";
+  plain.path = {{0, 0, -100}, {50, -40, -110}, {100, 0, -100}};
+  record.result.runs = {shaped, plain};
+  record.result.best = 0;
+  record.result.summaries = {planning::summarize_runs("amfa", std::span(record.result.runs).first(1)),
+                             planning::summarize_runs("fa", std::span(record.result.runs).subspan(1))};
+  const PathFigureData d = plan_figure_data(record);
+  ASSERT_EQ(d.paths.size(), 2u);
+  ASSERT_EQ(d.paths[0].points.size(), 11u);  // the trajectory's samples …
+  EXPECT_EQ(d.paths[0].points[3].y, 12.0);
+  ASSERT_EQ(d.paths[0].route.size(), 3u);  // … with the route points as markers
+  EXPECT_EQ(d.paths[0].route[1].x, 50.0);
+  // Limits off: the route is the path, as before trajectories.
+  ASSERT_EQ(d.paths[1].points.size(), 3u);
+  EXPECT_EQ(d.paths[1].points[1].y, -40.0);
+  EXPECT_TRUE(d.paths[1].route.empty());
+  // The legend says what the markers are.
+  const auto items = path_legend_items(d, 1.0);
+  EXPECT_TRUE(std::any_of(items.begin(), items.end(),
+                          [](const LegendItem& i) { return i.label == "Route points"; }));
 }
 
 }  // namespace

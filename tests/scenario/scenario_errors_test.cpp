@@ -40,13 +40,14 @@ const std::vector<Case> kCases = {
     {"infinity", "7:27: error: frame.horizontal_compression: expected a finite number, got '.inf'"},
     {"unknown-key",
      "7:3: error: planner: unknown key 'populaton' (did you mean 'population'? valid keys: "
-     "algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
+     "profile, algorithms, population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, "
+     "ompl)"},
     {"unknown-key-top-level",
      "4:1: error: unknown key 'strat' (did you mean 'start'? valid keys: name, "
      "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
      "operators, planner, render)"},
     {"unknown-key-for-source",
-     "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source)"},
+     "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source, georeferencing)"},
     {"bad-enum",
      "7:22: error: planner.algorithms[1]: unknown value 'psoo' (expected one of: amfa, fa, pso, "
      "ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
@@ -81,12 +82,13 @@ const std::vector<Case> kCases = {
     {"lone-comma", "2:1: error: invalid YAML: unexpected ','"},
     {"control-character", "2:8: error: invalid YAML: control character \\x00 is not allowed"},
     {"start-outside-region",
-     "4:8: error: start: (110.2°E, 17°N) is outside the region [111, 113]°E × "
-     "[15.5, 17.5]°N"},
+     "4:8: error: start: (110.2°E, 17°N) is outside the region 111°E to 113°E, 15.5°N to "
+     "17.5°N"},
     {"goal-outside-region",
-     "5:7: error: goal: (112.5°E, 18°N) is outside the region [111, 113]°E × [15.5, 17.5]°N"},
+     "5:7: error: goal: (112.5°E, 18°N) is outside the region 111°E to 113°E, 15.5°N to 17.5°N"},
     {"region-inverted",
-     "2:41: error: region.lon_max_deg: expected a number > region.lon_min_deg (113), got 111"},
+     "2:41: error: region.lon_max_deg: expected a number > region.lon_min_deg (113), or one "
+     "that puts the region across the antimeridian at most 180° wide (170 to -170), got 111"},
     {"latitude-out-of-range",
      "2:78: error: region.lat_max_deg: expected a number in [-90, 90], got 95"},
     {"weights-not-summing",
@@ -94,6 +96,17 @@ const std::vector<Case> kCases = {
      "= 1.2"},
     {"deeper-than-max-depth",
      "5:49: error: goal.depth_m: expected a depth <= vehicle.max_depth_m (400), got 450"},
+    {"shallower-than-min-depth",
+     "4:50: error: start.depth_m: expected a depth >= vehicle.min_depth_m (30), got 10"},
+    {"min-depth-below-max-depth",
+     "8:16: error: vehicle.min_depth_m: expected a depth < vehicle.max_depth_m (400), got 400"},
+    {"pitch-out-of-range",
+     "7:18: error: vehicle.max_pitch_deg: expected a number in [0, 90), got 90"},
+    {"bad-profile",
+     "7:12: error: planner.profile: unknown value 'fast' (expected one of: paper, recommended)"},
+    {"bad-amfa-update",
+     "8:13: error: planner.amfa.update: unknown value 'synchronous' (expected one of: "
+     "gauss_seidel, jacobi)"},
     {"evaluations-below-population",
      "8:16: error: planner.evaluations: expected an integer in [40, 10000000000], "
      "got 10"},
@@ -138,6 +151,25 @@ const std::vector<Case> kCases = {
     {"ompl-negative-states",
      "9:25: error: planner.ompl.max_states_checked: expected an integer in [0, "
      "1000000000000], got -1"},
+    // Near misses (issue 17): a unit suffix left off, letter case, tabs for indentation.
+    {"unit-suffix-left-off",
+     "4:9: error: start: unknown key 'lon' (did you mean 'lon_deg'? valid keys: lon_deg, lat_deg, "
+     "depth_m)"},
+    {"depth-without-unit",
+     "8:3: error: goal: unknown key 'depth' (did you mean 'depth_m'? valid keys: lon_deg, lat_deg, "
+     "depth_m)"},
+    {"key-in-capitals",
+     "7:3: error: planner: unknown key 'SEED' (did you mean 'seed'? valid keys: profile, algorithms, "
+     "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
+    {"id-in-capitals",
+     "7:16: error: planner.algorithms[0]: unknown value 'AMFA' (did you mean 'amfa'? expected one "
+     "of: amfa, fa, pso, ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
+    {"tab-indentation",
+     "7:1: error: invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+     "with spaces)"},
+    {"tab-after-spaces",
+     "9:3: error: invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+     "with spaces)"},
 };
 
 class InvalidScenario : public ::testing::TestWithParam<Case> {};

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scenario/option_spellings.h"
+#include "optim/option_spellings.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -43,7 +43,11 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.region.lon_max_deg, b.region.lon_max_deg);
   EXPECT_EQ(a.region.lat_min_deg, b.region.lat_min_deg);
   EXPECT_EQ(a.region.lat_max_deg, b.region.lat_max_deg);
+  EXPECT_EQ(a.projection, b.projection);
   ASSERT_EQ(a.bathymetry.index(), b.bathymetry.index());
+  if (const auto* ea = std::get_if<terrain::Etopo5Source>(&a.bathymetry)) {
+    EXPECT_EQ(ea->georeferencing, std::get<terrain::Etopo5Source>(b.bathymetry).georeferencing);
+  }
   if (const auto* fa = std::get_if<terrain::GridFileSource>(&a.bathymetry)) {
     const auto& fb = std::get<terrain::GridFileSource>(b.bathymetry);
     EXPECT_EQ(fa->path, fb.path);
@@ -187,6 +191,72 @@ TEST(ScenarioLoader, MinimalScenarioTakesThePapersDefaults) {
   EXPECT_EQ(s.render.colormap, "deep");
 }
 
+TEST(ScenarioLoader, NewScenariosGetTheAzimuthalFrameAndETOPO5sTrueGrid) {
+  const Scenario s = parse_scenario(kMinimal, "s.yaml", ".");
+  EXPECT_EQ(s.projection, Projection::kAzimuthalEquidistant);
+  EXPECT_EQ(std::get<terrain::Etopo5Source>(s.bathymetry).georeferencing,
+            terrain::Etopo5Georeferencing::kTrueGrid);
+  const Scenario legacy = parse_scenario(
+      R"(region: {lon_min_deg: 111, lon_max_deg: 113, lat_min_deg: 15.5, lat_max_deg: 17.5}
+bathymetry: {source: etopo5, georeferencing: file_axis}
+start: {lon_deg: 111.1, lat_deg: 17.07, depth_m: 300}
+goal: {lon_deg: 112.5, lat_deg: 16.69, depth_m: 300}
+frame: {horizontal_compression: 111.12, projection: equirectangular}
+)",
+      "s.yaml", ".");
+  EXPECT_EQ(legacy.projection, Projection::kEquirectangular);
+  EXPECT_EQ(std::get<terrain::Etopo5Source>(legacy.bathymetry).georeferencing,
+            terrain::Etopo5Georeferencing::kFileAxis);
+  expect_same(legacy, parse_scenario(to_yaml(legacy), "again.yaml", "."));
+  EXPECT_EQ(error_of(kMinimal + "frame: {projection: mercator}\n"),
+            "s.yaml:5:21: error: frame.projection: unknown value 'mercator' (expected one of: "
+            "azimuthal_equidistant, equirectangular)");
+}
+
+TEST(ScenarioLoader, RegionAcrossTheAntimeridianInEitherConvention) {
+  const std::string across =
+      R"(region: {lon_min_deg: 170, lon_max_deg: -170, lat_min_deg: -20, lat_max_deg: -10}
+bathymetry: {source: etopo5}
+start: {lon_deg: 175, lat_deg: -15, depth_m: 300}
+goal: {lon_deg: -175, lat_deg: -12, depth_m: 300}
+)";
+  const Scenario a = parse_scenario(across, "s.yaml", ".");
+  EXPECT_EQ(a.region.lon_min_deg, 170.0);
+  EXPECT_EQ(a.region.lon_max_deg, 190.0);
+  EXPECT_EQ(a.goal.lon_deg, -175.0);  // kept as written; the planner wraps it
+  std::string as_0_360 = across;
+  as_0_360.replace(as_0_360.find("lon_max_deg: -170"), 17, "lon_max_deg: 190");
+  as_0_360.replace(as_0_360.find("lon_deg: -175"), 13, "lon_deg: 185");
+  const Scenario b = parse_scenario(as_0_360, "s.yaml", ".");
+  EXPECT_EQ(b.region.lon_max_deg, 190.0);
+  EXPECT_EQ(b.goal.lon_deg, 185.0);
+  expect_same(a, parse_scenario(to_yaml(a), "again.yaml", "."));
+  std::string outside = across;
+  outside.replace(outside.find("lon_deg: -175"), 13, "lon_deg: -165");
+  EXPECT_EQ(error_of(outside),
+            "s.yaml:4:7: error: goal: (165°W, 12°S) is outside the region 170°E to 170°W, 20°S to "
+            "10°S");
+}
+
+TEST(ScenarioLoader, ARegionTooLargeForOneFrameIsRefusedWithWhatToDo) {
+  const std::string pacific =
+      R"(region: {lon_min_deg: 120, lon_max_deg: -70, lat_min_deg: -40, lat_max_deg: 80}
+bathymetry: {source: etopo5}
+start: {lon_deg: 130, lat_deg: 30, depth_m: 300}
+goal: {lon_deg: -120, lat_deg: 30, depth_m: 300}
+)";
+  // The issue's 170° × 120° Pacific box.
+  const std::string e = error_of(pacific);
+  EXPECT_EQ(e.rfind("s.yaml:1:9: error: region: too large for one planning frame: the "
+                    "azimuthal_equidistant planning frame's scale error reaches ",
+                    0),
+            0u)
+      << e;
+  EXPECT_NE(e.find("above the 5 % limit; split the region into smaller ones and plan each leg on "
+                   "its own"),
+            std::string::npos);
+}
+
 TEST(ScenarioLoader, EveryKeyIsRead) {
   const Scenario s = load_scenario("tests/data/scenarios/valid/every-key.yaml");
   EXPECT_EQ(s.name, "every key: \"quoted\"");
@@ -209,6 +279,13 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.path.vehicle.max_depth_m, 3000.0);
   EXPECT_FALSE(s.path.operators.excluding);
   EXPECT_EQ(s.path.operators.contracting_sweeps, 3);
+  EXPECT_EQ(s.path.operators.contracting_rule, planning::ContractingRule::kMidpointFraction);
+  EXPECT_EQ(s.path.vehicle.max_pitch_deg, 25.0);
+  EXPECT_EQ(s.path.vehicle.min_turn_radius_m, 800.0);
+  EXPECT_EQ(s.path.vehicle.min_depth_m, 0.05);
+  EXPECT_EQ(s.path.vehicle.speed_m_s, 1.8);
+  EXPECT_EQ(s.planner.profile, planning::PlannerProfile::kRecommended);
+  EXPECT_EQ(s.planner.options.amfa.update, optim::AmfaUpdate::kJacobi);
   EXPECT_EQ(s.planner.algorithms,
             (std::vector<std::string>{"ga", "pso", "fa", "amfa", "ompl-rrtstar", "ompl-bitstar"}));
   EXPECT_EQ(s.planner.evaluations, 50000u);  // 5e4
@@ -240,6 +317,42 @@ TEST(ScenarioLoader, EveryKeyIsRead) {
   EXPECT_EQ(s.render.camera.azimuth_deg, -45.0);
   EXPECT_EQ(s.render.colormap, "viridis");
   EXPECT_FALSE(s.render.show_contours);
+}
+
+TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
+  const Scenario paper = parse_scenario(kMinimal, "paper.yaml", ".");
+  EXPECT_EQ(paper.planner.profile, planning::PlannerProfile::kPaper);
+  planning::PathOptions path;
+  optim::AlgorithmOptions options;
+  planning::apply_profile(planning::PlannerProfile::kRecommended, path, options);
+  // The recommended profile differs from the paper's defaults, or this test could not fail.
+  ASSERT_NE(path.operators.contracting_sweeps, paper.path.operators.contracting_sweeps);
+  ASSERT_NE(options.pso.max_velocity_fraction, paper.planner.options.pso.max_velocity_fraction);
+
+  const Scenario rec =
+      parse_scenario(kMinimal + "planner: {profile: recommended}\n", "rec.yaml", ".");
+  EXPECT_EQ(rec.planner.profile, planning::PlannerProfile::kRecommended);
+  EXPECT_EQ(rec.path.operators.contracting_sweeps, path.operators.contracting_sweeps);
+  EXPECT_EQ(rec.path.operators.contracting_rule, path.operators.contracting_rule);
+  EXPECT_EQ(rec.planner.options.amfa.alpha_begin, options.amfa.alpha_begin);
+  EXPECT_EQ(rec.planner.options.amfa.update, options.amfa.update);
+  EXPECT_EQ(rec.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
+  // Limits are the vehicle's, not the profile's.
+  EXPECT_FALSE(rec.path.vehicle.shapes_trajectory());
+
+  const Scenario mixed =
+      parse_scenario(kMinimal +
+                         "operators: {contracting_sweeps: 2}\n"
+                         "planner: {profile: recommended, pso: {inertia: 0.5}}\n",
+                     "mixed.yaml", ".");
+  EXPECT_EQ(mixed.path.operators.contracting_sweeps, 2);
+  EXPECT_EQ(mixed.planner.options.pso.inertia, 0.5);
+  EXPECT_EQ(mixed.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
+
+  // The paper's experiments keep the paper's profile.
+  for (const char* file : {"scenarios/paper-exp1.yaml", "scenarios/paper-exp2.yaml"}) {
+    EXPECT_EQ(load_scenario(file).planner.profile, planning::PlannerProfile::kPaper) << file;
+  }
 }
 
 TEST(ScenarioLoader, OneWeightFixesTheOtherAndScalarsAreLenient) {
@@ -428,7 +541,7 @@ TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
       error_of(kMinimal + "planner:\n  ompl: {safety_margin_m: -1}\n"),
       "s.yaml:6:27: error: planner.ompl.safety_margin_m: expected a number in [0, 11000], got -1");
   // Every spelling table agrees with the printer: each value prints and reads back.
-  for (const auto& [name, value] : option_spellings<optim::RepairMemory>()) {
+  for (const auto& [name, value] : optim::option_spellings<optim::RepairMemory>()) {
     Scenario t = s;
     t.planner.options.pso.repair = value;
     t.planner.options.amfa.repair = value;
