@@ -757,10 +757,11 @@ void read_path(const MapReader& root, planning::PathOptions& path) {
   }
 }
 
-/// A list of ids from `ids`, each at most once (a single id is a one-item list); `what` names them
-/// in messages ("algorithm ids", "figure formats").
+/// A list of ids from `ids`, each at most once (a single id is a one-item list); `what` and `each`
+/// name them in messages ("algorithm ids", "algorithm").
 std::vector<std::string> read_id_list(const Context& ctx, const Value& v,
-                                      const std::vector<std::string>& ids, std::string_view what) {
+                                      const std::vector<std::string>& ids, std::string_view what,
+                                      std::string_view each) {
   const auto table = string_table<std::string>(ids);
   if (v.node.IsScalar()) return {read_enum(ctx, v, table)};
   if (!v.node.IsSequence() || v.node.size() == 0) {
@@ -772,7 +773,7 @@ std::vector<std::string> read_id_list(const Context& ctx, const Value& v,
     const Value element = make_value(item, v.mark, fmt::format("{}[{}]", v.path, i++));
     std::string id = read_enum(ctx, element, table);
     if (std::find(out.begin(), out.end(), id) != out.end()) {
-      ctx.fail(element, fmt::format("expected each one once, got '{}' again", id));
+      ctx.fail(element, fmt::format("expected each {} once, got '{}' again", each, id));
     }
     out.push_back(std::move(id));
   }
@@ -815,7 +816,7 @@ PlannerSettings read_planner(const MapReader& root, PlannerSettings planner) {
               FieldHook<PlannerSettings>([&ctx](const auto& field, const auto& v, auto& o) {
                 const int population = o.options.population;
                 if (field.key == "algorithms") {
-                  if (v) o.algorithms = read_id_list(ctx, *v, algorithm_ids(), "algorithm ids");
+                  if (v) o.algorithms = read_id_list(ctx, *v, algorithm_ids(), "algorithm ids", "algorithm");
                 } else if (field.key == "evaluations") {
                   // Its lower bound is the population read just before.
                   if (v) {
@@ -846,7 +847,7 @@ RenderSettings read_render(const MapReader& root, const std::vector<std::string>
   read_fields(*m, render_fields(), r,
               FieldHook<RenderSettings>([&](const auto& field, const auto& v, auto& o) {
                 if (field.key == "formats") {
-                  if (v) o.formats = read_id_list(ctx, *v, figure_format_names(), "figure formats");
+                  if (v) o.formats = read_id_list(ctx, *v, figure_format_names(), "figure formats", "format");
                 } else if (field.key == "featured") {
                   if (!v) return true;
                   field.set(o, read_field_value(ctx, *v, field));

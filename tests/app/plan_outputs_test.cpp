@@ -119,7 +119,7 @@ class VehiclePlan : public ::testing::Test {
     terrain_ = new terrain::Terrain(load_plan_terrain(job));
     const results::PlanRecord record =
         run_plan(job, *terrain_, {.style = ProgressStyle::kSilent, .out = nullptr});
-    write_plan_outputs(dir_ / "out", record, *terrain_, job.scenario.render, false);
+    write_plan_outputs(dir_ / "out", record, *terrain_, plan_figure_spec(job, {}), false);
   }
   static void TearDownTestSuite() {
     delete terrain_;
@@ -305,7 +305,7 @@ TEST(PlanOutputs, WithoutLimitsResultJsonIsWhatItWasAndTheTrajectoryIsTheRoute) 
   const terrain::Terrain terrain = load_plan_terrain(job);
   const results::PlanRecord record =
       run_plan(job, terrain, {.style = ProgressStyle::kSilent, .out = nullptr});
-  write_plan_outputs(dir, record, terrain, job.scenario.render, false);
+  write_plan_outputs(dir, record, terrain, plan_figure_spec(job, {}), false);
   // Everything but the resolved scenario, which lists every key with its default.
   auto doc = nlohmann::json::parse(read_file(dir / "result.json"));
   doc.erase("scenario");

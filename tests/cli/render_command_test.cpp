@@ -64,8 +64,12 @@ TEST(RenderCommand, RerendersEveryPlanFigure) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(pngs(dir), ElementsAre("convergence.png", "depth_profile.png", "plan_view.png", "terrain3d.png"));
   EXPECT_THAT(r.out, HasSubstr((dir / "terrain3d.png").string()));
-  // tiny-ridge asks for 640 × 480; the profile is half as tall, the convergence plot 3/4.
-  EXPECT_EQ(png_size(dir / "terrain3d.png"), std::make_pair(640, 480));
+  // tiny-ridge asks for 640 × 480; the 3D view fits its canvas to the region's aspect (never taller
+  // than asked), the profile is half as tall, the convergence plot 3/4.
+  const auto [w3d, h3d] = png_size(dir / "terrain3d.png");
+  EXPECT_EQ(w3d, 640);
+  EXPECT_LE(h3d, 480);
+  EXPECT_GE(h3d, 240);
   EXPECT_EQ(png_size(dir / "depth_profile.png"), std::make_pair(640, 240));
   EXPECT_EQ(png_size(dir / "convergence.png"), std::make_pair(640, 360));
 
@@ -82,7 +86,10 @@ TEST(RenderCommand, OnlyAndSize) {
       run_auvplan({"render", dir.string(), "--only", "plan_view,depth_profile", "--width", "320", "--height", "300"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(pngs(dir), ElementsAre("depth_profile.png", "plan_view.png"));
-  EXPECT_EQ(png_size(dir / "plan_view.png"), std::make_pair(320, 300));
+  const auto [w, h] = png_size(dir / "plan_view.png");  // the map's aspect, never taller than asked
+  EXPECT_EQ(w, 320);
+  EXPECT_LE(h, 300);
+  EXPECT_GE(h, 150);
   EXPECT_EQ(png_size(dir / "depth_profile.png"), std::make_pair(320, 240));  // H/2, at least 240
 }
 

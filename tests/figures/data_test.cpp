@@ -11,6 +11,7 @@
 #include "figures/common.h"
 #include "figures/contours.h"
 #include "figures/convergence.h"
+#include "figures/furniture.h"
 #include "figures/profile.h"
 #include "figures/writers.h"
 
@@ -219,7 +220,7 @@ TEST(PlanFigureData, DrawsTheTrajectoryWithItsRoutePointsWhenLimitsShapedIt) {
   EXPECT_EQ(d.paths[1].points[1].y, -40.0);
   EXPECT_TRUE(d.paths[1].route.empty());
   // The legend says what the markers are.
-  const auto items = path_legend_items(d, 1.0);
+  const auto items = path_legend_items(d, FigureStyle{});
   EXPECT_TRUE(std::any_of(items.begin(), items.end(),
                           [](const LegendItem& i) { return i.label == "Route points"; }));
 }

@@ -479,7 +479,8 @@ TEST(ScenarioLoader, NoSuggestionForAFarOffKey) {
   EXPECT_EQ(
       error_of(kMinimal + "render: {zzzzzz: 1}\n"),
       "s.yaml:5:10: error: render: unknown key 'zzzzzz' (valid keys: width_px, height_px, camera, "
-      "vertical_exaggeration, colormap, contour_interval_m, show_contours)");
+      "vertical_exaggeration, colormap, contour_interval_m, show_contours, featured, other_paths, "
+            "width_mm, dpi, formats)");
 }
 
 TEST(ScenarioLoader, UnknownKeyIsReportedBeforeAMissingOne) {
