@@ -12,6 +12,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/figure_flags.h"
+#include "cli/output.h"
 #include "core/error.h"
 #include "app/run_bench.h"
 #include "core/parallel.h"
@@ -34,7 +35,9 @@ const CommandSpec& bench_spec() {
       "paper's values beside ours, and one convergence figure per function and range (the paper's\n"
       "Figures 5-16: fig05_sphere_small.png ... fig16_zakharov_wide.png). Results are identical "
       "for\n"
-      "any --threads.", with_figure_flags({
+      "any --threads. The output folder changes as a whole (written beside it, then swapped in);\n"
+      "exit status 3 when it cannot be written, and it is then left as it was.",
+      with_figure_flags({
           {"functions", 0, "LIST",
            "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
           {"ranges", 0, "LIST", "small (Table 1), wide (Table 3) or both (default: small,wide)"},
@@ -54,6 +57,7 @@ const CommandSpec& bench_spec() {
           {"output", 'o', "DIR", "output folder (default: reports/bench)"},
           {"no-figures", 0, "",
            "write tables and traces only; render later with 'auvplan render DIR'"},
+          max_memory_option(),
       }));
   return spec;
 }
@@ -67,8 +71,9 @@ int run_bench_command(std::span<const std::string> words) {
     std::fputs(spec.help().c_str(), stdout);
     return 0;
   }
-
+  apply_max_memory(args);
   const figures::FigureSpec bench_spec = figures::bench_figure_spec(figure_flags(args));
+
   app::BenchSettings settings;
   std::vector<std::string> function_ids;
   for (const auto f : optim::all_test_functions())
@@ -97,6 +102,8 @@ int run_bench_command(std::span<const std::string> words) {
         fmt::format("{}: error: output path exists and is not a folder", out_dir.string()));
   }
 
+  // Locked before the runs, so a second writer is turned away at once, not after the experiment.
+  FolderTransaction out = begin_output(out_dir, command_line("bench", words));
   results::BenchData& data = job.data;
   const int runs = settings.runs;
   const std::size_t groups = data.spec.algorithms.size() * data.spec.problems.size();
@@ -125,14 +132,15 @@ int run_bench_command(std::span<const std::string> words) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const auto files = results::write_bench_outputs(out_dir, data);
+  std::vector<std::string> files;
+  write_output(out, [&](const std::filesystem::path& dir) {
+    files = results::write_bench_outputs(dir, data);
+    if (!args.flag("no-figures")) {
+      for (const auto& f : figures::write_bench_figures(dir, bench_spec)) files.push_back(f);
+    }
+  });
   std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);
   for (const auto& f : files) std::printf("wrote %s\n", (out_dir / f).string().c_str());
-  if (!args.flag("no-figures")) {
-    for (const auto& f : figures::write_bench_figures(out_dir, bench_spec)) {
-      std::printf("wrote %s\n", (out_dir / f).string().c_str());
-    }
-  }
   return 0;
 }
 

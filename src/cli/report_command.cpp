@@ -13,25 +13,6 @@
 #include "app/build_report.h"
 
 namespace auvplan::cli {
-namespace {
-
-// The command as the user could type it again: words with spaces or quotes are single-quoted.
-std::string command_line(std::span<const std::string> args) {
-  std::string out = "auvplan report";
-  for (const auto& a : args) {
-    const bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`*?;&|<>()") == std::string::npos;
-    if (plain) {
-      out += " " + a;
-      continue;
-    }
-    std::string quoted = "'";
-    for (const char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    out += " " + quoted + "'";
-  }
-  return out;
-}
-
-}  // namespace
 
 int run_report_command(std::span<const std::string> args) {
   const CommandSpec spec(
@@ -48,7 +29,8 @@ int run_report_command(std::span<const std::string> args) {
       "scenarios/paper-exp2.yaml under the current folder (the repository root).\n"
       "Progress goes to stderr, a summary to stdout.\n"
       "Exit status: 0 when the report was written (whatever the plans found; the page says),\n"
-      "1 on failure, 2 for bad input, in which case nothing is written.", with_figure_flags({{.name = "paper",
+      "1 on failure, 2 for bad input, in which case nothing is written.",
+      with_figure_flags({{.name = "paper",
         .short_name = 0,
         .value_name = "",
         .help = "add the paper's Tables 2 and 4, Figures 5-18 and the AMFA ablation"},
@@ -67,7 +49,8 @@ int run_report_command(std::span<const std::string> args) {
        {.name = "force",
         .short_name = 0,
         .value_name = "",
-        .help = "recompute everything, even folders whose inputs are unchanged"}}));
+        .help = "recompute everything, even folders whose inputs are unchanged"},
+       max_memory_option()}));
   const Args parsed = spec.parse(args, 0, 1000);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -83,7 +66,8 @@ int run_report_command(std::span<const std::string> args) {
   options.force = parsed.flag("force");
   options.figure_flags = figure_flags(parsed);
   options.progress = {.style = ProgressStyle::kAuto, .out = stderr};
-  options.command = command_line(args);
+  options.command = command_line("report", args);
+  apply_max_memory(parsed);
 
   const app::ReportOutcome outcome = app::build_report(options);
 

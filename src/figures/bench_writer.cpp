@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "figures/figure_files.h"
 #include "optim/benchmark_functions.h"
 #include "results/bench_readers.h"
@@ -58,12 +59,7 @@ struct BenchSummary {
 BenchSummary read_bench_summary(const fs::path& summary_file) {
   nlohmann::json summary;
   if (fs::exists(summary_file)) {
-    try {
-      summary = nlohmann::json::parse(read_file(summary_file));
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(
-          fmt::format("{}: error: not valid JSON: {}", summary_file.string(), e.what()));
-    }
+    summary = read_json_file<nlohmann::json>(summary_file);  // bounded in depth and size
   }
   BenchSummary out;
   if (!summary.is_object()) return out;
@@ -91,16 +87,16 @@ BenchSummary read_bench_summary(const fs::path& summary_file) {
     if (!out.settings_line.empty()) out.settings_line += ", ";
     out.settings_line += part;
   };
-  if (auto d = setting("dimension"); d && d->is_number())
+  if (auto d = setting("dimension"); d && d->is_number_integer())
     add(fmt::format("D = {}", d->get<long>()));
-  if (auto p = setting("population"); p && p->is_number())
+  if (auto p = setting("population"); p && p->is_number_integer())
     add(fmt::format("population {}", p->get<long>()));
-  if (auto r = setting("runs"); r && r->is_number()) add(fmt::format("{} runs", r->get<long>()));
-  if (auto e = setting("evaluations"); e && e->is_number())
+  if (auto r = setting("runs"); r && r->is_number_integer()) add(fmt::format("{} runs", r->get<long>()));
+  if (auto e = setting("evaluations"); e && e->is_number_unsigned())
     add(fmt::format("{} evaluations", e->get<std::uint64_t>()));
   if (auto sh = setting("shifted"); sh && sh->is_boolean() && sh->get<bool>())
     add("shifted optimum");
-  if (auto s = setting("seed"); s && s->is_number())
+  if (auto s = setting("seed"); s && s->is_number_unsigned())
     out.seed = std::to_string(s->get<std::uint64_t>());
   out.version = str_of("version");
   out.commit = str_of("commit");
@@ -195,7 +191,8 @@ std::vector<BenchTraceSet> load_bench_traces(const fs::path& traces_csv) {
 
 std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const FigureSpec& spec,
                                              const FigureWriteOptions& options,
-                                             render::Renderer* renderer) {
+                                             render::Renderer* renderer,
+                                             const fs::path& output_dir) {
   detail::check_only(options, bench_figure_names());
   std::vector<BenchTraceSet> sets = load_bench_traces(bench_dir / "traces.csv");
   const BenchSummary summary = read_bench_summary(bench_dir / "summary.json");
@@ -221,7 +218,7 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
     pending.push_back(detail::render_figure(stem, fig.canvas, spec, bench_provenance(set, content.title, summary),
                                             fig.caption, *renderer));
   }
-  return detail::write_all(bench_dir, pending);
+  return detail::write_all(output_dir.empty() ? bench_dir : output_dir, pending);
 }
 
 }  // namespace auvplan::figures

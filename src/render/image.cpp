@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "render/stb_wrappers.h"
 
 namespace auvplan::render {
@@ -167,7 +168,36 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   write_file_atomically(path, std::span<const unsigned char>(bytes.data(), bytes.size()));
 }
 
+std::uint64_t png_decode_bytes(std::span<const std::uint8_t> bytes, const std::string& label) {
+  // Signature, then IHDR: length 13, "IHDR", width, height, bit depth, colour type, ...
+  if (bytes.size() < 8 + 8 + 13 ||
+      !std::equal(kPngSignature.begin(), kPngSignature.end(), bytes.begin())) {
+    throw InputError(fmt::format("{}: error: not a readable PNG: bad signature", label));
+  }
+  if (read_be32(&bytes[8]) != 13 || std::memcmp(&bytes[12], "IHDR", 4) != 0) {
+    throw InputError(
+        fmt::format("{}: error: not a readable PNG: the first chunk is not IHDR", label));
+  }
+  const std::uint64_t w = read_be32(&bytes[16]), h = read_be32(&bytes[20]);
+  const unsigned depth = bytes[24], colour = bytes[25];
+  if (w == 0 || h == 0 || w > 0x7fffffffu || h > 0x7fffffffu) {
+    throw InputError(fmt::format("{}: error: not a readable PNG: {} x {} pixels", label, w, h));
+  }
+  const unsigned channels = colour == 2 ? 3 : colour == 4 ? 2 : colour == 6 ? 4 : 1;
+  // The inflated scanlines (a filter byte each), stb's image at the file's channels and depth, its
+  // RGB conversion, and the two RGB copies on the way into an Image.
+  const std::uint64_t row = (saturating_product(w, channels, depth) + 7) / 8 + 1;
+  return saturating_product(row, h) + saturating_product(w, h, channels * (depth > 8 ? 2 : 1)) +
+         saturating_product(w, h, 3 * 3);
+}
+
 Image decode_png(std::span<const std::uint8_t> bytes, const std::string& label) {
+  // Sized from IHDR before stb allocates anything: a 420 KB file can claim 40000 x 40000 pixels.
+  const std::uint64_t need = png_decode_bytes(bytes, label);
+  require_memory(
+      label,
+      fmt::format("decoding a PNG of {} x {} pixels", read_be32(&bytes[16]), read_be32(&bytes[20])),
+      need);
   int w = 0, h = 0;
   std::string reason;
   std::vector<std::uint8_t> rgb = detail::stb_decode_rgb(bytes, w, h, reason);

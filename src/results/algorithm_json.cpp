@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/error.h"
+#include "core/text.h"
 
 namespace auvplan::results {
 namespace {
@@ -68,7 +69,7 @@ void read_fields(const PlanJsonReader& r, const PlanJson& j, const std::string& 
         const std::string id = r.string(j, key, path);
         if (std::find(f.choices.begin(), f.choices.end(), id) == f.choices.end()) {
           r.fail(PlanJsonReader::join(path, key),
-                 fmt::format("unknown value '{}' (expected one of: {})", id,
+                 fmt::format("unknown value {} (expected one of: {})", quoted_excerpt(id),
                              fmt::join(f.choices, ", ")));
         }
         f.set(obj, id);
@@ -114,14 +115,14 @@ const PlanJson& PlanJsonReader::member(const PlanJson& parent, const std::string
 double PlanJsonReader::number(const PlanJson& parent, const std::string& key,
                               const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_number()) fail(join(path, key), "expected a number, got " + v.dump());
+  if (!v.is_number()) fail(join(path, key), "expected a number, got " + excerpt(v.dump()));
   return v.get<double>();
 }
 
 std::int64_t PlanJsonReader::integer(const PlanJson& parent, const std::string& key,
                                      const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_number_integer()) fail(join(path, key), "expected an integer, got " + v.dump());
+  if (!v.is_number_integer()) fail(join(path, key), "expected an integer, got " + excerpt(v.dump()));
   return v.get<std::int64_t>();
 }
 
@@ -129,7 +130,7 @@ std::uint64_t PlanJsonReader::unsigned_integer(const PlanJson& parent, const std
                                                const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
   if (!v.is_number_unsigned()) {
-    fail(join(path, key), "expected a non-negative integer, got " + v.dump());
+    fail(join(path, key), "expected a non-negative integer, got " + excerpt(v.dump()));
   }
   return v.get<std::uint64_t>();
 }
@@ -137,14 +138,14 @@ std::uint64_t PlanJsonReader::unsigned_integer(const PlanJson& parent, const std
 bool PlanJsonReader::boolean(const PlanJson& parent, const std::string& key,
                              const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_boolean()) fail(join(path, key), "expected true or false, got " + v.dump());
+  if (!v.is_boolean()) fail(join(path, key), "expected true or false, got " + excerpt(v.dump()));
   return v.get<bool>();
 }
 
 std::string PlanJsonReader::string(const PlanJson& parent, const std::string& key,
                                    const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_string()) fail(join(path, key), "expected a string, got " + v.dump());
+  if (!v.is_string()) fail(join(path, key), "expected a string, got " + excerpt(v.dump()));
   return v.get<std::string>();
 }
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "scenario/scenario.h"
+#include "scenario/scenario_loader.h"
 
 namespace auvplan::scenario {
 namespace {
@@ -18,8 +19,6 @@ using schema::open;
 constexpr double kMaxDepthM = 11000.0;  // deeper than the Challenger Deep
 // Limits that are not physical: they keep a typo (an extra zero or three) from asking for a
 // computation that would never finish.
-constexpr double kMaxEvaluations = 1e10;
-constexpr double kMaxOmplSeconds = 1e6;
 constexpr double kMaxStatesChecked = 1e12;
 
 }  // namespace
@@ -129,10 +128,10 @@ const schema::Table<PlannerSettings>& planner_fields() {
                      "optimizers and planners to run, each at most once"),
         schema::rebase(options.at("population"), &O::options, "population"),
         // The loader reads it by hand: its lower bound is the population.
-        number("evaluations", &O::evaluations, closed(2, kMaxEvaluations),
+        number("evaluations", &O::evaluations, closed(2, static_cast<double>(kMaxEvaluations)),
                "objective evaluations per run, the same for every algorithm")
             .documented_as("[population, 1e10]"),
-        number("runs", &O::runs, closed(1, 10000), "independent runs per algorithm"),
+        number("runs", &O::runs, closed(1, kMaxRuns), "independent runs per algorithm"),
         number("seed", &O::seed, schema::kAny, "base seed; run r uses derive_seed(seed, r)"),
         flag("use_improve", &O::use_improve,
              "apply the excluding/contracting operators to every candidate")};

@@ -10,6 +10,11 @@
 
 namespace auvplan::terrain {
 
+/// Largest |elevation| a grid file may hold, metres: deeper than the Challenger Deep (10,935 m) and
+/// higher than Everest (8,849 m). Anything beyond is a nodata value the file does not declare or a
+/// value in another unit, and is rejected.
+inline constexpr double kMaxAbsElevationM = 12000.0;
+
 /// A regular longitude/latitude grid of seabed elevations, as cut from a raster: node (i, j) lies
 /// at (lon0_deg + i·dlon_deg, lat0_deg + j·dlat_deg), row j = 0 is the southernmost. Node positions
 /// are the raster's own value positions (pixel centres), not rounded to a nominal spacing.

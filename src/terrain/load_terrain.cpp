@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/frame_check.h"
 #include "core/geo_format.h"
+#include "core/memory_budget.h"
 #include "terrain/synthetic.h"
 
 namespace auvplan::terrain {
@@ -118,6 +119,11 @@ Terrain load_terrain(const BathymetrySource& source, const LocalFrame& frame, Gr
           const GeoBox cover = wanted_cover(frame, 0.1);
           return terrain_from_geo_grid(read_grid(s, region, info, &cover), frame);
         } else {
+          // The generator adds one node of margin beyond each edge.
+          const auto side = static_cast<std::uint64_t>(s.resolution) + 2;
+          require_memory("bathymetry",
+                         fmt::format("a synthetic seabed of {} x {} nodes", side, side),
+                         saturating_product(side, side, kTerrainBytesPerNode));
           Terrain synthetic(frame, synthetic_grid(s, frame));
           if (info != nullptr) {
             *info = GridInfo{};

@@ -69,6 +69,8 @@ const schema::Table<GridFileSource>& grid_file_fields() {
   using O = GridFileSource;
   static const schema::Spellings<ValueSign> kSigns = {{"elevation", ValueSign::kElevation},
                                                       {"depth", ValueSign::kDepth}};
+  static const schema::Spellings<NodataPolicy> kNodata = {{"reject", NodataPolicy::kReject},
+                                                          {"fill", NodataPolicy::kFill}};
   static const schema::Table<O> kTable = [] {
     schema::Field<O> path;
     path.key = "path";
@@ -81,7 +83,10 @@ const schema::Table<GridFileSource>& grid_file_fields() {
         "",
         {std::move(path),
          schema::text("variable", &O::variable, "netCDF/HDF subdataset variable; empty = the file"),
-         schema::choice("sign", &O::sign, kSigns, "elevation: positive up; depth: positive down")}};
+         schema::choice("sign", &O::sign, kSigns, "elevation: positive up; depth: positive down"),
+         schema::choice("nodata", &O::nodata, kNodata,
+                        "reject: stop at the first nodata node of the cut; fill: fill it from its "
+                        "valid neighbours")}};
   }();
   return kTable;
 }

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -25,6 +26,12 @@ struct ElevationGrid {
 
 /// An axis-aligned rectangle of the planning frame, x east, y north (planning-frame units).
 using Rect = PlaneRect;
+
+/// Bytes of memory a Terrain takes per grid node while it is built from a read grid: the grid
+/// read (8), its copy in the Terrain (8), the padded copy for the interpolant (8), the cell
+/// coefficients (128) and the reader's nodata mask (1), rounded up; a projected frame's carried
+/// copy is of the same order. For memory budgets.
+inline constexpr std::uint64_t kTerrainBytesPerNode = 160;
 
 /// The seabed interpolant of a regular grid, in the grid's own units (planning-frame metres for a
 /// Terrain, degrees for a longitude/latitude grid being carried into a projected frame).

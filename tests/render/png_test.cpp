@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "render/image.h"
 
 namespace auvplan::render {
@@ -72,6 +73,26 @@ TEST(Png, GarbageIsAnInputError) {
   EXPECT_THAT([&] { decode_png(junk, "junk.png"); },
               testing::ThrowsMessage<InputError>(testing::HasSubstr("junk.png: error: not a readable PNG")));
   EXPECT_THROW(read_png_text(junk), InputError);
+}
+
+// A PNG bomb: a few hundred bytes whose IHDR claims 40000 x 40000 RGB pixels (4.8 GB once
+// decoded, and stb would try). Refused from the header, before anything is allocated.
+TEST(Png, ABombIsRefusedFromItsHeader) {
+  std::vector<std::uint8_t> png = encode_png(gradient(4, 4));
+  auto put_be32 = [&png](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) png[at + i] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
+  };
+  put_be32(16, 40000);
+  put_be32(20, 40000);
+  put_be32(29, crc32(std::span<const std::uint8_t>(png).subspan(12, 17)));
+  EXPECT_GT(png_decode_bytes(png, "bomb.png"), std::uint64_t{4800000000});
+  set_memory_budget_bytes(std::uint64_t{1} << 30);
+  EXPECT_THAT([&] { decode_png(png, "bomb.png"); },
+              testing::ThrowsMessage<InputError>(testing::StrEq(
+                  "bomb.png: error: decoding a PNG of 40000 x 40000 pixels needs 22 GiB, more "
+                  "than the memory budget of 1.0 GiB (set by --max-memory)")));
+  set_memory_budget_bytes(0);
+  EXPECT_EQ(decode_png(encode_png(gradient(4, 4))), gradient(4, 4));
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
+#include "core/memory_budget.h"
 #include "render/axes3d.h"
 #include "render/chart.h"
 #include "render/colormap.h"
@@ -33,6 +35,23 @@ Scene flat_scene(Color color) {
 TEST(Renderer, ReportsACoreProfileContext) {
   EXPECT_NE(testing::shared_renderer().gl_info().find("Core Profile"), std::string::npos)
       << testing::shared_renderer().gl_info();
+}
+
+// A 16384 x 16384 figure with 2x supersampling wants a 13 GiB frame: refused before GL is asked.
+TEST(Renderer, AFrameAboveTheMemoryBudgetIsRefusedBeforeAllocating) {
+  EXPECT_EQ(frame_bytes(16384, 16384, Antialiasing::kSupersample2x),
+            std::uint64_t{16384} * 16384 * (4 * 8 + 4 * 4 + 3));
+  set_memory_budget_bytes(std::uint64_t{1} << 30);
+  try {
+    render(Canvas(16384, 16384));
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "render: error: a 16384 x 16384 frame needs 13 GiB, more than the memory budget "
+                 "of 1.0 GiB (set by --max-memory)");
+  }
+  set_memory_budget_bytes(0);
+  EXPECT_FALSE(render(Canvas(16, 16)).empty());
 }
 
 TEST(Renderer, FlatUniformMeshRendersOneColour) {
