@@ -51,7 +51,7 @@ std::vector<std::string> figure_stems(ResultKind kind) {
   return stems;
 }
 
-std::vector<std::string> render_folder(const fs::path& dir,
+std::vector<std::string> render_folder(const fs::path& dir, const figures::FigureFlags& flags,
                                        const figures::FigureWriteOptions& options,
                                        std::vector<std::string>* warnings,
                                        const std::string& command) {
@@ -68,7 +68,8 @@ std::vector<std::string> render_folder(const fs::path& dir,
   std::vector<std::string> written;
   if (kind == ResultKind::kBench) {
     render::Renderer renderer;
-    written = figures::write_bench_figures(dir, options, &renderer, tx.staging());
+    written = figures::write_bench_figures(dir, figures::bench_figure_spec(flags), options, &renderer,
+                                           tx.staging());
     commit();
     return written;
   }
@@ -81,6 +82,7 @@ std::vector<std::string> render_folder(const fs::path& dir,
       etopo5->georeferencing = terrain::Etopo5Georeferencing::kFileAxis;
     }
   }
+  const figures::FigureSpec spec = figures::plan_figure_spec(sc.render, sc.bathymetry, flags);
   if (sc.horizontal_compression != record.result.horizontal_compression) {
     throw InputError(fmt::format(
         "{}: error: the recorded scenario's horizontal compression {} differs from the result's "
@@ -93,7 +95,7 @@ std::vector<std::string> render_folder(const fs::path& dir,
       terrain::load_terrain(sc.bathymetry, scenario::planning_frame(sc), &info);
   note(info.warnings);
   render::Renderer renderer;
-  written = figures::write_plan_figures(tx.staging(), record, terrain, sc.render, options, &renderer);
+  written = figures::write_plan_figures(tx.staging(), record, terrain, spec, options, &renderer);
   commit();
   return written;
 }

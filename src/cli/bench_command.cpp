@@ -11,6 +11,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/figure_flags.h"
 #include "cli/output.h"
 #include "core/error.h"
 #include "app/run_bench.h"
@@ -36,7 +37,7 @@ const CommandSpec& bench_spec() {
       "for\n"
       "any --threads. The output folder changes as a whole (written beside it, then swapped in);\n"
       "exit status 3 when it cannot be written, and it is then left as it was.",
-      {
+      with_figure_flags({
           {"functions", 0, "LIST",
            "comma-separated: sphere,rosenbrock,rastrigin,griewank,ackley,zakharov (default: all)"},
           {"ranges", 0, "LIST", "small (Table 1), wide (Table 3) or both (default: small,wide)"},
@@ -57,7 +58,7 @@ const CommandSpec& bench_spec() {
           {"no-figures", 0, "",
            "write tables and traces only; render later with 'auvplan render DIR'"},
           max_memory_option(),
-      });
+      }));
   return spec;
 }
 
@@ -71,6 +72,7 @@ int run_bench_command(std::span<const std::string> words) {
     return 0;
   }
   apply_max_memory(args);
+  const figures::FigureSpec bench_spec = figures::bench_figure_spec(figure_flags(args));
 
   app::BenchSettings settings;
   std::vector<std::string> function_ids;
@@ -134,7 +136,7 @@ int run_bench_command(std::span<const std::string> words) {
   write_output(out, [&](const std::filesystem::path& dir) {
     files = results::write_bench_outputs(dir, data);
     if (!args.flag("no-figures")) {
-      for (const auto& f : figures::write_bench_figures(dir)) files.push_back(f);
+      for (const auto& f : figures::write_bench_figures(dir, bench_spec)) files.push_back(f);
     }
   });
   std::printf("bench: %zu runs in %.2f s wall\n", data.records.size(), seconds);

@@ -12,6 +12,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/figure_flags.h"
 #include "cli/output.h"
 #include "core/error.h"
 #include "core/geo_format.h"
@@ -88,7 +89,7 @@ int run_plan_command(std::span<const std::string> args) {
       "found or the start or goal is invalid (result.json says which); 2 for bad input and 3\n"
       "when DIR cannot be written (disk full, locked by another auvplan), in both cases DIR is\n"
       "left as it was.",
-      {{.name = "output",
+      with_figure_flags({{.name = "output",
         .short_name = 'o',
         .value_name = "DIR",
         .help = "result folder (default reports/<scenario name>)"},
@@ -125,7 +126,7 @@ int run_plan_command(std::span<const std::string> args) {
         .help = "apply OMPL's path simplifier to OMPL paths (planner.ompl.simplify: true)"},
        {.name = "no-figures",
         .help = "write results only; render later with 'auvplan render DIR'"},
-       max_memory_option()});
+       max_memory_option()}));
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -133,6 +134,7 @@ int run_plan_command(std::span<const std::string> args) {
   }
   const std::string scenario_file = parsed.positionals()[0];
   apply_max_memory(parsed);
+  const figures::FigureFlags figure_options = figure_flags(parsed);
 
   // --- all input is read and validated before anything is written
   // ---------------------------------
@@ -177,7 +179,8 @@ int run_plan_command(std::span<const std::string> args) {
   const bool figures = !parsed.flag("no-figures");
   std::vector<std::string> written;
   write_output(out, [&](const fs::path& dir) {
-    written = app::write_plan_outputs(dir, record, terrain, sc.render, figures);
+    written = app::write_plan_outputs(dir, record, terrain, app::plan_figure_spec(job, figure_options),
+                                      figures);
   });
   if (figures) {
     progress_line(fmt::format(

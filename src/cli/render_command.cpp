@@ -9,6 +9,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/figure_flags.h"
 #include "app/render_folder.h"
 #include "core/error.h"
 
@@ -28,7 +29,7 @@ int run_render_command(std::span<const std::string> args) {
       "With --timing-figures a plan folder also gets length_time.png (path length against wall\n"
       "time per run), which depends on the machine's speed and is left out by default.\n"
       "Exit status: 0 on success, 2 for bad input (nothing is written), 1 when rendering fails.",
-      {{.name = "only", .short_name = 0, .value_name = "NAME[,NAME...]",
+      with_figure_flags({{.name = "only", .short_name = 0, .value_name = "NAME[,NAME...]",
         .help = "figures to write, by file name without .png (default: all)"},
        {.name = "width", .short_name = 'W', .value_name = "W",
         .help = "image width in pixels (default: the scenario's, 1200 for benchmark figures)"},
@@ -36,7 +37,7 @@ int run_render_command(std::span<const std::string> args) {
         .help = "image height in pixels (default: the scenario's, 800 for benchmark figures)"},
        {.name = "timing-figures",
         .help = "plan folders: also write the wall-clock figures (length_time)"},
-       max_memory_option()});
+       max_memory_option()}));
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -44,15 +45,16 @@ int run_render_command(std::span<const std::string> args) {
   }
   const fs::path dir = parsed.positionals()[0];
   apply_max_memory(parsed);
+  figures::FigureFlags flags = figure_flags(parsed);
+  flags.width_px = static_cast<int>(parsed.get_int("width", 0, 16, 16384));
+  flags.height_px = static_cast<int>(parsed.get_int("height", 0, 16, 16384));
   figures::FigureWriteOptions options;
-  options.width_px = static_cast<int>(parsed.get_int("width", 0, 16, 16384));
-  options.height_px = static_cast<int>(parsed.get_int("height", 0, 16, 16384));
   options.only = parsed.get_list("only", {}, app::figure_stems(app::result_kind(dir)));
   options.timing_figures = parsed.flag("timing-figures");
 
   std::vector<std::string> warnings;
   const std::vector<std::string> written =
-      app::render_folder(dir, options, &warnings, command_line("render", args));
+      app::render_folder(dir, flags, options, &warnings, command_line("render", args));
   for (const auto& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
   std::string text;
   for (const std::string& name : written) text += (dir / name).string() + "\n";

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Pieces every figure shares: the algorithm palette, depth colour maps, degree labels, the type-size
-// scale, and the plain inputs the plan figures take (paths in the planning frame, endpoints).
+// Pieces every figure shares: the plain inputs the plan figures take (paths in the planning frame,
+// endpoints), algorithm colours and names, depth colour maps, degree labels, the size scale.
 #pragma once
 
-#include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,7 +21,9 @@ struct FigurePath {
   render::Color color;             // line / tube colour
   std::vector<LocalPoint> points;  // start, route points, goal in the planning frame, >= 2; or
                                    // the trajectory's samples when `route` is given
-  /// The route points behind a trajectory (start … goal), drawn as markers on the primary path;
+  std::vector<double> dash{};      // its series' dash pattern (theme units); empty = solid
+  bool feasible = true;            // passed the final check; false: drawn and labelled as failing
+  /// The route points behind a trajectory (start … goal), drawn as markers on the featured path;
   /// empty when `points` is the route itself (vehicle limits off), whose interior vertices are
   /// the route points.
   std::vector<LocalPoint> route{};
@@ -32,20 +32,27 @@ struct FigurePath {
 /// What the terrain, plan-view and profile figures draw besides the terrain.
 struct PathFigureData {
   std::string title;               // figure title prefix, e.g. the scenario name
-  std::vector<FigurePath> paths;   // the first one is the primary path (depth-coded, profiled)
+  std::vector<FigurePath> paths;   // the first one is the featured path (drawn last and most
+                                   // visible, depth-coded when alone, profiled); the others muted
   LocalPoint start;                // planning frame
   LocalPoint goal;                 // planning frame
   double min_clearance_m = 0.0;    // required height above the seabed, metres, >= 0
-  std::string credit;              // data credit line ("Bathymetry: ETOPO5, NOAA NGDC 1988")
+  std::string featured_note = "best";  // why paths[0] is featured, for its legend entry: "best"
+                                       // (the best run) or e.g. "the paper's algorithm"
+  std::string start_problem{};     // non-empty: the start is invalid, and why ("inside the seabed")
+  std::string goal_problem{};      // the same for the goal
+  std::string footer{};            // provenance line at the bottom left (runs, seed, inputs key)
 };
 
-/// The route-point marker of the primary path in the plan view and the profile.
-render::MarkerStyle route_marker_style(render::Color color, double scale);
+/// Points of `path` (planning frame) closer to the seabed than `min_clearance_m` (or below it),
+/// sampled every `step` planning-frame metres along it, at most one per `step`: where a failing
+/// path collides. Empty for a clear path.
+std::vector<LocalPoint> collision_points(const terrain::Terrain& terrain, const std::vector<LocalPoint>& path,
+                                         double min_clearance_m, double step);
 
-/// Colour of an algorithm in every figure, by optimizer id ("amfa", "fa", "pso", "ga"); other ids
-/// (ablation labels such as "amfa-literal-step") get the 11 further palette entries by `index`
-/// (cycling). The four base colours (Okabe–Ito vermillion, blue, bluish green, reddish purple)
-/// stay apart for common colour-vision deficiencies and against the "deep" depth map.
+/// Colour of an algorithm in every figure, by id ("amfa" … "ompl-bitstar"), from the house
+/// style's palette (Palette::of); other ids (ablation labels such as "amfa-literal-step") get
+/// the further palette entries by `index` (cycling).
 render::Color algorithm_color(std::string_view id, std::size_t index);
 
 /// Display name of an algorithm id or experiment label, as the report's tables print it
@@ -84,34 +91,6 @@ SeabedRaster resample_seabed(const terrain::Terrain& terrain, int max_nodes);
 /// of `paths` with fewer than two points.
 void require_drawable_paths(const std::vector<FigurePath>& paths, const std::string& figure);
 
-/// Draws a figure's title (18·scale px) and an optional subtitle (13·scale px, grey), each
-/// wrapped at spaces onto further lines when wider than the canvas, left-aligned at the top of
-/// `canvas`; returns the y below them where the content may start.
-double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
-                   double scale);
-
-/// One entry of a legend row: a line swatch, a marker, a filled box, a colour ramp, or a line
-/// with a marker.
-struct LegendItem {
-  std::string label;                             // text beside the swatch
-  std::optional<render::LineStyle> line{};       // drawn as a short horizontal line
-  std::optional<render::MarkerStyle> marker{};   // drawn centred on the swatch
-  std::optional<render::Color> fill{};           // a filled box (areas such as the seabed)
-  std::shared_ptr<const render::Image> gradient{};  // a colour ramp, left to right (a line
-                                                    // coloured by value)
-};
-
-/// Draws `items` left to right from `at` (top-left of the first row), wrapping onto further
-/// rows so no row is wider than `max_width` px; text 13·scale px. Legends outside the data
-/// area never hide data, which an in-plot legend box can. With `draw` false only measures.
-/// Returns the box the rows cover (zero height for no items).
-render::Rect draw_legend_row(render::Canvas& canvas, render::Vec2 at, double max_width,
-                             const std::vector<LegendItem>& items, double scale, bool draw = true);
-
-/// The legend of the plan figures: one line per labelled path in its colour (the primary first,
-/// marked "(best)" when there are several), then the start (black) and goal (red) discs.
-std::vector<LegendItem> path_legend_items(const PathFigureData& data, double scale);
-
 /// The runs of one algorithm of a plan, with its id, display name and the colour the plan
 /// figures give it at its position in the request.
 struct AlgorithmRuns {
@@ -119,6 +98,8 @@ struct AlgorithmRuns {
   std::string label;                           // algorithm_label(id)
   render::Color color;                         // algorithm_color(id, index)
   std::vector<const planning::RunPlan*> runs;  // its runs in `result`, in run order
+  std::vector<double> dash{};                  // its series' dash (theme units)
+  render::MarkerShape marker = render::MarkerShape::kCircle;  // its series' marker
 };
 
 /// The runs of `result` grouped by the algorithms in `algorithms` (request order).
@@ -137,6 +118,11 @@ void chunk_band(const std::vector<double>& x, const std::vector<double>& lower,
 /// horizontal line y = base, for a PolygonSeries.
 void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base, std::size_t chunk,
                    std::vector<double>* out_x, std::vector<double>* out_y);
+
+/// A clearance in metres with one decimal, or as many more (up to four) as it takes for a value
+/// below `required_m` not to print as the limit itself (19.993 next to a 20 m rule prints
+/// "19.993", never "20.0").
+std::string format_clearance(double value_m, double required_m);
 
 /// A "nice" contour interval (1, 2, 2.5 or 5 × 10^k metres) giving about `target_lines` lines over
 /// [lo, hi] metres; 0 when the range is empty.

@@ -5,9 +5,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "figures/spec.h"
 #include "optim/evaluator.h"
 #include "render/canvas.h"
 #include "render/chart.h"
@@ -23,6 +25,7 @@ struct ConvergenceSeries {
   std::vector<std::vector<optim::TracePoint>> runs;
   /// Evaluations each run used (the line is extended to the largest); 0 = the last trace point.
   std::uint64_t end_evaluations = 0;
+  std::vector<double> dash{};  // the series' dash pattern (theme units); empty = solid
 };
 
 /// Median and quartiles of several step-function traces at the evaluation counts where any of
@@ -40,23 +43,28 @@ struct ConvergenceStatistics {
 ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series,
                                              std::size_t max_points = 1000);
 
-/// Options of a convergence figure.
-struct ConvergenceFigureOptions {
-  int width_px = 1600;                  // image size, pixels, each in [16, 16384]
-  int height_px = 900;
+/// What a convergence figure says: its texts and how its traces are joined.
+struct ConvergenceContent {
   std::string title{};                  // e.g. "Figure 5: Sphere, small range"
   std::string subtitle{};               // smaller second line, e.g. "D = 30, 30 runs; median and IQR"
   std::string y_label = "Best cost";    // with units where there are any
   bool stairs = true;                   // traces list every improvement (exact step functions,
                                         // drawn as stairs); false: they are checkpoint samples,
                                         // joined by straight lines
-  void validate() const;
+  /// The evaluations axis: linear, log10, or automatic — log10 when some median loses more than
+  /// half of its decades within the first 2 % of the evaluations (Zakharov's first 500), which a
+  /// linear axis crushes against the frame.
+  enum class XAxis { kAuto, kLinear, kLog } x_axis = XAxis::kAuto;
+  std::optional<double> ceiling{};  // values above it are drawn on a dashed line at it
+  std::string ceiling_label{};      // its legend entry ("includes a collision penalty")
+  std::string what{};               // what the values are, for the caption ("the path's excess length")
 };
 
 /// A built convergence figure: the canvas and the chart layout.
 struct ConvergenceFigure {
   render::Canvas canvas;
   render::ChartLayout layout;
+  std::string caption{};  // what the figure draws (for reports)
 };
 
 /// Best value against evaluations, log10 y axis with ticks at powers of ten, linear x axis; one
@@ -64,8 +72,10 @@ struct ConvergenceFigure {
 /// interquartile range shaded), a legend row above the plot. Values <= 0 (exact optima) cannot
 /// sit on a log axis: they are drawn on a dashed line one decade below the smallest positive
 /// value, named in the legend, with half a decade of axis below it (a band reaching 0 ends on
-/// that line, not at the frame). Throws std::invalid_argument for bad options, no series, or no trace points at all.
+/// that line, not at the frame). Throws std::invalid_argument for a bad spec, no series, or no
+/// trace points at all.
 ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& series,
-                                  const ConvergenceFigureOptions& options = {});
+                                     const ConvergenceContent& content = {},
+                                     const FigureSpec& spec = FigureSpec{}.sized(1600, 900));
 
 }  // namespace auvplan::figures

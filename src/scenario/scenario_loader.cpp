@@ -736,24 +736,27 @@ void read_path(const MapReader& root, planning::PathOptions& path) {
   }
 }
 
-std::vector<std::string> read_algorithms(const Context& ctx, const Value& v) {
-  const auto table = string_table<std::string>(algorithm_ids());
-  if (v.node.IsScalar()) return {read_enum(ctx, v, table)};  // a single id is a one-item list
+/// A list of ids from `ids`, each at most once (a single id is a one-item list); `what` and `each`
+/// name them in messages ("algorithm ids", "algorithm").
+std::vector<std::string> read_id_list(const Context& ctx, const Value& v,
+                                      const std::vector<std::string>& ids, std::string_view what,
+                                      std::string_view each) {
+  const auto table = string_table<std::string>(ids);
+  if (v.node.IsScalar()) return {read_enum(ctx, v, table)};
   if (!v.node.IsSequence() || v.node.size() == 0) {
-    ctx.fail(v, "expected a list of algorithm ids (" + join(algorithm_ids()) + "), got " +
-                    describe(v.node));
+    ctx.fail(v, fmt::format("expected a list of {} ({}), got {}", what, join(ids), describe(v.node)));
   }
-  std::vector<std::string> ids;
+  std::vector<std::string> out;
   std::size_t i = 0;
   for (const auto& item : v.node) {
     const Value element = make_value(item, v.mark, fmt::format("{}[{}]", v.path, i++));
     std::string id = read_enum(ctx, element, table);
-    if (std::find(ids.begin(), ids.end(), id) != ids.end()) {
-      ctx.fail(element, fmt::format("expected each algorithm once, got '{}' again", id));
+    if (std::find(out.begin(), out.end(), id) != out.end()) {
+      ctx.fail(element, fmt::format("expected each {} once, got '{}' again", each, id));
     }
-    ids.push_back(std::move(id));
+    out.push_back(std::move(id));
   }
-  return ids;
+  return out;
 }
 
 /// planner.ompl.match_time_of: "" (how the resolved scenario prints "no matching") or an optimizer
@@ -792,7 +795,7 @@ PlannerSettings read_planner(const MapReader& root, PlannerSettings planner) {
               FieldHook<PlannerSettings>([&ctx](const auto& field, const auto& v, auto& o) {
                 const int population = o.options.population;
                 if (field.key == "algorithms") {
-                  if (v) o.algorithms = read_algorithms(ctx, *v);
+                  if (v) o.algorithms = read_id_list(ctx, *v, algorithm_ids(), "algorithm ids", "algorithm");
                 } else if (field.key == "evaluations") {
                   // Its lower bound is the population read just before.
                   if (v) {
@@ -814,9 +817,30 @@ PlannerSettings read_planner(const MapReader& root, PlannerSettings planner) {
   return planner;
 }
 
-RenderSettings read_render(const MapReader& root) {
+/// render.featured must name "best" or an algorithm the plan runs.
+RenderSettings read_render(const MapReader& root, const std::vector<std::string>& algorithms) {
   RenderSettings r;
-  if (const auto m = root.section("render")) read_fields(*m, render_fields(), r);
+  const auto m = root.section("render");
+  if (!m) return r;
+  const Context& ctx = m->ctx();
+  read_fields(*m, render_fields(), r,
+              FieldHook<RenderSettings>([&](const auto& field, const auto& v, auto& o) {
+                if (field.key == "formats") {
+                  if (v) o.formats = read_id_list(ctx, *v, figure_format_names(), "figure formats", "format");
+                } else if (field.key == "featured") {
+                  if (!v) return true;
+                  field.set(o, read_field_value(ctx, *v, field));
+                  if (o.featured != "best" &&
+                      std::find(algorithms.begin(), algorithms.end(), o.featured) == algorithms.end()) {
+                    ctx.fail(*v, fmt::format("expected \"best\" or an algorithm of planner.algorithms "
+                                             "({}), got {}",
+                                             join(algorithms), quote(o.featured)));
+                  }
+                } else {
+                  return false;
+                }
+                return true;
+              }));
   return r;
 }
 
@@ -1016,7 +1040,7 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   planning::apply_profile(planner.profile, s.path, planner.options);
   read_path(root, s.path);
   s.planner = read_planner(root, std::move(planner));
-  s.render = read_render(root);
+  s.render = read_render(root, s.planner.algorithms);
 
   check_inside(ctx, start, s.region);
   check_inside(ctx, goal, s.region);

@@ -158,6 +158,14 @@ const schema::Table<CameraSettings>& camera_fields() {
   return kTable;
 }
 
+namespace {
+std::vector<std::string> featured_ids() {
+  std::vector<std::string> ids = algorithm_ids();
+  ids.insert(ids.begin(), "best");
+  return ids;
+}
+}  // namespace
+
 const schema::Table<RenderSettings>& render_fields() {
   using O = RenderSettings;
   static const schema::Table<O> kTable = [] {
@@ -172,7 +180,18 @@ const schema::Table<RenderSettings>& render_fields() {
                  number("contour_interval_m", &O::contour_interval_m, closed(0, 10000),
                         "depth between contour lines; 0 = automatic")
                      .with_unit("m"),
-                 flag("show_contours", &O::show_contours, "draw depth contours in plan views")});
+                 flag("show_contours", &O::show_contours, "draw depth contours in plan views"),
+                 schema::choice("featured", &O::featured, featured_ids(),
+                                "the path the figures feature: the best run, or an algorithm's best")
+                     .documented_as("\"best\" or an algorithm of planner.algorithms"),
+                 flag("other_paths", &O::other_paths,
+                      "also draw the other algorithms' best paths, muted"),
+                 number("width_mm", &O::width_mm, closed(0, 2000),
+                        "print width; 0 = width_px as given")
+                     .with_unit("mm"),
+                 number("dpi", &O::dpi, closed(50, 2400), "print resolution, written into PNGs"),
+                 schema::list("formats", &O::formats, figure_format_names(),
+                              "figure files: png, svg (each at most once)")});
     return schema::Table<O>{"render", std::move(fields)};
   }();
   return kTable;
