@@ -2,6 +2,7 @@
 #   core -> optim -> terrain -> planning -> scenario -> peers -> results -> figures -> report -> app
 #   -> cli;  render -> core;  compare -> core, render.
 add_subdirectory(core)
+add_subdirectory(stats)
 add_subdirectory(optim)
 add_subdirectory(terrain)
 add_subdirectory(planning)
