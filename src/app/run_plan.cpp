@@ -3,12 +3,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <system_error>
 
 #include "core/error.h"
 #include "core/sha256.h"
 #include "core/version.h"
+#include "peers/peer_ids.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/scenario_request.h"
 
@@ -77,6 +79,29 @@ PlanJob prepare_plan(const fs::path& scenario_file, const PlanOverrides& overrid
                 .tool_version = p.tool_version,
                 .git_commit = p.git_commit};
   return job;
+}
+
+PlanJob single_run_job(const PlanJob& job, const std::string& algorithm, int run) {
+  const auto& ids = job.request.algorithms;
+  if (std::find(ids.begin(), ids.end(), algorithm) == ids.end()) {
+    throw std::invalid_argument(
+        fmt::format("single_run_job: '{}' is not an algorithm of the job", algorithm));
+  }
+  if (run < 0) throw std::invalid_argument(fmt::format("single_run_job: run {} < 0", run));
+  if (!job.peer_options.match_time_of.empty() && peers::is_peer_planner(algorithm)) {
+    throw std::invalid_argument(fmt::format(
+        "single_run_job: {} matches the wall time of {}, which does not run in a single run",
+        algorithm, job.peer_options.match_time_of));
+  }
+  PlanJob one = job;
+  one.request.algorithms = {algorithm};
+  one.request.runs = 1;
+  one.request.first_run = run;
+  one.request.threads = 1;
+  // Matching times concerns OMPL runs only; an optimizer's run is the same without it.
+  one.peer_options.match_time_of.clear();
+  one.inputs.settings += fmt::format("single run {} {}\n", algorithm, run);
+  return one;
 }
 
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info) {

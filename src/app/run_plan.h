@@ -54,6 +54,14 @@ struct PlanJob {
 PlanJob prepare_plan(const std::filesystem::path& scenario_file, const PlanOverrides& overrides,
                      unsigned threads);
 
+/// `job` narrowed to one run: run `run` (>= 0) of `algorithm` (one of job.request.algorithms)
+/// alone — request.algorithms = {algorithm}, runs = 1, first_run = run, threads = 1 — with the
+/// reuse key naming the run. It plans exactly what that run plans as part of the whole job (run r
+/// is seeded derive_seed(seed, r) either way), which is what a sweep's jobs rely on. Throws
+/// std::invalid_argument for an algorithm not in the job, a negative run, or an OMPL planner when
+/// planner.ompl.match_time_of is set (its budget would be another algorithm's run time).
+PlanJob single_run_job(const PlanJob& job, const std::string& algorithm, int run);
+
 /// The seabed of `job` (terrain::load_terrain over its region and compression); reader notes and
 /// warnings go to `info` when given.
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info = nullptr);

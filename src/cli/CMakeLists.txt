@@ -1,7 +1,7 @@
 # The auvplan binary: main plus one thin file per subcommand (flags in, app:: pipeline, summary out).
 add_library(auvplan_cli STATIC args.cpp
   check_command.cpp plan_command.cpp bench_command.cpp render_command.cpp report_command.cpp
-  compare_command.cpp)
+  compare_command.cpp sweep_command.cpp merge_command.cpp)
 target_include_directories(auvplan_cli PRIVATE "${PROJECT_BINARY_DIR}/include-private/cli")
 file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/include-private/cli")
 if(NOT EXISTS "${PROJECT_BINARY_DIR}/include-private/cli/cli")

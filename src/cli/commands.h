@@ -15,5 +15,7 @@ int run_bench_command(std::span<const std::string> args);
 int run_render_command(std::span<const std::string> args);
 int run_report_command(std::span<const std::string> args);
 int run_compare_command(std::span<const std::string> args);
+int run_sweep_command(std::span<const std::string> args);
+int run_merge_command(std::span<const std::string> args);
 
 }  // namespace auvplan::cli

@@ -31,6 +31,9 @@ constexpr Command kCommands[] = {
     {"render", "re-render the figures of a saved result folder", auvplan::cli::run_render_command},
     {"report", "build an HTML report (the paper's, with --paper)", auvplan::cli::run_report_command},
     {"compare", "compare figures and results against golden ones", auvplan::cli::run_compare_command},
+    {"sweep", "run a benchmark suite's (scenario, algorithm, run) jobs, or a shard of them",
+     auvplan::cli::run_sweep_command},
+    {"merge", "combine the shard folders of a sweep", auvplan::cli::run_merge_command},
 };
 
 void print_help() {

@@ -124,16 +124,17 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
   std::vector<OmplRunInfo> peer_infos;
   for (const auto& id : peer_ids) {
     for (std::size_t r = 0; r < runs_per_algorithm; ++r) {
+      const int run_index = request.first_run + static_cast<int>(r);
       double budget = options.ompl.time_limit_s;
       if (!options.match_time_of.empty()) {
         for (const auto& run : mine.runs) {
-          if (run.algorithm == options.match_time_of && run.run == static_cast<int>(r)) {
+          if (run.algorithm == options.match_time_of && run.run == run_index) {
             budget = run.seconds;
           }
         }
       }
-      OmplRun one = run_ompl_planner(problem, id, static_cast<int>(r), budget, options.ompl,
-                                     request.seed, request.check_step);
+      OmplRun one = run_ompl_planner(problem, id, run_index, budget, options.ompl, request.seed,
+                                     request.check_step);
       // The endpoints are exactly what the user asked for, as in the planner.
       one.plan.geo_path.front() = request.start;
       one.plan.geo_path.back() = request.goal;

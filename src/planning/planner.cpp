@@ -100,6 +100,9 @@ void PlanRequest::validate() const {
   }
   if (max_evaluations < 1) throw std::invalid_argument("max_evaluations must be >= 1, got 0");
   if (runs < 1) throw std::invalid_argument(fmt::format("runs must be >= 1, got {}", runs));
+  if (first_run < 0) {
+    throw std::invalid_argument(fmt::format("first_run must be >= 0, got {}", first_run));
+  }
   if (!(check_step >= 0.0) || !std::isfinite(check_step)) {
     throw std::invalid_argument(fmt::format("check_step must be >= 0, got {}", check_step));
   }
@@ -187,8 +190,8 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
     const std::size_t r = task % runs_per_algorithm;
     RunPlan& out = result.runs[task];
     out.algorithm = request.algorithms[a];
-    out.run = static_cast<int>(r);
-    out.seed = derive_seed(request.seed, r);
+    out.run = request.first_run + static_cast<int>(r);
+    out.seed = derive_seed(request.seed, static_cast<std::uint64_t>(out.run));
     const auto t0 = std::chrono::steady_clock::now();
     Rng rng(out.seed);
     optim::RunResult run = optimizers[a]->minimize(problem, settings, rng);

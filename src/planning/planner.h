@@ -43,6 +43,10 @@ struct PlanRequest {
   optim::AlgorithmOptions algorithm_options;    // population and per-algorithm parameters
   std::uint64_t max_evaluations = 60000;        // budget per run, >= 1
   int runs = 1;                                 // runs per algorithm, >= 1
+  /// Index of the first run, >= 0: the runs are first_run .. first_run + runs − 1, run r seeded
+  /// derive_seed(seed, r) as always, so one run of a larger experiment can be planned on its
+  /// own and gives what it gives there (a sweep's jobs). 0 for every plan of `auvplan plan`.
+  int first_run = 0;
   std::uint64_t seed = 1;                       // run r uses Rng(derive_seed(seed, r))
   unsigned threads = 1;     // worker threads, 0 = all cores; never changes results
   bool use_improve = true;  // apply the enabled operators through the
@@ -69,7 +73,7 @@ EndpointCheck check_endpoint(const terrain::Terrain& terrain, const GeoPoint& po
 /// One optimizer run and its checked best path.
 struct RunPlan {
   std::string algorithm;   // optimizer id
-  int run = 0;             // run index within the algorithm, 0-based
+  int run = 0;             // run index within the algorithm, 0-based (from request.first_run)
   std::uint64_t seed = 0;  // derive_seed(request.seed, run)
   PlanStatus status = PlanStatus::kInfeasible;
   std::vector<LocalPoint> path;          // start, P1..Pn, goal in the planning frame
