@@ -1,1 +1,1 @@
-auvplan_test(app_test SOURCES build_report_test.cpp DEPS auvplan_app nlohmann_json::nlohmann_json)
+auvplan_test(app_test SOURCES build_report_test.cpp sweep_test.cpp DEPS auvplan_app nlohmann_json::nlohmann_json)
