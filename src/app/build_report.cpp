@@ -15,6 +15,10 @@
 
 #include "app/run_bench.h"
 #include "app/run_plan.h"
+#include "app/sweep.h"
+#include "figures/common.h"
+#include "figures/suite.h"
+#include "scenario/scenario_loader.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/version.h"
@@ -143,6 +147,7 @@ class Builder {
 
     for (auto& job : bench_jobs_) run_bench(job);
     for (auto& job : plan_jobs_) run_plan(job);
+    if (suite_) run_suite();
 
     ReportOutcome& out = outcome_;
     out.model = gather();
@@ -189,6 +194,7 @@ class Builder {
     for (const auto& file : o_.scenarios) {
       plan_jobs_.push_back(make_report_plan(file, "", 0, nullptr, o_.runs, o_.threads));
     }
+    if (!o_.suite_dir.empty()) prepare_suite();
     std::map<std::string, std::string> seen = {{"index.html", "the page"},
                                                {"report.md", "the summary"}};
     for (const auto& b : bench_jobs_) seen[b.folder] = "the benchmark";
@@ -200,6 +206,119 @@ class Builder {
                         j.job.scenario_file, j.job.scenario.name, j.folder, it->second));
       }
     }
+  }
+
+  // The sweep folder, complete, with its statistics and every scenario parsed back.
+  void prepare_suite() {
+    const fs::path& dir = o_.suite_dir;
+    if (!fs::is_directory(dir) || !fs::exists(dir / "sweep.json")) {
+      throw InputError(fmt::format("{}: error: not a sweep folder (no sweep.json)", dir.string()));
+    }
+    SuiteInputs in;
+    in.manifest = results::load_sweep_manifest(dir);
+    in.jobs = load_sweep_jobs(dir, in.manifest);
+    if (in.jobs.size() != in.manifest.job_count()) {
+      throw InputError(fmt::format(
+          "{}: error: the sweep is incomplete ({} of {} jobs): run its missing shards into it, "
+          "or merge them first",
+          dir.string(), in.jobs.size(), in.manifest.job_count()));
+    }
+    const std::string baseline = !o_.suite_baseline.empty()
+                                     ? o_.suite_baseline
+                                     : results::read_analysis_baseline(dir).value_or("");
+    try {
+      in.analysis = results::analyze_sweep(in.manifest, in.jobs, baseline);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(fmt::format("--baseline: {}", e.what()));
+    }
+    for (const auto& s : in.manifest.scenarios) {
+      in.scenarios.push_back(scenario::parse_scenario(
+          s.resolved_yaml, fmt::format("{}/sweep.json (scenario {})", dir.string(), s.name), dir));
+    }
+    suite_ = std::move(in);
+  }
+
+  // The suite figures into the report folder, from the sweep's jobs and its scenarios' seabeds.
+  void run_suite() {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SuiteInputs& in = *suite_;
+    ReportStep step{.kind = "suite", .folder = relative_suite_folder(), .reason = "figures"};
+    log(fmt::format("suite: {} scenarios, rendering the suite figures", in.scenarios.size()));
+    std::vector<terrain::Terrain> seabeds;
+    seabeds.reserve(in.scenarios.size());
+    for (const auto& sc : in.scenarios) seabeds.push_back(load_scenario_terrain(sc));
+    std::vector<figures::SuiteMap> maps;
+    for (std::size_t i = 0; i < in.scenarios.size(); ++i) {
+      const scenario::Scenario& sc = in.scenarios[i];
+      const results::SuiteRow& row = in.analysis.suite[i];
+      figures::SuiteMap map{.title = sc.name,
+                            .terrain = &seabeds[i],
+                            .obstacle_depth_m = sc.path.vehicle.min_clearance_m,
+                            .start = sc.start,
+                            .goal = sc.goal};
+      const results::SweepJobResult* best = nullptr;
+      for (const auto& j : in.jobs) {
+        if (j.scenario != sc.name || j.status != planning::PlanStatus::kFeasible) continue;
+        if (best == nullptr || j.length_km < best->length_km) best = &j;
+      }
+      map.subtitle = fmt::format("{:.0f} km straight", row.straight_km);
+      if (row.best_known_km > 0.0) {
+        map.subtitle += fmt::format(" \u00B7 best known {:.0f} km (+{:.1f} %)", row.best_known_km,
+                                    100.0 * (row.best_known_km / row.straight_km - 1.0));
+      }
+      if (best != nullptr) {
+        const auto& ids = in.manifest.algorithms;
+        const auto at = static_cast<std::size_t>(
+            std::find(ids.begin(), ids.end(), best->algorithm) - ids.begin());
+        map.path = best->path;
+        map.path_color = figures::algorithm_color(best->algorithm, at);
+        map.subtitle += fmt::format(" \u00B7 {} {:.0f} km", figures::algorithm_label(best->algorithm),
+                                    best->length_km);
+      }
+      maps.push_back(std::move(map));
+    }
+    const auto names = figures::write_suite_figures(o_.output_dir, in.analysis, maps,
+                                                    in.manifest.sweep_id(), &renderer());
+    for (const auto& n : names) outcome_.written.push_back(n);
+    step.figures_written = static_cast<int>(names.size());
+    step.seconds = seconds_since(t0);
+    outcome_.steps.push_back(step);
+  }
+
+  // The sweep folder relative to the report folder, '/'-separated ("" when they are one).
+  std::string relative_suite_folder() const {
+    const fs::path rel =
+        fs::weakly_canonical(o_.suite_dir).lexically_relative(fs::weakly_canonical(o_.output_dir));
+    return rel == "." ? std::string() : rel.generic_string();
+  }
+
+  report::SuiteReport gather_suite() const {
+    const SuiteInputs& in = *suite_;
+    report::SuiteReport s;
+    s.folder = relative_suite_folder();
+    s.manifest = in.manifest;
+    s.analysis = in.analysis;
+    const std::pair<const char*, const char*> figures[] = {
+        {"performance_profile", "Performance profiles"},
+        {"excess_ecdf", "Excess length of every run"},
+        {"suite_overview", "The scenarios and their best paths"}};
+    const char* captions[] = {
+        "Share of scenarios on which an algorithm's median path is within a factor τ of the best "
+        "algorithm's median (Dolan & Moré 2002): the higher and further left, the better; the "
+        "value at τ = 1 is the share of scenarios it wins.",
+        "Empirical CDF of the excess length over the best known, over every scenario and run; a "
+        "curve ends at the algorithm's success rate.",
+        "Every scenario's seabed with its obstacles in grey, the straight line dashed and the "
+        "shortest feasible path of the sweep in its algorithm's colour."};
+    for (std::size_t i = 0; i < std::size(figures); ++i) {
+      s.figures.push_back(report::make_figure_ref(
+          o_.output_dir, std::string(figures[i].first) + ".png", figures[i].second, captions[i]));
+    }
+    for (const char* f : {"suite.csv", "stats.csv", "ranks.csv", "runs.csv", "timings.csv",
+                          "profiles.csv", "ecdf.csv", "analysis.json", "sweep.json"}) {
+      s.files.push_back(s.folder.empty() ? std::string(f) : with_folder(s.folder, f));
+    }
+    return s;
   }
 
   render::Renderer& renderer() {
@@ -332,8 +451,10 @@ class Builder {
   report::ReportModel gather() const {
     report::ReportModel m;
     m.paper = o_.paper;
-    m.title =
-        o_.paper ? "Liu et al. 2015 reproduced: AMFA for 3D AUV path planning" : "auvplan report";
+    m.title = o_.paper ? "Liu et al. 2015 reproduced: AMFA for 3D AUV path planning"
+              : suite_ && plan_jobs_.empty() ? "auvplan benchmark suite"
+                                             : "auvplan report";
+    if (suite_) m.suite = gather_suite();
     m.tool_version = std::string(version());
     m.git_commit = std::string(git_commit());
     m.command = o_.command;
@@ -372,7 +493,16 @@ class Builder {
     outcome_.written.push_back(name);
   }
 
+  // What the suite section is made from (prepare_suite()).
+  struct SuiteInputs {
+    results::SweepManifest manifest;
+    std::vector<results::SweepJobResult> jobs;
+    results::SweepAnalysis analysis;
+    std::vector<scenario::Scenario> scenarios;
+  };
+
   const ReportOptions& o_;
+  std::optional<SuiteInputs> suite_;
   std::vector<ReportBench> bench_jobs_;
   std::vector<ReportPlan> plan_jobs_;
   std::optional<render::Renderer> renderer_;
@@ -382,7 +512,9 @@ class Builder {
 }  // namespace
 
 void ReportOptions::validate() const {
-  if (scenarios.empty() && !paper) throw UsageError("expected at least one SCENARIO, or --paper");
+  if (scenarios.empty() && !paper && suite_dir.empty()) {
+    throw UsageError("expected at least one SCENARIO, --paper or --suite DIR");
+  }
   if (output_dir.empty()) throw UsageError("--output: expected a folder, got ''");
   if (runs < 0) throw UsageError(fmt::format("--runs: expected a positive integer, got {}", runs));
 }

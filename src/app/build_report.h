@@ -9,6 +9,9 @@
 //   DIR/ablation/                     --paper: `auvplan bench --ablation` outputs
 //   DIR/peers-bench/                  --paper: our PSO and GA beside pagmo2's four (bench --pagmo)
 //   DIR/<scenario name>/              a plan result folder (results/plan_results.h) and its figures
+//   DIR/performance_profile.png, excess_ecdf.png, suite_overview.png
+//                                     --suite: the suite figures (figures/suite.h); the sweep's
+//                                     tables stay in its folder, which may be DIR itself
 // Every result folder also holds report-inputs.json (results/result_inputs.h), written last.
 #pragma once
 
@@ -53,9 +56,14 @@ struct ReportOptions {
   int runs = 0;                      // runs per algorithm of every plan and benchmark,
                                      // >= 0; 0 = each one's default
   bool force = false;                // recompute even when a folder could be reused
+  std::filesystem::path suite_dir{};  // a complete sweep folder (app/sweep.h) to put on the page:
+                                      // its statistics, tables and suite figures; empty = none
+  std::string suite_baseline{};       // the suite's baseline; "" = the sweep's (analysis.json),
+                                      // else its first algorithm
   ProgressOptions progress;          // where and how progress is shown
   std::string command;               // the command line, shown on the page
-  /// Throws UsageError: no scenario and no `paper`, an empty output folder, negative runs.
+  /// Throws UsageError: no scenario, no `paper` and no suite, an empty output folder, negative
+  /// runs.
   void validate() const;
 };
 

@@ -105,7 +105,10 @@ PlanJob single_run_job(const PlanJob& job, const std::string& algorithm, int run
 }
 
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info) {
-  const scenario::Scenario& sc = job.scenario;
+  return load_scenario_terrain(job.scenario, info);
+}
+
+terrain::Terrain load_scenario_terrain(const scenario::Scenario& sc, terrain::GridInfo* info) {
   return terrain::load_terrain(sc.bathymetry, sc.region, sc.horizontal_compression, info);
 }
 

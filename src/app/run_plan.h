@@ -66,6 +66,11 @@ PlanJob single_run_job(const PlanJob& job, const std::string& algorithm, int run
 /// warnings go to `info` when given.
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info = nullptr);
 
+/// The seabed a scenario plans over (what load_plan_terrain() reads for a job of it), for figures
+/// of saved results.
+terrain::Terrain load_scenario_terrain(const scenario::Scenario& scenario,
+                                       terrain::GridInfo* info = nullptr);
+
 /// One line for a finished run: "amfa run 0: feasible, cost 155.2, 155.231 km, min clearance
 /// 31.2 m, 0.20 s".
 std::string describe_run(const planning::RunPlan& run);

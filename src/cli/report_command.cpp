@@ -8,6 +8,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "core/error.h"
 #include "core/progress.h"
 #include "app/build_report.h"
 
@@ -35,7 +36,8 @@ std::string command_line(std::span<const std::string> args) {
 int run_report_command(std::span<const std::string> args) {
   const CommandSpec spec(
       "report",
-      "auvplan report [SCENARIO...] [--paper] [-o DIR] [--threads T] [--runs N] [--force]",
+      "auvplan report [SCENARIO...] [--paper] [--suite SWEEP_DIR [--baseline ID]] [-o DIR] "
+      "[--threads T] [--runs N] [--force]",
       "Plans every SCENARIO (and with --paper runs the paper's benchmark experiment, its AMFA\n"
       "ablation and path-planning experiments 1 and 2), renders the figures, and writes a static\n"
       "page DIR/index.html (inline CSS, no scripts or external assets; thumbnails link to the\n"
@@ -45,6 +47,10 @@ int run_report_command(std::span<const std::string> args) {
       "--paper defaults: Tables 2 and 4 with 30 runs, the ablation with 10, and AMFA, FA, PSO\n"
       "and GA with 5 runs each on both experiments, read from scenarios/paper-exp1.yaml and\n"
       "scenarios/paper-exp2.yaml under the current folder (the repository root).\n"
+      "--suite SWEEP_DIR puts a complete sweep ('auvplan sweep', 'auvplan merge') on the page:\n"
+      "its scenarios and reference lengths, every algorithm against the baseline, Friedman ranks\n"
+      "and Nemenyi groups, and the figures performance_profile.png, excess_ecdf.png and\n"
+      "suite_overview.png, written into the report folder (default: the sweep folder itself).\n"
       "Progress goes to stderr, a summary to stdout.\n"
       "Exit status: 0 when the report was written (whatever the plans found; the page says),\n"
       "1 on failure, 2 for bad input, in which case nothing is written.",
@@ -64,6 +70,15 @@ int run_report_command(std::span<const std::string> args) {
         .short_name = 'n',
         .value_name = "N",
         .help = "runs per algorithm of every plan and benchmark (default: each one's own)"},
+       {.name = "suite",
+        .short_name = 0,
+        .value_name = "SWEEP_DIR",
+        .help = "a complete sweep folder to report (statistics and suite figures)"},
+       {.name = "baseline",
+        .short_name = 0,
+        .value_name = "ID",
+        .help = "with --suite: the algorithm the others are tested against (default: the "
+                "sweep's)"},
        {.name = "force",
         .short_name = 0,
         .value_name = "",
@@ -77,7 +92,16 @@ int run_report_command(std::span<const std::string> args) {
   app::ReportOptions options;
   for (const auto& s : parsed.positionals()) options.scenarios.emplace_back(s);
   options.paper = parsed.flag("paper");
-  options.output_dir = parsed.get("output", options.paper ? "reports/paper" : "reports/report");
+  options.suite_dir = parsed.get("suite", "");
+  options.suite_baseline = parsed.get("baseline", "");
+  if (parsed.has("baseline") && options.suite_dir.empty()) {
+    throw UsageError("--baseline: only with --suite");
+  }
+  const std::string default_output = options.paper                ? "reports/paper"
+                                     : !options.suite_dir.empty() && options.scenarios.empty()
+                                         ? options.suite_dir.string()
+                                         : "reports/report";
+  options.output_dir = parsed.get("output", default_output);
   options.threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
   options.runs = static_cast<int>(parsed.get_int("runs", 0, 1, 10000));
   options.force = parsed.flag("force");

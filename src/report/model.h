@@ -11,6 +11,7 @@
 
 #include "results/plan_results.h"
 #include "results/bench_readers.h"
+#include "results/sweep_analysis.h"
 #include "scenario/scenario.h"
 
 namespace auvplan::report {
@@ -55,6 +56,16 @@ struct BenchReport {
   std::vector<std::string> files;   // data files in the folder, relative to the report folder
 };
 
+/// A benchmark suite's sweep (`auvplan report --suite DIR`).
+struct SuiteReport {
+  std::string folder;                 // the sweep folder relative to the report folder, '/'-
+                                      // separated ("" when the page is written into it)
+  results::SweepManifest manifest;    // its sweep.json
+  results::SweepAnalysis analysis;    // the statistics of its jobs
+  std::vector<FigureRef> figures;     // performance profile, excess ECDF, overview
+  std::vector<std::string> files;     // its tables, relative to the report folder
+};
+
 /// The whole report.
 struct ReportModel {
   std::string title;         // page title
@@ -65,6 +76,7 @@ struct ReportModel {
   std::optional<BenchReport> bench;     // paper: Tables 2 and 4, Figures 5–16
   std::optional<BenchReport> ablation;  // paper: the AMFA ablation
   std::optional<BenchReport> pagmo_bench;  // paper: our PSO and GA beside pagmo2's algorithms
+  std::optional<SuiteReport> suite;        // --suite: a benchmark suite's sweep
   std::vector<ScenarioReport> scenarios;
 };
 

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "report/page_content.h"
+#include "report/suite_content.h"
 #include "core/html.h"
 
 namespace auvplan::report {
@@ -238,6 +239,26 @@ void write_scenario(Html& h, const ScenarioReport& s) {
   h.raw("</section>\n\n");
 }
 
+void write_suite(Html& h, const SuiteReport& s) {
+  h.raw("<section id=\"suite\">\n<h2>Benchmark suite</h2>\n");
+  h.element("p", suite_lede(s), "class=\"lede\"");
+  write_figures(h, s.figures, false);
+  write_table(h, suite_scenarios_table(s));
+  h.raw("<details><summary>What makes each scenario hard</summary>\n");
+  write_facts(h, suite_descriptions(s));
+  h.raw("</details>\n");
+  PageTable ranks = suite_ranks_table(s);
+  ranks.caption = "Ranks over the suite";
+  write_table(h, ranks);
+  PageTable stats = suite_stats_table(s);
+  stats.caption = fmt::format("Every algorithm against {}, per scenario",
+                              algorithm_display_name(s.analysis.baseline));
+  write_table(h, stats);
+  h.element("h3", "Data files");
+  write_file_list(h, s.files);
+  h.raw("</section>\n\n");
+}
+
 }  // namespace
 
 std::string render_html_page(const ReportModel& m) {
@@ -258,6 +279,8 @@ std::string render_html_page(const ReportModel& m) {
         "Vehicle "
         "Based on Modified Firefly Algorithm”, Mathematical Problems in Engineering, 2015 — "
         "reproduced with auvplan.");
+  } else if (m.suite && m.scenarios.empty()) {
+    h.text("A benchmark suite swept with auvplan: every scenario, algorithm and run.");
   } else {
     h.text("Path planning results of auvplan.");
   }
@@ -273,6 +296,7 @@ std::string render_html_page(const ReportModel& m) {
     h.raw("</a></li>\n");
   };
   toc("summary", "Summary");
+  if (m.suite) toc("suite", "Benchmark suite");
   if (m.bench) {
     toc("table2", "Table 2: small ranges");
     toc("table4", "Table 4: wide ranges");
@@ -308,6 +332,7 @@ std::string render_html_page(const ReportModel& m) {
               "class=\"lede\"");
   }
   h.raw("</section>\n\n");
+  if (m.suite) write_suite(h, *m.suite);
 
   // --- the paper's benchmark experiment ---------------------------------------------------------
   if (m.bench) {

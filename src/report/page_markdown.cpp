@@ -5,6 +5,8 @@
 
 #include <map>
 
+#include "report/suite_content.h"
+
 namespace auvplan::report {
 namespace {
 
@@ -134,6 +136,20 @@ std::string render_markdown_summary(const ReportModel& m) {
   if (!m.scenarios.empty()) {
     out += "## Summary\n\n";
     out += markdown_table(summary_table(m));
+  }
+  if (m.suite) {
+    const SuiteReport& s = *m.suite;
+    out += "## Benchmark suite\n\n" + suite_lede(s) + "\n\n";
+    figure_links(out, s.figures);
+    out += markdown_table(suite_scenarios_table(s));
+    out += "### What makes each scenario hard\n\n";
+    facts(out, suite_descriptions(s));
+    out += "### Ranks over the suite\n\n";
+    out += markdown_table(suite_ranks_table(s));
+    out += fmt::format("### Every algorithm against {}, per scenario\n\n",
+                       algorithm_display_name(s.analysis.baseline));
+    out += markdown_table(suite_stats_table(s));
+    file_links(out, s.files);
   }
   if (m.bench) {
     for (const std::string range : {"small", "wide"}) {
