@@ -20,7 +20,8 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# The complete list: build tools, libraries, fonts, the ETOPO5 data set, and the tools tests use.
+# The complete list: build tools, libraries, fonts, the ETOPO5 data set, and the tools tests use
+# (slurm-wlm and munge: the single-node cluster of tests/slurm, ctest label slurm).
 packages=(
   build-essential cmake ninja-build pkg-config git ca-certificates
   clang libclang-rt-14-dev
@@ -32,6 +33,7 @@ packages=(
   fonts-dejavu-core
   ferret-datasets
   python3
+  slurm-wlm munge
 )
 
 missing=()

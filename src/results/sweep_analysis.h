@@ -34,7 +34,7 @@ namespace auvplan::results {
 
 /// One scenario's row of suite.csv.
 struct SuiteRow {
-  std::string scenario;
+  std::string scenario{};
   double straight_km = 0.0;    // straight line start–goal, real km
   double best_known_km = 0.0;  // 0 = none recorded
   std::string best_known_by{};
@@ -47,7 +47,7 @@ struct SuiteRow {
 
 /// One row of stats.csv.
 struct StatsRow {
-  std::string scenario, algorithm, baseline;
+  std::string scenario{}, algorithm{}, baseline{};
   int runs = 0;
   int feasible_runs = 0;
   double success = 0.0;        // feasible_runs / runs
