@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "core/text.h"
 #include "core/version.h"
 
 namespace {
@@ -21,7 +24,8 @@ struct Command {
   int (*run)(std::span<const std::string>);
 };
 
-// Exit status: 0 success, 1 failure, 2 bad input or usage.
+// Exit status: 0 success, 1 failure, 2 bad input or usage, 3 an output could not be written
+// (auvplan::kWriteErrorExitStatus; the output folder is left as it was).
 constexpr Command kCommands[] = {
     {"check", "validate scenario files and print them with every default filled in",
      auvplan::cli::run_check_command},
@@ -71,11 +75,23 @@ int main(int argc, char** argv) {
     } catch (const auvplan::InputError& e) {
       std::fputs(auvplan::cli::error_line(command.name, e.what()).c_str(), stderr);
       return 2;
+    } catch (const auvplan::WriteError& e) {
+      std::fputs(auvplan::cli::error_line(command.name, e.what()).c_str(), stderr);
+      return auvplan::kWriteErrorExitStatus;
+    } catch (const std::bad_alloc&) {
+      // What ran out was not sized beforehand (grids, frame buffers and images are): say so in
+      // words, never as "std::bad_alloc".
+      std::fprintf(stderr,
+                   "auvplan %s: error: out of memory (the memory budget is %s; --max-memory "
+                   "lowers it, smaller inputs need less)\n",
+                   command.name, auvplan::fmt_byte_size(auvplan::memory_budget_bytes()).c_str());
+      return 1;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "auvplan %s: error: %s\n", command.name, e.what());
       return 1;
     }
   }
-  std::fprintf(stderr, "auvplan: unknown command '%s' (run 'auvplan help' for the list)\n", name.c_str());
+  std::fprintf(stderr, "auvplan: unknown command %s (run 'auvplan help' for the list)\n",
+               auvplan::quoted_excerpt(name).c_str());
   return 2;
 }

@@ -9,6 +9,7 @@
 
 #include "optim/optimizer.h"
 #include "peers/peer_ids.h"
+#include "planning/path_geo.h"
 
 namespace auvplan::peers {
 namespace {
@@ -105,6 +106,8 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
     result.goal = planning::check_endpoint(terrain, request.goal, request.path.vehicle);
   }
   result.horizontal_compression = terrain.frame().horizontal_compression();
+  result.projection = terrain.frame().projection();
+  result.scale_error = terrain.frame().scale_error().worst;
   result.threads = mine.threads;  // OMPL runs one at a time on this thread
   if (!result.start.valid) {
     result.status = planning::PlanStatus::kInvalidStart;
@@ -136,8 +139,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
       OmplRun one = run_ompl_planner(problem, id, run_index, budget, options.ompl, request.seed,
                                      request.check_step);
       // The endpoints are exactly what the user asked for, as in the planner.
-      one.plan.geo_path.front() = request.start;
-      one.plan.geo_path.back() = request.goal;
+      planning::locate_run(terrain.frame(), one.plan, request.start, request.goal);
       ++done;
       if (progress) progress(one.plan, done, total);
       peer_runs.push_back(std::move(one.plan));
@@ -169,15 +171,7 @@ PeerPlanResult plan_with_peers(const terrain::Terrain& terrain,
   result.best = best;
   const planning::RunPlan& b = result.runs[best];
   result.status = b.status;
-  result.message =
-      b.status == planning::PlanStatus::kFeasible
-          ? fmt::format("feasible path found ({} run {}): {:.3f} km, min clearance {:.1f} m",
-                        b.algorithm, b.run, b.length_km, b.check.min_clearance_m)
-          : fmt::format(
-                "no collision-free path found; best ({} run {}) has min clearance {:.1f} m, {} of "
-                "{} check samples inside an obstacle",
-                b.algorithm, b.run, b.check.min_clearance_m, b.check.violating_samples,
-                b.check.samples);
+  result.message = planning::plan_message(b, request.path.vehicle);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "scenario/scenario_loader.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
@@ -13,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
@@ -23,14 +27,15 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scenario/option_spellings.h"
+#include "core/frame_check.h"
+#include "core/geo_format.h"
+#include "core/text.h"
+#include "scenario/scenario_request.h"
 
 namespace auvplan::scenario {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kMaxDepthM = 11000.0;  // deeper than the Challenger Deep
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;
@@ -77,38 +82,57 @@ std::optional<std::string> nearest(std::string_view word,
   return best;
 }
 
-/// Text with control characters escaped, so a message stays one readable line (yaml-cpp puts the
-/// offending raw character into some of its messages).
-std::string printable(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    out += (u < 0x20 || u == 0x7f) ? fmt::format("\\x{:02x}", u) : std::string(1, c);
-  }
+std::string lower_case(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
 
+/// The one candidate that differs from `word` in letter case only ('AMFA' for 'amfa').
+std::optional<std::string> same_but_case(std::string_view word,
+                                         const std::vector<std::string>& candidates) {
+  const std::string lower = lower_case(word);
+  std::optional<std::string> found;
+  for (const auto& c : candidates) {
+    if (c != word && lower_case(c) == lower) {
+      if (found) return std::nullopt;
+      found = c;
+    }
+  }
+  return found;
+}
+
+/// The one candidate that is `word` with a unit suffix ("_m", "_deg", "_s", "_px": the last part
+/// of a key, by the tables' naming) left off: 'depth' for 'depth_m'.
+std::optional<std::string> with_suffix(std::string_view word,
+                                       const std::vector<std::string>& candidates) {
+  std::optional<std::string> found;
+  for (const auto& c : candidates) {
+    if (c.size() > word.size() + 1 && c.compare(0, word.size(), word) == 0 &&
+        c[word.size()] == '_' && c.find('_', word.size() + 1) == std::string::npos) {
+      if (found) return std::nullopt;
+      found = c;
+    }
+  }
+  return found;
+}
+
+/// What a user most likely meant by an unknown key: the key in other letter case, the key with
+/// its unit suffix, or the nearest typo.
+std::optional<std::string> suggest_key(std::string_view word,
+                                       const std::vector<std::string>& candidates) {
+  if (auto c = same_but_case(word, candidates)) return c;
+  if (auto c = with_suffix(word, candidates)) return c;
+  return nearest(word, candidates);
+}
+
+/// Text with control characters escaped, so a message stays one readable line (yaml-cpp puts the
+/// offending raw character into some of its messages); never shortened.
+std::string printable(std::string_view text) { return excerpt(text, text.size()); }
+
 /// A user's text inside a message: quoted, shortened, control characters escaped, so a message is
 /// always one readable line whatever the input holds.
-std::string quote(std::string_view text) {
-  constexpr std::size_t kMaxShown = 60;
-  std::string out = "'";
-  std::size_t shown = 0;
-  for (char c : text) {
-    if (shown == kMaxShown) {
-      out += "...";
-      break;
-    }
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      out += fmt::format("\\x{:02x}", u);
-    } else {
-      out += c;
-    }
-    ++shown;
-  }
-  return out + "'";
-}
+std::string quote(std::string_view text) { return quoted_excerpt(text); }
 
 /// Shortest text that reads back to the same double (fmt prints doubles that way).
 std::string num(double x) { return fmt::format("{}", x); }
@@ -172,27 +196,13 @@ Value make_value(const YAML::Node& node, const YAML::Mark& key_mark, std::string
 // ---------------------------------------------------------------------------------------------
 // Scalars
 
-/// Numeric range [lo, hi] with open or closed ends, printed the way messages show it.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
+// Ranges are core/schema.h's: the field tables state them, and messages word them as rule() does.
+using schema::Range;
 
-  bool contains(double x) const {
-    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
-  }
-  std::string text() const {
-    if (std::isinf(lo) && std::isinf(hi)) return "";
-    if (std::isinf(hi)) return fmt::format(" {} {}", lo_open ? ">" : ">=", num(lo));
-    if (std::isinf(lo)) return fmt::format(" {} {}", hi_open ? "<" : "<=", num(hi));
-    return fmt::format(" in {}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi),
-                       hi_open ? ")" : "]");
-  }
-};
-constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
-constexpr Range at_least(double lo) { return {lo, kInf, false, false}; }
-constexpr Range above(double lo) { return {lo, kInf, true, false}; }
-constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }
-constexpr Range left_open(double lo, double hi) { return {lo, hi, true, false}; }
+/// " in [0, 1]", " >= 0", or "" for no bound: the range as it follows "a number".
+std::string range_words(const Range& range) {
+  return range.bounded() ? " " + range.rule() : std::string();
+}
 
 /// The text of a plain (unquoted) scalar, for numbers and booleans; anything else is an error
 /// saying what was expected.
@@ -205,8 +215,7 @@ const std::string& plain_scalar(const Context& ctx, const Value& v, const std::s
 
 bool is_non_finite_word(std::string_view s) {
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
-  std::string lower(s);
-  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string lower = lower_case(s);
   return lower == ".inf" || lower == "inf" || lower == "infinity" || lower == ".nan" ||
          lower == "nan";
 }
@@ -222,12 +231,12 @@ std::optional<double> parse_double(std::string_view s) {
 }
 
 double read_number(const Context& ctx, const Value& v, const Range& range) {
-  const std::string& s = plain_scalar(ctx, v, "a number" + range.text());
+  const std::string& s = plain_scalar(ctx, v, "a number" + range_words(range));
   if (is_non_finite_word(s)) ctx.fail(v, "expected a finite number, got " + quote(s));
   const auto value = parse_double(s);
-  if (!value) ctx.fail(v, fmt::format("expected a number{}, got {}", range.text(), quote(s)));
+  if (!value) ctx.fail(v, fmt::format("expected a number{}, got {}", range_words(range), quote(s)));
   if (!range.contains(*value))
-    ctx.fail(v, fmt::format("expected a number{}, got {}", range.text(), s));
+    ctx.fail(v, fmt::format("expected a number{}, got {}", range_words(range), s));
   return *value;
 }
 
@@ -301,7 +310,11 @@ E read_enum(const Context& ctx, const Value& v, const EnumTable<E>& table) {
   for (const auto& [name, value] : table) {
     if (v.node.Scalar() == name) return value;
   }
-  ctx.fail(v, fmt::format("unknown value {} (expected {})", quote(v.node.Scalar()), expected));
+  // Ids are lowercase: 'AMFA' is a slip of the shift key, so say which id it is.
+  const auto meant = same_but_case(v.node.Scalar(), enum_names(table));
+  const std::string hint = meant ? fmt::format("did you mean '{}'? ", *meant) : std::string();
+  ctx.fail(v,
+           fmt::format("unknown value {} ({}expected {})", quote(v.node.Scalar()), hint, expected));
 }
 
 template <typename E>
@@ -346,7 +359,7 @@ class MapReader {
   void allow(const std::vector<std::string>& valid, const std::string& context = "") const {
     for (const auto& e : entries_) {
       if (std::find(valid.begin(), valid.end(), e.key) != valid.end()) continue;
-      const auto suggestion = nearest(e.key, valid);
+      const auto suggestion = suggest_key(e.key, valid);
       const std::string hint =
           suggestion ? fmt::format("did you mean '{}'? ", *suggestion) : std::string();
       ctx_.fail(e.key_mark, self_.path,
@@ -369,38 +382,9 @@ class MapReader {
     return *v;
   }
 
-  double number(std::string_view key, double fallback, const Range& range) const {
-    const auto v = find(key);
-    return v ? read_number(ctx_, *v, range) : fallback;
-  }
-  double required_number(std::string_view key, const Range& range) const {
-    return read_number(ctx_, require(key), range);
-  }
-  int integer(std::string_view key, int fallback, int lo, int hi) const {
-    const auto v = find(key);
-    return v ? static_cast<int>(read_integer(ctx_, *v, lo, hi)) : fallback;
-  }
-  std::int64_t integer64(std::string_view key, std::int64_t fallback, std::int64_t lo,
-                         std::int64_t hi) const {
-    const auto v = find(key);
-    return v ? read_integer(ctx_, *v, lo, hi) : fallback;
-  }
-  std::uint64_t u64(std::string_view key, std::uint64_t fallback) const {
-    const auto v = find(key);
-    return v ? read_u64(ctx_, *v) : fallback;
-  }
-  bool boolean(std::string_view key, bool fallback) const {
-    const auto v = find(key);
-    return v ? read_bool(ctx_, *v) : fallback;
-  }
   std::string string(std::string_view key, const std::string& fallback) const {
     const auto v = find(key);
     return v ? read_string(ctx_, *v) : fallback;
-  }
-  template <typename E>
-  E enumeration(std::string_view key, E fallback, const EnumTable<E>& table) const {
-    const auto v = find(key);
-    return v ? read_enum(ctx_, *v, table) : fallback;
   }
   /// The sub-mapping at `key`, or nullopt when the key is absent.
   std::optional<MapReader> section(std::string_view key) const {
@@ -426,24 +410,8 @@ class MapReader {
 // ---------------------------------------------------------------------------------------------
 // Enumerations as they are spelled in files
 
-const EnumTable<terrain::ValueSign> kSigns = {{"elevation", terrain::ValueSign::kElevation},
-                                              {"depth", terrain::ValueSign::kDepth}};
 using FeatureKind = terrain::SyntheticFeature::Kind;
-const EnumTable<FeatureKind> kFeatureKinds = {{"seamount", FeatureKind::kSeamount},
-                                              {"ridge", FeatureKind::kRidge},
-                                              {"canyon", FeatureKind::kCanyon}};
-// The optimizer options' tables are shared with the result files (scenario/option_spellings.h).
-const EnumTable<optim::AmfaStep>& kAmfaSteps = option_spellings<optim::AmfaStep>();
-const EnumTable<optim::AttractionSign>& kAttractions = option_spellings<optim::AttractionSign>();
-const EnumTable<optim::DistanceMetric>& kDistances = option_spellings<optim::DistanceMetric>();
-const EnumTable<optim::BrightestMove>& kBrightestMoves = option_spellings<optim::BrightestMove>();
-const EnumTable<optim::FireflyEvaluation>& kEvaluations =
-    option_spellings<optim::FireflyEvaluation>();
-const EnumTable<optim::RepairMemory>& kRepairs = option_spellings<optim::RepairMemory>();
-const EnumTable<optim::PsoVelocityLimit>& kVelocityLimits =
-    option_spellings<optim::PsoVelocityLimit>();
-const EnumTable<optim::GaMutation>& kGaMutations = option_spellings<optim::GaMutation>();
-const EnumTable<optim::GaFitness>& kGaFitness = option_spellings<optim::GaFitness>();
+const EnumTable<FeatureKind>& kFeatureKinds = terrain::feature_kind_spellings();
 
 enum class SourceKind { kEtopo5, kFile, kSynthetic };
 const EnumTable<SourceKind> kSources = {{"etopo5", SourceKind::kEtopo5},
@@ -457,30 +425,122 @@ EnumTable<T> string_table(const std::vector<std::string>& names) {
   return table;
 }
 
-// Limits that are not physical: they keep a typo (an extra zero or three) from asking for a
+// A limit that is not physical: it keeps a typo (an extra zero or three) from asking for a
 // computation that would never finish.
-constexpr int kMaxRoutePoints = 1000;
-constexpr int kMaxPopulation = 100000;
-constexpr std::int64_t kMaxEvaluations = 10000000000;
 constexpr int kMaxFeatures = 1000;
-constexpr double kMaxOmplSeconds = 1e6;
-constexpr std::int64_t kMaxStatesChecked = 1000000000000;
+
+// ---------------------------------------------------------------------------------------------
+// Field tables (core/schema.h): one reader and one writer for every section that has a table
+
+/// A range end of an integer field as an integer (their ranges have integral ends).
+std::int64_t integer_bound(double x) { return static_cast<std::int64_t>(x); }
+
+/// Reads the YAML value of a field by its kind and file range.
+schema::Value read_field_value(const Context& ctx, const Value& v, const schema::FieldInfo& f) {
+  const Range& range = f.accepted();
+  switch (f.kind) {
+    case schema::Kind::kDouble:
+      return read_number(ctx, v, range);
+    case schema::Kind::kInt:
+      return read_integer(ctx, v, integer_bound(range.lo), integer_bound(range.hi));
+    case schema::Kind::kUint:
+      if (!range.bounded()) return read_u64(ctx, v);
+      return static_cast<std::uint64_t>(
+          read_integer(ctx, v, integer_bound(range.lo), integer_bound(range.hi)));
+    case schema::Kind::kBool:
+      return read_bool(ctx, v);
+    case schema::Kind::kString:
+      return read_string(ctx, v);
+    case schema::Kind::kEnum:
+      return read_enum(ctx, v, string_table<std::string>(f.choices));
+    case schema::Kind::kList:
+      break;
+  }
+  throw std::logic_error("scenario loader: field " + f.key + " needs its own reader");
+}
+
+/// A section's own way with one field: called for every field with the field's value in the file
+/// (nullopt when absent); returns true when it has read (or checked) the field itself.
+template <typename S>
+using FieldHook =
+    std::function<bool(const schema::Field<S>& field, const std::optional<Value>& value, S& obj)>;
+
+/// The key before the first dot ("camera" of "camera.azimuth_deg"), or "" for a plain key.
+std::string_view group_of(std::string_view key) {
+  const auto dot = key.find('.');
+  return dot == std::string_view::npos ? std::string_view() : key.substr(0, dot);
+}
+
+/// Reads `fields` (keys relative to `m`, each with its field) from mapping `m`, in order: keys
+/// with a dot are read from the nested mapping their first part names, which is checked in turn
+/// when the first of its fields comes up. Unknown keys are rejected first.
+template <typename S>
+void read_level(const MapReader& m,
+                const std::vector<std::pair<std::string, const schema::Field<S>*>>& fields, S& obj,
+                const FieldHook<S>& hook) {
+  std::vector<std::string> allowed;
+  for (const auto& [key, field] : fields) {
+    const std::string head(group_of(key).empty() ? std::string_view(key) : group_of(key));
+    if (std::find(allowed.begin(), allowed.end(), head) == allowed.end()) allowed.push_back(head);
+  }
+  m.allow(allowed);
+  std::vector<std::string> groups_done;
+  for (const auto& [key, field] : fields) {
+    const std::string group(group_of(key));
+    if (group.empty()) {
+      const std::optional<Value> v = m.find(key);
+      if (hook && hook(*field, v, obj)) continue;
+      if (!v) {
+        if (field->required) m.require(key);  // throws "missing required key"
+        continue;
+      }
+      field->set(obj, read_field_value(m.ctx(), *v, *field));
+      continue;
+    }
+    if (std::find(groups_done.begin(), groups_done.end(), group) != groups_done.end()) continue;
+    groups_done.push_back(group);
+    std::vector<std::pair<std::string, const schema::Field<S>*>> inner;
+    for (const auto& [k, f] : fields) {
+      if (group_of(k) == group) inner.emplace_back(k.substr(group.size() + 1), f);
+    }
+    if (const auto sub = m.section(group)) read_level(*sub, inner, obj, hook);
+  }
+}
+
+/// Reads every field of `table` from mapping `m` into `obj`; absent keys keep obj's values.
+template <typename S>
+void read_fields(const MapReader& m, const schema::Table<S>& table, S& obj,
+                 const FieldHook<S>& hook = {}) {
+  std::vector<std::pair<std::string, const schema::Field<S>*>> fields;
+  for (const auto& f : table.fields) fields.emplace_back(f.key, &f);
+  read_level(m, fields, obj, hook);
+}
+
+/// "a mapping (k1, k2, …)" naming the table's keys, for a section that has to be a mapping.
+template <typename S>
+std::string mapping_of(const schema::Table<S>& table) {
+  std::vector<std::string> keys;
+  for (const auto& f : table.fields) keys.push_back(f.key);
+  return "a mapping (" + join(keys) + ")";
+}
 
 // ---------------------------------------------------------------------------------------------
 // Sections
 
 GeoBox read_region(const MapReader& root) {
-  const MapReader r(root.ctx(), root.require("region"),
-                    "a mapping (lon_min_deg, lon_max_deg, lat_min_deg, lat_max_deg)");
-  r.allow({"lon_min_deg", "lon_max_deg", "lat_min_deg", "lat_max_deg"});
+  const MapReader r(root.ctx(), root.require("region"), mapping_of(region_fields()));
   GeoBox box;
-  box.lon_min_deg = r.required_number("lon_min_deg", closed(-180, 360));
-  box.lon_max_deg = r.required_number("lon_max_deg", closed(-180, 360));
-  box.lat_min_deg = r.required_number("lat_min_deg", closed(-90, 90));
-  box.lat_max_deg = r.required_number("lat_max_deg", closed(-90, 90));
+  read_fields(r, region_fields(), box);
+  // lon_max < lon_min is a box eastward across the antimeridian (170 to -170) or the 0/360 seam,
+  // if that box is at most 180° wide; anything wider is more likely a slip.
+  if (box.lon_max_deg < box.lon_min_deg && box.lon_max_deg + 360 - box.lon_min_deg <= 180) {
+    box = region_from_user(box.lon_min_deg, box.lon_max_deg, box.lat_min_deg, box.lat_max_deg);
+  }
   if (box.lon_max_deg <= box.lon_min_deg) {
     r.ctx().fail(*r.find("lon_max_deg"),
-                 fmt::format("expected a number > region.lon_min_deg ({}), got {}",
+                 fmt::format("expected a number > region.lon_min_deg ({}), or one that puts the "
+                             "region across the antimeridian at most 180° wide (170 to -170), "
+                             "got {}",
                              num(box.lon_min_deg), num(box.lon_max_deg)));
   }
   if (box.lon_max_deg - box.lon_min_deg > 360) {
@@ -518,26 +578,30 @@ void check_readable_file(const Context& ctx, const Value& v, const fs::path& res
 
 terrain::SyntheticFeature read_feature(const Context& ctx, const Value& item) {
   const MapReader f(ctx, item, "a feature mapping (kind, u, v, …)");
-  const std::vector<std::string> all = {"kind", "u", "v", "u2", "v2", "height_m", "width"};
+  std::vector<std::string> all = {"kind"};
+  for (const auto& field : terrain::feature_fields().fields) all.push_back(field.key);
   if (!f.has("kind")) f.allow(all);
   terrain::SyntheticFeature feature;
   feature.kind = read_enum(ctx, f.require("kind"), kFeatureKinds);
   const bool has_second_end = feature.kind != FeatureKind::kSeamount;
-  if (has_second_end) {
-    f.allow(all, fmt::format(" for kind {}", enum_name(kFeatureKinds, feature.kind)));
-    feature.u = f.required_number("u", closed(0, 1));
-    feature.v = f.required_number("v", closed(0, 1));
-    feature.u2 = f.required_number("u2", closed(0, 1));
-    feature.v2 = f.required_number("v2", closed(0, 1));
-  } else {
-    f.allow({"kind", "u", "v", "height_m", "width"}, " for kind seamount");
-    feature.u = f.number("u", feature.u, closed(0, 1));
-    feature.v = f.number("v", feature.v, closed(0, 1));
+  // The keys the kind takes: a seamount has no second end, and a ridge or canyon needs both ends.
+  std::vector<std::string> keys = {"kind"};
+  for (const auto& field : terrain::feature_fields().fields) {
+    if (has_second_end || (field.key != "u2" && field.key != "v2")) keys.push_back(field.key);
+  }
+  f.allow(keys, fmt::format(" for kind {}", enum_name(kFeatureKinds, feature.kind)));
+  for (const auto& field : terrain::feature_fields().fields) {
+    const bool is_end =
+        field.key == "u" || field.key == "v" || field.key == "u2" || field.key == "v2";
+    if (!has_second_end && (field.key == "u2" || field.key == "v2")) continue;
+    const auto v =
+        (has_second_end && is_end) ? std::optional<Value>(f.require(field.key)) : f.find(field.key);
+    if (v) field.set(feature, read_field_value(ctx, *v, field));
+  }
+  if (!has_second_end) {
     feature.u2 = feature.u;
     feature.v2 = feature.v;
   }
-  feature.height_m = f.number("height_m", feature.height_m, left_open(0, kMaxDepthM));
-  feature.width = f.number("width", feature.width, left_open(0, 10));
   return feature;
 }
 
@@ -545,16 +609,23 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
   const MapReader b(root.ctx(), root.require("bathymetry"), "a mapping (source, …)");
   const Context& ctx = b.ctx();
   const std::vector<std::string> all = {
-      "source",       "path",        "variable",         "sign",     "seed",
-      "base_depth_m", "roughness_m", "random_seamounts", "features", "resolution"};
+      "source",       "path",        "variable",         "sign",     "nodata",    "seed",
+      "base_depth_m", "roughness_m", "random_seamounts", "features", "resolution",
+      "georeferencing"};
   if (!b.has("source")) b.allow(all);
   const SourceKind kind = read_enum(ctx, b.require("source"), kSources);
   switch (kind) {
     case SourceKind::kEtopo5:
-      b.allow({"source"}, " for source etopo5");
-      return terrain::Etopo5Source{};
+    {
+      b.allow({"source", "georeferencing"}, " for source etopo5");
+      terrain::Etopo5Source etopo5;
+      for (const auto& field : terrain::etopo5_fields().fields) {
+        if (const auto v = b.find(field.key)) field.set(etopo5, read_field_value(ctx, *v, field));
+      }
+      return etopo5;
+    }
     case SourceKind::kFile: {
-      b.allow({"source", "path", "variable", "sign"}, " for source file");
+      b.allow({"source", "path", "variable", "sign", "nodata"}, " for source file");
       terrain::GridFileSource file;
       const Value path_value = b.require("path");
       const std::string written = read_string(ctx, path_value);
@@ -567,8 +638,10 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
       fs::path absolute = fs::absolute(p, ec);
       file.path = (ec ? p : absolute).lexically_normal();
       check_readable_file(ctx, path_value, file.path);
-      file.variable = b.string("variable", "");
-      file.sign = b.enumeration("sign", file.sign, kSigns);
+      for (const auto& field : terrain::grid_file_fields().fields) {
+        if (field.key == "path") continue;  // resolved and checked above
+        if (const auto v = b.find(field.key)) field.set(file, read_field_value(ctx, *v, field));
+      }
       return file;
     }
     case SourceKind::kSynthetic: {
@@ -576,11 +649,9 @@ terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path&
                "resolution"},
               " for source synthetic");
       terrain::SyntheticSource s;
-      s.seed = b.u64("seed", s.seed);
-      s.base_depth_m = b.number("base_depth_m", s.base_depth_m, left_open(0, kMaxDepthM));
-      s.roughness_m = b.number("roughness_m", s.roughness_m, closed(0, kMaxDepthM));
-      s.random_seamounts = b.integer("random_seamounts", s.random_seamounts, 0, kMaxFeatures);
-      s.resolution = b.integer("resolution", s.resolution, 2, 4097);
+      for (const auto& field : terrain::synthetic_fields().fields) {
+        if (const auto v = b.find(field.key)) field.set(s, read_field_value(ctx, *v, field));
+      }
       if (const auto features = b.find("features")) {
         if (!features->node.IsSequence()) {
           ctx.fail(*features, "expected a sequence of features, got " + describe(features->node));
@@ -609,154 +680,60 @@ struct PointRead {
 };
 
 PointRead read_point(const MapReader& root, std::string_view key) {
-  const MapReader p(root.ctx(), root.require(key), "a mapping (lon_deg, lat_deg, depth_m)");
-  p.allow({"lon_deg", "lat_deg", "depth_m"});
+  const MapReader p(root.ctx(), root.require(key), mapping_of(point_fields()));
   GeoPoint point;
-  point.lon_deg = p.required_number("lon_deg", closed(-180, 360));
-  point.lat_deg = p.required_number("lat_deg", closed(-90, 90));
-  point.depth_m = p.required_number("depth_m", closed(0, kMaxDepthM));
+  read_fields(p, point_fields(), point);
   return {point, p.self(), p.require("depth_m")};
 }
 
 void check_inside(const Context& ctx, const PointRead& p, const GeoBox& box) {
   if (box.contains(p.point.lon_deg, p.point.lat_deg)) return;
-  ctx.fail(p.self, fmt::format("({}°E, {}°N) is outside the region [{}, {}]°E × [{}, {}]°N",
-                               num(p.point.lon_deg), num(p.point.lat_deg), num(box.lon_min_deg),
-                               num(box.lon_max_deg), num(box.lat_min_deg), num(box.lat_max_deg)));
+  ctx.fail(p.self, fmt::format("({}, {}) is outside the region {}",
+                               format_lon_short(p.point.lon_deg),
+                               format_lat_short(p.point.lat_deg), format_box(box)));
 }
 
 planning::CostOptions read_cost(const MapReader& root) {
   planning::CostOptions cost;
   const auto c = root.section("cost");
   if (!c) return cost;
-  c->allow({"length_weight", "danger_weight", "collision_cost"});
   const bool has_length = c->has("length_weight"), has_danger = c->has("danger_weight");
-  cost.length_weight = c->number("length_weight", cost.length_weight, closed(0, 1));
-  cost.danger_weight = c->number("danger_weight", cost.danger_weight, closed(0, 1));
-  // Eq. (6) needs ω1 + ω2 = 1: one weight given fixes the other.
-  if (has_length && !has_danger) cost.danger_weight = 1.0 - cost.length_weight;
-  if (has_danger && !has_length) cost.length_weight = 1.0 - cost.danger_weight;
-  const double sum = cost.length_weight + cost.danger_weight;
-  if (std::abs(sum - 1.0) > 1e-9) {
-    c->ctx().fail(
-        c->self(),
-        fmt::format("expected length_weight + danger_weight = 1 (eq. 6), got {} + {} = {}",
-                    num(cost.length_weight), num(cost.danger_weight), num(sum)));
-  }
-  cost.collision_cost = c->number("collision_cost", cost.collision_cost, at_least(0));
+  read_fields(*c, cost_section_fields(), cost,
+              FieldHook<planning::CostOptions>([&](const auto& field, const auto& v, auto& o) {
+                if (field.key != "danger_weight") return false;
+                if (v) field.set(o, read_field_value(c->ctx(), *v, field));
+                // Eq. (6) needs ω1 + ω2 = 1: one weight given fixes the other.
+                if (has_length && !has_danger) o.danger_weight = 1.0 - o.length_weight;
+                if (has_danger && !has_length) o.length_weight = 1.0 - o.danger_weight;
+                const double sum = o.length_weight + o.danger_weight;
+                if (std::abs(sum - 1.0) > 1e-9) {
+                  c->ctx().fail(c->self(),
+                                fmt::format("expected length_weight + danger_weight = "
+                                            "1 (eq. 6), got {} + {} = {}",
+                                            num(o.length_weight), num(o.danger_weight), num(sum)));
+                }
+                return true;
+              }));
   return cost;
 }
 
 void read_path(const MapReader& root, planning::PathOptions& path) {
-  if (const auto p = root.section("path")) {
-    p->allow({"route_points", "samples_per_segment"});
-    path.route_points = p->integer("route_points", path.route_points, 1, kMaxRoutePoints);
-    path.cost.samples_per_segment =
-        p->integer("samples_per_segment", path.cost.samples_per_segment, 1, 10000);
-  }
+  if (const auto p = root.section("path")) read_fields(*p, path_section_fields(), path);
   const int samples = path.cost.samples_per_segment;
   path.cost = read_cost(root);
   path.cost.samples_per_segment = samples;
   if (const auto v = root.section("vehicle")) {
-    v->allow({"min_clearance_m", "max_depth_m"});
-    path.vehicle.min_clearance_m =
-        v->number("min_clearance_m", path.vehicle.min_clearance_m, closed(0, kMaxDepthM));
-    path.vehicle.max_depth_m =
-        v->number("max_depth_m", path.vehicle.max_depth_m, closed(0, kMaxDepthM));
+    read_fields(*v, planning::vehicle_fields(), path.vehicle);
+    const auto& vehicle = path.vehicle;
+    if (vehicle.max_depth_m > 0 && !(vehicle.min_depth_m < vehicle.max_depth_m)) {
+      v->ctx().fail(*v->find("min_depth_m"),
+                    fmt::format("expected a depth < vehicle.max_depth_m ({}), got {}",
+                                num(vehicle.max_depth_m), num(vehicle.min_depth_m)));
+    }
   }
   if (const auto o = root.section("operators")) {
-    o->allow({"excluding", "contracting", "resistance", "contracting_sweeps"});
-    auto& ops = path.operators;
-    ops.excluding = o->boolean("excluding", ops.excluding);
-    ops.contracting = o->boolean("contracting", ops.contracting);
-    ops.resistance = o->number("resistance", ops.resistance, open(0, 1));
-    ops.contracting_sweeps = o->integer("contracting_sweeps", ops.contracting_sweeps, 1, 1000);
+    read_fields(*o, planning::operator_fields(), path.operators);
   }
-}
-
-void read_algorithm_options(const MapReader& p, optim::AlgorithmOptions& options) {
-  if (const auto a = p.section("amfa")) {
-    a->allow({"beta0", "gamma_begin", "gamma_end", "alpha_begin", "alpha_end", "step", "attraction",
-              "distance", "autonomous_flight", "brightest", "evaluation", "repair"});
-    auto& o = options.amfa;
-    o.beta0 = a->number("beta0", o.beta0, above(0));
-    o.gamma_begin = a->number("gamma_begin", o.gamma_begin, at_least(0));
-    o.gamma_end = a->number("gamma_end", o.gamma_end, at_least(0));
-    o.alpha_begin = a->number("alpha_begin", o.alpha_begin, at_least(0));
-    o.alpha_end = a->number("alpha_end", o.alpha_end, at_least(0));
-    o.step = a->enumeration("step", o.step, kAmfaSteps);
-    o.attraction = a->enumeration("attraction", o.attraction, kAttractions);
-    o.distance = a->enumeration("distance", o.distance, kDistances);
-    o.autonomous_flight = a->boolean("autonomous_flight", o.autonomous_flight);
-    o.brightest = a->enumeration("brightest", o.brightest, kBrightestMoves);
-    o.evaluation = a->enumeration("evaluation", o.evaluation, kEvaluations);
-    o.repair = a->enumeration("repair", o.repair, kRepairs);
-  }
-  if (const auto f = p.section("fa")) {
-    f->allow({"beta0", "gamma", "alpha", "distance", "evaluation"});
-    auto& o = options.fa;
-    o.beta0 = f->number("beta0", o.beta0, above(0));
-    o.gamma = f->number("gamma", o.gamma, at_least(0));
-    o.alpha = f->number("alpha", o.alpha, at_least(0));
-    o.distance = f->enumeration("distance", o.distance, kDistances);
-    o.evaluation = f->enumeration("evaluation", o.evaluation, kEvaluations);
-  }
-  if (const auto s = p.section("pso")) {
-    s->allow(
-        {"inertia", "cognitive", "social", "max_velocity_fraction", "velocity_limit", "repair"});
-    auto& o = options.pso;
-    o.inertia = s->number("inertia", o.inertia, closed(0, 1));
-    o.cognitive = s->number("cognitive", o.cognitive, at_least(0));
-    o.social = s->number("social", o.social, at_least(0));
-    o.max_velocity_fraction = s->number("max_velocity_fraction", o.max_velocity_fraction, above(0));
-    o.velocity_limit = s->enumeration("velocity_limit", o.velocity_limit, kVelocityLimits);
-    o.repair = s->enumeration("repair", o.repair, kRepairs);
-  }
-  if (const auto g = p.section("ga")) {
-    g->allow(
-        {"bits_per_variable", "crossover_rate", "mutation_rate", "mutation", "elitism", "fitness"});
-    auto& o = options.ga;
-    o.bits_per_variable = g->integer("bits_per_variable", o.bits_per_variable, 2, 52);
-    o.crossover_rate = g->number("crossover_rate", o.crossover_rate, closed(0, 1));
-    o.mutation_rate = g->number("mutation_rate", o.mutation_rate, closed(0, 1));
-    o.mutation = g->enumeration("mutation", o.mutation, kGaMutations);
-    o.elitism = g->boolean("elitism", o.elitism);
-    o.fitness = g->enumeration("fitness", o.fitness, kGaFitness);
-  }
-}
-
-OmplSettings read_ompl(const MapReader& p, const std::vector<std::string>& algorithms) {
-  OmplSettings o;
-  const auto m = p.section("ompl");
-  if (!m) return o;
-  m->allow({"time_limit_s", "match_time_of", "max_states_checked", "simplify", "simplify_share",
-            "motion_step_m", "safety_margin_m", "range_m"});
-  o.time_limit_s = m->number("time_limit_s", o.time_limit_s, left_open(0, kMaxOmplSeconds));
-  if (const auto v = m->find("match_time_of")) {
-    // "" (how the resolved scenario prints "no matching") or an optimizer that this plan runs.
-    o.match_time_of = read_string(m->ctx(), *v);
-    std::vector<std::string> listed;
-    for (const auto& id : algorithms) {
-      if (std::find(optimizer_ids().begin(), optimizer_ids().end(), id) != optimizer_ids().end()) {
-        listed.push_back(id);
-      }
-    }
-    if (!o.match_time_of.empty() &&
-        std::find(listed.begin(), listed.end(), o.match_time_of) == listed.end()) {
-      m->ctx().fail(*v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
-                                    listed.empty() ? "none listed" : join(listed),
-                                    quote(o.match_time_of)));
-    }
-  }
-  o.max_states_checked = static_cast<std::uint64_t>(
-      m->integer64("max_states_checked", static_cast<std::int64_t>(o.max_states_checked), 0,
-                   kMaxStatesChecked));
-  o.simplify = m->boolean("simplify", o.simplify);
-  o.simplify_share = m->number("simplify_share", o.simplify_share, open(0, 1));
-  o.motion_step_m = m->number("motion_step_m", o.motion_step_m, at_least(0));
-  o.safety_margin_m = m->number("safety_margin_m", o.safety_margin_m, closed(0, kMaxDepthM));
-  o.range_m = m->number("range_m", o.range_m, at_least(0));
-  return o;
 }
 
 std::vector<std::string> read_algorithms(const Context& ctx, const Value& v) {
@@ -779,48 +756,67 @@ std::vector<std::string> read_algorithms(const Context& ctx, const Value& v) {
   return ids;
 }
 
-PlannerSettings read_planner(const MapReader& root) {
-  PlannerSettings planner;
+/// planner.ompl.match_time_of: "" (how the resolved scenario prints "no matching") or an optimizer
+/// that this plan runs.
+void check_match_time_of(const Context& ctx, const Value& v, const PlannerSettings& planner) {
+  const std::string& id = planner.ompl.match_time_of;
+  std::vector<std::string> listed;
+  for (const auto& a : planner.algorithms) {
+    if (std::find(optimizer_ids().begin(), optimizer_ids().end(), a) != optimizer_ids().end()) {
+      listed.push_back(a);
+    }
+  }
+  if (!id.empty() && std::find(listed.begin(), listed.end(), id) == listed.end()) {
+    ctx.fail(v, fmt::format("expected \"\" or an optimizer of planner.algorithms ({}), got {}",
+                            listed.empty() ? "none listed" : join(listed), quote(id)));
+  }
+}
+
+/// planner.profile, read before everything it provides defaults for (kPaper when absent).
+planning::PlannerProfile read_profile(const MapReader& root) {
+  const auto p = root.section("planner");
+  const auto v = p ? p->find("profile") : std::nullopt;
+  if (!v) return planning::PlannerProfile::kPaper;
+  const auto& field = planner_fields().at("profile");
+  PlannerSettings s;
+  field.set(s, read_field_value(p->ctx(), *v, field));
+  return s.profile;
+}
+
+/// `planner` comes with the profile's defaults; the section's keys override them.
+PlannerSettings read_planner(const MapReader& root, PlannerSettings planner) {
   const auto p = root.section("planner");
   if (!p) return planner;
-  p->allow({"algorithms", "population", "evaluations", "runs", "seed", "use_improve", "amfa", "fa",
-            "pso", "ga", "ompl"});
-  if (const auto a = p->find("algorithms")) planner.algorithms = read_algorithms(p->ctx(), *a);
-  auto& options = planner.options;
-  options.population = p->integer("population", options.population, 2, kMaxPopulation);
-  if (const auto e = p->find("evaluations")) {
-    planner.evaluations =
-        static_cast<std::uint64_t>(read_integer(p->ctx(), *e, options.population, kMaxEvaluations));
-  } else if (planner.evaluations < static_cast<std::uint64_t>(options.population)) {
-    planner.evaluations = static_cast<std::uint64_t>(options.population);
-  }
-  planner.runs = p->integer("runs", planner.runs, 1, 10000);
-  planner.seed = p->u64("seed", planner.seed);
-  planner.use_improve = p->boolean("use_improve", planner.use_improve);
-  read_algorithm_options(*p, options);
-  planner.ompl = read_ompl(*p, planner.algorithms);
+  const Context& ctx = p->ctx();
+  read_fields(*p, planner_fields(), planner,
+              FieldHook<PlannerSettings>([&ctx](const auto& field, const auto& v, auto& o) {
+                const int population = o.options.population;
+                if (field.key == "algorithms") {
+                  if (v) o.algorithms = read_algorithms(ctx, *v);
+                } else if (field.key == "evaluations") {
+                  // Its lower bound is the population read just before.
+                  if (v) {
+                    o.evaluations = static_cast<std::uint64_t>(
+                        read_integer(ctx, *v, population, integer_bound(field.accepted().hi)));
+                  } else if (o.evaluations < static_cast<std::uint64_t>(population)) {
+                    o.evaluations = static_cast<std::uint64_t>(population);
+                  }
+                } else if (field.key == "ompl.match_time_of") {
+                  if (v) {
+                    field.set(o, read_field_value(ctx, *v, field));
+                    check_match_time_of(ctx, *v, o);
+                  }
+                } else {
+                  return false;
+                }
+                return true;
+              }));
   return planner;
 }
 
 RenderSettings read_render(const MapReader& root) {
   RenderSettings r;
-  const auto m = root.section("render");
-  if (!m) return r;
-  m->allow({"width_px", "height_px", "camera", "vertical_exaggeration", "colormap",
-            "contour_interval_m", "show_contours"});
-  r.width_px = m->integer("width_px", r.width_px, 16, 8192);
-  r.height_px = m->integer("height_px", r.height_px, 16, 8192);
-  if (const auto c = m->section("camera")) {
-    c->allow({"azimuth_deg", "elevation_deg", "distance"});
-    r.camera.azimuth_deg = c->number("azimuth_deg", r.camera.azimuth_deg, closed(-360, 360));
-    r.camera.elevation_deg = c->number("elevation_deg", r.camera.elevation_deg, closed(0, 90));
-    r.camera.distance = c->number("distance", r.camera.distance, left_open(0, 100));
-  }
-  r.vertical_exaggeration =
-      m->number("vertical_exaggeration", r.vertical_exaggeration, closed(0, 1000));
-  r.colormap = m->enumeration("colormap", r.colormap, string_table<std::string>(colormap_names()));
-  r.contour_interval_m = m->number("contour_interval_m", r.contour_interval_m, closed(0, 10000));
-  r.show_contours = m->boolean("show_contours", r.show_contours);
+  if (const auto m = root.section("render")) read_fields(*m, render_fields(), r);
   return r;
 }
 
@@ -863,6 +859,36 @@ void check_characters(const Context& ctx, std::string_view yaml) {
   }
 }
 
+/// The first tab in a line's indentation at or before line `last_line` (0-based), if any: yaml-cpp
+/// reports such a file as "illegal map value" or the like, far from the cause.
+std::optional<YAML::Mark> indentation_tab(std::string_view text, int last_line) {
+  YAML::Mark mark;
+  bool at_line_start = true;
+  for (std::size_t i = 0; i < text.size() && mark.line <= last_line; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++mark.line;
+      mark.column = 0;
+      at_line_start = true;
+      continue;
+    }
+    if (at_line_start && c == '\t') {
+      // Only a tab before the line's first visible character indents it; a blank or comment line
+      // indents nothing.
+      const std::size_t end = text.find('\n', i);
+      const std::string_view rest = text.substr(i, end == std::string_view::npos ? end : end - i);
+      const std::size_t visible = rest.find_first_not_of(" \t\r");
+      if (visible != std::string_view::npos && rest[visible] != '#') {
+        mark.pos = static_cast<int>(i);
+        return mark;
+      }
+    }
+    if (c != ' ' && c != '\t') at_line_start = false;
+    ++mark.column;
+  }
+  return std::nullopt;
+}
+
 /// Parses the text into its one document, turning every yaml-cpp exception into an InputError.
 YAML::Node parse_document(const Context& ctx, std::string_view yaml) {
   check_characters(ctx, yaml);
@@ -896,9 +922,12 @@ YAML::Node parse_document(const Context& ctx, std::string_view yaml) {
     root = YAML::Load(text);  // builds the first (only) document
   } catch (const YAML::DeepRecursion& e) {
     ctx.fail(e.mark, "", "invalid YAML: collections nested too deeply (a scenario needs 4 levels)");
-  } catch (const YAML::ParserException& e) {
-    ctx.fail(e.mark, "", "invalid YAML: " + printable(e.msg));
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception& e) {  // ParserException and every other yaml-cpp error
+    if (const auto tab = indentation_tab(text, e.mark.line)) {
+      ctx.fail(*tab, "",
+               "invalid YAML: a tab indents this line (YAML forbids tabs for indentation; indent "
+               "with spaces)");
+    }
     ctx.fail(e.mark, "", "invalid YAML: " + printable(e.msg));
   }
   if (!root.IsMap()) {
@@ -933,7 +962,27 @@ std::string yaml_string(std::string_view s) {
   return out + "\"";
 }
 
-const char* yaml_bool(bool b) { return b ? "true" : "false"; }
+/// Appends "key:" and then every field of `table` as "  key: value", one per line, nested keys
+/// under their mapping ("camera.distance" as "camera:" and "    distance: …"); strings double
+/// quoted, everything else as schema::format_value() prints it.
+template <typename S>
+void write_section(std::string& y, std::string_view key, const schema::Table<S>& table,
+                   const S& obj) {
+  y += std::string(key) + ":\n";
+  std::string open_group;  // the nested mapping the previous field was in, "" for none
+  for (const auto& f : table.fields) {
+    const std::string group(group_of(f.key));
+    if (!group.empty() && group != open_group) y += "  " + group + ":\n";
+    open_group = group;
+    const std::string indent = group.empty() ? "  " : "    ";
+    const std::string name = group.empty() ? f.key : f.key.substr(group.size() + 1);
+    const schema::Value value = f.get(obj);
+    const std::string shown = f.kind == schema::Kind::kString
+                                  ? yaml_string(std::get<std::string>(value))
+                                  : schema::format_value(value);
+    y += indent + name + ": " + shown + "\n";
+  }
+}
 
 }  // namespace
 
@@ -957,22 +1006,30 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   const PointRead goal = read_point(root, "goal");
   s.start = start.point;
   s.goal = goal.point;
-  if (const auto f = root.section("frame")) {
-    f->allow({"horizontal_compression"});
-    s.horizontal_compression =
-        f->number("horizontal_compression", s.horizontal_compression, left_open(0, 1e6));
+  if (const auto f = root.section("frame")) read_fields(*f, frame_fields(), s);
+  if (const std::string refusal = check_frame(planning_frame(s)).refusal; !refusal.empty()) {
+    ctx.fail(*root.find("region"), refusal);
   }
+  // The profile sets defaults; the keys read after it override them.
+  PlannerSettings planner;
+  planner.profile = read_profile(root);
+  planning::apply_profile(planner.profile, s.path, planner.options);
   read_path(root, s.path);
-  s.planner = read_planner(root);
+  s.planner = read_planner(root, std::move(planner));
   s.render = read_render(root);
 
   check_inside(ctx, start, s.region);
   check_inside(ctx, goal, s.region);
   const double max_depth = s.path.vehicle.max_depth_m;
+  const double min_depth = s.path.vehicle.min_depth_m;
   for (const PointRead* p : {&start, &goal}) {
     if (max_depth > 0 && p->point.depth_m > max_depth) {
       ctx.fail(p->depth, fmt::format("expected a depth <= vehicle.max_depth_m ({}), got {}",
                                      num(max_depth), num(p->point.depth_m)));
+    }
+    if (p->point.depth_m < min_depth) {
+      ctx.fail(p->depth, fmt::format("expected a depth >= vehicle.min_depth_m ({}), got {}",
+                                     num(min_depth), num(p->point.depth_m)));
     }
   }
   return s;
@@ -980,30 +1037,36 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
 
 Scenario load_scenario(const std::filesystem::path& file) {
   const std::string display = file.string();
-  std::FILE* f = std::fopen(file.c_str(), "rb");
-  if (f == nullptr) {
-    throw InputError(fmt::format("{}: error: cannot read: {}", display, std::strerror(errno)));
+  auto cannot_read = [&display](const std::string& why) {
+    return InputError(fmt::format("{}: error: cannot read: {}", display, why));
+  };
+  // O_NONBLOCK and the regular-file check: a FIFO (or a device) named as the scenario must fail at
+  // once, not block the command forever.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw cannot_read(std::strerror(errno));
+  struct stat st {};
+  const int stat_errno = ::fstat(fd, &st) == 0 ? 0 : errno;
+  if (stat_errno != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw cannot_read(stat_errno != 0       ? std::strerror(stat_errno)
+                      : S_ISDIR(st.st_mode) ? std::strerror(EISDIR)
+                                            : "not a regular file");
   }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   std::string text;
   char buffer[65536];
   int read_errno = 0;
-  while (true) {
-    const std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
-    text.append(buffer, n);
-    if (text.size() > kMaxScenarioBytes) break;
-    if (n < sizeof buffer) {
-      if (std::ferror(f)) read_errno = errno;
-      break;
-    }
+  while (text.size() <= kMaxScenarioBytes) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) read_errno = errno;
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
   }
-  std::fclose(f);
-  if (read_errno != 0) {
-    throw InputError(fmt::format("{}: error: cannot read: {}", display, std::strerror(read_errno)));
-  }
+  ::close(fd);
+  if (read_errno != 0) throw cannot_read(std::strerror(read_errno));
   if (text.size() > kMaxScenarioBytes) {
-    throw InputError(
-        fmt::format("{}: error: cannot read: larger than {} bytes, not a scenario file", display,
-                    kMaxScenarioBytes));
+    throw cannot_read(fmt::format("larger than {} bytes, not a scenario file", kMaxScenarioBytes));
   }
   fs::path base = file.parent_path();
   if (base.empty()) base = ".";
@@ -1018,129 +1081,45 @@ std::string to_yaml(const Scenario& s) {
   };
   line("name: " + yaml_string(s.name));
   line("description: " + yaml_string(s.description));
-  line("region:");
-  line("  lon_min_deg: " + num(s.region.lon_min_deg));
-  line("  lon_max_deg: " + num(s.region.lon_max_deg));
-  line("  lat_min_deg: " + num(s.region.lat_min_deg));
-  line("  lat_max_deg: " + num(s.region.lat_max_deg));
+  write_section(y, "region", region_fields(), s.region);
   line("bathymetry:");
-  if (std::holds_alternative<terrain::Etopo5Source>(s.bathymetry)) {
+  if (const auto* etopo5 = std::get_if<terrain::Etopo5Source>(&s.bathymetry)) {
     line("  source: etopo5");
+    for (const auto& field : terrain::etopo5_fields().fields) {
+      line("  " + field.key + ": " + schema::format_value(field.get(*etopo5)));
+    }
   } else if (const auto* file = std::get_if<terrain::GridFileSource>(&s.bathymetry)) {
     line("  source: file");
-    line("  path: " + yaml_string(file->path.string()));
-    line("  variable: " + yaml_string(file->variable));
-    line("  sign: " + enum_name(kSigns, file->sign));
+    for (const auto& field : terrain::grid_file_fields().fields) {
+      const schema::Value v = field.get(*file);
+      line("  " + field.key + ": " +
+           (field.kind == schema::Kind::kString ? yaml_string(std::get<std::string>(v))
+                                                : schema::format_value(v)));
+    }
   } else {
     const auto& syn = std::get<terrain::SyntheticSource>(s.bathymetry);
     line("  source: synthetic");
-    line(fmt::format("  seed: {}", syn.seed));
-    line("  base_depth_m: " + num(syn.base_depth_m));
-    line("  roughness_m: " + num(syn.roughness_m));
-    line(fmt::format("  random_seamounts: {}", syn.random_seamounts));
-    line(fmt::format("  resolution: {}", syn.resolution));
+    for (const auto& field : terrain::synthetic_fields().fields) {
+      line("  " + field.key + ": " + schema::format_value(field.get(syn)));
+    }
     line(syn.features.empty() ? "  features: []" : "  features:");
     for (const auto& f : syn.features) {
       line("    - kind: " + enum_name(kFeatureKinds, f.kind));
-      line("      u: " + num(f.u));
-      line("      v: " + num(f.v));
-      if (f.kind != FeatureKind::kSeamount) {
-        line("      u2: " + num(f.u2));
-        line("      v2: " + num(f.v2));
+      for (const auto& field : terrain::feature_fields().fields) {
+        if (f.kind == FeatureKind::kSeamount && (field.key == "u2" || field.key == "v2")) continue;
+        line("      " + field.key + ": " + schema::format_value(field.get(f)));
       }
-      line("      height_m: " + num(f.height_m));
-      line("      width: " + num(f.width));
     }
   }
-  for (const auto& [key, p] : {std::pair<const char*, const GeoPoint&>{"start", s.start},
-                               std::pair<const char*, const GeoPoint&>{"goal", s.goal}}) {
-    line(std::string(key) + ":");
-    line("  lon_deg: " + num(p.lon_deg));
-    line("  lat_deg: " + num(p.lat_deg));
-    line("  depth_m: " + num(p.depth_m));
-  }
-  line("frame:");
-  line("  horizontal_compression: " + num(s.horizontal_compression));
-  line("path:");
-  line(fmt::format("  route_points: {}", s.path.route_points));
-  line(fmt::format("  samples_per_segment: {}", s.path.cost.samples_per_segment));
-  line("cost:");
-  line("  length_weight: " + num(s.path.cost.length_weight));
-  line("  danger_weight: " + num(s.path.cost.danger_weight));
-  line("  collision_cost: " + num(s.path.cost.collision_cost));
-  line("vehicle:");
-  line("  min_clearance_m: " + num(s.path.vehicle.min_clearance_m));
-  line("  max_depth_m: " + num(s.path.vehicle.max_depth_m));
-  const auto& ops = s.path.operators;
-  line("operators:");
-  line(fmt::format("  excluding: {}", yaml_bool(ops.excluding)));
-  line(fmt::format("  contracting: {}", yaml_bool(ops.contracting)));
-  line("  resistance: " + num(ops.resistance));
-  line(fmt::format("  contracting_sweeps: {}", ops.contracting_sweeps));
-  const auto& pl = s.planner;
-  const auto& o = pl.options;
-  line("planner:");
-  line("  algorithms: [" + join(pl.algorithms) + "]");
-  line(fmt::format("  population: {}", o.population));
-  line(fmt::format("  evaluations: {}", pl.evaluations));
-  line(fmt::format("  runs: {}", pl.runs));
-  line(fmt::format("  seed: {}", pl.seed));
-  line(fmt::format("  use_improve: {}", yaml_bool(pl.use_improve)));
-  line("  amfa:");
-  line("    beta0: " + num(o.amfa.beta0));
-  line("    gamma_begin: " + num(o.amfa.gamma_begin));
-  line("    gamma_end: " + num(o.amfa.gamma_end));
-  line("    alpha_begin: " + num(o.amfa.alpha_begin));
-  line("    alpha_end: " + num(o.amfa.alpha_end));
-  line("    step: " + enum_name(kAmfaSteps, o.amfa.step));
-  line("    attraction: " + enum_name(kAttractions, o.amfa.attraction));
-  line("    distance: " + enum_name(kDistances, o.amfa.distance));
-  line(fmt::format("    autonomous_flight: {}", yaml_bool(o.amfa.autonomous_flight)));
-  line("    brightest: " + enum_name(kBrightestMoves, o.amfa.brightest));
-  line("    evaluation: " + enum_name(kEvaluations, o.amfa.evaluation));
-  line("    repair: " + enum_name(kRepairs, o.amfa.repair));
-  line("  fa:");
-  line("    beta0: " + num(o.fa.beta0));
-  line("    gamma: " + num(o.fa.gamma));
-  line("    alpha: " + num(o.fa.alpha));
-  line("    distance: " + enum_name(kDistances, o.fa.distance));
-  line("    evaluation: " + enum_name(kEvaluations, o.fa.evaluation));
-  line("  pso:");
-  line("    inertia: " + num(o.pso.inertia));
-  line("    cognitive: " + num(o.pso.cognitive));
-  line("    social: " + num(o.pso.social));
-  line("    max_velocity_fraction: " + num(o.pso.max_velocity_fraction));
-  line("    velocity_limit: " + enum_name(kVelocityLimits, o.pso.velocity_limit));
-  line("    repair: " + enum_name(kRepairs, o.pso.repair));
-  line("  ga:");
-  line(fmt::format("    bits_per_variable: {}", o.ga.bits_per_variable));
-  line("    crossover_rate: " + num(o.ga.crossover_rate));
-  line("    mutation_rate: " + num(o.ga.mutation_rate));
-  line("    mutation: " + enum_name(kGaMutations, o.ga.mutation));
-  line(fmt::format("    elitism: {}", yaml_bool(o.ga.elitism)));
-  line("    fitness: " + enum_name(kGaFitness, o.ga.fitness));
-  const auto& om = pl.ompl;
-  line("  ompl:");
-  line("    time_limit_s: " + num(om.time_limit_s));
-  line("    match_time_of: " + yaml_string(om.match_time_of));
-  line(fmt::format("    max_states_checked: {}", om.max_states_checked));
-  line(fmt::format("    simplify: {}", yaml_bool(om.simplify)));
-  line("    simplify_share: " + num(om.simplify_share));
-  line("    motion_step_m: " + num(om.motion_step_m));
-  line("    safety_margin_m: " + num(om.safety_margin_m));
-  line("    range_m: " + num(om.range_m));
-  const auto& r = s.render;
-  line("render:");
-  line(fmt::format("  width_px: {}", r.width_px));
-  line(fmt::format("  height_px: {}", r.height_px));
-  line("  camera:");
-  line("    azimuth_deg: " + num(r.camera.azimuth_deg));
-  line("    elevation_deg: " + num(r.camera.elevation_deg));
-  line("    distance: " + num(r.camera.distance));
-  line("  vertical_exaggeration: " + num(r.vertical_exaggeration));
-  line("  colormap: " + r.colormap);
-  line("  contour_interval_m: " + num(r.contour_interval_m));
-  line(fmt::format("  show_contours: {}", yaml_bool(r.show_contours)));
+  write_section(y, "start", point_fields(), s.start);
+  write_section(y, "goal", point_fields(), s.goal);
+  write_section(y, "frame", frame_fields(), s);
+  write_section(y, "path", path_section_fields(), s.path);
+  write_section(y, "cost", cost_section_fields(), s.path.cost);
+  write_section(y, "vehicle", planning::vehicle_fields(), s.path.vehicle);
+  write_section(y, "operators", planning::operator_fields(), s.path.operators);
+  write_section(y, "planner", planner_fields(), s.planner);
+  write_section(y, "render", render_fields(), s.render);
   return y;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/atomic_file.h"
+#include "core/output_folder.h"
 #include "core/error.h"
 #include "results/algorithm_json.h"
 #include "core/sha256.h"
@@ -206,6 +207,25 @@ TEST(PlanResults, CsvAndGeoJsonContent) {
   EXPECT_EQ(run_folder("ga", 12), "runs/ga-012");
 }
 
+TEST(PlanResults, GeoJsonAcrossTheAntimeridianIsCutThereAndStaysInRange) {
+  auto run = make_run("amfa", 0, 0.0);
+  // path.csv keeps the region's continuous longitudes; GeoJSON cuts at 180 (RFC 7946 3.1.9).
+  run.geo_path = {{179.0, 40.0, 1000.0}, {179.8, 40.2, 1000.0}, {180.4, 40.8, 1600.0}};
+  EXPECT_NE(path_csv(run).find("\n2,180.4,40.8,1600,"), std::string::npos) << path_csv(run);
+  const auto geo = nlohmann::json::parse(path_geojson(run));
+  const auto& g = geo["features"][0]["geometry"];
+  ASSERT_EQ(g["type"], "MultiLineString");
+  ASSERT_EQ(g["coordinates"].size(), 2u);
+  EXPECT_EQ(g["coordinates"][0].back()[0].get<double>(), 180.0);
+  EXPECT_NEAR(g["coordinates"][0].back()[1].get<double>(), 40.2 + 0.6 * (0.2 / 0.6), 1e-12);
+  EXPECT_NEAR(g["coordinates"][0].back()[2].get<double>(), -1200.0, 1e-9);
+  EXPECT_EQ(g["coordinates"][1][0][0].get<double>(), -180.0);
+  EXPECT_NEAR(g["coordinates"][1][1][0].get<double>(), -179.6, 1e-12);
+  // Every position is in [−180, 180], the goal too.
+  EXPECT_NEAR(geo["features"][2]["geometry"]["coordinates"][0].get<double>(), -179.6, 1e-12);
+  EXPECT_EQ(geo["features"][0]["properties"]["depth_m"].size(), 3u);  // the path's own points
+}
+
 TEST(PlanResults, InvalidStartWritesOnlyResultJson) {
   const fs::path dir = fresh_dir("invalid");
   PlanRecord rec = make_record();
@@ -255,7 +275,7 @@ TEST(PlanResults, ReaderErrorsNameFileAndKey) {
   j = nlohmann::ordered_json::parse(good);
   j["format_version"] = 99;
   write_file_atomically(dir / "result.json", j.dump());
-  EXPECT_EQ(load_error(dir), json_path + ": error: format_version: expected 1 or 2, got 99");
+  EXPECT_EQ(load_error(dir), json_path + ": error: format_version: expected 1 to 3, got 99");
 
   write_file_atomically(dir / "result.json", std::string("{\"format\": \"other\"}"));
   EXPECT_EQ(load_error(dir),
@@ -403,59 +423,107 @@ TEST(PlanResults, MetricsFilesHoldOneRowPerRun) {
   fs::remove_all(dir);
 }
 
-TEST(PlanResults, ReplanningRemovesOnlyStaleRunFolders) {
+// write_plan_results() writes; what an earlier plan into the same folder left goes with the output
+// folder's transaction (core/output_folder.h), by its manifest: never a folder or file merely
+// named like an output (issue 16: a user's runs/survey-2024/notes.txt was deleted).
+void write_through_transaction(const fs::path& dir, const PlanRecord& record) {
+  FolderTransaction tx = FolderTransaction::begin(dir);
+  write_plan_results(tx.staging(), record);
+  tx.commit();
+}
+
+TEST(PlanResults, ReplanningRemovesWhatTheEarlierPlanWroteAndNothingElse) {
   const fs::path dir = fresh_dir("stale");
   PlanRecord big = make_record();
   big.result.runs.push_back(make_run("ga", 0, 4.0));
   big.result.runs.push_back(make_run("amfa", 1000, 5.0));  // 4 digits: runs/amfa-1000
-  write_plan_results(dir, big);
+  write_through_transaction(dir, big);
   ASSERT_TRUE(fs::exists(dir / "runs/ga-000/path.csv"));
   ASSERT_TRUE(fs::exists(dir / "runs/amfa-1000"));
-  // Not run folders: kept whatever the new plan writes.
+  // The user's, whatever their names look like: kept whatever the new plan writes.
   fs::create_directories(dir / "runs/notes");
-  fs::create_directories(dir / "runs/amfa-12");  // two digits: not written by run_folder()
+  fs::create_directories(dir / "runs/amfa-12");
+  write_file_atomically(dir / "runs/survey-2024/notes.txt", std::string("survey\n"));
   write_file_atomically(dir / "runs/pso-007.txt", std::string("a file, not a folder\n"));
+  write_file_atomically(dir / "runs/ga-000/remark.txt", std::string("inside a run folder\n"));
   write_file_atomically(dir / "keep.txt", std::string("mine\n"));
 
   PlanRecord small = make_record();
   small.result.runs.resize(3);  // amfa-000, amfa-001, pso-000
-  write_plan_results(dir, small);
+  write_through_transaction(dir, small);
   EXPECT_TRUE(fs::exists(dir / "runs/amfa-000/path.csv"));
   EXPECT_TRUE(fs::exists(dir / "runs/amfa-001/trace.csv"));
   EXPECT_TRUE(fs::exists(dir / "runs/pso-000/path.geojson"));
   EXPECT_FALSE(fs::exists(dir / "runs/pso-001"));
-  EXPECT_FALSE(fs::exists(dir / "runs/ga-000"));
+  EXPECT_FALSE(fs::exists(dir / "runs/ga-000/path.csv"));
   EXPECT_FALSE(fs::exists(dir / "runs/amfa-1000"));
   EXPECT_TRUE(fs::exists(dir / "runs/notes"));
   EXPECT_TRUE(fs::exists(dir / "runs/amfa-12"));
+  EXPECT_EQ(read_file(dir / "runs/survey-2024/notes.txt"), "survey\n");
   EXPECT_TRUE(fs::exists(dir / "runs/pso-007.txt"));
+  EXPECT_EQ(read_file(dir / "runs/ga-000/remark.txt"), "inside a run folder\n");
   EXPECT_TRUE(fs::exists(dir / "keep.txt"));
   fs::remove_all(dir);
 }
 
-TEST(PlanResults, AnInvalidEndpointRemovesAnEarlierPlansRunOutputs) {
+TEST(PlanResults, AnInvalidEndpointRemovesAnEarlierPlansOutputsButNotTheUsers) {
   const fs::path dir = fresh_dir("stale-top");
-  write_plan_results(dir, make_record());
-  ASSERT_TRUE(fs::exists(dir / "path.csv"));
-  ASSERT_TRUE(fs::exists(dir / "metrics.csv"));
-  for (const char* png : {"terrain3d.png", "depth_profile.png", "convergence.png"})
-    write_file_atomically(dir / png, std::string("png\n"));
-
+  // A user's file named like an output, in a folder no plan wrote yet (issue 16).
+  write_file_atomically(dir / "notes/metrics.md", std::string("mine\n"));
+  write_file_atomically(dir / "path.csv", std::string("a user's own path\n"));
   PlanRecord invalid = make_record();
   invalid.result.runs.clear();
   invalid.result.summaries.clear();
   invalid.result.best.reset();
   invalid.result.status = planning::PlanStatus::kInvalidStart;
-  write_plan_results(dir, invalid);
+  write_through_transaction(dir, invalid);
+  EXPECT_EQ(read_file(dir / "path.csv"), "a user's own path\n");
+  EXPECT_EQ(read_file(dir / "notes/metrics.md"), "mine\n");
+  fs::remove(dir / "path.csv");
+
+  write_through_transaction(dir, make_record());
+  ASSERT_TRUE(fs::exists(dir / "path.csv"));
+  ASSERT_TRUE(fs::exists(dir / "metrics.csv"));
+  write_through_transaction(dir, invalid);
   EXPECT_TRUE(fs::exists(dir / "result.json"));
-  for (const char* gone : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
-                           "metrics.md", "depth_profile.png", "convergence.png", "runs/amfa-000"}) {
+  for (const char* gone :
+       {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv", "metrics.md",
+        "runs/amfa-000"}) {
     EXPECT_FALSE(fs::exists(dir / gone)) << gone;
   }
-  EXPECT_TRUE(fs::exists(dir / "terrain3d.png"));  // the maps exist without runs: rewritten later
+  EXPECT_EQ(read_file(dir / "notes/metrics.md"), "mine\n");
   EXPECT_EQ(load_plan_results(dir).result.status, planning::PlanStatus::kInvalidStart);
   fs::remove_all(dir);
 }
+
+TEST(PlanResults, FrameIsRecordedAndOlderFilesReadAsTheLegacyFrame) {
+  const fs::path dir = fresh_dir("frame");
+  PlanRecord rec = make_record();
+  rec.result.projection = Projection::kAzimuthalEquidistant;
+  rec.result.scale_error = 0.0378;
+  write_plan_results(dir, rec);
+  const PlanRecord out = load_plan_results(dir);
+  EXPECT_EQ(out.result.projection, Projection::kAzimuthalEquidistant);
+  EXPECT_EQ(out.result.scale_error, 0.0378);
+  EXPECT_FALSE(out.legacy_geography);
+  auto j = nlohmann::ordered_json::parse(read_file(dir / "result.json"));
+  j["format_version"] = 2;
+  j["frame"].erase("projection");
+  j["frame"].erase("scale_error");
+  write_file_atomically(dir / "result.json", j.dump());
+  const PlanRecord old = load_plan_results(dir);
+  EXPECT_TRUE(old.legacy_geography);
+  EXPECT_EQ(old.result.projection, Projection::kEquirectangular);
+  j["format_version"] = 3;
+  j["frame"]["projection"] = "mercator";
+  j["frame"]["scale_error"] = 0.0;
+  write_file_atomically(dir / "result.json", j.dump());
+  EXPECT_EQ(load_error(dir), (dir / "result.json").string() +
+                                 ": error: frame.projection: expected azimuthal_equidistant or "
+                                 "equirectangular, got \"mercator\"");
+  fs::remove_all(dir);
+}
+
 
 }  // namespace
 }  // namespace auvplan::results

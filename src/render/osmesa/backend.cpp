@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The OSMesa backend of Renderer: framebuffers, programs, uploads and draw calls.
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -7,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/memory_budget.h"
 #include "render/osmesa/context.h"
 #include "render/osmesa/gl_objects.h"
 #include "render/renderer.h"
@@ -81,6 +83,8 @@ class GlBackend {
 
 void GlBackend::ensure_framebuffer(int width, int height) {
   if (fbo_ && fb_width_ == width && fb_height_ == height) return;
+  require_memory("render", fmt::format("a {} x {} frame", width, height),
+                 frame_bytes(width, height, options_.antialiasing));
   const int ss = supersampling(options_.antialiasing);
   const int samples = options_.antialiasing == Antialiasing::kMsaa4x ? 4 : 0;
   fbo_ = gl::make_framebuffer();
@@ -421,6 +425,17 @@ Image GlBackend::render(const Canvas& canvas) {
 }
 
 }  // namespace detail
+
+std::uint64_t frame_bytes(int width, int height, Antialiasing antialiasing) {
+  const auto pixels = saturating_product(static_cast<std::uint64_t>(std::max(width, 0)),
+                                         static_cast<std::uint64_t>(std::max(height, 0)));
+  const std::uint64_t ss = static_cast<std::uint64_t>(detail::supersampling(antialiasing));
+  const std::uint64_t samples = antialiasing == Antialiasing::kMsaa4x ? 4 : 1;
+  // Colour (RGBA8) and depth-stencil (4 bytes) per sample, the RGBA8 resolve target for MSAA,
+  // the RGBA read-back at the sampling resolution, and the RGB image.
+  const std::uint64_t per_pixel = ss * ss * samples * 8 + (samples > 1 ? 4 : 0) + ss * ss * 4 + 3;
+  return saturating_product(pixels, per_pixel);
+}
 
 Renderer::Renderer(const RendererOptions& options)
     : backend_(std::make_unique<detail::GlBackend>(options)) {}
