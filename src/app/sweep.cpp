@@ -20,6 +20,7 @@
 #include "core/sha256.h"
 #include "core/version.h"
 #include "peers/metrics.h"
+#include "planning/path_geo.h"
 #include "planning/path_problem.h"
 #include "scenario/scenario.h"
 
@@ -258,8 +259,7 @@ SweepOutcome run_sweep(const SweepOptions& options) {
                                                 : std::map<std::string, results::ReferenceLength>{};
     }
     terrain::Terrain terrain = load_plan_terrain(job);
-    const LocalPoint ends[] = {terrain.frame().local_from_geo(job.request.start),
-                               terrain.frame().local_from_geo(job.request.goal)};
+    const GeoPoint ends[] = {job.request.start, job.request.goal};  // the geodesic between them
     results::SweepScenario s{
         .name = name,
         .file = file.string(),
@@ -267,8 +267,7 @@ SweepOutcome run_sweep(const SweepOptions& options) {
         .settings_sha256 = sha256_hex(job.inputs.settings),
         .resolved_yaml = job.provenance.scenario_yaml,
         .description = job.scenario.description,
-        .straight_km =
-            planning::real_length_km(ends, terrain.frame().horizontal_compression())};
+        .straight_km = planning::real_length_km(ends)};
     const auto& refs = references[folder];
     if (const auto it = refs.find(name); it != refs.end()) {
       s.best_known_km = it->second.length_km;
