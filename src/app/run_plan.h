@@ -56,6 +56,14 @@ struct PlanJob {
 PlanJob prepare_plan(const std::filesystem::path& scenario_file, const PlanOverrides& overrides,
                      unsigned threads);
 
+/// `job` narrowed to one run: run `run` (>= 0) of `algorithm` (one of job.request.algorithms)
+/// alone — request.algorithms = {algorithm}, runs = 1, first_run = run, threads = 1 — with the
+/// reuse key naming the run. It plans exactly what that run plans as part of the whole job (run r
+/// is seeded derive_seed(seed, r) either way), which is what a sweep's jobs rely on. Throws
+/// std::invalid_argument for an algorithm not in the job, a negative run, or an OMPL planner when
+/// planner.ompl.match_time_of is set (its budget would be another algorithm's run time).
+PlanJob single_run_job(const PlanJob& job, const std::string& algorithm, int run);
+
 /// SHA-256 (lowercase hex) of a seabed's grid: its size, placement and every cell value as read.
 /// Two seabeds with equal fingerprints give the same plans.
 std::string seabed_fingerprint(const terrain::Terrain& terrain);
@@ -68,6 +76,11 @@ void bind_seabed(PlanJob& job, const terrain::Terrain& terrain);
 /// The seabed of `job` (terrain::load_terrain in scenario::planning_frame); reader notes and
 /// warnings go to `info` when given.
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info = nullptr);
+
+/// The seabed a scenario plans over (what load_plan_terrain() reads for a job of it), for figures
+/// of saved results.
+terrain::Terrain load_scenario_terrain(const scenario::Scenario& scenario,
+                                       terrain::GridInfo* info = nullptr);
 
 /// One line for a finished run: "amfa run 0: feasible, cost 155.2, 155.231 km, min clearance
 /// 31.2 m, 0.20 s".
