@@ -13,6 +13,8 @@
 
 #include "core/version.h"
 #include "figures/common.h"
+#include "figures/furniture.h"
+#include "figures/style.h"
 #include "render/image.h"
 #include "render/ticks.h"
 
@@ -63,7 +65,7 @@ SuiteChartFigure draw_step_chart(const results::SweepAnalysis& a,
                                  const SuiteChartOptions& options) {
   const double s = figure_scale(options.width_px, options.height_px);
   SuiteChartFigure fig{render::Canvas(options.width_px, options.height_px), {}};
-  const double header_bottom = draw_header(fig.canvas, title, subtitle, s);
+  const double header_bottom = draw_header(fig.canvas, title, subtitle, FigureStyle{}.scaled(s));
   render::ChartOptions co;
   co.tick_font_px = 13.0 * s;
   co.label_font_px = 14.0 * s;
@@ -81,7 +83,7 @@ SuiteChartFigure draw_step_chart(const results::SweepAnalysis& a,
     legend.push_back({.label = algorithm_label(a.algorithms[i]), .line = curve_style(c, s)});
   }
   const double legend_h = draw_legend_row(fig.canvas, {14.0 * s, header_bottom + 2.0 * s},
-                                          options.width_px - 28.0 * s, legend, s)
+                                          options.width_px - 28.0 * s, legend, FigureStyle{}.scaled(s))
                               .height;
   const double top = header_bottom + legend_h + 4.0 * s;
   fig.layout = chart.draw(fig.canvas, {10.0 * s, top, options.width_px - 20.0 * s,
@@ -289,7 +291,7 @@ render::Canvas suite_overview_figure(const std::vector<SuiteMap>& maps,
       probe, options.title,
       "grey: obstacles (land, or seabed too shallow for the vehicle's clearance and depth "
       "limits); dashed: the straight line; colour: the shortest feasible run of the sweep",
-      s * 1.3);
+      FigureStyle{}.scaled(s * 1.3));
   const std::vector<LegendItem> legend = {
       {.label = "obstacle", .fill = Color::hex(0x8C8C8C)},
       {.label = "straight line",
@@ -300,15 +302,15 @@ render::Canvas suite_overview_figure(const std::vector<SuiteMap>& maps,
       {.label = "goal", .marker = render::MarkerStyle{.size_px = 9.0 * s,
                                                       .fill = Color::hex(0xD62728)}}};
   const double legend_h =
-      draw_legend_row(probe, {14.0 * s, header_h}, width - 28.0 * s, legend, s, false).height;
+      draw_legend_row(probe, {14.0 * s, header_h}, width - 28.0 * s, legend, FigureStyle{}.scaled(s), false).height;
   const double grid_top = header_h + legend_h + 8.0 * s;
   const int height = static_cast<int>(std::ceil(grid_top)) + rows * options.tile_height_px;
   render::Canvas canvas(width, height);
   draw_header(canvas, options.title,
               "grey: obstacles (land, or seabed too shallow for the vehicle's clearance and depth "
               "limits); dashed: the straight line; colour: the shortest feasible run of the sweep",
-              s * 1.3);
-  draw_legend_row(canvas, {14.0 * s, header_h}, width - 28.0 * s, legend, s);
+              FigureStyle{}.scaled(s * 1.3));
+  draw_legend_row(canvas, {14.0 * s, header_h}, width - 28.0 * s, legend, FigureStyle{}.scaled(s));
   const render::Colormap cmap = depth_colormap(options.colormap);
   for (std::size_t k = 0; k < maps.size(); ++k) {
     const int c = static_cast<int>(k % static_cast<std::size_t>(cols));
