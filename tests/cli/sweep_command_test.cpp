@@ -37,7 +37,7 @@ TEST(SweepCommand, ShardsMergeAndReport) {
   EXPECT_FALSE(fs::exists(dir / "m/stats.csv"));
   const auto incomplete = run_auvplan({"report", "--suite", (dir / "m").string()});
   EXPECT_EQ(incomplete.exit_code, 2);
-  EXPECT_EQ(incomplete.err, "auvplan report: " + (dir / "m").string() +
+  EXPECT_EQ(incomplete.err, (dir / "m").string() +
                                 ": error: the sweep is incomplete (2 of 4 jobs): run its missing "
                                 "shards into it, or merge them first\n");
   const auto s2 = sweep({"--shard", "2/2", "-o", (dir / "s2").string()});
@@ -77,10 +77,10 @@ TEST(SweepCommand, BadUsageIsExitTwoWithTheReason) {
       {{"sweep", "scenarios/tiny-ridge.yaml", "--algorithms", "amfa", "--baseline", "ga"},
        "auvplan sweep: --baseline: 'ga' is not one of the sweep's algorithms (amfa)\n"},
       {{"sweep", "scenarios/no-such.yaml"},
-       "auvplan sweep: scenarios/no-such.yaml: error: cannot read: No such file or directory\n"},
+       "scenarios/no-such.yaml: error: cannot read: No such file or directory\n"},
       {{"merge", "scenarios"}, "auvplan merge: --output: expected a folder (required)\n"},
       {{"merge", "scenarios", "-o", (dir / "m").string()},
-       "auvplan merge: scenarios: error: not a sweep folder (no sweep.json)\n"},
+       "scenarios: error: not a sweep folder (no sweep.json)\n"},
       {{"report", "--baseline", "ga", "scenarios/tiny-ridge.yaml"},
        "auvplan report: --baseline: only with --suite\n"},
   };
