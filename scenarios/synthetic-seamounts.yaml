@@ -1,5 +1,8 @@
-# A 2000 m abyssal plain with two named seamounts rising to ~300 m and six more placed from the
-# seed: at 1200 m the vehicle weaves between them. True metres.
+# A 2000 m abyssal plain with two named seamounts (1700 m and 1500 m high) and six more placed from
+# the seed; where they overlap they break the surface as two islands, the higher 546 m above sea
+# level, with saddles a few hundred metres deep between the summits. Start and goal are at 1200 m;
+# nothing keeps the vehicle that deep, so paths go round the islands or climb over a saddle.
+# True metres.
 name: synthetic-seamounts
 description: Seamount field on a seeded synthetic seabed; start and goal at 1200 m.
 region: {lon_min_deg: -30.2, lon_max_deg: -29.8, lat_min_deg: 35.0, lat_max_deg: 35.3}
