@@ -1,7 +1,7 @@
 # A bent submarine canyon cut 700 m into an 800 m deep shelf (2,200 m deep where its two arms meet):
-# the ends lie 1300–1400 m down in the
-# canyon, and the vehicle must stay deeper than 900 m (vehicle.min_depth_m), below the shelf, so the
-# only way through is along the bend (the straight line cuts the rock). True metres.
+# the ends lie 1300–1400 m down in the canyon, and the vehicle must stay deeper than 900 m
+# (vehicle.min_depth_m), below the shelf, so the only way through is along the bend (the straight
+# line cuts the rock). True metres.
 name: synthetic-canyon
 description: A path along a bent canyon cut into an 800 m deep synthetic shelf; the vehicle must stay deeper than 900 m, so it cannot climb out over the shelf.
 region: {lon_min_deg: 10.0, lon_max_deg: 10.3, lat_min_deg: 40.0, lat_max_deg: 40.25}
