@@ -20,11 +20,13 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-# The complete list: build tools, libraries, fonts, the ETOPO5 data set, and the tools tests use
-# (slurm-wlm and munge: the single-node cluster of tests/slurm, ctest label slurm).
+# The complete list: build tools (ccache: repeated builds on one machine, CI's included, reuse
+# objects), libraries, fonts, the ETOPO5 data set, and the tools tests and lint use (slurm-wlm and
+# munge: the single-node cluster of tests/slurm, ctest label slurm; clang-format, clang-tidy:
+# scripts/lint.sh).
 packages=(
-  build-essential cmake ninja-build pkg-config git ca-certificates
-  clang libclang-rt-14-dev
+  build-essential cmake ninja-build pkg-config git ca-certificates ccache
+  clang libclang-rt-14-dev clang-format clang-tidy
   libeigen3-dev libglm-dev libstb-dev libyaml-cpp-dev nlohmann-json3-dev libfmt-dev libpcg-cpp-dev
   libosmesa6-dev libgl-dev mesa-common-dev
   libgdal-dev gdal-bin libproj-dev
@@ -52,5 +54,8 @@ fi
 
 [ -n "$build_dir" ] || exit 0
 
-cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${extra[@]}" >/dev/null
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${launcher[@]}" \
+  "${extra[@]}" >/dev/null
 cmake --build "$build_dir" --parallel "$(nproc)"
