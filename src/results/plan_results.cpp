@@ -583,12 +583,23 @@ std::string trajectory_csv(const planning::RunPlan& run, double speed_m_s) {
 
 std::string trajectory_kml(const planning::RunPlan& run, const std::string& name) {
   // KML coordinates are lon,lat,altitude with altitude in metres above sea level (altitudeMode
-  // absolute): a depth is a negative altitude.
+  // absolute): a depth is a negative altitude. Longitudes in [-180, 180], and a trajectory across
+  // the antimeridian cut there into one LineString per side (as path.geojson, RFC 7946 3.1.9).
   auto coords = [](const GeoPoint& g) {
-    return fmt::format("{},{},{}", g.lon_deg, g.lat_deg, -g.depth_m);
+    return fmt::format("{},{},{}", normalized_lon(g.lon_deg), g.lat_deg, -g.depth_m);
   };
-  std::string line;
-  for (const auto& t : run.trajectory.samples) line += coords(t.geo) + "\n";
+  std::vector<GeoPoint> track;
+  track.reserve(run.trajectory.samples.size());
+  for (const auto& t : run.trajectory.samples) track.push_back(t.geo);
+  std::string lines;
+  for (const auto& piece : split_at_antimeridian(track)) {
+    std::string line;
+    for (const auto& g : piece) line += coords(g) + "\n";
+    lines += fmt::format(
+        "      <LineString>\n        <altitudeMode>absolute</altitudeMode>\n"
+        "        <coordinates>\n{}        </coordinates>\n      </LineString>\n",
+        line);
+  }
   auto placemark = [&](const std::string& label, const GeoPoint& g, const std::string& style) {
     return fmt::format(
         "    <Placemark><name>{}</name><styleUrl>#{}</styleUrl><Point><altitudeMode>absolute"
@@ -612,9 +623,8 @@ std::string trajectory_kml(const planning::RunPlan& run, const std::string& name
       "  <Style id=\"route\"><IconStyle><scale>0.5</scale></IconStyle></Style>\n";
   out += fmt::format(
       "  <Placemark>\n    <name>trajectory</name>\n    <styleUrl>#trajectory</styleUrl>\n"
-      "    <LineString>\n      <altitudeMode>absolute</altitudeMode>\n      <coordinates>\n{}"
-      "      </coordinates>\n    </LineString>\n  </Placemark>\n",
-      line);
+      "    <MultiGeometry>\n{}    </MultiGeometry>\n  </Placemark>\n",
+      lines);
   if (!run.geo_path.empty()) {
     out += placemark("start", run.geo_path.front(), "start");
     out += placemark("goal", run.geo_path.back(), "goal");
@@ -645,7 +655,7 @@ std::string mission_plan(const planning::RunPlan& run, double speed_m_s) {
                      {"command", 16},
                      {"doJumpId", jump++},
                      {"frame", 3},
-                     {"params", {0, 0, 0, nullptr, g.lat_deg, g.lon_deg, -g.depth_m}},
+                     {"params", {0, 0, 0, nullptr, g.lat_deg, normalized_lon(g.lon_deg), -g.depth_m}},
                      {"type", "SimpleItem"}});
   }
   const GeoPoint home = samples.empty() ? GeoPoint{} : samples.front().geo;
@@ -660,7 +670,7 @@ std::string mission_plan(const planning::RunPlan& run, double speed_m_s) {
         {"globalPlanAltitudeMode", 1},
         {"hoverSpeed", speed},
         {"items", items},
-        {"plannedHomePosition", {home.lat_deg, home.lon_deg, 0}},
+        {"plannedHomePosition", {home.lat_deg, normalized_lon(home.lon_deg), 0}},
         {"vehicleType", 12},
         {"version", 2}}},
       {"rallyPoints", {{"points", Json::array()}, {"version", 2}}},

@@ -3,6 +3,7 @@
 // (scenarios/pacific-transit.yaml, 5,090 km at 38°N), its goal written in either convention.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -87,6 +88,28 @@ TEST(Geography, OceanBasinTransitAcrossTheAntimeridianInEitherConvention) {
   EXPECT_EQ(geometry["coordinates"][0].back()[0].get<double>(), 180.0);
   EXPECT_EQ(geometry["coordinates"][1][0][0].get<double>(), -180.0);
   EXPECT_EQ(geo["features"][2]["geometry"]["coordinates"][0].get<double>(), -143.0);
+  // trajectory.kml likewise: one LineString per side, longitudes in [−180, 180]; mission.plan's
+  // waypoints too.
+  const std::string kml = slurp(root / "out0" / "trajectory.kml");
+  std::size_t line_strings = 0;
+  for (std::size_t pos = kml.find("<LineString>"); pos != std::string::npos;
+       pos = kml.find("<LineString>", pos + 1)) {
+    ++line_strings;
+  }
+  EXPECT_EQ(line_strings, 2u);
+  std::istringstream words(kml);
+  for (std::string w; words >> w;) {
+    const auto comma = w.find(',');
+    if (comma == std::string::npos || w.find('<') != std::string::npos) continue;
+    const double lon = std::stod(w.substr(0, comma));
+    EXPECT_GE(lon, -180.0) << w;
+    EXPECT_LE(lon, 180.0) << w;
+  }
+  const auto mission = nlohmann::json::parse(slurp(root / "out0" / "mission.plan"));
+  for (const auto& item : mission["mission"]["items"]) {
+    EXPECT_LE(std::abs(item["params"][5].get<double>()), 180.0);
+  }
+  EXPECT_LE(std::abs(mission["mission"]["plannedHomePosition"][1].get<double>()), 180.0);
   fs::remove_all(root);
 }
 
