@@ -11,8 +11,10 @@ function(auvplan_target_defaults target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(AUVPLAN_SANITIZE)
+    # -O1 as the sanitizers' docs advise: -O0 Eigen code runs the planner tests an order of
+    # magnitude slower, and -O1 keeps the reports exact (asserts stay on in a Debug build).
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=undefined)
+                                             -fno-sanitize-recover=undefined -O1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
     # Under ASan Eigen switches to its hand-made aligned allocator while Debian's libpagmo (built
     # without ASan) uses plain malloc: objects crossing the boundary are freed by the wrong one
