@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Figure speed on the paper's region (ETOPO5, scenarios/paper-exp1.yaml): each figure built,
 // rendered and PNG-encoded at the scenario's 1600 × 1200, and the four together with one Renderer.
-//   build/benchmarks/auvplan_bench_figures --benchmark_repetitions=5 --benchmark_report_aggregates_only
+//   build/benchmarks/auvplan_bench_figures --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only
 // Targets (issue 5): 3D view of a 512² surface under 0.5 s, the four figures under 1.5 s.
 #include <benchmark/benchmark.h>
 
@@ -10,12 +11,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/image.h"
-#include "render/renderer.h"
 #include "figures/convergence.h"
 #include "figures/plan_view.h"
 #include "figures/profile.h"
 #include "figures/terrain3d.h"
+#include "render/image.h"
+#include "render/renderer.h"
 #include "terrain/load_terrain.h"
 
 namespace {
@@ -44,7 +45,8 @@ struct Fixture {
     figures::FigurePath p{"AMFA", figures::algorithm_color("amfa", 0), {}};
     for (int k = 0; k <= 31; ++k) {
       const double t = k / 31.0;
-      LocalPoint q{data.start.x + t * (data.goal.x - data.start.x), data.start.y + t * (data.goal.y - data.start.y),
+      LocalPoint q{data.start.x + t * (data.goal.x - data.start.x),
+                   data.start.y + t * (data.goal.y - data.start.y),
                    data.start.z + t * (data.goal.z - data.start.z)};
       if (k > 0 && k < 31) {
         q.y += 60.0 * std::sin(6.0 * t);
@@ -55,7 +57,8 @@ struct Fixture {
     data.paths.push_back(std::move(p));
     // Four algorithms × 30 runs of 60,000 evaluations with ~300 improvements each.
     for (const char* id : {"amfa", "fa", "pso", "ga"}) {
-      figures::ConvergenceSeries s{figures::algorithm_label(id), figures::algorithm_color(id, 0), {}, 60000};
+      figures::ConvergenceSeries s{
+          figures::algorithm_label(id), figures::algorithm_color(id, 0), {}, 60000};
       for (int r = 0; r < 30; ++r) {
         std::vector<optim::TracePoint> trace;
         for (int i = 0; i < 300; ++i) {
@@ -88,7 +91,8 @@ class ProcessCpu {
   explicit ProcessCpu(benchmark::State& state) : state_(state), start_(process_cpu_seconds()) {}
   ~ProcessCpu() {
     state_.counters["process_cpu_ms"] = benchmark::Counter(
-        1e3 * (process_cpu_seconds() - start_) / static_cast<double>(std::max<benchmark::IterationCount>(state_.iterations(), 1)));
+        1e3 * (process_cpu_seconds() - start_) /
+        static_cast<double>(std::max<benchmark::IterationCount>(state_.iterations(), 1)));
   }
 
  private:
@@ -105,7 +109,9 @@ void BM_Terrain3d(benchmark::State& state) {
   ProcessCpu cpu(state);
   figures::FigureSpec o = f.spec;
   o.surface_nodes = static_cast<int>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(render_and_encode(figures::terrain3d_figure(f.terrain, f.data, o).canvas));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        render_and_encode(figures::terrain3d_figure(f.terrain, f.data, o).canvas));
 }
 BENCHMARK(BM_Terrain3d)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -122,7 +128,9 @@ void BM_DepthProfile(benchmark::State& state) {
   Fixture& f = fixture();
   ProcessCpu cpu(state);
   const figures::FigureSpec o = f.spec.sized(1600, 600);
-  for (auto _ : state) benchmark::DoNotOptimize(render_and_encode(figures::profile_figure(f.terrain, f.data, o).canvas));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        render_and_encode(figures::profile_figure(f.terrain, f.data, o).canvas));
 }
 BENCHMARK(BM_DepthProfile)->Unit(benchmark::kMillisecond)->UseRealTime();
 

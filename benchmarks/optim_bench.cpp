@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Speed of the test functions and the optimizers (docs/performance.md has the numbers and method).
-//   build/benchmarks/auvplan_bench_optim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/benchmarks/auvplan_bench_optim --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -40,9 +41,9 @@ void BM_BareEvaluations(benchmark::State& state) {
     benchmark::DoNotOptimize(sum);
   }
   state.SetLabel(std::string(test_function_id(f)) + ", 60000 evaluations");
-  state.counters["ns_per_eval"] = benchmark::Counter(static_cast<double>(kEvaluations),
-                                                     benchmark::Counter::kIsIterationInvariantRate |
-                                                         benchmark::Counter::kInvert);
+  state.counters["ns_per_eval"] = benchmark::Counter(
+      static_cast<double>(kEvaluations),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BareEvaluations)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
@@ -54,7 +55,8 @@ void BM_BareRastriginLibm(benchmark::State& state) {
     for (std::uint64_t k = 0; k < kEvaluations; ++k) {
       const double* z = x.data() + (k % 1000) * kDim;
       double s = 0.0;
-      for (std::size_t i = 0; i < kDim; ++i) s += z[i] * z[i] - 10.0 * std::cos(2.0 * std::numbers::pi * z[i]) + 10.0;
+      for (std::size_t i = 0; i < kDim; ++i)
+        s += z[i] * z[i] - 10.0 * std::cos(2.0 * std::numbers::pi * z[i]) + 10.0;
       sum += s;
     }
     benchmark::DoNotOptimize(sum);
@@ -72,23 +74,26 @@ void BM_Run(benchmark::State& state) {
   std::uint64_t seed = 1;
   for (auto _ : state) {
     Rng rng(seed++);
-    benchmark::DoNotOptimize(opt->minimize(problem, RunSettings{.max_evaluations = kEvaluations}, rng));
+    benchmark::DoNotOptimize(
+        opt->minimize(problem, RunSettings{.max_evaluations = kEvaluations}, rng));
   }
   state.SetLabel(id + " on " + std::string(test_function_id(f)));
-  state.counters["ns_per_eval"] = benchmark::Counter(static_cast<double>(kEvaluations),
-                                                     benchmark::Counter::kIsIterationInvariantRate |
-                                                         benchmark::Counter::kInvert);
+  state.counters["ns_per_eval"] = benchmark::Counter(
+      static_cast<double>(kEvaluations),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Run)
     ->ArgsProduct({{0, 1, 2, 3},
-                   {static_cast<int>(TestFunction::kSphere), static_cast<int>(TestFunction::kRastrigin)}})
+                   {static_cast<int>(TestFunction::kSphere),
+                    static_cast<int>(TestFunction::kRastrigin)}})
     ->Unit(benchmark::kMillisecond);
 
 // GA with one expected bit flip per child (pm = 1/L per bit, L = 600 bits; the default per-variable
 // pm = 1/D also flips ~1 bit per child) instead of pm = 1/D per bit (~20 flips per child): shows
 // what the mutation rate costs.
 void BM_RunGaOneFlip(benchmark::State& state) {
-  const auto problem = BenchmarkFunction::paper(TestFunction::kSphere, RangeSet::kSmall, kDim, false, 1);
+  const auto problem =
+      BenchmarkFunction::paper(TestFunction::kSphere, RangeSet::kSmall, kDim, false, 1);
   AlgorithmOptions o;
   o.ga.mutation = GaMutation::kPerBit;
   o.ga.mutation_rate = 1.0 / (20.0 * kDim);
@@ -96,7 +101,8 @@ void BM_RunGaOneFlip(benchmark::State& state) {
   std::uint64_t seed = 1;
   for (auto _ : state) {
     Rng rng(seed++);
-    benchmark::DoNotOptimize(opt->minimize(problem, RunSettings{.max_evaluations = kEvaluations}, rng));
+    benchmark::DoNotOptimize(
+        opt->minimize(problem, RunSettings{.max_evaluations = kEvaluations}, rng));
   }
   state.SetLabel("ga, pm = 1/600, on sphere");
 }

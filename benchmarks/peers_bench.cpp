@@ -33,10 +33,9 @@ using namespace auvplan;
 const GeoBox kPaperRegion{111.0, 113.0, 15.5, 17.5};
 
 const terrain::Terrain& paper_terrain() {
-  static const terrain::Terrain t =
-      terrain::load_terrain(
-          terrain::Etopo5Source{.georeferencing = terrain::Etopo5Georeferencing::kFileAxis},
-          kPaperRegion, 111.12);
+  static const terrain::Terrain t = terrain::load_terrain(
+      terrain::Etopo5Source{.georeferencing = terrain::Etopo5Georeferencing::kFileAxis},
+      kPaperRegion, 111.12);
   return t;
 }
 

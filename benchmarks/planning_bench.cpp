@@ -83,7 +83,8 @@ const std::vector<LocalPoint>& amfa_route(int experiment) {
     const Recommended& r = recommended(experiment);
     const auto amfa = optim::make_optimizer("amfa", r.options);
     Rng rng(derive_seed(1, 0));
-    const auto run = amfa->minimize(*r.problem, {.max_evaluations = 60000, .use_improve = true}, rng);
+    const auto run =
+        amfa->minimize(*r.problem, {.max_evaluations = 60000, .use_improve = true}, rng);
     route = r.problem->decode(run.best_point);
   }
   return route;

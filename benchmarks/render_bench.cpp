@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Renderer speed: the paper's 3D view (1600×1200, 512² height field, tube, markers, axes, colour
 // bar, PNG encoding) per anti-aliasing method, and a 1200×800 convergence chart.
-//   build/benchmarks/auvplan_bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/benchmarks/auvplan_bench_render --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <cmath>
 
 #include <benchmark/benchmark.h>
@@ -25,7 +26,8 @@ Canvas terrain_figure(int grid, int width, int height) {
   for (int j = 0; j < grid; ++j) {
     for (int i = 0; i < grid; ++i) {
       const double u = i / static_cast<double>(grid - 1), v = j / static_cast<double>(grid - 1);
-      const double d = 1500 + 900 * std::sin(6 * u) * std::cos(5 * v) - 600 * std::exp(-30 * ((u - 0.6) * (u - 0.6) + (v - 0.4) * (v - 0.4)));
+      const double d = 1500 + 900 * std::sin(6 * u) * std::cos(5 * v) -
+                       600 * std::exp(-30 * ((u - 0.6) * (u - 0.6) + (v - 0.4) * (v - 0.4)));
       hf.z.push_back(-d);
       depth.push_back(d);
       cols.push_back(deep.map(d, 0, 3000));
@@ -37,32 +39,39 @@ Canvas terrain_figure(int grid, int width, int height) {
   std::vector<Vec3> path;
   for (int k = 0; k <= 200; ++k) {
     const double t = k / 200.0;
-    path.push_back({extent * (0.1 + 0.8 * t), extent * (0.2 + 0.5 * t + 0.1 * std::sin(8 * t)), -300.0 - 100 * t});
+    path.push_back({extent * (0.1 + 0.8 * t), extent * (0.2 + 0.5 * t + 0.1 * std::sin(8 * t)),
+                    -300.0 - 100 * t});
   }
   scene.add_tube(path, {.radius = 3.5});
   scene.add_sphere(path.front(), {.radius = 7, .color = colors::kBlack});
   scene.add_sphere(path.back(), {.radius = 7, .color = colors::kRed});
-  add_axes_box(scene, {{0, 0, -3000}, {extent, extent, 0}},
-               {.x = {.label = "Easting (km)", .format = [](double v) { return format_number(v / 1000, 10); }},
-                .y = {.label = "Northing (km)", .format = [](double v) { return format_number(v / 1000, 10); }},
-                .z = {.label = "Depth (m)", .format = [](double v) { return format_number(-v, 1000); }}});
+  add_axes_box(
+      scene, {{0, 0, -3000}, {extent, extent, 0}},
+      {.x = {.label = "Easting (km)",
+             .format = [](double v) { return format_number(v / 1000, 10); }},
+       .y = {.label = "Northing (km)",
+             .format = [](double v) { return format_number(v / 1000, 10); }},
+       .z = {.label = "Depth (m)", .format = [](double v) { return format_number(-v, 1000); }}});
   const Rect view{0, 40, width - 140.0, height - 40.0};
   scene.fit_camera(view.width / view.height);
   canvas.scene(std::move(scene), view);
   canvas.text({0.5 * view.width, 28}, "Planned path over the seabed (10× vertical exaggeration)",
               {.size_px = 18, .halign = HAlign::kCenter});
-  draw_color_bar(canvas, {width - 120.0, 120, 16, height - 240.0},
-                 {.colormap = "deep", .min = 0, .max = 3000, .min_at_top = true, .label = "Depth (m)"});
+  draw_color_bar(
+      canvas, {width - 120.0, 120, 16, height - 240.0},
+      {.colormap = "deep", .min = 0, .max = 3000, .min_at_top = true, .label = "Depth (m)"});
   return canvas;
 }
 
 Canvas convergence_chart() {
   Canvas canvas(1200, 800);
-  Chart chart({.title = "Convergence", .x = {.label = "Objective evaluations"},
+  Chart chart({.title = "Convergence",
+               .x = {.label = "Objective evaluations"},
                .y = {.label = "Best cost", .scale = AxisScale::kLog10}});
   const Colormap& pal = Colormap::named("okabe_ito");
   for (int a = 0; a < 4; ++a) {
-    LineSeries line{.label = fmt::format("algorithm {}", a), .style = {.color = pal.category(5 - a), .width_px = 2}};
+    LineSeries line{.label = fmt::format("algorithm {}", a),
+                    .style = {.color = pal.category(5 - a), .width_px = 2}};
     BandSeries band{.label = line.label, .color = pal.category(5 - a).with_alpha(0.2f)};
     for (int i = 0; i <= 600; ++i) {
       const double x = i * 100.0, y = 300.0 * std::exp(-x / (4000.0 * (a + 1))) + 0.5 * (a + 1);
@@ -89,9 +98,12 @@ void BM_Terrain3D(benchmark::State& state) {
     benchmark::DoNotOptimize(png.data());
   }
 }
-BENCHMARK(BM_Terrain3D)->Arg(static_cast<int>(Antialiasing::kNone))
-    ->Arg(static_cast<int>(Antialiasing::kSupersample2x))->Arg(static_cast<int>(Antialiasing::kMsaa4x))
-    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Terrain3D)
+    ->Arg(static_cast<int>(Antialiasing::kNone))
+    ->Arg(static_cast<int>(Antialiasing::kSupersample2x))
+    ->Arg(static_cast<int>(Antialiasing::kMsaa4x))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_ConvergenceChart(benchmark::State& state) {
   Renderer renderer;
@@ -108,17 +120,25 @@ void BM_EncodePng(benchmark::State& state) {
   Renderer renderer;
   const Image img = renderer.render(terrain_figure(128, 1600, 1200));
   for (auto _ : state) {
-    const std::vector<std::uint8_t> png = encode_png(img, {.compression_level = static_cast<int>(state.range(0))});
+    const std::vector<std::uint8_t> png =
+        encode_png(img, {.compression_level = static_cast<int>(state.range(0))});
     state.counters["bytes"] = static_cast<double>(png.size());
   }
 }
-BENCHMARK(BM_EncodePng)->Arg(1)->Arg(3)->Arg(5)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_EncodePng)
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(5)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 // Saves the figures once so they can be looked at: AUVPLAN_BENCH_SAVE=DIR.
 const bool saved = [] {
   if (const char* dir = std::getenv("AUVPLAN_BENCH_SAVE")) {
     Renderer renderer;
-    write_png(std::string(dir) + "/bench_terrain.png", renderer.render(terrain_figure(512, 1600, 1200)));
+    write_png(std::string(dir) + "/bench_terrain.png",
+              renderer.render(terrain_figure(512, 1600, 1200)));
     write_png(std::string(dir) + "/bench_chart.png", renderer.render(convergence_chart()));
   }
   return true;

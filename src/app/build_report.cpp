@@ -16,14 +16,13 @@
 #include "app/run_bench.h"
 #include "app/run_plan.h"
 #include "app/sweep.h"
-#include "figures/common.h"
-#include "figures/suite.h"
-#include "scenario/scenario_loader.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/output_folder.h"
 #include "core/text.h"
 #include "core/version.h"
+#include "figures/common.h"
+#include "figures/suite.h"
 #include "figures/writers.h"
 #include "render/renderer.h"
 #include "report/page_html.h"
@@ -31,6 +30,7 @@
 #include "results/bench_results.h"
 #include "results/plan_results.h"
 #include "results/result_inputs.h"
+#include "scenario/scenario_loader.h"
 
 namespace auvplan::app {
 namespace {
@@ -74,8 +74,9 @@ ReportBench make_report_bench(BenchKind kind, int runs, unsigned threads,
     settings.pagmo = pagmo;
   }
   ReportBench b;
-  b.folder = kind == BenchKind::kTables ? "bench"
-                                         : (kind == BenchKind::kAblation ? "ablation" : "peers-bench");
+  b.folder = kind == BenchKind::kTables
+                 ? "bench"
+                 : (kind == BenchKind::kAblation ? "ablation" : "peers-bench");
   b.figures = kind == BenchKind::kTables;
   b.job = make_bench(settings);
   // Everything that changes a result; the algorithm options are the tool's defaults, which the
@@ -128,7 +129,8 @@ std::vector<std::string> expected_plan_figures(const results::PlanRecord& record
   if (record.result.runs.empty())
     return {"terrain3d", "plan_view"};  // no runs: there is no path to profile or converge
   std::vector<std::string> names = figures::plan_figure_names();
-  names.insert(names.end(), figures::timing_figure_names().begin(), figures::timing_figure_names().end());
+  names.insert(names.end(), figures::timing_figure_names().begin(),
+               figures::timing_figure_names().end());
   return names;
 }
 
@@ -199,8 +201,8 @@ class Builder {
       int figure = 17;
       for (const auto& [file, title] : experiments) {
         plan_jobs_.push_back(make_report_plan(o_.paper_scenario_dir / file,
-                                           fmt::format("{} (paper Figure {})", title, figure),
-                                           figure, &ps, plan_runs, o_.threads));
+                                              fmt::format("{} (paper Figure {})", title, figure),
+                                              figure, &ps, plan_runs, o_.threads));
         ++figure;
       }
     }
@@ -289,13 +291,13 @@ class Builder {
             std::find(ids.begin(), ids.end(), best->algorithm) - ids.begin());
         map.path = best->path;
         map.path_color = figures::algorithm_color(best->algorithm, at);
-        map.subtitle += fmt::format(" \u00B7 {} {:.0f} km", figures::algorithm_label(best->algorithm),
-                                    best->length_km);
+        map.subtitle += fmt::format(" \u00B7 {} {:.0f} km",
+                                    figures::algorithm_label(best->algorithm), best->length_km);
       }
       maps.push_back(std::move(map));
     }
-    const auto names = figures::write_suite_figures(root_, in.analysis, maps,
-                                                    in.manifest.sweep_id(), &renderer());
+    const auto names =
+        figures::write_suite_figures(root_, in.analysis, maps, in.manifest.sweep_id(), &renderer());
     for (const auto& n : names) outcome_.written.push_back(n);
     step.figures_written = static_cast<int>(names.size());
     step.seconds = seconds_since(t0);
@@ -328,8 +330,8 @@ class Builder {
         "Every scenario's seabed with its obstacles in grey, the straight line dashed and the "
         "shortest feasible path of the sweep in its algorithm's colour."};
     for (std::size_t i = 0; i < std::size(figures); ++i) {
-      s.figures.push_back(report::make_figure_ref(
-          root_, std::string(figures[i].first) + ".png", figures[i].second, captions[i]));
+      s.figures.push_back(report::make_figure_ref(root_, std::string(figures[i].first) + ".png",
+                                                  figures[i].second, captions[i]));
     }
     for (const char* f : {"suite.csv", "stats.csv", "ranks.csv", "runs.csv", "timings.csv",
                           "profiles.csv", "ecdf.csv", "analysis.json", "sweep.json"}) {
@@ -376,15 +378,15 @@ class Builder {
     }
     if (bench.figures) {
       // Without new results only missing figures are drawn; new results redraw them all.
-      const auto missing =
-          blocker.empty() ? missing_figures(dir, figures::bench_figure_names()) : figures::bench_figure_names();
+      const auto missing = blocker.empty() ? missing_figures(dir, figures::bench_figure_names())
+                                           : figures::bench_figure_names();
       if (!missing.empty()) {
         Progress progress(fmt::format("figures {}", bench.folder), 0, progress_options());
         log(fmt::format("figures {}: rendering {}", bench.folder, missing.size()));
         figures::FigureWriteOptions fo;
         if (missing.size() != figures::bench_figure_names().size()) fo.only = missing;
-        const auto names =
-            figures::write_bench_figures(dir, figures::bench_figure_spec(o_.figure_flags), fo, &renderer());
+        const auto names = figures::write_bench_figures(
+            dir, figures::bench_figure_spec(o_.figure_flags), fo, &renderer());
         for (const auto& n : names) outcome_.written.push_back(with_folder(bench.folder, n));
         step.figures_written = static_cast<int>(names.size());
         progress.finish(fmt::format("{} figures", names.size()));
@@ -419,7 +421,8 @@ class Builder {
     if (record) {
       step.reused = true;
       step.reason = "inputs unchanged";
-      log(fmt::format("plan {}: reusing {} (inputs unchanged)", excerpt(job.scenario.name), shown.string()));
+      log(fmt::format("plan {}: reusing {} (inputs unchanged)", excerpt(job.scenario.name),
+                      shown.string()));
     } else {
       step.reason = blocker.empty() ? "unreadable results" : blocker;
       log(fmt::format("plan {}: planning into {} ({})", excerpt(job.scenario.name), shown.string(),
@@ -522,7 +525,7 @@ class Builder {
   const ReportOptions& o_;
   std::optional<SuiteInputs> suite_;
   FolderTransaction* tx_ = nullptr;  // the report folder's, while run() runs
-  fs::path root_;                    // its staging folder: everything is read from and written to it
+  fs::path root_;  // its staging folder: everything is read from and written to it
   std::vector<ReportBench> bench_jobs_;
   std::vector<ReportPlan> plan_jobs_;
   std::optional<render::Renderer> renderer_;

@@ -52,18 +52,18 @@ struct ReportOptions {
                        // the ablation and experiments 1 and 2
   std::filesystem::path paper_scenario_dir = "scenarios";  // holds paper-exp1.yaml, paper-exp2.yaml
   PaperReportSettings paper_settings;                      // see PaperReportSettings
-  std::filesystem::path output_dir;  // report folder, created if missing; non-empty
-  unsigned threads = 0;              // worker threads, 0 = all cores; never changes results
-  int runs = 0;                      // runs per algorithm of every plan and benchmark,
-                                     // >= 0; 0 = each one's default
-  bool force = false;                // recompute even when a folder could be reused
+  std::filesystem::path output_dir;     // report folder, created if missing; non-empty
+  unsigned threads = 0;                 // worker threads, 0 = all cores; never changes results
+  int runs = 0;                         // runs per algorithm of every plan and benchmark,
+                                        // >= 0; 0 = each one's default
+  bool force = false;                   // recompute even when a folder could be reused
   figures::FigureFlags figure_flags{};  // --format, --width-mm, --dpi of every figure
-  std::filesystem::path suite_dir{};  // a complete sweep folder (app/sweep.h) to put on the page:
-                                      // its statistics, tables and suite figures; empty = none
-  std::string suite_baseline{};       // the suite's baseline; "" = the sweep's (analysis.json),
-                                      // else its first algorithm
-  ProgressOptions progress;          // where and how progress is shown
-  std::string command;               // the command line, shown on the page
+  std::filesystem::path suite_dir{};    // a complete sweep folder (app/sweep.h) to put on the page:
+                                        // its statistics, tables and suite figures; empty = none
+  std::string suite_baseline{};         // the suite's baseline; "" = the sweep's (analysis.json),
+                                        // else its first algorithm
+  ProgressOptions progress;             // where and how progress is shown
+  std::string command;                  // the command line, shown on the page
   /// Throws UsageError: no scenario, no `paper` and no suite, an empty output folder, negative
   /// runs.
   void validate() const;
@@ -81,7 +81,7 @@ struct ReportStep {
 
 /// What build_report() did.
 struct ReportOutcome {
-  report::ReportModel model;                 // what the page shows
+  report::ReportModel model;         // what the page shows
   std::vector<ReportStep> steps;     // in the order they ran
   std::vector<std::string> written;  // every file written, relative to the report folder
   double seconds = 0.0;              // wall-clock time of everything

@@ -34,7 +34,8 @@ scenario::Scenario plan_scenario(const fs::path& dir, const results::PlanRecord&
 }  // namespace
 
 ResultKind result_kind(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw InputError(fmt::format("{}: error: not a folder", dir.string()));
+  if (!fs::is_directory(dir))
+    throw InputError(fmt::format("{}: error: not a folder", dir.string()));
   if (fs::exists(dir / "result.json")) return ResultKind::kPlan;
   if (fs::exists(dir / "traces.csv")) return ResultKind::kBench;
   throw InputError(fmt::format(
@@ -58,8 +59,7 @@ std::vector<std::string> render_folder(const fs::path& dir, const figures::Figur
   const ResultKind kind = result_kind(dir);
   // Locked before it is read, so no other writer changes it between the two; read from `dir`
   // itself (messages name it), written into the staging copy.
-  FolderTransaction tx =
-      FolderTransaction::begin(dir, {.carry_outputs = true, .command = command});
+  FolderTransaction tx = FolderTransaction::begin(dir, {.carry_outputs = true, .command = command});
   auto note = [warnings](const std::vector<std::string>& lines) {
     if (warnings != nullptr) warnings->insert(warnings->end(), lines.begin(), lines.end());
   };
@@ -68,8 +68,8 @@ std::vector<std::string> render_folder(const fs::path& dir, const figures::Figur
   std::vector<std::string> written;
   if (kind == ResultKind::kBench) {
     render::Renderer renderer;
-    written = figures::write_bench_figures(dir, figures::bench_figure_spec(flags), options, &renderer,
-                                           tx.staging());
+    written = figures::write_bench_figures(dir, figures::bench_figure_spec(flags), options,
+                                           &renderer, tx.staging());
     commit();
     return written;
   }

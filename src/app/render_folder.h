@@ -25,14 +25,14 @@ ResultKind result_kind(const std::filesystem::path& dir);
 /// figures for a plan, figures::bench_figure_names() for a benchmark.
 std::vector<std::string> figure_stems(ResultKind kind);
 
-/// Re-renders the figures of `dir` with `flags` over the recorded render settings; `dir` changes as a whole (core/output_folder.h): it is locked
-/// (the lock naming `command`), read, and replaced by a copy holding the new figures. A plan
-/// folder's seabed is rebuilt from the scenario recorded in result.json (CLI overrides included,
-/// bathymetry paths absolute), else from the scenario file it names; reader and clean-up warnings
-/// are appended to `warnings` when given. Every input is read and validated before anything is
-/// written. Returns the files written. Throws InputError for unreadable or inconsistent input,
-/// WriteError when the folder is locked or cannot be written, std::runtime_error when rendering
-/// fails; the folder is then as it was.
+/// Re-renders the figures of `dir` with `flags` over the recorded render settings; `dir` changes as
+/// a whole (core/output_folder.h): it is locked (the lock naming `command`), read, and replaced by
+/// a copy holding the new figures. A plan folder's seabed is rebuilt from the scenario recorded in
+/// result.json (CLI overrides included, bathymetry paths absolute), else from the scenario file it
+/// names; reader and clean-up warnings are appended to `warnings` when given. Every input is read
+/// and validated before anything is written. Returns the files written. Throws InputError for
+/// unreadable or inconsistent input, WriteError when the folder is locked or cannot be written,
+/// std::runtime_error when rendering fails; the folder is then as it was.
 std::vector<std::string> render_folder(const std::filesystem::path& dir,
                                        const figures::FigureFlags& flags,
                                        const figures::FigureWriteOptions& options,

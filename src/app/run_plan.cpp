@@ -57,7 +57,6 @@ void apply(const PlanOverrides& o, scenario::PlannerSettings& planner) {
   }
 }
 
-
 }  // namespace
 
 PlanJob prepare_plan(const fs::path& scenario_file, const PlanOverrides& overrides,
@@ -125,13 +124,14 @@ std::string seabed_fingerprint(const terrain::Terrain& terrain) {
   const terrain::ElevationGrid& g = terrain.grid();
   Sha256 h;
   h.update(fmt::format("grid {} {} {:a} {:a} {:a} {:a}\n", g.nx, g.ny, g.x0, g.y0, g.dx, g.dy));
-  h.update(std::string_view(reinterpret_cast<const char*>(g.z.data()), g.z.size() * sizeof(double)));
+  h.update(
+      std::string_view(reinterpret_cast<const char*>(g.z.data()), g.z.size() * sizeof(double)));
   return h.hex_digest();
 }
 
 void bind_seabed(PlanJob& job, const terrain::Terrain& terrain) {
-  job.inputs.settings = job.provenance.scenario_yaml + "seabed cells sha256 " +
-                        seabed_fingerprint(terrain) + "\n";
+  job.inputs.settings =
+      job.provenance.scenario_yaml + "seabed cells sha256 " + seabed_fingerprint(terrain) + "\n";
 }
 
 terrain::Terrain load_plan_terrain(const PlanJob& job, terrain::GridInfo* info) {
@@ -157,12 +157,12 @@ results::PlanRecord run_plan(const PlanJob& job, const terrain::Terrain& terrain
   record.provenance = job.provenance;
   record.request = job.request;
   record.ompl = job.scenario.planner.ompl;
-  record.result = peers::plan_with_peers(terrain, job.request, job.peer_options,
-                                         [&progress](const planning::RunPlan& r, std::size_t,
-                                                     std::size_t) {
-                                           progress.advance(describe_run(r));
-                                         })
-                      .result;
+  record.result =
+      peers::plan_with_peers(terrain, job.request, job.peer_options,
+                             [&progress](const planning::RunPlan& r, std::size_t, std::size_t) {
+                               progress.advance(describe_run(r));
+                             })
+          .result;
   progress.finish(planning::to_string(record.result.status));
   return record;
 }

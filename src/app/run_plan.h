@@ -68,9 +68,9 @@ PlanJob single_run_job(const PlanJob& job, const std::string& algorithm, int run
 /// Two seabeds with equal fingerprints give the same plans.
 std::string seabed_fingerprint(const terrain::Terrain& terrain);
 
-/// Keys job.inputs on the cells `terrain` holds (seabed_fingerprint()), not on the bathymetry file's
-/// name, size or time: a report then reuses a folder only for the same seabed (a VRT whose tile
-/// changed, or a file rewritten in place, is planned again).
+/// Keys job.inputs on the cells `terrain` holds (seabed_fingerprint()), not on the bathymetry
+/// file's name, size or time: a report then reuses a folder only for the same seabed (a VRT whose
+/// tile changed, or a file rewritten in place, is planned again).
 void bind_seabed(PlanJob& job, const terrain::Terrain& terrain);
 
 /// The seabed of `job` (terrain::load_terrain in scenario::planning_frame); reader notes and

@@ -72,9 +72,8 @@ std::optional<results::SweepManifest> existing_manifest(const fs::path& dir,
 std::optional<results::SweepJobResult> finished_job(const fs::path& dir,
                                                     const results::SweepManifest& m,
                                                     const results::SweepJobRef& ref) {
-  const fs::path file =
-      dir / results::sweep_job_file(m.scenarios[ref.scenario].name, m.algorithms[ref.algorithm],
-                                    ref.run);
+  const fs::path file = dir / results::sweep_job_file(m.scenarios[ref.scenario].name,
+                                                      m.algorithms[ref.algorithm], ref.run);
   if (!fs::exists(file)) return std::nullopt;
   try {
     return results::load_sweep_job(file, m.sweep_id());
@@ -122,9 +121,9 @@ std::vector<std::string> write_tables(const fs::path& dir, results::SweepManifes
   if (*complete) {
     const results::SweepAnalysis a = results::analyze_sweep(manifest, jobs, baseline);
     reference = a.reference_km;
-    files = {{"suite.csv", results::suite_csv(a)},       {"stats.csv", results::stats_csv(a)},
-             {"ranks.csv", results::ranks_csv(a)},       {"profiles.csv", results::profiles_csv(a)},
-             {"ecdf.csv", results::ecdf_csv(a)},         {"analysis.json", results::analysis_json(a)}};
+    files = {{"suite.csv", results::suite_csv(a)}, {"stats.csv", results::stats_csv(a)},
+             {"ranks.csv", results::ranks_csv(a)}, {"profiles.csv", results::profiles_csv(a)},
+             {"ecdf.csv", results::ecdf_csv(a)},   {"analysis.json", results::analysis_json(a)}};
     manifest.shard_index = manifest.shard_count = 1;
   } else {
     reference = results::reference_lengths(manifest, jobs);
@@ -153,8 +152,8 @@ void SweepOptions::validate() const {
     throw UsageError(fmt::format("--runs: expected an integer in [1, 10000], got {}", runs));
   }
   if (shard_count < 1 || shard_index < 1 || shard_index > shard_count) {
-    throw UsageError(fmt::format("--shard: expected K/N with 1 <= K <= N, got {}/{}",
-                                 shard_index, shard_count));
+    throw UsageError(
+        fmt::format("--shard: expected K/N with 1 <= K <= N, got {}/{}", shard_index, shard_count));
   }
   if (output_dir.empty()) throw UsageError("--output: expected a folder, got ''");
   const auto& algs = algorithms.empty() ? default_sweep_algorithms() : algorithms;
@@ -186,15 +185,15 @@ std::vector<fs::path> sweep_scenario_files(const std::vector<fs::path>& inputs) 
       }
       std::sort(found.begin(), found.end());
       if (found.empty()) {
-        throw InputError(fmt::format("{}: error: no scenario files (*.yaml) in this folder",
-                                     in.string()));
+        throw InputError(
+            fmt::format("{}: error: no scenario files (*.yaml) in this folder", in.string()));
       }
       files.insert(files.end(), found.begin(), found.end());
     } else if (fs::exists(in, ec)) {
       files.push_back(in);
     } else {
-      throw InputError(fmt::format("{}: error: cannot read: No such file or directory",
-                                   in.string()));
+      throw InputError(
+          fmt::format("{}: error: cannot read: No such file or directory", in.string()));
     }
   }
   std::set<fs::path> seen;
@@ -248,9 +247,9 @@ SweepOutcome run_sweep(const SweepOptions& options) {
     PlanJob job = prepare_plan(file, overrides, 1);
     const std::string& name = job.scenario.name;
     if (!names.insert(name).second) {
-      throw InputError(fmt::format(
-          "{}: error: name: another scenario of the sweep is also named '{}'", file.string(),
-          name));
+      throw InputError(
+          fmt::format("{}: error: name: another scenario of the sweep is also named '{}'",
+                      file.string(), name));
     }
     const fs::path folder = file.parent_path();
     if (!references.count(folder)) {
@@ -260,14 +259,13 @@ SweepOutcome run_sweep(const SweepOptions& options) {
     }
     terrain::Terrain terrain = load_plan_terrain(job);
     const GeoPoint ends[] = {job.request.start, job.request.goal};  // the geodesic between them
-    results::SweepScenario s{
-        .name = name,
-        .file = file.string(),
-        .file_sha256 = job.provenance.scenario_sha256,
-        .settings_sha256 = sha256_hex(job.inputs.settings),
-        .resolved_yaml = job.provenance.scenario_yaml,
-        .description = job.scenario.description,
-        .straight_km = planning::real_length_km(ends)};
+    results::SweepScenario s{.name = name,
+                             .file = file.string(),
+                             .file_sha256 = job.provenance.scenario_sha256,
+                             .settings_sha256 = sha256_hex(job.inputs.settings),
+                             .resolved_yaml = job.provenance.scenario_yaml,
+                             .description = job.scenario.description,
+                             .straight_km = planning::real_length_km(ends)};
     const auto& refs = references[folder];
     if (const auto it = refs.find(name); it != refs.end()) {
       s.best_known_km = it->second.length_km;
@@ -279,7 +277,8 @@ SweepOutcome run_sweep(const SweepOptions& options) {
   const std::string id = m.sweep_id();
   existing_manifest(options.output_dir, id);
 
-  // --- which jobs of the shard are still to run ----------------------------------------------------
+  // --- which jobs of the shard are still to run
+  // ----------------------------------------------------
   const std::vector<results::SweepJobRef> shard =
       results::shard_jobs(m, options.shard_index, options.shard_count);
   outcome.jobs_in_shard = shard.size();
@@ -297,7 +296,8 @@ SweepOutcome run_sweep(const SweepOptions& options) {
   fs::create_directories(options.output_dir);
   write_file_atomically(options.output_dir / "sweep.json", results::sweep_manifest_json(m));
 
-  // --- run ------------------------------------------------------------------------------------------
+  // --- run
+  // ------------------------------------------------------------------------------------------
   const std::string host = host_name();
   const std::string shard_label = fmt::format("{}/{}", options.shard_index, options.shard_count);
   Progress progress(fmt::format("sweep {}", shard_label), pending.size(), options.progress);
@@ -314,8 +314,9 @@ SweepOutcome run_sweep(const SweepOptions& options) {
     r.host = host;
     r.shard = shard_label;
     r.job_seconds = since(t0);
-    write_file_atomically(options.output_dir / results::sweep_job_file(r.scenario, algorithm, r.run),
-                          results::sweep_job_json(r, id));
+    write_file_atomically(
+        options.output_dir / results::sweep_job_file(r.scenario, algorithm, r.run),
+        results::sweep_job_json(r, id));
     const double total = since(t0);
     {
       std::lock_guard lock(totals_mutex);
@@ -328,11 +329,12 @@ SweepOutcome run_sweep(const SweepOptions& options) {
   });
   outcome.jobs_run = pending.size();
 
-  // --- tables over every job in the folder --------------------------------------------------------
+  // --- tables over every job in the folder
+  // --------------------------------------------------------
   const std::vector<results::SweepJobResult> present = load_sweep_jobs(options.output_dir, m);
   outcome.jobs_present = present.size();
-  outcome.written = write_tables(options.output_dir, m, present, options.baseline,
-                                 &outcome.complete);
+  outcome.written =
+      write_tables(options.output_dir, m, present, options.baseline, &outcome.complete);
   outcome.written.insert(outcome.written.begin(),
                          fmt::format("jobs/ ({} files)", outcome.jobs_run));
   if (outcome.complete) outcome.manifest.shard_index = outcome.manifest.shard_count = 1;
@@ -375,8 +377,7 @@ MergeOutcome merge_sweeps(const MergeOptions& options) {
     existing_manifest(options.output_dir, *id);
   }
   if (!options.baseline.empty() &&
-      std::find(m.algorithms.begin(), m.algorithms.end(), options.baseline) ==
-          m.algorithms.end()) {
+      std::find(m.algorithms.begin(), m.algorithms.end(), options.baseline) == m.algorithms.end()) {
     throw UsageError(fmt::format("--baseline: '{}' is not one of the sweep's algorithms ({})",
                                  options.baseline, fmt::join(m.algorithms, ", ")));
   }
@@ -386,9 +387,8 @@ MergeOutcome merge_sweeps(const MergeOptions& options) {
   std::vector<std::pair<fs::path, std::string>> copies;
   std::error_code ec;
   for (const results::SweepJobRef& ref : results::sweep_jobs(m)) {
-    const std::string rel =
-        results::sweep_job_file(m.scenarios[ref.scenario].name, m.algorithms[ref.algorithm],
-                                ref.run);
+    const std::string rel = results::sweep_job_file(m.scenarios[ref.scenario].name,
+                                                    m.algorithms[ref.algorithm], ref.run);
     const fs::path own = options.output_dir / rel;
     if (fs::exists(own)) {
       try {
@@ -421,8 +421,8 @@ MergeOutcome merge_sweeps(const MergeOptions& options) {
   };
   std::stable_sort(present.begin(), present.end(),
                    [&](const auto& x, const auto& y) { return order(x) < order(y); });
-  outcome.written = write_tables(options.output_dir, m, present, options.baseline,
-                                 &outcome.complete);
+  outcome.written =
+      write_tables(options.output_dir, m, present, options.baseline, &outcome.complete);
   outcome.written.insert(outcome.written.begin(),
                          fmt::format("jobs/ ({} files)", outcome.jobs_copied));
   outcome.seconds = since(t_start);

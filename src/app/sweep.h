@@ -24,12 +24,12 @@ const std::vector<std::string>& default_sweep_algorithms();
 
 /// One sweep (or one shard of it).
 struct SweepOptions {
-  std::vector<std::filesystem::path> inputs;  // scenario files and folders of them (every *.yaml
-                                              // directly inside, by file name), in this order
-  std::vector<std::string> algorithms{};  // ids (optimizers and OMPL planners); empty =
-                                          // default_sweep_algorithms()
-  int runs = 30;                          // runs per (scenario, algorithm), [1, 10000]
-  std::optional<std::uint64_t> seed{};    // every scenario's planner.seed; unset = its own
+  std::vector<std::filesystem::path> inputs;   // scenario files and folders of them (every *.yaml
+                                               // directly inside, by file name), in this order
+  std::vector<std::string> algorithms{};       // ids (optimizers and OMPL planners); empty =
+                                               // default_sweep_algorithms()
+  int runs = 30;                               // runs per (scenario, algorithm), [1, 10000]
+  std::optional<std::uint64_t> seed{};         // every scenario's planner.seed; unset = its own
   std::optional<std::uint64_t> evaluations{};  // every scenario's planner.evaluations
   std::optional<double> ompl_time_limit_s{};   // every scenario's planner.ompl.time_limit_s
   int shard_index = 1;                         // run shard K of N (1 <= K <= N)
@@ -44,16 +44,16 @@ struct SweepOptions {
 
 /// What run_sweep() did.
 struct SweepOutcome {
-  results::SweepManifest manifest;  // as written to sweep.json
-  std::size_t jobs_in_shard = 0;    // jobs of this shard
-  std::size_t jobs_run = 0;         // jobs planned now
-  std::size_t jobs_reused = 0;      // jobs of this shard already in the folder (not run again)
-  std::size_t jobs_present = 0;     // jobs of the whole sweep now in the folder
-  bool complete = false;            // every job is there: the statistics were written
-  double seconds = 0.0;             // wall time of everything
-  double setup_seconds = 0.0;       // loading scenarios and seabeds, checking the folder
-  double plan_seconds = 0.0;        // sum over the jobs run of the planner's own time
-  double job_seconds = 0.0;         // sum over the jobs run of the whole job's time
+  results::SweepManifest manifest;   // as written to sweep.json
+  std::size_t jobs_in_shard = 0;     // jobs of this shard
+  std::size_t jobs_run = 0;          // jobs planned now
+  std::size_t jobs_reused = 0;       // jobs of this shard already in the folder (not run again)
+  std::size_t jobs_present = 0;      // jobs of the whole sweep now in the folder
+  bool complete = false;             // every job is there: the statistics were written
+  double seconds = 0.0;              // wall time of everything
+  double setup_seconds = 0.0;        // loading scenarios and seabeds, checking the folder
+  double plan_seconds = 0.0;         // sum over the jobs run of the planner's own time
+  double job_seconds = 0.0;          // sum over the jobs run of the whole job's time
   std::vector<std::string> written;  // files written, relative to the folder (jobs/ counted, not
                                      // listed: "jobs/ (N files)")
 };

@@ -39,7 +39,8 @@ std::int64_t Args::get_int(const std::string& name, std::int64_t fallback, std::
     throw UsageError(fmt::format("--{}: expected an integer, got {}", name, quoted_excerpt(s)));
   }
   if (value < min || value > max) {
-    throw UsageError(fmt::format("--{}: expected an integer in [{}, {}], got {}", name, min, max, value));
+    throw UsageError(
+        fmt::format("--{}: expected an integer in [{}, {}], got {}", name, min, max, value));
   }
   return value;
 }
@@ -72,8 +73,7 @@ double Args::get_double(const std::string& name, double fallback) const {
 std::string error_line(std::string_view command, std::string_view message) {
   // Every located message of the tool names its place before ": error: " (see core/error.h).
   const bool located = message.find(": error: ") != std::string_view::npos;
-  return located ? fmt::format("{}\n", message)
-                 : fmt::format("auvplan {}: {}\n", command, message);
+  return located ? fmt::format("{}\n", message) : fmt::format("auvplan {}: {}\n", command, message);
 }
 
 std::vector<std::string> split_list(const std::string& option, const std::string& text) {
@@ -161,13 +161,15 @@ Args CommandSpec::parse(std::span<const std::string> args, std::size_t min_posit
       throw UsageError(fmt::format("unknown option {}{}", quoted_excerpt(shown), hint));
     }
     if (spec->value_name.empty()) {
-      if (inline_value) throw UsageError(fmt::format("option '--{}' takes no value{}", spec->name, hint));
+      if (inline_value)
+        throw UsageError(fmt::format("option '--{}' takes no value{}", spec->name, hint));
       out.values_[spec->name] = "";
       continue;
     }
     if (!inline_value) {
       if (i + 1 >= args.size()) {
-        throw UsageError(fmt::format("option '{}' needs a value ({}){}", shown, spec->value_name, hint));
+        throw UsageError(
+            fmt::format("option '{}' needs a value ({}){}", shown, spec->value_name, hint));
       }
       inline_value = args[++i];
     }
@@ -221,8 +223,9 @@ std::string command_line(const std::string& name, std::span<const std::string> a
 OptionSpec max_memory_option() {
   return {.name = "max-memory",
           .value_name = "SIZE",
-          .help = "memory budget: grids, frames and images larger than this are refused before "
-                  "they are allocated (bytes, or with K, M, G, T; default half of physical memory)"};
+          .help =
+              "memory budget: grids, frames and images larger than this are refused before "
+              "they are allocated (bytes, or with K, M, G, T; default half of physical memory)"};
 }
 
 void apply_max_memory(const Args& args) {
@@ -235,11 +238,24 @@ void apply_max_memory(const Args& args) {
   int shift = 0;
   if (ec == std::errc() && stop + 1 == end) {
     switch (*stop) {
-      case 'K': case 'k': shift = 10; break;
-      case 'M': case 'm': shift = 20; break;
-      case 'G': case 'g': shift = 30; break;
-      case 'T': case 't': shift = 40; break;
-      default: shift = -1;
+      case 'K':
+      case 'k':
+        shift = 10;
+        break;
+      case 'M':
+      case 'm':
+        shift = 20;
+        break;
+      case 'G':
+      case 'g':
+        shift = 30;
+        break;
+      case 'T':
+      case 't':
+        shift = 40;
+        break;
+      default:
+        shift = -1;
     }
     ++stop;
   }

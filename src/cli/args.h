@@ -40,7 +40,8 @@ class Args {
   std::uint64_t get_u64(const std::string& name, std::uint64_t fallback) const;
   double get_double(const std::string& name, double fallback) const;
   /// Comma-separated list ("sphere,rastrigin"); every item must be in `allowed` (empty = any).
-  std::vector<std::string> get_list(const std::string& name, const std::vector<std::string>& fallback,
+  std::vector<std::string> get_list(const std::string& name,
+                                    const std::vector<std::string>& fallback,
                                     const std::vector<std::string>& allowed = {}) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
   bool help_requested() const { return help_; }

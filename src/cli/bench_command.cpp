@@ -9,12 +9,12 @@
 #include <memory>
 #include <stdexcept>
 
+#include "app/run_bench.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/figure_flags.h"
 #include "cli/output.h"
 #include "core/error.h"
-#include "app/run_bench.h"
 #include "core/parallel.h"
 #include "figures/writers.h"
 #include "optim/benchmark_functions.h"
@@ -84,8 +84,7 @@ int run_bench_command(std::span<const std::string> words) {
   if (settings.ablation && args.has("algorithms")) {
     throw UsageError("--ablation runs the AMFA variants; it cannot be combined with --algorithms");
   }
-  settings.algorithms =
-      args.get_list("algorithms", optim::optimizer_ids(), optim::optimizer_ids());
+  settings.algorithms = args.get_list("algorithms", optim::optimizer_ids(), optim::optimizer_ids());
   settings.runs = static_cast<int>(args.get_int("runs", 30, 1, 100000));
   settings.evaluations =
       static_cast<std::uint64_t>(args.get_int("evaluations", 60000, 1, 1'000'000'000'000));

@@ -6,8 +6,8 @@
 
 namespace auvplan::cli {
 
-// One function per subcommand, one file each (<name>_command.cpp). Each receives the words after the
-// command name, prints to stdout/stderr and returns the exit status; bad input is thrown as
+// One function per subcommand, one file each (<name>_command.cpp). Each receives the words after
+// the command name, prints to stdout/stderr and returns the exit status; bad input is thrown as
 // InputError/UsageError and mapped to exit 2 by main.
 int run_check_command(std::span<const std::string> args);
 int run_plan_command(std::span<const std::string> args);

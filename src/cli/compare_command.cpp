@@ -12,9 +12,9 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "core/text.h"
-#include "core/error.h"
 #include "compare/folders.h"
+#include "core/error.h"
+#include "core/text.h"
 
 namespace auvplan::cli {
 namespace {

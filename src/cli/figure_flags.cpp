@@ -8,13 +8,19 @@
 namespace auvplan::cli {
 
 std::vector<OptionSpec> figure_flag_options() {
-  return {{.name = "format", .value_name = "png,svg",
-           .help = "figure files to write: png, svg or both (default: the scenario's render.formats, png)"},
-          {.name = "width-mm", .value_name = "MM",
-           .help = "print width of the figures in millimetres, text sized in points (default: "
-                   "render.width_mm; 0 = pixels as given)"},
-          {.name = "dpi", .value_name = "DPI",
-           .help = "print resolution, dots per inch, written into every PNG (default: render.dpi, 300)"}};
+  return {
+      {.name = "format",
+       .value_name = "png,svg",
+       .help =
+           "figure files to write: png, svg or both (default: the scenario's render.formats, png)"},
+      {.name = "width-mm",
+       .value_name = "MM",
+       .help = "print width of the figures in millimetres, text sized in points (default: "
+               "render.width_mm; 0 = pixels as given)"},
+      {.name = "dpi",
+       .value_name = "DPI",
+       .help =
+           "print resolution, dots per inch, written into every PNG (default: render.dpi, 300)"}};
 }
 
 std::vector<OptionSpec> with_figure_flags(std::vector<OptionSpec> options) {
@@ -28,7 +34,8 @@ figures::FigureFlags figure_flags(const Args& parsed) {
   f.width_mm = parsed.get_double("width-mm", 0.0);
   f.dpi = parsed.get_double("dpi", 0.0);
   if (f.width_mm != 0.0 && !(f.width_mm >= 10.0 && f.width_mm <= 2000.0)) {
-    throw UsageError(fmt::format("--width-mm: expected 0 or a number in [10, 2000], got {}", f.width_mm));
+    throw UsageError(
+        fmt::format("--width-mm: expected 0 or a number in [10, 2000], got {}", f.width_mm));
   }
   if (f.dpi != 0.0 && !(f.dpi >= 50.0 && f.dpi <= 2400.0)) {
     throw UsageError(fmt::format("--dpi: expected a number in [50, 2400], got {}", f.dpi));

@@ -25,8 +25,12 @@ int run_merge_command(std::span<const std::string> args) {
       "Exit status: 0 when every job was found; 1 when jobs are missing (the folder is written\n"
       "without statistics; run the missing shards into it, or merge again); 2 for bad input (a\n"
       "folder that is not a sweep or holds another one), in which case nothing is written.",
-      {{.name = "output", .short_name = 'o', .value_name = "DIR", .help = "merged folder (required)"},
-       {.name = "baseline", .value_name = "ID",
+      {{.name = "output",
+        .short_name = 'o',
+        .value_name = "DIR",
+        .help = "merged folder (required)"},
+       {.name = "baseline",
+        .value_name = "ID",
         .help = "algorithm the others are tested against (default: the first)"}});
   const Args parsed = spec.parse(args, 1, 100000);
   if (parsed.help_requested()) {
@@ -39,9 +43,9 @@ int run_merge_command(std::span<const std::string> args) {
   o.output_dir = parsed.get("output", "");
   o.baseline = parsed.get("baseline", "");
   const app::MergeOutcome out = app::merge_sweeps(o);
-  std::string text = fmt::format("merge: {} of {} jobs from {} folder(s), {} copied, in {:.2f} s\n",
-                                 out.jobs_present, out.jobs_total, o.inputs.size(), out.jobs_copied,
-                                 out.seconds);
+  std::string text =
+      fmt::format("merge: {} of {} jobs from {} folder(s), {} copied, in {:.2f} s\n",
+                  out.jobs_present, out.jobs_total, o.inputs.size(), out.jobs_copied, out.seconds);
   text += out.complete ? fmt::format("  complete: {} written to {}\n", fmt::join(out.written, ", "),
                                      o.output_dir.string())
                        : fmt::format("  {} jobs missing: no statistics written to {}\n",

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/run_plan.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/figure_flags.h"
@@ -20,7 +21,6 @@
 #include "core/progress.h"
 #include "core/text.h"
 #include "core/version.h"
-#include "app/run_plan.h"
 #include "peers/peer_ids.h"
 #include "results/plan_results.h"
 #include "scenario/scenario.h"
@@ -45,8 +45,8 @@ std::string runs_line(const app::PlanJob& job, unsigned threads) {
   for (const auto& id : q.algorithms) (peers::is_peer_planner(id) ? omplids : ours).push_back(id);
   std::vector<std::string> parts;
   if (!ours.empty()) {
-    parts.push_back(fmt::format("{} x {} run(s), {} evaluations each", fmt::join(ours, ","),
-                                q.runs, q.max_evaluations));
+    parts.push_back(fmt::format("{} x {} run(s), {} evaluations each", fmt::join(ours, ","), q.runs,
+                                q.max_evaluations));
   }
   if (!omplids.empty()) {
     const auto& ompl = job.scenario.planner.ompl;
@@ -58,8 +58,8 @@ std::string runs_line(const app::PlanJob& job, unsigned threads) {
   }
   const std::size_t parallel_runs = ours.size() * static_cast<std::size_t>(q.runs);
   parts.push_back(fmt::format(
-      "{} thread(s)",
-      std::max<std::size_t>(1, std::min<std::size_t>(resolve_thread_count(threads), parallel_runs))));
+      "{} thread(s)", std::max<std::size_t>(
+                          1, std::min<std::size_t>(resolve_thread_count(threads), parallel_runs))));
   return fmt::format("{}", fmt::join(parts, "; "));
 }
 
@@ -89,44 +89,45 @@ int run_plan_command(std::span<const std::string> args) {
       "found or the start or goal is invalid (result.json says which); 2 for bad input and 3\n"
       "when DIR cannot be written (disk full, locked by another auvplan), in both cases DIR is\n"
       "left as it was.",
-      with_figure_flags({{.name = "output",
-        .short_name = 'o',
-        .value_name = "DIR",
-        .help = "result folder (default reports/<scenario name>)"},
-       {.name = "algorithm",
-        .short_name = 'a',
-        .value_name = "ID[,ID...]",
-        .help = "optimizers to run: amfa, fa, pso, ga, or OMPL peers ompl-rrtconnect, "
-                "ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar (default: the scenario's)"},
-       {.name = "runs",
-        .short_name = 'n',
-        .value_name = "N",
-        .help = "runs per algorithm (default: the scenario's)"},
-       {.name = "seed",
-        .short_name = 's',
-        .value_name = "S",
-        .help = "base seed; run r uses derive_seed(S, r) (default: the scenario's)"},
-       {.name = "threads",
-        .short_name = 'j',
-        .value_name = "T",
-        .help = "worker threads, 0 = all cores (default 0)"},
-       {.name = "evaluations",
-        .short_name = 'e',
-        .value_name = "N",
-        .help = "objective evaluations per run (default: the scenario's)"},
-       {.name = "ompl-time",
-        .value_name = "SECONDS",
-        .help = "wall-time budget of each OMPL run (default: the scenario's "
-                "planner.ompl.time_limit_s, 1)"},
-       {.name = "ompl-match",
-        .value_name = "ID",
-        .help = "give OMPL run r the wall time of optimizer ID's run r (equal-time comparison; "
-                "default: the scenario's planner.ompl.match_time_of)"},
-       {.name = "ompl-simplify",
-        .help = "apply OMPL's path simplifier to OMPL paths (planner.ompl.simplify: true)"},
-       {.name = "no-figures",
-        .help = "write results only; render later with 'auvplan render DIR'"},
-       max_memory_option()}));
+      with_figure_flags(
+          {{.name = "output",
+            .short_name = 'o',
+            .value_name = "DIR",
+            .help = "result folder (default reports/<scenario name>)"},
+           {.name = "algorithm",
+            .short_name = 'a',
+            .value_name = "ID[,ID...]",
+            .help = "optimizers to run: amfa, fa, pso, ga, or OMPL peers ompl-rrtconnect, "
+                    "ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar (default: the scenario's)"},
+           {.name = "runs",
+            .short_name = 'n',
+            .value_name = "N",
+            .help = "runs per algorithm (default: the scenario's)"},
+           {.name = "seed",
+            .short_name = 's',
+            .value_name = "S",
+            .help = "base seed; run r uses derive_seed(S, r) (default: the scenario's)"},
+           {.name = "threads",
+            .short_name = 'j',
+            .value_name = "T",
+            .help = "worker threads, 0 = all cores (default 0)"},
+           {.name = "evaluations",
+            .short_name = 'e',
+            .value_name = "N",
+            .help = "objective evaluations per run (default: the scenario's)"},
+           {.name = "ompl-time",
+            .value_name = "SECONDS",
+            .help = "wall-time budget of each OMPL run (default: the scenario's "
+                    "planner.ompl.time_limit_s, 1)"},
+           {.name = "ompl-match",
+            .value_name = "ID",
+            .help = "give OMPL run r the wall time of optimizer ID's run r (equal-time comparison; "
+                    "default: the scenario's planner.ompl.match_time_of)"},
+           {.name = "ompl-simplify",
+            .help = "apply OMPL's path simplifier to OMPL paths (planner.ompl.simplify: true)"},
+           {.name = "no-figures",
+            .help = "write results only; render later with 'auvplan render DIR'"},
+           max_memory_option()}));
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -165,11 +166,11 @@ int run_plan_command(std::span<const std::string> args) {
   for (const auto& w : info.warnings) std::fprintf(stderr, "%s\n", w.c_str());
   // The region's one depth range, as the figures show it (not the grid's margin).
   const terrain::DepthRange range = terrain::region_depth_range(terrain);
-  progress_line(fmt::format(
-      "terrain {} x {} nodes, {}, loaded in {:.2f} s{}", terrain.grid().nx, terrain.grid().ny,
-      format_depth_range(range.shoalest_m, range.deepest_m),
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-      info.description.empty() ? "" : " (" + info.description + ")"));
+  progress_line(
+      fmt::format("terrain {} x {} nodes, {}, loaded in {:.2f} s{}", terrain.grid().nx,
+                  terrain.grid().ny, format_depth_range(range.shoalest_m, range.deepest_m),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                  info.description.empty() ? "" : " (" + info.description + ")"));
   progress_line(runs_line(job, threads));
 
   // --- plan, write the new folder beside the old one, swap it in
@@ -179,8 +180,8 @@ int run_plan_command(std::span<const std::string> args) {
   const bool figures = !parsed.flag("no-figures");
   std::vector<std::string> written;
   write_output(out, [&](const fs::path& dir) {
-    written = app::write_plan_outputs(dir, record, terrain, app::plan_figure_spec(job, figure_options),
-                                      figures);
+    written = app::write_plan_outputs(dir, record, terrain,
+                                      app::plan_figure_spec(job, figure_options), figures);
   });
   if (figures) {
     progress_line(fmt::format(

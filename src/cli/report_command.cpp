@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <string>
 
+#include "app/build_report.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/figure_flags.h"
 #include "core/error.h"
 #include "core/progress.h"
-#include "app/build_report.h"
 
 namespace auvplan::cli {
 
@@ -36,36 +36,37 @@ int run_report_command(std::span<const std::string> args) {
       "Progress goes to stderr, a summary to stdout.\n"
       "Exit status: 0 when the report was written (whatever the plans found; the page says),\n"
       "1 on failure, 2 for bad input, in which case nothing is written.",
-      with_figure_flags({{.name = "paper",
-        .short_name = 0,
-        .value_name = "",
-        .help = "add the paper's Tables 2 and 4, Figures 5-18 and the AMFA ablation"},
-       {.name = "output",
-        .short_name = 'o',
-        .value_name = "DIR",
-        .help = "report folder (default reports/paper with --paper, else reports/report)"},
-       {.name = "threads",
-        .short_name = 'j',
-        .value_name = "T",
-        .help = "worker threads, 0 = all cores (default 0); results do not depend on it"},
-       {.name = "runs",
-        .short_name = 'n',
-        .value_name = "N",
-        .help = "runs per algorithm of every plan and benchmark (default: each one's own)"},
-       {.name = "suite",
-        .short_name = 0,
-        .value_name = "SWEEP_DIR",
-        .help = "a complete sweep folder to report (statistics and suite figures)"},
-       {.name = "baseline",
-        .short_name = 0,
-        .value_name = "ID",
-        .help = "with --suite: the algorithm the others are tested against (default: the "
-                "sweep's)"},
-       {.name = "force",
-        .short_name = 0,
-        .value_name = "",
-        .help = "recompute everything, even folders whose inputs are unchanged"},
-       max_memory_option()}));
+      with_figure_flags(
+          {{.name = "paper",
+            .short_name = 0,
+            .value_name = "",
+            .help = "add the paper's Tables 2 and 4, Figures 5-18 and the AMFA ablation"},
+           {.name = "output",
+            .short_name = 'o',
+            .value_name = "DIR",
+            .help = "report folder (default reports/paper with --paper, else reports/report)"},
+           {.name = "threads",
+            .short_name = 'j',
+            .value_name = "T",
+            .help = "worker threads, 0 = all cores (default 0); results do not depend on it"},
+           {.name = "runs",
+            .short_name = 'n',
+            .value_name = "N",
+            .help = "runs per algorithm of every plan and benchmark (default: each one's own)"},
+           {.name = "suite",
+            .short_name = 0,
+            .value_name = "SWEEP_DIR",
+            .help = "a complete sweep folder to report (statistics and suite figures)"},
+           {.name = "baseline",
+            .short_name = 0,
+            .value_name = "ID",
+            .help = "with --suite: the algorithm the others are tested against (default: the "
+                    "sweep's)"},
+           {.name = "force",
+            .short_name = 0,
+            .value_name = "",
+            .help = "recompute everything, even folders whose inputs are unchanged"},
+           max_memory_option()}));
   const Args parsed = spec.parse(args, 0, 1000);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -80,7 +81,7 @@ int run_report_command(std::span<const std::string> args) {
   if (parsed.has("baseline") && options.suite_dir.empty()) {
     throw UsageError("--baseline: only with --suite");
   }
-  const std::string default_output = options.paper                ? "reports/paper"
+  const std::string default_output = options.paper ? "reports/paper"
                                      : !options.suite_dir.empty() && options.scenarios.empty()
                                          ? options.suite_dir.string()
                                          : "reports/report";

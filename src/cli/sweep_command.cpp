@@ -62,22 +62,36 @@ int run_sweep_command(std::span<const std::string> args) {
         .value_name = "ID[,ID...]",
         .help = "algorithms to run: amfa, fa, pso, ga, ompl-rrtconnect, ompl-rrtstar, "
                 "ompl-informedrrtstar, ompl-bitstar (default amfa,fa,pso,ga)"},
-       {.name = "runs", .short_name = 'n', .value_name = "N",
+       {.name = "runs",
+        .short_name = 'n',
+        .value_name = "N",
         .help = "runs per scenario and algorithm (default 30)"},
-       {.name = "seed", .short_name = 's', .value_name = "S",
+       {.name = "seed",
+        .short_name = 's',
+        .value_name = "S",
         .help = "base seed of every scenario (default: each scenario's planner.seed)"},
-       {.name = "shard", .value_name = "K/N", .help = "run the K-th of N slices of the jobs "
-                                                      "(default 1/1, all of them)"},
-       {.name = "output", .short_name = 'o', .value_name = "DIR",
+       {.name = "shard",
+        .value_name = "K/N",
+        .help = "run the K-th of N slices of the jobs "
+                "(default 1/1, all of them)"},
+       {.name = "output",
+        .short_name = 'o',
+        .value_name = "DIR",
         .help = "sweep folder (default reports/sweep)"},
-       {.name = "threads", .short_name = 'j', .value_name = "T",
+       {.name = "threads",
+        .short_name = 'j',
+        .value_name = "T",
         .help = "jobs run at once, 0 = all cores (default 0)"},
-       {.name = "evaluations", .short_name = 'e', .value_name = "N",
+       {.name = "evaluations",
+        .short_name = 'e',
+        .value_name = "N",
         .help = "objective evaluations per run (default: each scenario's)"},
-       {.name = "ompl-time", .value_name = "SECONDS",
+       {.name = "ompl-time",
+        .value_name = "SECONDS",
         .help = "wall-time budget of each OMPL run (default: each scenario's "
                 "planner.ompl.time_limit_s)"},
-       {.name = "baseline", .value_name = "ID",
+       {.name = "baseline",
+        .value_name = "ID",
         .help = "algorithm the others are tested against (default: the first)"}});
   const Args parsed = spec.parse(args, 1, 100000);
   if (parsed.help_requested()) {
@@ -93,7 +107,8 @@ int run_sweep_command(std::span<const std::string> args) {
   if (parsed.has("seed")) o.seed = parsed.get_u64("seed", 0);
   if (parsed.has("evaluations")) o.evaluations = parsed.get_u64("evaluations", 0);
   if (parsed.has("ompl-time")) o.ompl_time_limit_s = parsed.get_double("ompl-time", 0.0);
-  if (parsed.has("shard")) std::tie(o.shard_index, o.shard_count) = parse_shard(parsed.get("shard", ""));
+  if (parsed.has("shard"))
+    std::tie(o.shard_index, o.shard_count) = parse_shard(parsed.get("shard", ""));
   o.output_dir = parsed.get("output", "reports/sweep");
   o.threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
   o.baseline = parsed.get("baseline", "");
@@ -104,11 +119,11 @@ int run_sweep_command(std::span<const std::string> args) {
   std::string text = fmt::format(
       "sweep {}/{}: {} scenarios x {} algorithms x {} runs = {} jobs; this shard {}: {} run, {} "
       "already done\n",
-      o.shard_index, o.shard_count, m.scenarios.size(), m.algorithms.size(), m.runs,
-      m.job_count(), out.jobs_in_shard, out.jobs_run, out.jobs_reused);
-  text += fmt::format(
-      "  time {:.1f} s (set-up {:.1f} s); planning {:.1f} s, jobs {:.1f} s in all\n", out.seconds,
-      out.setup_seconds, out.plan_seconds, out.job_seconds);
+      o.shard_index, o.shard_count, m.scenarios.size(), m.algorithms.size(), m.runs, m.job_count(),
+      out.jobs_in_shard, out.jobs_run, out.jobs_reused);
+  text +=
+      fmt::format("  time {:.1f} s (set-up {:.1f} s); planning {:.1f} s, jobs {:.1f} s in all\n",
+                  out.seconds, out.setup_seconds, out.plan_seconds, out.job_seconds);
   text += out.complete
               ? fmt::format("  every job is in {}: statistics written ({})\n",
                             o.output_dir.string(), fmt::join(out.written, ", "))

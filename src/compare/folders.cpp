@@ -13,9 +13,9 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/output_folder.h"
-#include "core/input_limits.h"
 #include "core/html.h"
+#include "core/input_limits.h"
+#include "core/output_folder.h"
 
 namespace auvplan::compare {
 namespace {

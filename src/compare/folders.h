@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "render/image.h"
 #include "compare/image.h"
 #include "compare/json.h"
+#include "render/image.h"
 
 namespace auvplan::compare {
 

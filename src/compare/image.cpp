@@ -232,8 +232,7 @@ ImageMetrics compare_images(const render::Image& golden, const render::Image& ac
   const int width = golden.width(), height = golden.height();
   // Two luminance planes, SSIM's three products and five filtered planes (and a row pass), the
   // differing-pixel mask and its copy and stack in largest_component(): sized before allocating.
-  require_memory("compare",
-                 fmt::format("comparing two {} x {} images", width, height),
+  require_memory("compare", fmt::format("comparing two {} x {} images", width, height),
                  saturating_product(static_cast<std::uint64_t>(width),
                                     static_cast<std::uint64_t>(height), kCompareBytesPerPixel));
   const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);

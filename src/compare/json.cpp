@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "core/error.h"
-#include "core/text.h"
 #include "core/input_limits.h"
+#include "core/text.h"
 
 namespace auvplan::compare {
 namespace {

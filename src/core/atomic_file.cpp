@@ -106,7 +106,8 @@ void write_file_atomically(const std::filesystem::path& path,
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
-  write_file_atomically(path, std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
+  write_file_atomically(
+      path, std::span(reinterpret_cast<const unsigned char*>(text.data()), text.size()));
 }
 
 std::string read_file(const std::filesystem::path& path, std::uint64_t max_bytes) {

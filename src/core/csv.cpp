@@ -56,8 +56,7 @@ std::vector<Record> parse(std::string_view text) {
         const std::size_t open_line = line, open_col = column(i);
         ++i;
         for (;;) {
-          if (i >= text.size())
-            throw ParseError(open_line, open_col, "unterminated quoted field");
+          if (i >= text.size()) throw ParseError(open_line, open_col, "unterminated quoted field");
           const char c = text[i++];
           if (c == '"') {
             if (i < text.size() && text[i] == '"') {

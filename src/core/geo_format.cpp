@@ -52,7 +52,8 @@ std::string format_box(const GeoBox& box) {
 }
 
 std::string format_depth_range(double shoalest_m, double deepest_m) {
-  if (shoalest_m >= 0.0) return fmt::format("seabed {:.0f} to {:.0f} m deep", shoalest_m, deepest_m);
+  if (shoalest_m >= 0.0)
+    return fmt::format("seabed {:.0f} to {:.0f} m deep", shoalest_m, deepest_m);
   return fmt::format("seabed down to {:.0f} m deep, land up to {:.0f} m above sea level", deepest_m,
                      -shoalest_m);
 }

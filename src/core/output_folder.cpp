@@ -3,10 +3,10 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <stdio.h>  // renameat2 (glibc >= 2.28)
 #include <sys/file.h>
 #include <sys/stat.h>
-#include <limits.h>
 #include <unistd.h>
 
 #include <fmt/format.h>

@@ -15,7 +15,8 @@ unsigned resolve_thread_count(unsigned requested) {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-void parallel_for(std::size_t count, unsigned threads, const std::function<void(std::size_t)>& task) {
+void parallel_for(std::size_t count, unsigned threads,
+                  const std::function<void(std::size_t)>& task) {
   const auto workers =
       static_cast<unsigned>(std::min<std::size_t>(resolve_thread_count(threads), count));
   if (workers <= 1) {

@@ -94,16 +94,16 @@ void Progress::advance(std::string_view detail, std::size_t steps) {
 int Progress::percent() const {
   if (total_ == 0 || done_ >= total_) return 100;
   // Rounded (1/6 shows 17 %), but 100 % only once everything is done.
-  const auto p = static_cast<int>(std::lround(100.0 * static_cast<double>(done_) /
-                                              static_cast<double>(total_)));
+  const auto p = static_cast<int>(
+      std::lround(100.0 * static_cast<double>(done_) / static_cast<double>(total_)));
   return std::min(p, 99);
 }
 
 std::string Progress::time_left() const {
   if (done_ == 0 || done_ >= total_) return {};
   // The steps so far predict the rest: elapsed × remaining / done.
-  const double left = elapsed_seconds() * static_cast<double>(total_ - done_) /
-                      static_cast<double>(done_);
+  const double left =
+      elapsed_seconds() * static_cast<double>(total_ - done_) / static_cast<double>(done_);
   return fmt::format(", {} left", format_duration(left));
 }
 

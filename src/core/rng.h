@@ -16,16 +16,17 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) {
   return z ^ (z >> 31);
 }
 
-/// Seed of run `run_index` of an experiment with base seed `base_seed`. Each run owns its stream, so
-/// results do not depend on which thread runs it or in what order.
+/// Seed of run `run_index` of an experiment with base seed `base_seed`. Each run owns its stream,
+/// so results do not depend on which thread runs it or in what order.
 constexpr std::uint64_t derive_seed(std::uint64_t base_seed, std::uint64_t run_index) {
   std::uint64_t s = base_seed ^ (0xd1b54a32d192ed03ULL * (run_index + 1));
   splitmix64(s);
   return splitmix64(s);
 }
 
-/// xoshiro256** 1.0 (Blackman & Vigna 2018) with the distribution code written here, so a seed gives
-/// the same sequence with every compiler and standard library (std:: distributions are not specified).
+/// xoshiro256** 1.0 (Blackman & Vigna 2018) with the distribution code written here, so a seed
+/// gives the same sequence with every compiler and standard library (std:: distributions are not
+/// specified).
 class Rng {
  public:
   explicit constexpr Rng(std::uint64_t seed) {

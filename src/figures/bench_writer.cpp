@@ -91,7 +91,8 @@ BenchSummary read_bench_summary(const fs::path& summary_file) {
     add(fmt::format("D = {}", d->get<long>()));
   if (auto p = setting("population"); p && p->is_number_integer())
     add(fmt::format("population {}", p->get<long>()));
-  if (auto r = setting("runs"); r && r->is_number_integer()) add(fmt::format("{} runs", r->get<long>()));
+  if (auto r = setting("runs"); r && r->is_number_integer())
+    add(fmt::format("{} runs", r->get<long>()));
   if (auto e = setting("evaluations"); e && e->is_number_unsigned())
     add(fmt::format("{} evaluations", e->get<std::uint64_t>()));
   if (auto sh = setting("shifted"); sh && sh->is_boolean() && sh->get<bool>())
@@ -215,7 +216,8 @@ std::vector<std::string> write_bench_figures(const fs::path& bench_dir, const Fi
         .y_label = "Best function value",
         .stairs = false};  // traces.csv holds checkpoint samples, not every improvement
     const ConvergenceFigure fig = convergence_figure(set.series, content, spec);
-    pending.push_back(detail::render_figure(stem, fig.canvas, spec, bench_provenance(set, content.title, summary),
+    pending.push_back(detail::render_figure(stem, fig.canvas, spec,
+                                            bench_provenance(set, content.title, summary),
                                             fig.caption, *renderer));
   }
   return detail::write_all(output_dir.empty() ? bench_dir : output_dir, pending);

@@ -16,7 +16,8 @@ namespace {
 
 using render::Color;
 
-std::string hemisphere_label(double value, double step, const char* positive, const char* negative) {
+std::string hemisphere_label(double value, double step, const char* positive,
+                             const char* negative) {
   // format_number prints the sign with U+2212; a hemisphere letter replaces it.
   const double shown = std::abs(value) <= std::abs(step) * 1e-9 ? 0.0 : value;
   std::string number = render::format_number(std::abs(shown), step);
@@ -51,8 +52,8 @@ std::string depth_colormap_render_id(std::string_view id) {
   if (id == "cividis") return "cividis_r";
   if (id == "haxby") return "haxby_r";
   if (id == "gray") return "gray_r";
-  throw std::invalid_argument(
-      fmt::format("unknown colormap '{}' (expected one of: deep, viridis, cividis, haxby, gray)", id));
+  throw std::invalid_argument(fmt::format(
+      "unknown colormap '{}' (expected one of: deep, viridis, cividis, haxby, gray)", id));
 }
 
 std::string format_longitude(double lon_deg, double step_deg) {
@@ -88,8 +89,8 @@ SeabedRaster resample_seabed(const terrain::Terrain& terrain, int max_nodes) {
 }
 
 std::vector<LocalPoint> collision_points(const terrain::Terrain& terrain,
-                                         const std::vector<LocalPoint>& path, double min_clearance_m,
-                                         double step) {
+                                         const std::vector<LocalPoint>& path,
+                                         double min_clearance_m, double step) {
   std::vector<LocalPoint> out;
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const LocalPoint& a = path[k];
@@ -108,8 +109,8 @@ std::vector<LocalPoint> collision_points(const terrain::Terrain& terrain,
 void require_drawable_paths(const std::vector<FigurePath>& paths, const std::string& figure) {
   for (const FigurePath& p : paths) {
     if (p.points.size() < 2) {
-      throw std::invalid_argument(fmt::format("{}: path '{}' has {} points, needs >= 2", figure,
-                                              p.label, p.points.size()));
+      throw std::invalid_argument(
+          fmt::format("{}: path '{}' has {} points, needs >= 2", figure, p.label, p.points.size()));
     }
   }
 }
@@ -119,7 +120,8 @@ std::vector<AlgorithmRuns> runs_by_algorithm(const std::vector<std::string>& alg
   std::vector<AlgorithmRuns> out;
   for (std::size_t a = 0; a < algorithms.size(); ++a) {
     const SeriesLook look = default_style().palette.look(algorithms[a], a);
-    AlgorithmRuns g{algorithms[a], algorithm_label(algorithms[a]), look.color, {}, look.dash, look.marker};
+    AlgorithmRuns g{algorithms[a], algorithm_label(algorithms[a]), look.color, {}, look.dash,
+                    look.marker};
     for (const planning::RunPlan& run : result.runs) {
       if (run.algorithm == algorithms[a]) g.runs.push_back(&run);
     }
@@ -150,8 +152,8 @@ void chunk_band(const std::vector<double>& x, const std::vector<double>& lower,
   }
 }
 
-void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base, std::size_t chunk,
-                   std::vector<double>* out_x, std::vector<double>* out_y) {
+void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base,
+                   std::size_t chunk, std::vector<double>* out_x, std::vector<double>* out_y) {
   out_x->clear();
   out_y->clear();
   const std::size_t step = std::max<std::size_t>(chunk, 2) - 1;

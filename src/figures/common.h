@@ -31,23 +31,24 @@ struct FigurePath {
 
 /// What the terrain, plan-view and profile figures draw besides the terrain.
 struct PathFigureData {
-  std::string title;               // figure title prefix, e.g. the scenario name
-  std::vector<FigurePath> paths;   // the first one is the featured path (drawn last and most
-                                   // visible, depth-coded when alone, profiled); the others muted
-  LocalPoint start;                // planning frame
-  LocalPoint goal;                 // planning frame
-  double min_clearance_m = 0.0;    // required height above the seabed, metres, >= 0
+  std::string title;              // figure title prefix, e.g. the scenario name
+  std::vector<FigurePath> paths;  // the first one is the featured path (drawn last and most
+                                  // visible, depth-coded when alone, profiled); the others muted
+  LocalPoint start;               // planning frame
+  LocalPoint goal;                // planning frame
+  double min_clearance_m = 0.0;   // required height above the seabed, metres, >= 0
   std::string featured_note = "best";  // why paths[0] is featured, for its legend entry: "best"
                                        // (the best run) or e.g. "the paper's algorithm"
-  std::string start_problem{};     // non-empty: the start is invalid, and why ("inside the seabed")
-  std::string goal_problem{};      // the same for the goal
-  std::string footer{};            // provenance line at the bottom left (runs, seed, inputs key)
+  std::string start_problem{};  // non-empty: the start is invalid, and why ("inside the seabed")
+  std::string goal_problem{};   // the same for the goal
+  std::string footer{};         // provenance line at the bottom left (runs, seed, inputs key)
 };
 
 /// Points of `path` (planning frame) closer to the seabed than `min_clearance_m` (or below it),
 /// sampled every `step` planning-frame metres along it, at most one per `step`: where a failing
 /// path collides. Empty for a clear path.
-std::vector<LocalPoint> collision_points(const terrain::Terrain& terrain, const std::vector<LocalPoint>& path,
+std::vector<LocalPoint> collision_points(const terrain::Terrain& terrain,
+                                         const std::vector<LocalPoint>& path,
                                          double min_clearance_m, double step);
 
 /// Colour of an algorithm in every figure, by id ("amfa" … "ompl-bitstar"), from the house
@@ -68,7 +69,8 @@ render::Colormap depth_colormap(std::string_view id);
 /// for its colour bars. Throws std::invalid_argument for an unknown id.
 std::string depth_colormap_render_id(std::string_view id);
 
-/// "111.5°E" / "0.25°W" for a longitude; `step_deg` decides the decimals (as render::format_number).
+/// "111.5°E" / "0.25°W" for a longitude; `step_deg` decides the decimals (as
+/// render::format_number).
 std::string format_longitude(double lon_deg, double step_deg);
 /// "16.5°N" / "3°S" for a latitude.
 std::string format_latitude(double lat_deg, double step_deg);
@@ -94,11 +96,11 @@ void require_drawable_paths(const std::vector<FigurePath>& paths, const std::str
 /// The runs of one algorithm of a plan, with its id, display name and the colour the plan
 /// figures give it at its position in the request.
 struct AlgorithmRuns {
-  std::string id;                              // "amfa"
-  std::string label;                           // algorithm_label(id)
-  render::Color color;                         // algorithm_color(id, index)
-  std::vector<const planning::RunPlan*> runs;  // its runs in `result`, in run order
-  std::vector<double> dash{};                  // its series' dash (theme units)
+  std::string id;                                             // "amfa"
+  std::string label;                                          // algorithm_label(id)
+  render::Color color;                                        // algorithm_color(id, index)
+  std::vector<const planning::RunPlan*> runs;                 // its runs in `result`, in run order
+  std::vector<double> dash{};                                 // its series' dash (theme units)
   render::MarkerShape marker = render::MarkerShape::kCircle;  // its series' marker
 };
 
@@ -116,8 +118,8 @@ void chunk_band(const std::vector<double>& x, const std::vector<double>& lower,
 
 /// Polygon arrays (NaN-separated pieces, as chunk_band) filling between the curve (x, y) and the
 /// horizontal line y = base, for a PolygonSeries.
-void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base, std::size_t chunk,
-                   std::vector<double>* out_x, std::vector<double>* out_y);
+void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, double base,
+                   std::size_t chunk, std::vector<double>* out_x, std::vector<double>* out_y);
 
 /// A clearance in metres with one decimal, or as many more (up to four) as it takes for a value
 /// below `required_m` not to print as the limit itself (19.993 next to a 20 m rule prints

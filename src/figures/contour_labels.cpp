@@ -114,8 +114,9 @@ std::vector<ContourLabel> place_contour_labels(const render::Canvas& canvas,
     const double length = line.cum.back();
     // The coast (0 m) needs no label; land contours read as heights, "+500".
     if (contour.level == 0.0) continue;
-    const std::string text = contour.level < 0.0 ? fmt::format("+{}", render::format_number(-contour.level, interval))
-                                                 : render::format_number(contour.level, interval);
+    const std::string text =
+        contour.level < 0.0 ? fmt::format("+{}", render::format_number(-contour.level, interval))
+                            : render::format_number(contour.level, interval);
     const double w = canvas.measure_text(text, font).width;
     if (length < std::max(style.px(style.map.contour_label_min_line), 4.0 * w)) continue;
     const int count = length > style.px(style.map.contour_label_long_line) ? 2 : 1;

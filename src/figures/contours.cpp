@@ -53,13 +53,32 @@ struct LevelTracer {
         const EdgeId s = east(i, j), e = north(i + 1, j), n = east(i, j + 1), w = north(i, j);
         auto add = [&](EdgeId a, EdgeId b) { out.push_back({a, b}); };
         switch (code) {
-          case 1: case 14: add(w, s); break;
-          case 2: case 13: add(s, e); break;
-          case 3: case 12: add(w, e); break;
-          case 4: case 11: add(e, n); break;
-          case 6: case 9: add(s, n); break;
-          case 7: case 8: add(w, n); break;
-          case 5: case 10: {
+          case 1:
+          case 14:
+            add(w, s);
+            break;
+          case 2:
+          case 13:
+            add(s, e);
+            break;
+          case 3:
+          case 12:
+            add(w, e);
+            break;
+          case 4:
+          case 11:
+            add(e, n);
+            break;
+          case 6:
+          case 9:
+            add(s, n);
+            break;
+          case 7:
+          case 8:
+            add(w, n);
+            break;
+          case 5:
+          case 10: {
             // Saddle: the centre value decides which pairs of corners are connected.
             const bool centre_above = 0.25 * (v0 + v1 + v2 + v3) >= level;
             const bool sw_above = code == 5;
@@ -72,7 +91,8 @@ struct LevelTracer {
             }
             break;
           }
-          default: break;
+          default:
+            break;
         }
       }
     }

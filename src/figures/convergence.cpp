@@ -88,7 +88,9 @@ bool early_drop(const std::vector<ConvergenceStatistics>& stats, double max_x) {
     const double total = std::log10(st.median.front()) - std::log10(st.median.back());
     if (total < 1.0) continue;
     for (std::size_t i = 0; i < st.evaluations.size() && st.evaluations[i] <= 0.02 * max_x; ++i) {
-      if (st.median[i] > 0.0 && std::log10(st.median.front()) - std::log10(st.median[i]) > 0.5 * total) return true;
+      if (st.median[i] > 0.0 &&
+          std::log10(st.median.front()) - std::log10(st.median[i]) > 0.5 * total)
+        return true;
     }
   }
   return false;
@@ -177,7 +179,8 @@ std::vector<LegendItem> add_median_layers(render::Chart& chart,
       line.x = st.evaluations;
       line.y = med;
     }
-    line.style = {.color = series[k].color, .width_px = style.px(style.chart.series_line),
+    line.style = {.color = series[k].color,
+                  .width_px = style.px(style.chart.series_line),
                   .dash = style.dash_px(series[k].dash)};
     legend.push_back({.label = line.label, .line = line.style});
     chart.add_line(std::move(line));
@@ -186,7 +189,8 @@ std::vector<LegendItem> add_median_layers(render::Chart& chart,
 }
 
 // Annotation: zeros cannot sit on a log axis, so the line they are drawn on is marked and named.
-LegendItem add_zero_line(render::Chart& chart, const ValueRange& v, bool log_x, const FigureStyle& style) {
+LegendItem add_zero_line(render::Chart& chart, const ValueRange& v, bool log_x,
+                         const FigureStyle& style) {
   const std::string floor_text =
       render::format_power_of_ten(static_cast<int>(std::lround(std::log10(v.floor_value))));
   render::LineSeries zero;
@@ -205,7 +209,8 @@ LegendItem add_zero_line(render::Chart& chart, const ValueRange& v, bool log_x, 
 
 }  // namespace
 
-ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series, std::size_t max_points) {
+ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series,
+                                             std::size_t max_points) {
   ConvergenceStatistics st;
   std::vector<const std::vector<optim::TracePoint>*> runs;
   for (const auto& r : series.runs) {
@@ -225,7 +230,8 @@ ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series, st
     const std::size_t n = std::max<std::size_t>(max_points, 2);
     grid.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      grid[i] = std::round(first + (last - first) * static_cast<double>(i) / static_cast<double>(n - 1));
+      grid[i] =
+          std::round(first + (last - first) * static_cast<double>(i) / static_cast<double>(n - 1));
     }
   }
   std::vector<std::size_t> cursor(runs.size(), 0);
@@ -234,7 +240,8 @@ ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series, st
     values.clear();
     for (std::size_t r = 0; r < runs.size(); ++r) {
       const auto& trace = *runs[r];
-      while (cursor[r] + 1 < trace.size() && static_cast<double>(trace[cursor[r] + 1].evaluations) <= x) {
+      while (cursor[r] + 1 < trace.size() &&
+             static_cast<double>(trace[cursor[r] + 1].evaluations) <= x) {
         ++cursor[r];
       }
       if (static_cast<double>(trace[cursor[r]].evaluations) > x) continue;  // not started yet
@@ -261,10 +268,12 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   if (content.ceiling) clamp_to_ceiling(stats, *content.ceiling);
   ValueRange range = value_range(stats);
   for (const auto& st : stats) {
-    for (double x : st.upper_quartile) range.hit_ceiling = range.hit_ceiling || (content.ceiling && x >= *content.ceiling);
+    for (double x : st.upper_quartile)
+      range.hit_ceiling = range.hit_ceiling || (content.ceiling && x >= *content.ceiling);
   }
-  const bool log_x = content.x_axis == ConvergenceContent::XAxis::kLog ||
-                     (content.x_axis == ConvergenceContent::XAxis::kAuto && early_drop(stats, range.max_x));
+  const bool log_x =
+      content.x_axis == ConvergenceContent::XAxis::kLog ||
+      (content.x_axis == ConvergenceContent::XAxis::kAuto && early_drop(stats, range.max_x));
 
   render::Canvas canvas(spec.width_px, spec.height_px);
   std::string subtitle = content.subtitle;
@@ -282,7 +291,8 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   if (content.ceiling && range.hit_ceiling) {
     render::LineSeries top_line{.x = {log_x ? 1.0 : 0.0, std::max(range.max_x, 10.0)},
                                 .y = {*content.ceiling, *content.ceiling},
-                                .style = {.color = style.ink.zero_line, .width_px = style.px(style.chart.zero_line_width),
+                                .style = {.color = style.ink.zero_line,
+                                          .width_px = style.px(style.chart.zero_line_width),
                                           .dash = style.dash_px(style.chart.zero_line_dash)}};
     legend.push_back({.label = content.ceiling_label, .line = top_line.style});
     chart.add_line(std::move(top_line));
@@ -292,15 +302,22 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   const double margin = style.px(style.page.chart_margin);
   render::ChartLayout layout = chart.draw(canvas, {margin, chart_top, spec.width_px - 2.0 * margin,
                                                    spec.height_px - chart_top - margin});
-  std::string caption = fmt::format("{} against evaluations{}, log scale", content.what.empty() ? "Best value" : content.what,
-                                    log_x ? " (both axes log scale: most of the progress comes in the first evaluations)" : "");
-  caption += range.max_runs > 1 ? fmt::format("; lines: median of {} runs per algorithm, shaded: interquartile range", range.max_runs)
-                                : "; one run per algorithm";
+  std::string caption = fmt::format(
+      "{} against evaluations{}, log scale", content.what.empty() ? "Best value" : content.what,
+      log_x ? " (both axes log scale: most of the progress comes in the first evaluations)" : "");
+  caption +=
+      range.max_runs > 1
+          ? fmt::format("; lines: median of {} runs per algorithm, shaded: interquartile range",
+                        range.max_runs)
+          : "; one run per algorithm";
   std::vector<std::string> names;
   for (const auto& se : series) names.push_back(se.label);
-  caption += fmt::format("; {} series ({}) in colour and dash pattern", series.size(), fmt::join(names, ", "));
-  if (range.any_nonpositive) caption += "; exact zeros on the dashed line a decade below the smallest value";
-  if (content.ceiling && range.hit_ceiling) caption += fmt::format("; values {} on the dashed line at the top", content.ceiling_label);
+  caption += fmt::format("; {} series ({}) in colour and dash pattern", series.size(),
+                         fmt::join(names, ", "));
+  if (range.any_nonpositive)
+    caption += "; exact zeros on the dashed line a decade below the smallest value";
+  if (content.ceiling && range.hit_ceiling)
+    caption += fmt::format("; values {} on the dashed line at the top", content.ceiling_label);
   return {std::move(canvas), std::move(layout), caption + "."};
 }
 

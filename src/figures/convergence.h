@@ -18,7 +18,7 @@ namespace auvplan::figures {
 
 /// The runs of one algorithm.
 struct ConvergenceSeries {
-  std::string label;   // legend text ("AMFA")
+  std::string label;  // legend text ("AMFA")
   render::Color color;
   /// One best-so-far trace per run: (evaluations, best) with evaluations increasing. A trace is a
   /// step function: its value holds until the next point.
@@ -45,19 +45,19 @@ ConvergenceStatistics convergence_statistics(const ConvergenceSeries& series,
 
 /// What a convergence figure says: its texts and how its traces are joined.
 struct ConvergenceContent {
-  std::string title{};                  // e.g. "Figure 5: Sphere, small range"
-  std::string subtitle{};               // smaller second line, e.g. "D = 30, 30 runs; median and IQR"
-  std::string y_label = "Best cost";    // with units where there are any
-  bool stairs = true;                   // traces list every improvement (exact step functions,
-                                        // drawn as stairs); false: they are checkpoint samples,
-                                        // joined by straight lines
+  std::string title{};                // e.g. "Figure 5: Sphere, small range"
+  std::string subtitle{};             // smaller second line, e.g. "D = 30, 30 runs; median and IQR"
+  std::string y_label = "Best cost";  // with units where there are any
+  bool stairs = true;                 // traces list every improvement (exact step functions,
+                                      // drawn as stairs); false: they are checkpoint samples,
+                                      // joined by straight lines
   /// The evaluations axis: linear, log10, or automatic — log10 when some median loses more than
   /// half of its decades within the first 2 % of the evaluations (Zakharov's first 500), which a
   /// linear axis crushes against the frame.
   enum class XAxis { kAuto, kLinear, kLog } x_axis = XAxis::kAuto;
   std::optional<double> ceiling{};  // values above it are drawn on a dashed line at it
   std::string ceiling_label{};      // its legend entry ("includes a collision penalty")
-  std::string what{};               // what the values are, for the caption ("the path's excess length")
+  std::string what{};  // what the values are, for the caption ("the path's excess length")
 };
 
 /// A built convergence figure: the canvas and the chart layout.

@@ -46,7 +46,8 @@ std::string ascii(std::string s) {
 PendingFigure render_figure(const std::string& stem, const render::Canvas& canvas,
                             const FigureSpec& spec, std::vector<render::PngText> text,
                             const std::string& caption, render::Renderer& renderer) {
-  PendingFigure f{.stem = stem, .image = std::nullopt, .svg = {}, .text = std::move(text), .dpi = spec.dpi};
+  PendingFigure f{
+      .stem = stem, .image = std::nullopt, .svg = {}, .text = std::move(text), .dpi = spec.dpi};
   if (!caption.empty()) f.text.emplace_back("Description", ascii(caption));
   const auto has = [&](const char* format) {
     return std::find(spec.formats.begin(), spec.formats.end(), format) != spec.formats.end();
@@ -54,8 +55,9 @@ PendingFigure render_figure(const std::string& stem, const render::Canvas& canva
   if (has("png")) f.image = renderer.render(canvas);
   if (has("svg")) {
     const std::string title = f.text.empty() ? std::string() : f.text.front().second;
-    f.svg = render::svg_document(canvas, [&](const render::Canvas& c) { return renderer.render(c); },
-                                 {.title = title, .description = caption, .dpi = spec.dpi});
+    f.svg =
+        render::svg_document(canvas, [&](const render::Canvas& c) { return renderer.render(c); },
+                             {.title = title, .description = caption, .dpi = spec.dpi});
   }
   return f;
 }

@@ -107,10 +107,12 @@ std::vector<LegendItem> path_legend_items(const PathFigureData& data, const Figu
     items.push_back({.label = label, .line = style.legend_path_line(role, p.color, p.dash)});
   }
   if (!data.paths.empty() && !data.paths.front().route.empty()) {
-    items.push_back({.label = "Route points", .marker = style.route_point_marker(data.paths.front().color)});
+    items.push_back(
+        {.label = "Route points", .marker = style.route_point_marker(data.paths.front().color)});
   }
   for (const auto& [end, name, problem] :
-       {std::tuple{Endpoint::kStart, "Start", data.start_problem}, std::tuple{Endpoint::kGoal, "Goal", data.goal_problem}}) {
+       {std::tuple{Endpoint::kStart, "Start", data.start_problem},
+        std::tuple{Endpoint::kGoal, "Goal", data.goal_problem}}) {
     if (problem.empty()) {
       items.push_back({.label = name, .marker = style.endpoint_marker(end, MarkerPlace::kLegend)});
     } else {
@@ -135,22 +137,27 @@ void draw_credit(render::Canvas& canvas, const std::string& credit, double margi
               style.text(TextRole::kCredit, render::HAlign::kRight, render::VAlign::kBottom));
 }
 
-double footer_height(const render::Canvas& canvas, const std::string& credit, const std::string& footer,
-                     const FigureStyle& style) {
+double footer_height(const render::Canvas& canvas, const std::string& credit,
+                     const std::string& footer, const FigureStyle& style) {
   return credit_height(canvas, credit.empty() ? footer : credit, style);
 }
 
-void draw_footer(render::Canvas& canvas, const std::string& credit, const std::string& footer, double margin,
-                 const FigureStyle& style) {
+void draw_footer(render::Canvas& canvas, const std::string& credit, const std::string& footer,
+                 double margin, const FigureStyle& style) {
   draw_credit(canvas, credit, margin, style);
   if (footer.empty()) return;
   // Shortened with an ellipsis rather than run into the credit.
-  const double room = canvas.width() - 2.0 * margin -
-                      (credit.empty() ? 0.0 : canvas.measure_text(credit, style.font_px(TextRole::kCredit)).width + 2.0 * margin);
+  const double room =
+      canvas.width() - 2.0 * margin -
+      (credit.empty()
+           ? 0.0
+           : canvas.measure_text(credit, style.font_px(TextRole::kCredit)).width + 2.0 * margin);
   std::string text = footer;
-  while (text.size() > 4 && canvas.measure_text(text, style.font_px(TextRole::kCredit)).width > room) {
+  while (text.size() > 4 &&
+         canvas.measure_text(text, style.font_px(TextRole::kCredit)).width > room) {
     text.resize(text.size() - 4);
-    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80) text.pop_back();
+    while (!text.empty() && (static_cast<unsigned char>(text.back()) & 0xC0) == 0x80)
+      text.pop_back();
     text += "\u2026";
   }
   canvas.text({margin, canvas.height() - margin}, text,

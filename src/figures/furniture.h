@@ -58,12 +58,12 @@ void draw_credit(render::Canvas& canvas, const std::string& credit, double margi
 
 /// Height the bottom line (credit at the right, provenance `footer` at the left) takes; 0 when
 /// both are empty.
-double footer_height(const render::Canvas& canvas, const std::string& credit, const std::string& footer,
-                     const FigureStyle& style);
+double footer_height(const render::Canvas& canvas, const std::string& credit,
+                     const std::string& footer, const FigureStyle& style);
 
 /// Draws the credit at the bottom right and the provenance footer at the bottom left.
-void draw_footer(render::Canvas& canvas, const std::string& credit, const std::string& footer, double margin,
-                 const FigureStyle& style);
+void draw_footer(render::Canvas& canvas, const std::string& credit, const std::string& footer,
+                 double margin, const FigureStyle& style);
 
 /// A boxed callout label's box when its text is centred at `center`.
 render::Rect callout_box(const render::Canvas& canvas, render::Vec2 center, const std::string& text,

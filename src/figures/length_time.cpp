@@ -121,7 +121,6 @@ render::ChartOptions length_time_chart_options(const RunRange& r, const FigureSt
   return co;
 }
 
-
 // Data layers: the straight line, then the runs, infeasible (hollow) markers first so a filled
 // one on top of them stays whole. Returns the legend entries.
 std::vector<LegendItem> add_run_layers(render::Chart& chart,
@@ -139,7 +138,6 @@ std::vector<LegendItem> add_run_layers(render::Chart& chart,
          .marker = marker_style(render::MarkerShape::kCircle, style.ink.reference, false, style)});
   }
 
-
   for (const bool feasible_pass : {false, true}) {
     for (const LengthTimeSeries& se : series) {
       render::ScatterSeries sc;
@@ -155,18 +153,21 @@ std::vector<LegendItem> add_run_layers(render::Chart& chart,
   return legend;
 }
 
-
-std::string length_time_figure_caption(const std::vector<LengthTimeSeries>& series, double straight_km,
-                                       const RunRange& r) {
+std::string length_time_figure_caption(const std::vector<LengthTimeSeries>& series,
+                                       double straight_km, const RunRange& r) {
   std::vector<std::string> names;
   for (const auto& s : series) {
     if (!s.seconds.empty()) names.push_back(s.label);
   }
-  std::string c = fmt::format("Every run's excess path length over the straight start\u2013goal line ({} km), in %, "
-                              "against its wall time, both on log axes; one colour and marker shape per algorithm ({})",
-                              render::format_number(straight_km, 0.1), fmt::join(names, ", "));
-  if (r.infeasible > 0) c += fmt::format("; {} infeasible run{} hollow", r.infeasible, r.infeasible == 1 ? "" : "s");
-  if (r.clamped > 0) c += fmt::format("; {} run{} under 1 \u00B5s drawn at 1 \u00B5s", r.clamped, r.clamped == 1 ? "" : "s");
+  std::string c = fmt::format(
+      "Every run's excess path length over the straight start\u2013goal line ({} km), in %, "
+      "against its wall time, both on log axes; one colour and marker shape per algorithm ({})",
+      render::format_number(straight_km, 0.1), fmt::join(names, ", "));
+  if (r.infeasible > 0)
+    c += fmt::format("; {} infeasible run{} hollow", r.infeasible, r.infeasible == 1 ? "" : "s");
+  if (r.clamped > 0)
+    c += fmt::format("; {} run{} under 1 \u00B5s drawn at 1 \u00B5s", r.clamped,
+                     r.clamped == 1 ? "" : "s");
   return c + ". Wall times depend on the machine and its load.";
 }
 
@@ -199,11 +200,11 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
   for (std::size_t k = 0; k < series.size(); ++k) {
     const LengthTimeSeries& se = series[k];
     for (std::size_t i = 0; i < se.seconds.size(); ++i) {
-      fig.points.push_back(
-          {.series = k,
-           .run = i,
-           .px = fig.layout.to_px(std::max(se.seconds[i], kMinSeconds), excess_of(se.length_km[i], straight_km)),
-           .style = marker_style(se.shape, se.color, se.feasible[i], style)});
+      fig.points.push_back({.series = k,
+                            .run = i,
+                            .px = fig.layout.to_px(std::max(se.seconds[i], kMinSeconds),
+                                                   excess_of(se.length_km[i], straight_km)),
+                            .style = marker_style(se.shape, se.color, se.feasible[i], style)});
     }
   }
   fig.caption = length_time_figure_caption(series, straight_km, range);
@@ -211,11 +212,9 @@ LengthTimeFigure length_time_figure(const std::vector<LengthTimeSeries>& series,
 }
 
 std::vector<LengthTimeSeries> plan_length_time_series(const results::PlanRecord& record) {
-
   std::vector<LengthTimeSeries> out;
   for (const AlgorithmRuns& g : runs_by_algorithm(record.request.algorithms, record.result)) {
-    LengthTimeSeries s{
-        .label = g.label, .color = g.color, .shape = g.marker};
+    LengthTimeSeries s{.label = g.label, .color = g.color, .shape = g.marker};
     for (const planning::RunPlan* run : g.runs) {
       if (run->path.size() < 2) continue;
       s.seconds.push_back(run->seconds);

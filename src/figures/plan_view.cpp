@@ -114,8 +114,10 @@ std::shared_ptr<render::Image> depth_raster(const SeabedRaster& seabed, double g
       if (spec.hillshade && relief > 0.0) {
         const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, nx - 1);
         const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, ny - 1);
-        const double gx = (grid.at(i1, j) - grid.at(i0, j)) / ((i1 - i0) * grid.dx * m_per_x) * z_factor;
-        const double gy = (grid.at(i, j1) - grid.at(i, j0)) / ((j1 - j0) * grid.dy * m_per_y) * z_factor;
+        const double gx =
+            (grid.at(i1, j) - grid.at(i0, j)) / ((i1 - i0) * grid.dx * m_per_x) * z_factor;
+        const double gy =
+            (grid.at(i, j1) - grid.at(i, j0)) / ((j1 - j0) * grid.dy * m_per_y) * z_factor;
         const double norm = std::sqrt(gx * gx + gy * gy + 1.0);
         const double lambert = (-gx * kLight[0] - gy * kLight[1] + kLight[2]) / norm;
         // 1 on flat ground, so a flat seabed keeps exactly its colour.
@@ -139,11 +141,13 @@ std::string plan_view_subtitle(const MapFacts& f) {
   // Land (negative depth) is named as such rather than printed as a negative depth.
   std::string subtitle =
       f.shoalest >= 0.0 ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m", f.shoalest, f.deepest)
-                        : fmt::format("Seabed down to {:.0f} m deep, land up to {:.0f} m above sea level "
-                                      "(heavy line: coast)",
-                                      f.deepest, -f.shoalest);
+                        : fmt::format(
+                              "Seabed down to {:.0f} m deep, land up to {:.0f} m above sea level "
+                              "(heavy line: coast)",
+                              f.deepest, -f.shoalest);
   if (f.contour_interval > 0.0) {
-    subtitle += fmt::format("; contours every {} m", render::format_number(f.contour_interval, f.contour_interval));
+    subtitle += fmt::format("; contours every {} m",
+                            render::format_number(f.contour_interval, f.contour_interval));
   }
   if (f.on_edge) subtitle += "; grey: outside the region, whose edge bounds the search";
   return subtitle;
@@ -151,26 +155,35 @@ std::string plan_view_subtitle(const MapFacts& f) {
 
 std::string plan_view_caption(const PathFigureData& data, const MapFacts& f) {
   std::vector<std::string> parts;
-  parts.push_back(f.shoalest >= 0.0
-                      ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m in colour, hill-shaded", f.shoalest, f.deepest)
-                      : fmt::format("Relief in colour, hill-shaded: the sea by depth to {:.0f} m, land on a scale of "
-                                    "its own up to {:.0f} m, the coast as a heavy line",
-                                    f.deepest, -f.shoalest));
+  parts.push_back(
+      f.shoalest >= 0.0
+          ? fmt::format("Seabed depth {:.0f}\u2013{:.0f} m in colour, hill-shaded", f.shoalest,
+                        f.deepest)
+          : fmt::format(
+                "Relief in colour, hill-shaded: the sea by depth to {:.0f} m, land on a scale of "
+                "its own up to {:.0f} m, the coast as a heavy line",
+                f.deepest, -f.shoalest));
   if (f.contour_interval > 0.0) {
-    parts.push_back(fmt::format("contours every {} m", render::format_number(f.contour_interval, f.contour_interval)));
+    parts.push_back(fmt::format("contours every {} m",
+                                render::format_number(f.contour_interval, f.contour_interval)));
   }
   if (!data.paths.empty()) {
     const FigurePath& p = data.paths.front();
-    std::string featured = fmt::format("the featured path ({}, {}) {}", p.label.empty() ? "path" : p.label,
-                                       data.featured_note, f.depth_coded ? "coloured by its own depth" : "in its colour, drawn on top");
-    if (f.collisions) featured += fmt::format(", red crosses where it is closer than {} m to the seabed",
-                                              render::format_number(data.min_clearance_m, 0.1));
+    std::string featured = fmt::format(
+        "the featured path ({}, {}) {}", p.label.empty() ? "path" : p.label, data.featured_note,
+        f.depth_coded ? "coloured by its own depth" : "in its colour, drawn on top");
+    if (f.collisions)
+      featured += fmt::format(", red crosses where it is closer than {} m to the seabed",
+                              render::format_number(data.min_clearance_m, 0.1));
     parts.push_back(featured);
   }
-  if (f.has_muted) parts.push_back("the best path of each other algorithm thin and dashed beneath it");
+  if (f.has_muted)
+    parts.push_back("the best path of each other algorithm thin and dashed beneath it");
   std::string ends = "start black, goal red";
-  if (!data.start_problem.empty()) ends += fmt::format("; the start is invalid ({}), drawn hollow", data.start_problem);
-  if (!data.goal_problem.empty()) ends += fmt::format("; the goal is invalid ({}), drawn hollow", data.goal_problem);
+  if (!data.start_problem.empty())
+    ends += fmt::format("; the start is invalid ({}), drawn hollow", data.start_problem);
+  if (!data.goal_problem.empty())
+    ends += fmt::format("; the goal is invalid ({}), drawn hollow", data.goal_problem);
   parts.push_back(ends);
   if (f.on_edge) parts.push_back("grey outside the region, whose edge bounds the search");
   std::string caption = "Plan view";
@@ -263,13 +276,14 @@ GeoLine geo_line(const LocalFrame& frame, const std::vector<LocalPoint>& points)
 // the featured one last, widest, on a white casing, so it is the one seen. Alone it is coloured by
 // its own depth (a depth-coded line beside coloured ones would read as another algorithm).
 // Returns the depth range of a depth-coded path.
-DepthRange add_path_layers(render::Chart& chart, const LocalFrame& frame, const PathFigureData& data,
-                           const FigureStyle& style) {
+DepthRange add_path_layers(render::Chart& chart, const LocalFrame& frame,
+                           const PathFigureData& data, const FigureStyle& style) {
   const bool depth_coded = data.paths.size() == 1;
   for (std::size_t k = 1; k < data.paths.size(); ++k) {
     const GeoLine l = geo_line(frame, data.paths[k].points);
     chart.add_line({.x = l.lon, .y = l.lat, .style = style.map_path_casing(PathRole::kMuted)});
-    render::LineStyle line = style.map_path_line(PathRole::kMuted, data.paths[k].color.with_alpha(style.map_path.muted_alpha));
+    render::LineStyle line = style.map_path_line(
+        PathRole::kMuted, data.paths[k].color.with_alpha(style.map_path.muted_alpha));
     line.dash = style.dash_px(data.paths[k].dash);
     if (!line.dash.empty()) line.cap = render::LineCap::kButt;
     chart.add_line({.x = l.lon, .y = l.lat, .style = line});
@@ -277,12 +291,16 @@ DepthRange add_path_layers(render::Chart& chart, const LocalFrame& frame, const 
   DepthRange range;
   if (data.paths.empty()) return range;
   const GeoLine l = geo_line(frame, data.paths.front().points);
-  chart.add_line({.x = l.lon, .y = l.lat, .style = style.map_path_casing(PathRole::kFeatured, depth_coded)});
-  render::LineSeries line{.x = l.lon, .y = l.lat,
-                          .style = style.map_path_line(PathRole::kFeatured, data.paths.front().color, depth_coded)};
+  chart.add_line(
+      {.x = l.lon, .y = l.lat, .style = style.map_path_casing(PathRole::kFeatured, depth_coded)});
+  render::LineSeries line{
+      .x = l.lon,
+      .y = l.lat,
+      .style = style.map_path_line(PathRole::kFeatured, data.paths.front().color, depth_coded)};
   if (depth_coded) {
     const render::Colormap path_map = style.path_depth_colormap();
-    range = {*std::min_element(l.depth.begin(), l.depth.end()), *std::max_element(l.depth.begin(), l.depth.end())};
+    range = {*std::min_element(l.depth.begin(), l.depth.end()),
+             *std::max_element(l.depth.begin(), l.depth.end())};
     if (range.hi - range.lo < 1.0) range = {range.lo - 0.5, range.hi + 0.5};
     for (double d : l.depth) line.colors.push_back(path_map.map(d, range.lo, range.hi));
     line.style.color = path_map.at(0.5);
@@ -293,43 +311,54 @@ DepthRange add_path_layers(render::Chart& chart, const LocalFrame& frame, const 
   if (featured.route.size() > 2) {
     const std::vector<LocalPoint> inner(featured.route.begin() + 1, featured.route.end() - 1);
     const GeoLine r = geo_line(frame, inner);
-    chart.add_scatter({.label = "Route points", .x = r.lon, .y = r.lat,
+    chart.add_scatter({.label = "Route points",
+                       .x = r.lon,
+                       .y = r.lat,
                        .style = style.route_point_marker(featured.color)});
   }
   return range;
 }
 
 // Crosses where the featured path is closer to the seabed than required (a failing path).
-bool add_collision_layer(render::Chart& chart, const terrain::Terrain& terrain, const PathFigureData& data,
-                         const MapView& view, const FigureStyle& style) {
+bool add_collision_layer(render::Chart& chart, const terrain::Terrain& terrain,
+                         const PathFigureData& data, const MapView& view,
+                         const FigureStyle& style) {
   if (data.paths.empty() || data.paths.front().feasible) return false;
   // About one cross per 1 % of the view's width.
   const double step = 0.01 * (view.lon1 - view.lon0) * view.x_per_deg;
-  const std::vector<LocalPoint> hits = collision_points(terrain, data.paths.front().points, data.min_clearance_m, step);
+  const std::vector<LocalPoint> hits =
+      collision_points(terrain, data.paths.front().points, data.min_clearance_m, step);
   if (hits.empty()) return false;
   const GeoLine l = geo_line(terrain.frame(), hits);
-  chart.add_scatter({.label = "Too close to the seabed", .x = l.lon, .y = l.lat, .style = style.collision_marker()});
+  chart.add_scatter({.label = "Too close to the seabed",
+                     .x = l.lon,
+                     .y = l.lat,
+                     .style = style.collision_marker()});
   return true;
 }
 
 void add_endpoint_layers(render::Chart& chart, const LocalFrame& frame, const PathFigureData& data,
                          const FigureStyle& style) {
   for (const auto& [at, end, problem] :
-       {std::tuple{data.start, Endpoint::kStart, data.start_problem}, std::tuple{data.goal, Endpoint::kGoal, data.goal_problem}}) {
+       {std::tuple{data.start, Endpoint::kStart, data.start_problem},
+        std::tuple{data.goal, Endpoint::kGoal, data.goal_problem}}) {
     const GeoPoint g = frame.geo_from_local(at);
-    chart.add_scatter({.x = {g.lon_deg}, .y = {g.lat_deg},
-                       .style = problem.empty() ? style.endpoint_marker(end, MarkerPlace::kMap)
-                                                : style.invalid_endpoint_marker(end, MarkerPlace::kMap)});
+    chart.add_scatter({.x = {g.lon_deg},
+                       .y = {g.lat_deg},
+                       .style = problem.empty()
+                                    ? style.endpoint_marker(end, MarkerPlace::kMap)
+                                    : style.invalid_endpoint_marker(end, MarkerPlace::kMap)});
   }
 }
 
 // The legend: the paths' lines, or for one depth-coded path its depth key as a ramp, shallow end
 // left (in the map it would cover the seabed, and on small maps the scale bar).
-std::vector<LegendItem> plan_view_legend(const PathFigureData& data, DepthRange range, bool collisions,
-                                         const FigureStyle& style) {
+std::vector<LegendItem> plan_view_legend(const PathFigureData& data, DepthRange range,
+                                         bool collisions, const FigureStyle& style) {
   std::vector<LegendItem> legend = path_legend_items(data, style);
   if (collisions) {
-    legend.push_back({.label = fmt::format("closer than {} m to the seabed", render::format_number(data.min_clearance_m, 0.1)),
+    legend.push_back({.label = fmt::format("closer than {} m to the seabed",
+                                           render::format_number(data.min_clearance_m, 0.1)),
                       .marker = style.collision_marker()});
   }
   if (data.paths.size() == 1 && !legend.empty() && legend.front().line) {
@@ -375,7 +404,8 @@ void add_path_keepouts(const render::ChartLayout& layout, const LocalFrame& fram
   for (const FigurePath& p : data.paths) {
     Vec2 last{-1e300, -1e300};
     for (std::size_t k = 0; k + 1 < p.points.size(); ++k) {
-      const GeoPoint a = frame.geo_from_local(p.points[k]), b = frame.geo_from_local(p.points[k + 1]);
+      const GeoPoint a = frame.geo_from_local(p.points[k]),
+                     b = frame.geo_from_local(p.points[k + 1]);
       const Vec2 pa = layout.to_px(a.lon_deg, a.lat_deg), pb = layout.to_px(b.lon_deg, b.lat_deg);
       const int n = std::max(1, static_cast<int>(std::hypot(pb.x - pa.x, pb.y - pa.y) / step));
       for (int i = 0; i <= n; ++i) {
@@ -396,15 +426,16 @@ void add_path_keepouts(const render::ChartLayout& layout, const LocalFrame& fram
 }
 
 // The whole figure at the spec's size. Layout, data layers, annotations.
-PlanViewFigure draw_plan_view(const terrain::Terrain& terrain, const PathFigureData& data, const FigureSpec& spec,
-                              const SeabedRaster& seabed, const std::shared_ptr<render::Image>& raster) {
+PlanViewFigure draw_plan_view(const terrain::Terrain& terrain, const PathFigureData& data,
+                              const FigureSpec& spec, const SeabedRaster& seabed,
+                              const std::shared_ptr<render::Image>& raster) {
   const FigureStyle style = spec.scaled_style();
   const LocalFrame& frame = terrain.frame();
   const GeoBox& geo = frame.box();
   const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, style);
   const MapView view = map_view(frame, terrain.region(), data.paths);
-  MapFacts facts{seabed.shoalest_m, seabed.deepest_m, 0.0, view.on_edge, data.paths.size() == 1,
-                 data.paths.size() > 1, false};
+  MapFacts facts{seabed.shoalest_m,      seabed.deepest_m,      0.0,  view.on_edge,
+                 data.paths.size() == 1, data.paths.size() > 1, false};
   if (spec.show_contours) {
     facts.contour_interval = spec.contour_interval_m > 0.0
                                  ? spec.contour_interval_m
@@ -414,9 +445,13 @@ PlanViewFigure draw_plan_view(const terrain::Terrain& terrain, const PathFigureD
 
   // Data layers, bottom to top: relief, contours and coast, the other paths, the featured path,
   // collisions, the region's outline, endpoints.
-  chart.add_raster({.image = raster, .x_min = geo.lon_min_deg, .x_max = geo.lon_max_deg,
-                    .y_min = geo.lat_min_deg, .y_max = geo.lat_max_deg});
-  const std::vector<ContourLine> contours = add_contour_layer(chart, seabed, geo, facts.contour_interval, style);
+  chart.add_raster({.image = raster,
+                    .x_min = geo.lon_min_deg,
+                    .x_max = geo.lon_max_deg,
+                    .y_min = geo.lat_min_deg,
+                    .y_max = geo.lat_max_deg});
+  const std::vector<ContourLine> contours =
+      add_contour_layer(chart, seabed, geo, facts.contour_interval, style);
   const DepthRange path_depths = add_path_layers(chart, frame, data, style);
   facts.collisions = add_collision_layer(chart, terrain, data, view, style);
   if (view.on_edge) {
@@ -424,21 +459,24 @@ PlanViewFigure draw_plan_view(const terrain::Terrain& terrain, const PathFigureD
     chart.add_line(
         {.x = {geo.lon_min_deg, geo.lon_max_deg, geo.lon_max_deg, geo.lon_min_deg, geo.lon_min_deg},
          .y = {geo.lat_min_deg, geo.lat_min_deg, geo.lat_max_deg, geo.lat_max_deg, geo.lat_min_deg},
-         .style = {.color = style.ink.outline, .width_px = style.px(style.map.outline_width),
+         .style = {.color = style.ink.outline,
+                   .width_px = style.px(style.map.outline_width),
                    .dash = style.dash_px(style.map.outline_dash)}});
   }
   add_endpoint_layers(chart, frame, data, style);
 
   // Layout of the page: header, legend row, the map, footer.
   render::Canvas canvas(spec.width_px, spec.height_px);
-  const std::string title = data.title.empty() ? "Plan view of the path" : fmt::format("{}: plan view", data.title);
+  const std::string title =
+      data.title.empty() ? "Plan view of the path" : fmt::format("{}: plan view", data.title);
   const double top = draw_header(canvas, title, plan_view_subtitle(facts), style);
   const double margin = style.px(style.page.chart_margin);
-  const Rect legend_box =
-      draw_page_legend(canvas, top, plan_view_legend(data, path_depths, facts.collisions, style), style);
+  const Rect legend_box = draw_page_legend(
+      canvas, top, plan_view_legend(data, path_depths, facts.collisions, style), style);
   const double chart_top = top + legend_box.height + style.px(style.page.below_legend_map);
   const double foot = footer_height(canvas, spec.credit, data.footer, style);
-  const Rect area{margin, chart_top, spec.width_px - 2.0 * margin, spec.height_px - chart_top - margin - foot};
+  const Rect area{margin, chart_top, spec.width_px - 2.0 * margin,
+                  spec.height_px - chart_top - margin - foot};
   PlanViewFigure fig{std::move(canvas), {}, legend_box, plan_view_caption(data, facts), 0.0};
   render::Canvas& cv = fig.canvas;
   fig.layout = chart.draw(cv, area);
@@ -461,8 +499,10 @@ PlanViewFigure draw_plan_view(const terrain::Terrain& terrain, const PathFigureD
   taken.push_back(draw_north_arrow(cv, plot, style));
   add_path_keepouts(fig.layout, frame, data, style, taken);
   if (facts.contour_interval > 0.0) {
-    draw_contour_labels(cv, plot, place_contour_labels(cv, fig.layout, contours, facts.contour_interval, style, taken),
-                        style);
+    draw_contour_labels(
+        cv, plot,
+        place_contour_labels(cv, fig.layout, contours, facts.contour_interval, style, taken),
+        style);
   }
   draw_footer(cv, spec.credit, data.footer, margin, style);
   return fig;
@@ -490,14 +530,16 @@ PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigur
                              (geo.lat_max_deg - geo.lat_min_deg) * m_per_y, spec.raster_nodes);
     seabed.grid = terrain::resample_geographic(terrain, gnx, gny);
   }
-  const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, spec.scaled_style());
+  const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m,
+                            spec.scaled_style());
   const auto raster = depth_raster(seabed, extent_m, m_per_x, m_per_y, spec, relief);
   // The canvas follows the map's aspect ratio: drawn once at the spec's size to see how tall the
   // map needs to be at this width, then again at that height (never taller than asked for).
   PlanViewFigure fig = draw_plan_view(terrain, data, spec, seabed, raster);
   const double used = fig.used_bottom;
   const int fitted = std::clamp(static_cast<int>(std::ceil(used)), 16, spec.height_px);
-  if (fitted < spec.height_px - 2) fig = draw_plan_view(terrain, data, spec.sized(spec.width_px, fitted), seabed, raster);
+  if (fitted < spec.height_px - 2)
+    fig = draw_plan_view(terrain, data, spec.sized(spec.width_px, fitted), seabed, raster);
   return fig;
 }
 

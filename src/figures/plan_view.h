@@ -27,11 +27,12 @@ struct PlanViewFigure {
 /// labelled contour lines, a single path coloured by its own depth on a white casing with a small
 /// colour key (several paths: the featured one in its colour drawn last, the others thin and
 /// dashed beneath), crosses where a failing featured path is too close to the seabed, start
-/// (black) and goal (red; hollow when invalid), a scale bar in true kilometres, a north arrow, a legend row above the map, the
-/// depth colour bar, a title and the spec's credit. The view is the region, grown (grey outside it,
-/// the region outlined) when a path runs on or beyond its edge, so no path is cut by the frame.
-/// The canvas is the spec's width and no taller than the map needs (a wide region gets a wide
-/// figure). Throws std::invalid_argument for a bad spec or a path with fewer than 2 points.
+/// (black) and goal (red; hollow when invalid), a scale bar in true kilometres, a north arrow, a
+/// legend row above the map, the depth colour bar, a title and the spec's credit. The view is the
+/// region, grown (grey outside it, the region outlined) when a path runs on or beyond its edge, so
+/// no path is cut by the frame. The canvas is the spec's width and no taller than the map needs (a
+/// wide region gets a wide figure). Throws std::invalid_argument for a bad spec or a path with
+/// fewer than 2 points.
 PlanViewFigure plan_view_figure(const terrain::Terrain& terrain, const PathFigureData& data,
                                 const FigureSpec& spec = {});
 

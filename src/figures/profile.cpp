@@ -80,7 +80,8 @@ std::vector<LegendItem> add_profile_layers(render::Chart& chart, const DepthProf
   // Route points as small markers on the line: where the optimizer's decision variables are. On
   // a trajectory each sits at the along-track distance of the trajectory sample nearest to it
   // (horizontally), at its own depth, so a route point the trajectory stage left shows as such.
-  render::ScatterSeries vertices{.label = "Route points", .style = style.route_point_marker(primary.color)};
+  render::ScatterSeries vertices{.label = "Route points",
+                                 .style = style.route_point_marker(primary.color)};
   if (primary.route.empty()) {
     for (std::size_t k = 1; k + 1 < primary.points.size(); ++k) {
       vertices.x.push_back(p.vertex_along_km[k]);
@@ -132,7 +133,8 @@ void draw_clearance_callout(render::Canvas& canvas, const render::ChartLayout& l
   canvas.line({top.x - tick, top.y}, {top.x + tick, top.y}, bracket);
   canvas.line({bottom.x - tick, bottom.y}, {bottom.x + tick, bottom.y}, bracket);
   canvas.pop_clip();
-  std::string text = fmt::format("Minimum clearance {} m", format_clearance(p.min_clearance_m, required));
+  std::string text =
+      fmt::format("Minimum clearance {} m", format_clearance(p.min_clearance_m, required));
   if (p.min_clearance_m < 0.0) {
     text += " (below the seabed)";
   } else if (p.min_clearance_m < required) {
@@ -172,19 +174,23 @@ void draw_clearance_callout(render::Canvas& canvas, const render::ChartLayout& l
 
 std::string profile_caption(const PathFigureData& data, const DepthProfile& p, bool above_sea) {
   const FigurePath& f = data.paths.front();
-  std::string c = fmt::format("Depth profile along the featured path ({}, {}): its depth against along-track "
-                              "distance, the seabed under it filled",
-                              f.label.empty() ? "path" : f.label, data.featured_note);
+  std::string c = fmt::format(
+      "Depth profile along the featured path ({}, {}): its depth against along-track "
+      "distance, the seabed under it filled",
+      f.label.empty() ? "path" : f.label, data.featured_note);
   if (data.min_clearance_m > 0.0) {
-    c += fmt::format(", the band within {} m of the seabed shaded", render::format_number(data.min_clearance_m, 0.1));
+    c += fmt::format(", the band within {} m of the seabed shaded",
+                     render::format_number(data.min_clearance_m, 0.1));
   }
   c += ", route points as small circles";
   if (p.min_clearance_m < data.min_clearance_m) {
-    c += fmt::format("; red where it is closer than {} m to the seabed", render::format_number(data.min_clearance_m, 0.1));
+    c += fmt::format("; red where it is closer than {} m to the seabed",
+                     render::format_number(data.min_clearance_m, 0.1));
   }
   if (above_sea) c += "; the sea surface at 0 m";
   c += fmt::format("; the minimum clearance, {} m at {:.1f} km, bracketed.",
-                   format_clearance(p.min_clearance_m, data.min_clearance_m), p.min_clearance_along_km);
+                   format_clearance(p.min_clearance_m, data.min_clearance_m),
+                   p.min_clearance_along_km);
   return c;
 }
 
@@ -193,9 +199,12 @@ std::string profile_caption(const PathFigureData& data, const DepthProfile& p, b
 DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const LocalPoint> path,
                            int samples) {
   if (path.size() < 2) {
-    throw std::invalid_argument(fmt::format("depth profile: the path needs >= 2 points, got {}", path.size()));
+    throw std::invalid_argument(
+        fmt::format("depth profile: the path needs >= 2 points, got {}", path.size()));
   }
-  if (samples < 2) throw std::invalid_argument(fmt::format("depth profile: samples must be >= 2, got {}", samples));
+  if (samples < 2)
+    throw std::invalid_argument(
+        fmt::format("depth profile: samples must be >= 2, got {}", samples));
   // Distances are real: each leg's geodesic between its ends (core/geodesic.h), the same
   // geometry as length_km; samples within a leg are spread by the leg's fraction.
   const std::vector<GeoPoint> geo = terrain.frame().geo_from_local(path);
@@ -223,7 +232,8 @@ DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const Loca
     const int n = static_cast<int>(std::ceil(seg_len[k] / step - 1e-9));
     for (int s = 1; s < n; ++s) {
       const double t = static_cast<double>(s) / n;
-      add(along + t * seg_len[k], {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)});
+      add(along + t * seg_len[k],
+          {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)});
     }
     along += seg_len[k];
   }
@@ -232,7 +242,8 @@ DepthProfile depth_profile(const terrain::Terrain& terrain, std::span<const Loca
 
   std::size_t best = 0;
   for (std::size_t i = 1; i < p.along_km.size(); ++i) {
-    if (p.seabed_depth_m[i] - p.path_depth_m[i] < p.seabed_depth_m[best] - p.path_depth_m[best]) best = i;
+    if (p.seabed_depth_m[i] - p.path_depth_m[i] < p.seabed_depth_m[best] - p.path_depth_m[best])
+      best = i;
   }
   p.min_clearance_m = p.seabed_depth_m[best] - p.path_depth_m[best];
   p.min_clearance_along_km = p.along_km[best];
@@ -251,15 +262,19 @@ ProfileFigure profile_figure(const terrain::Terrain& terrain, const PathFigureDa
   render::Canvas& canvas = fig.canvas;
   const FigureStyle style = spec.scaled_style();
 
-  const std::string title = data.title.empty() ? "Depth profile along the path"
-                                               : fmt::format("{}: depth profile along the path", data.title);
-  std::string subtitle = fmt::format("Path length {:.1f} km (true horizontal distance)", p.length_km);
+  const std::string title = data.title.empty()
+                                ? "Depth profile along the path"
+                                : fmt::format("{}: depth profile along the path", data.title);
+  std::string subtitle =
+      fmt::format("Path length {:.1f} km (true horizontal distance)", p.length_km);
   if (data.min_clearance_m > 0.0) {
-    subtitle += fmt::format("; required clearance {} m", render::format_number(data.min_clearance_m, 0.1));
+    subtitle +=
+        fmt::format("; required clearance {} m", render::format_number(data.min_clearance_m, 0.1));
   }
   // Said here as well as at its bracket: on a small plot there may be no clear spot for the
   // label, which then is left out rather than drawn over the data.
-  subtitle += fmt::format("; minimum clearance {} m at {:.1f} km", format_clearance(p.min_clearance_m, data.min_clearance_m),
+  subtitle += fmt::format("; minimum clearance {} m at {:.1f} km",
+                          format_clearance(p.min_clearance_m, data.min_clearance_m),
                           p.min_clearance_along_km);
   const double header_bottom = draw_header(canvas, title, subtitle, style);
   render::Chart chart(profile_chart_options(p, style));

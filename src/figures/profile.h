@@ -16,9 +16,9 @@ namespace auvplan::figures {
 
 /// The path and the seabed under it, sampled along the track.
 struct DepthProfile {
-  std::vector<double> along_km{};        // horizontal (geodesic) distance from the start, km
-  std::vector<double> path_depth_m{};    // depth of the path, metres (positive down)
-  std::vector<double> seabed_depth_m{};  // depth of the seabed under it (Terrain::elevation)
+  std::vector<double> along_km{};         // horizontal (geodesic) distance from the start, km
+  std::vector<double> path_depth_m{};     // depth of the path, metres (positive down)
+  std::vector<double> seabed_depth_m{};   // depth of the seabed under it (Terrain::elevation)
   std::vector<double> vertex_along_km{};  // along_km of every path vertex (start, P1…Pn, goal)
   double length_km = 0.0;                 // horizontal (geodesic) length, kilometres
   double min_clearance_m = 0.0;           // smallest path-to-seabed height over the samples

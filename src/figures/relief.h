@@ -16,7 +16,8 @@ namespace auvplan::figures {
 class ReliefColors {
  public:
   /// `colormap` is a depth_colormap() id. Throws std::invalid_argument for an unknown id.
-  ReliefColors(const std::string& colormap, double shoalest_m, double deepest_m, const FigureStyle& style);
+  ReliefColors(const std::string& colormap, double shoalest_m, double deepest_m,
+               const FigureStyle& style);
 
   /// Whether any of the relief is above the sea surface.
   bool has_land() const { return shoalest_ < 0.0; }

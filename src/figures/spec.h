@@ -47,10 +47,10 @@ struct FigureSpec {
   bool show_contours = true;           // draw (and in plan views label) depth contours
   std::string credit{};                // data credit line; empty = none
   // Sampling of the drawn data, independent of the scenario.
-  int surface_nodes = 512;     // largest side of the 3D view's resampled surface, [2, 2048]
-  int raster_nodes = 512;      // largest side of the plan view's depth raster, [2, 4096]
-  int profile_samples = 1200;  // samples along the profiled path, >= 2 (about one per pixel)
-  bool hillshade = true;       // plan view: shade depth colours by a light from the north-west
+  int surface_nodes = 512;        // largest side of the 3D view's resampled surface, [2, 2048]
+  int raster_nodes = 512;         // largest side of the plan view's depth raster, [2, 4096]
+  int profile_samples = 1200;     // samples along the profiled path, >= 2 (about one per pixel)
+  bool hillshade = true;          // plan view: shade depth colours by a light from the north-west
   std::string featured = "best";  // the featured path: "best" or an algorithm id (its best run)
   bool other_paths = true;        // draw the other algorithms' best paths, muted
   double dpi = 300.0;             // resolution written into the PNGs (pHYs), dots per inch
@@ -60,7 +60,7 @@ struct FigureSpec {
   std::vector<std::string> formats{"png"};  // files per figure: "png", "svg"
   std::string inputs_key{};  // the report's inputs key of the result (results::ResultInputs),
                              // shown in the figures' provenance footer; empty = none
-  FigureStyle style{};         // the theme (at scale 1; figures scale it to their canvas)
+  FigureStyle style{};       // the theme (at scale 1; figures scale it to their canvas)
 
   /// This spec with another canvas size.
   FigureSpec sized(int width, int height) const;

@@ -101,7 +101,8 @@ render::LineStyle FigureStyle::legend_path_line(PathRole role, Color color,
   return {.color = color,
           .width_px = px(w),
           .dash = role == PathRole::kMuted ? dash_px(dash) : std::vector<double>{},
-          .cap = dash.empty() || role == PathRole::kFeatured ? render::LineCap::kRound : render::LineCap::kButt};
+          .cap = dash.empty() || role == PathRole::kFeatured ? render::LineCap::kRound
+                                                             : render::LineCap::kButt};
 }
 
 std::vector<double> FigureStyle::dash_px(const std::vector<double>& dash) const {
@@ -111,8 +112,10 @@ std::vector<double> FigureStyle::dash_px(const std::vector<double>& dash) const 
 }
 
 render::MarkerStyle FigureStyle::collision_marker() const {
-  return {.shape = render::MarkerShape::kCross, .size_px = px(map_path.collision_marker),
-          .fill = map_path.collision, .edge = map_path.collision,
+  return {.shape = render::MarkerShape::kCross,
+          .size_px = px(map_path.collision_marker),
+          .fill = map_path.collision,
+          .edge = map_path.collision,
           .edge_width_px = px(map_path.collision_marker_edge)};
 }
 

@@ -61,22 +61,26 @@ struct Palette {
   SeriesLook amfa{render::Color::hex(0xD55E00), {}, render::MarkerShape::kCircle};
   SeriesLook fa{render::Color::hex(0x0072B2), {8.0, 3.0}, render::MarkerShape::kSquare};
   SeriesLook pso{render::Color::hex(0x009E73), {2.0, 2.5}, render::MarkerShape::kDiamond};
-  SeriesLook ga{render::Color::hex(0xCC79A7), {10.0, 3.0, 2.0, 3.0}, render::MarkerShape::kTriangleUp};
-  SeriesLook ompl_rrtconnect{render::Color::hex(0xE69F00), {5.0, 2.5}, render::MarkerShape::kTriangleDown};
+  SeriesLook ga{
+      render::Color::hex(0xCC79A7), {10.0, 3.0, 2.0, 3.0}, render::MarkerShape::kTriangleUp};
+  SeriesLook ompl_rrtconnect{
+      render::Color::hex(0xE69F00), {5.0, 2.5}, render::MarkerShape::kTriangleDown};
   SeriesLook ompl_rrtstar{render::Color::hex(0x56B4E9), {12.0, 3.0}, render::MarkerShape::kSquare};
-  SeriesLook ompl_informedrrtstar{render::Color::hex(0x882255), {6.0, 2.0, 2.0, 2.0},
-                                  render::MarkerShape::kDiamond};
-  SeriesLook ompl_bitstar{render::Color::hex(0x8C510A), {2.0, 4.0}, render::MarkerShape::kTriangleUp};
+  SeriesLook ompl_informedrrtstar{
+      render::Color::hex(0x882255), {6.0, 2.0, 2.0, 2.0}, render::MarkerShape::kDiamond};
+  SeriesLook ompl_bitstar{
+      render::Color::hex(0x8C510A), {2.0, 4.0}, render::MarkerShape::kTriangleUp};
   /// Other labels (ablation variants) by index, cycling through colours, dashes and markers.
-  std::vector<render::Color> extra = {
-      render::Color::hex(0xE69F00), render::Color::hex(0x56B4E9), render::Color::hex(0x882255),
-      render::Color::hex(0x8C510A), render::Color::hex(0x332288), render::Color::hex(0x999933),
-      render::Color::hex(0x808080), render::Color::hex(0x44AA99)};
-  std::vector<std::vector<double>> extra_dash = {{8.0, 3.0}, {2.0, 2.5}, {10.0, 3.0, 2.0, 3.0},
+  std::vector<render::Color> extra = {render::Color::hex(0xE69F00), render::Color::hex(0x56B4E9),
+                                      render::Color::hex(0x882255), render::Color::hex(0x8C510A),
+                                      render::Color::hex(0x332288), render::Color::hex(0x999933),
+                                      render::Color::hex(0x808080), render::Color::hex(0x44AA99)};
+  std::vector<std::vector<double>> extra_dash = {{8.0, 3.0}, {2.0, 2.5},  {10.0, 3.0, 2.0, 3.0},
                                                  {5.0, 2.5}, {12.0, 3.0}, {6.0, 2.0, 2.0, 2.0}};
   std::vector<render::MarkerShape> extra_marker = {
-      render::MarkerShape::kSquare, render::MarkerShape::kDiamond, render::MarkerShape::kTriangleUp,
-      render::MarkerShape::kTriangleDown, render::MarkerShape::kPlus, render::MarkerShape::kCross};
+      render::MarkerShape::kSquare,     render::MarkerShape::kDiamond,
+      render::MarkerShape::kTriangleUp, render::MarkerShape::kTriangleDown,
+      render::MarkerShape::kPlus,       render::MarkerShape::kCross};
 
   /// The look of algorithm `id` ("amfa" … "ompl-bitstar"); other ids get the extras by `index`.
   SeriesLook look(std::string_view id, std::size_t index) const;
@@ -154,8 +158,8 @@ struct FigureStyle {
     double depth_coded_casing = 6.5;
     double muted = 2.0;
     double muted_casing = 3.0;
-    float muted_alpha = 0.85f;         // muted paths let the seabed show through a little
-    double collision_marker = 9.0;     // a cross where the path is too close to the seabed
+    float muted_alpha = 0.85f;      // muted paths let the seabed show through a little
+    double collision_marker = 9.0;  // a cross where the path is too close to the seabed
     double collision_marker_edge = 2.2;
     render::Color collision = render::Color::hex(0xD00000);
     render::Color casing = render::Color{1.0f, 1.0f, 1.0f, 0.9f};
@@ -175,9 +179,9 @@ struct FigureStyle {
     double route_point_radius = 3.5;  // white spheres on a trajectory's route points
     render::Color drop_line = render::Color{0.15f, 0.15f, 0.15f, 0.55f};
     double endpoint_radius = 7.0;
-    double muted_width = 2.0;          // the other paths: thin lines, not tubes
+    double muted_width = 2.0;  // the other paths: thin lines, not tubes
     float muted_alpha = 0.8f;
-    float curtain_alpha = 0.28f;       // the featured path's curtain down to the seabed
+    float curtain_alpha = 0.28f;  // the featured path's curtain down to the seabed
     render::Color shadow = render::Color{0.05f, 0.05f, 0.08f, 0.55f};  // its trace on the seabed
     double shadow_width = 1.6;
     render::Color sea = render::Color::hex(0x9ECAE1);  // the translucent sea surface at 0 m

@@ -60,9 +60,9 @@ render::LineSeries step_series(const stats::StepCurve& c, double x_lo, double x_
 // The chart area below a title, subtitle and legend row; returns the chart's layout.
 SuiteChartFigure draw_step_chart(const results::SweepAnalysis& a,
                                  const std::vector<stats::StepCurve>& curves, double x_lo,
-                                 double x_hi, render::AxisOptions x_axis, const std::string& y_label,
-                                 const std::string& title, const std::string& subtitle,
-                                 const SuiteChartOptions& options) {
+                                 double x_hi, render::AxisOptions x_axis,
+                                 const std::string& y_label, const std::string& title,
+                                 const std::string& subtitle, const SuiteChartOptions& options) {
   const double s = figure_scale(options.width_px, options.height_px);
   SuiteChartFigure fig{render::Canvas(options.width_px, options.height_px), {}};
   const double header_bottom = draw_header(fig.canvas, title, subtitle, FigureStyle{}.scaled(s));
@@ -82,12 +82,13 @@ SuiteChartFigure draw_step_chart(const results::SweepAnalysis& a,
     chart.add_line(std::move(l));
     legend.push_back({.label = algorithm_label(a.algorithms[i]), .line = curve_style(c, s)});
   }
-  const double legend_h = draw_legend_row(fig.canvas, {14.0 * s, header_bottom + 2.0 * s},
-                                          options.width_px - 28.0 * s, legend, FigureStyle{}.scaled(s))
-                              .height;
+  const double legend_h =
+      draw_legend_row(fig.canvas, {14.0 * s, header_bottom + 2.0 * s}, options.width_px - 28.0 * s,
+                      legend, FigureStyle{}.scaled(s))
+          .height;
   const double top = header_bottom + legend_h + 4.0 * s;
-  fig.layout = chart.draw(fig.canvas, {10.0 * s, top, options.width_px - 20.0 * s,
-                                       options.height_px - top - 10.0 * s});
+  fig.layout = chart.draw(
+      fig.canvas, {10.0 * s, top, options.width_px - 20.0 * s, options.height_px - top - 10.0 * s});
   return fig;
 }
 
@@ -115,37 +116,46 @@ void draw_map(render::Canvas& canvas, const Rect& area, const SuiteMap& m,
     for (int i = 0; i < grid.nx; ++i) {
       const double depth = -grid.at(i, j);
       // Land darker than shallow water the vehicle cannot use: both are obstacles.
-      const Color c = depth < 0.0                  ? shade(obstacle, 0.8)
-                      : depth < m.obstacle_depth_m ? obstacle
-                                                   : cmap.map(depth, std::max(0.0, seabed.shoalest_m),
-                                                              seabed.deepest_m);
+      const Color c = depth < 0.0 ? shade(obstacle, 0.8)
+                      : depth < m.obstacle_depth_m
+                          ? obstacle
+                          : cmap.map(depth, std::max(0.0, seabed.shoalest_m), seabed.deepest_m);
       raster->set(i, grid.ny - 1 - j, c);
     }
   }
   // Title lines, then the map.
   const render::TextStyle title_style{.size_px = 14.0 * s, .color = Color::hex(0x1D2329)};
   const render::TextStyle sub_style{.size_px = 11.5 * s, .color = Color::hex(0x5C6670)};
-  canvas.text({area.left() + 4.0 * s, area.top() + 3.0 * s}, m.title,
-              {.size_px = title_style.size_px, .color = title_style.color,
-               .valign = render::VAlign::kTop});
-  canvas.text({area.left() + 4.0 * s, area.top() + 21.0 * s}, m.subtitle,
-              {.size_px = sub_style.size_px, .color = sub_style.color,
-               .valign = render::VAlign::kTop});
+  canvas.text(
+      {area.left() + 4.0 * s, area.top() + 3.0 * s}, m.title,
+      {.size_px = title_style.size_px, .color = title_style.color, .valign = render::VAlign::kTop});
+  canvas.text(
+      {area.left() + 4.0 * s, area.top() + 21.0 * s}, m.subtitle,
+      {.size_px = sub_style.size_px, .color = sub_style.color, .valign = render::VAlign::kTop});
   const double lat_mid = 0.5 * (geo.lat_min_deg + geo.lat_max_deg);
   render::ChartOptions co;
   co.tick_font_px = 10.0 * s;
   co.label_font_px = 10.0 * s;
   co.aspect = 1.0 / std::cos(lat_mid * std::numbers::pi / 180.0);
   co.legend = render::LegendPlacement::kNone;
-  co.x = {.min = geo.lon_min_deg, .max = geo.lon_max_deg, .nice = false, .target_ticks = 3,
+  co.x = {.min = geo.lon_min_deg,
+          .max = geo.lon_max_deg,
+          .nice = false,
+          .target_ticks = 3,
           .step_format = [](double v, double step) { return format_longitude(v, step); },
           .grid = false};
-  co.y = {.min = geo.lat_min_deg, .max = geo.lat_max_deg, .nice = false, .target_ticks = 3,
+  co.y = {.min = geo.lat_min_deg,
+          .max = geo.lat_max_deg,
+          .nice = false,
+          .target_ticks = 3,
           .step_format = [](double v, double step) { return format_latitude(v, step); },
           .grid = false};
   render::Chart chart(co);
-  chart.add_raster({.image = raster, .x_min = geo.lon_min_deg, .x_max = geo.lon_max_deg,
-                    .y_min = geo.lat_min_deg, .y_max = geo.lat_max_deg});
+  chart.add_raster({.image = raster,
+                    .x_min = geo.lon_min_deg,
+                    .x_max = geo.lon_max_deg,
+                    .y_min = geo.lat_min_deg,
+                    .y_max = geo.lat_max_deg});
   render::LineSeries straight;
   straight.x = {m.start.lon_deg, m.goal.lon_deg};
   straight.y = {m.start.lat_deg, m.goal.lat_deg};
@@ -159,16 +169,19 @@ void draw_map(render::Canvas& canvas, const Rect& area, const SuiteMap& m,
     }
     path.x = casing.x;
     path.y = casing.y;
-    casing.style = {.color = render::colors::kWhite, .width_px = 5.0 * s,
-                    .cap = render::LineCap::kRound};
+    casing.style = {
+        .color = render::colors::kWhite, .width_px = 5.0 * s, .cap = render::LineCap::kRound};
     path.style = {.color = m.path_color, .width_px = 2.6 * s, .cap = render::LineCap::kRound};
     chart.add_line(std::move(casing));
     chart.add_line(std::move(path));
   }
-  for (const auto& [p, c] : {std::pair{m.start, Color::hex(0x000000)},
-                             std::pair{m.goal, Color::hex(0xD62728)}}) {
-    chart.add_scatter({.x = {p.lon_deg}, .y = {p.lat_deg},
-                       .style = {.size_px = 9.0 * s, .fill = c, .edge = render::colors::kWhite,
+  for (const auto& [p, c] :
+       {std::pair{m.start, Color::hex(0x000000)}, std::pair{m.goal, Color::hex(0xD62728)}}) {
+    chart.add_scatter({.x = {p.lon_deg},
+                       .y = {p.lat_deg},
+                       .style = {.size_px = 9.0 * s,
+                                 .fill = c,
+                                 .edge = render::colors::kWhite,
                                  .edge_width_px = 1.2 * s}});
   }
   const double top = area.top() + 38.0 * s;
@@ -199,17 +212,17 @@ SuiteChartFigure performance_profile_figure(const results::SweepAnalysis& a,
   }
   // A little room beyond the last rise, and at least a 10 % span so a suite of ties still draws.
   const double x_hi = std::max(1.1, 1.0 + 1.08 * (tau_max - 1.0));
-  render::AxisOptions x{.label = "\u03C4: median length within this factor of the best "
-                                 "algorithm's median (log scale)",
-                        .scale = render::AxisScale::kLog10,
-                        .min = 1.0,
-                        .max = x_hi,
-                        .nice = false,
-                        .step_format = [](double v, double step) {
-                          return render::format_number(v, step);
-                        }};
-  const std::string title = options.title.empty() ? "Performance profiles (Dolan\u2013Mor\u00E9)"
-                                                  : options.title;
+  render::AxisOptions x{
+      .label =
+          "\u03C4: median length within this factor of the best "
+          "algorithm's median (log scale)",
+      .scale = render::AxisScale::kLog10,
+      .min = 1.0,
+      .max = x_hi,
+      .nice = false,
+      .step_format = [](double v, double step) { return render::format_number(v, step); }};
+  const std::string title =
+      options.title.empty() ? "Performance profiles (Dolan\u2013Mor\u00E9)" : options.title;
   const std::string subtitle = joined(
       fmt::format("share of the {} scenarios on which each algorithm's median run is within a "
                   "factor \u03C4 of the best median; failed medians never count",
@@ -257,8 +270,8 @@ SuiteChartFigure excess_ecdf_figure(const results::SweepAnalysis& a,
                         .min = kMinExcessPct,
                         .max = x_hi,
                         .nice = false};
-  const std::string title = options.title.empty() ? "Excess length of every run (empirical CDF)"
-                                                  : options.title;
+  const std::string title =
+      options.title.empty() ? "Excess length of every run (empirical CDF)" : options.title;
   std::string sub = fmt::format(
       "{} runs over {} scenarios; a curve ends at the algorithm's success rate (failed runs never "
       "count)",
@@ -295,14 +308,16 @@ render::Canvas suite_overview_figure(const std::vector<SuiteMap>& maps,
   const std::vector<LegendItem> legend = {
       {.label = "obstacle", .fill = Color::hex(0x8C8C8C)},
       {.label = "straight line",
-       .line = render::LineStyle{.color = Color::hex(0x222222), .width_px = 1.4 * s,
-                                 .dash = {6.0 * s, 4.0 * s}}},
-      {.label = "start", .marker = render::MarkerStyle{.size_px = 9.0 * s,
-                                                       .fill = Color::hex(0x000000)}},
-      {.label = "goal", .marker = render::MarkerStyle{.size_px = 9.0 * s,
-                                                      .fill = Color::hex(0xD62728)}}};
-  const double legend_h =
-      draw_legend_row(probe, {14.0 * s, header_h}, width - 28.0 * s, legend, FigureStyle{}.scaled(s), false).height;
+       .line =
+           render::LineStyle{
+               .color = Color::hex(0x222222), .width_px = 1.4 * s, .dash = {6.0 * s, 4.0 * s}}},
+      {.label = "start",
+       .marker = render::MarkerStyle{.size_px = 9.0 * s, .fill = Color::hex(0x000000)}},
+      {.label = "goal",
+       .marker = render::MarkerStyle{.size_px = 9.0 * s, .fill = Color::hex(0xD62728)}}};
+  const double legend_h = draw_legend_row(probe, {14.0 * s, header_h}, width - 28.0 * s, legend,
+                                          FigureStyle{}.scaled(s), false)
+                              .height;
   const double grid_top = header_h + legend_h + 8.0 * s;
   const int height = static_cast<int>(std::ceil(grid_top)) + rows * options.tile_height_px;
   render::Canvas canvas(width, height);
@@ -342,12 +357,12 @@ std::vector<std::string> write_suite_figures(const std::filesystem::path& dir,
   };
   std::vector<Pending> pending;
   const SuiteChartFigure profile = performance_profile_figure(analysis);
-  pending.push_back({"performance_profile.png", "Performance profiles",
-                     renderer->render(profile.canvas)});
+  pending.push_back(
+      {"performance_profile.png", "Performance profiles", renderer->render(profile.canvas)});
   const SuiteChartFigure ecdf = excess_ecdf_figure(analysis);
   pending.push_back({"excess_ecdf.png", "Excess length ECDF", renderer->render(ecdf.canvas)});
-  pending.push_back({"suite_overview.png", "Suite overview",
-                     renderer->render(suite_overview_figure(maps))});
+  pending.push_back(
+      {"suite_overview.png", "Suite overview", renderer->render(suite_overview_figure(maps))});
   std::vector<std::string> names;
   for (Pending& p : pending) {
     render::PngOptions png;

@@ -19,7 +19,7 @@ namespace auvplan::figures {
 
 /// Size and titles of a suite chart.
 struct SuiteChartOptions {
-  int width_px = 1400;     // image size, pixels, each in [16, 16384]
+  int width_px = 1400;  // image size, pixels, each in [16, 16384]
   int height_px = 900;
   std::string title{};     // "" = the figure's own
   std::string subtitle{};  // appended to the figure's own second line
@@ -52,19 +52,19 @@ SuiteChartFigure excess_ecdf_figure(const results::SweepAnalysis& analysis,
 
 /// One small map of the overview.
 struct SuiteMap {
-  std::string title{};                // the scenario's name
-  std::string subtitle{};             // e.g. "239 km straight · best 257 km (+7.8 %) · GA"
+  std::string title{};     // the scenario's name
+  std::string subtitle{};  // e.g. "239 km straight · best 257 km (+7.8 %) · GA"
   const terrain::Terrain* terrain = nullptr;  // its seabed (not owned, must outlive the call)
-  double obstacle_depth_m = 0.0;      // seabed shallower than this is drawn as an obstacle
-  std::vector<GeoPoint> path{};       // the best path, start to goal; empty = none feasible
-  render::Color path_color{};         // its algorithm's colour
-  GeoPoint start{}, goal{};           // end points
+  double obstacle_depth_m = 0.0;              // seabed shallower than this is drawn as an obstacle
+  std::vector<GeoPoint> path{};               // the best path, start to goal; empty = none feasible
+  render::Color path_color{};                 // its algorithm's colour
+  GeoPoint start{}, goal{};                   // end points
 };
 
 /// Options of the overview.
 struct SuiteOverviewOptions {
-  int columns = 4;            // maps per row, [1, 16]
-  int tile_width_px = 460;    // size of one map with its title, pixels, [120, 4096]
+  int columns = 4;          // maps per row, [1, 16]
+  int tile_width_px = 460;  // size of one map with its title, pixels, [120, 4096]
   int tile_height_px = 400;
   std::string colormap = "deep";  // depth_colormap() id
   std::string title = "Benchmark suite: every scenario with its best path";

@@ -43,7 +43,8 @@ class Projector {
   Projector(const render::Scene& scene, const Rect& viewport)
       : scene_(scene),
         viewport_(viewport),
-        m_(render::camera_matrices(scene.camera, scene.world_bounds(), viewport.width / viewport.height)) {}
+        m_(render::camera_matrices(scene.camera, scene.world_bounds(),
+                                   viewport.width / viewport.height)) {}
 
   std::optional<Vec2> operator()(const Vec3& data) const {
     const Vec3 w = scene_.to_world(data);
@@ -167,8 +168,13 @@ double add_seabed_layer(render::Scene& scene, const SeabedRaster& seabed, double
     node_depths[k] = -grid.z[k];
     node_colors[k] = relief.at_depth(node_depths[k]);
   }
-  render::HeightField field{.nx = grid.nx, .ny = grid.ny, .x0 = grid.x0, .y0 = grid.y0,
-                            .dx = grid.dx, .dy = grid.dy, .z = grid.z};
+  render::HeightField field{.nx = grid.nx,
+                            .ny = grid.ny,
+                            .x0 = grid.x0,
+                            .y0 = grid.y0,
+                            .dx = grid.dx,
+                            .dy = grid.dy,
+                            .z = grid.z};
   double interval = 0.0;
   if (spec.show_contours) {
     interval = spec.contour_interval_m > 0.0
@@ -176,7 +182,9 @@ double add_seabed_layer(render::Scene& scene, const SeabedRaster& seabed, double
                    : nice_contour_interval(seabed.shoalest_m, seabed.deepest_m, 8);
   }
   scene.add_mesh(render::height_field_mesh(field, node_colors, node_depths),
-                 {.interval = interval, .offset = 0.0, .width_px = style.px(style.block.contour_width),
+                 {.interval = interval,
+                  .offset = 0.0,
+                  .width_px = style.px(style.block.contour_width),
                   .color = style.block.contour});
   scene.add_mesh(side_walls(grid, -floor_depth, scene.scale.z, style.block.wall));
   const double x1 = grid.x0 + (grid.nx - 1) * grid.dx, y1 = grid.y0 + (grid.ny - 1) * grid.dy;
@@ -248,8 +256,8 @@ void add_depth_cues(render::Scene& scene, const terrain::Terrain& terrain, const
 // view); the featured path as a lit tube with its depth cues and a faint on-top trace that shows
 // through ridges; red spheres where a failing featured path is too close to the seabed; the
 // endpoints last and on top, findable from any view (an invalid one labelled).
-bool add_path_layers(render::Scene& scene, const terrain::Terrain& terrain, const PathFigureData& data,
-                     const FigureStyle& style) {
+bool add_path_layers(render::Scene& scene, const terrain::Terrain& terrain,
+                     const PathFigureData& data, const FigureStyle& style) {
   const FigureStyle::ScenePaths& sp = style.scene_path;
   auto points3 = [](const std::vector<LocalPoint>& pts) {
     std::vector<Vec3> out;
@@ -259,24 +267,31 @@ bool add_path_layers(render::Scene& scene, const terrain::Terrain& terrain, cons
   };
   for (std::size_t n = 1; n < data.paths.size(); ++n) {
     scene.add_line(points3(data.paths[n].points),
-                   {.color = data.paths[n].color.with_alpha(sp.muted_alpha), .width_px = style.px(sp.muted_width)});
+                   {.color = data.paths[n].color.with_alpha(sp.muted_alpha),
+                    .width_px = style.px(sp.muted_width)});
   }
   bool collisions = false;
   if (!data.paths.empty()) {
     const FigurePath& p = data.paths.front();
     add_depth_cues(scene, terrain, p, style);
     const std::vector<Vec3> pts = points3(p.points);
-    scene.add_tube(pts, {.radius = style.px(sp.tube_radius), .unit = render::SizeUnit::kPixels,
-                         .sides = sp.tube_sides, .color = p.color});
-    scene.add_line(pts, {.color = p.color.with_alpha(sp.trace_alpha), .width_px = style.px(sp.trace_width),
+    scene.add_tube(pts, {.radius = style.px(sp.tube_radius),
+                         .unit = render::SizeUnit::kPixels,
+                         .sides = sp.tube_sides,
+                         .color = p.color});
+    scene.add_line(pts, {.color = p.color.with_alpha(sp.trace_alpha),
+                         .width_px = style.px(sp.trace_width),
                          .on_top = true});
     if (!p.feasible) {
       const terrain::Rect region = terrain.region();
       const std::vector<LocalPoint> hits = collision_points(
-          terrain, p.points, data.min_clearance_m, 0.01 * std::max(region.x_max - region.x_min, region.y_max - region.y_min));
+          terrain, p.points, data.min_clearance_m,
+          0.01 * std::max(region.x_max - region.x_min, region.y_max - region.y_min));
       for (const LocalPoint& q : hits) {
-        scene.add_sphere({q.x, q.y, q.z}, {.radius = style.px(sp.collision_radius), .unit = render::SizeUnit::kPixels,
-                                           .color = style.map_path.collision, .on_top = true});
+        scene.add_sphere({q.x, q.y, q.z}, {.radius = style.px(sp.collision_radius),
+                                           .unit = render::SizeUnit::kPixels,
+                                           .color = style.map_path.collision,
+                                           .on_top = true});
       }
       collisions = !hits.empty();
     }
@@ -284,13 +299,15 @@ bool add_path_layers(render::Scene& scene, const terrain::Terrain& terrain, cons
   for (const auto& [at, color, name, problem] :
        {std::tuple{data.start, style.endpoint.start, "start", data.start_problem},
         std::tuple{data.goal, style.endpoint.goal, "goal", data.goal_problem}}) {
-    scene.add_sphere({at.x, at.y, at.z},
-                     {.radius = style.px(sp.endpoint_radius), .unit = render::SizeUnit::kPixels, .color = color,
-                      .on_top = true});
+    scene.add_sphere({at.x, at.y, at.z}, {.radius = style.px(sp.endpoint_radius),
+                                          .unit = render::SizeUnit::kPixels,
+                                          .color = color,
+                                          .on_top = true});
     if (!problem.empty()) {
-      scene.add_label({at.x, at.y, at.z}, fmt::format("invalid {}", name),
-                      style.text(TextRole::kCallout, render::HAlign::kCenter, render::VAlign::kBottom),
-                      {0.0, -style.px(2.0 * sp.endpoint_radius)});
+      scene.add_label(
+          {at.x, at.y, at.z}, fmt::format("invalid {}", name),
+          style.text(TextRole::kCallout, render::HAlign::kCenter, render::VAlign::kBottom),
+          {0.0, -style.px(2.0 * sp.endpoint_radius)});
     }
   }
   return collisions;
@@ -431,8 +448,8 @@ void fit_view(render::Scene& scene, const render::Canvas& canvas, const Rect& vi
   for (int iter = 0; iter < 6; ++iter) {
     const Rect u = drawn_extent(canvas, scene, viewport, box);
     const Rect inner = viewport.inset(tolerance);
-    const bool inside = u.left() >= inner.left() && u.right() <= inner.right() && u.top() >= inner.top() &&
-                        u.bottom() <= inner.bottom();
+    const bool inside = u.left() >= inner.left() && u.right() <= inner.right() &&
+                        u.top() >= inner.top() && u.bottom() <= inner.bottom();
     const double du = u.center().x - viewport.center().x, dv = u.center().y - viewport.center().y;
     if (inside && std::abs(du) < tolerance && std::abs(dv) < tolerance) break;
     // Move the target by the offset of the drawn extent (in world units at the target).
@@ -445,10 +462,12 @@ void fit_view(render::Scene& scene, const render::Canvas& canvas, const Rect& vi
     const double wpp =
         2.0 * scene.camera.distance * std::tan(0.5 * kFovDeg * kDegToRad) / viewport.height;
     render::Camera& cam = scene.camera;
-    cam.target = {cam.target.x + (right.x * du - up.x * dv) * wpp, cam.target.y + (right.y * du - up.y * dv) * wpp,
+    cam.target = {cam.target.x + (right.x * du - up.x * dv) * wpp,
+                  cam.target.y + (right.y * du - up.y * dv) * wpp,
                   cam.target.z + (right.z * du - up.z * dv) * wpp};
     // Scale so the (centred) extent fits, with a little slack.
-    const double fx = inner.width / std::max(u.width, 1.0), fy = inner.height / std::max(u.height, 1.0);
+    const double fx = inner.width / std::max(u.width, 1.0),
+                 fy = inner.height / std::max(u.height, 1.0);
     const double f = std::min(fx, fy);
     if (f < 1.0) cam.distance /= f * 0.99;
   }
@@ -469,20 +488,25 @@ std::string terrain3d_subtitle(double exaggeration, double contour_interval, con
   return subtitle;
 }
 
-std::string terrain3d_caption(const PathFigureData& data, double exaggeration, bool land, bool collisions) {
-  std::string c = fmt::format("3D view of the seabed{} under a translucent sea surface at 0 m, depth exaggerated {}\u00D7",
-                              land ? " and land (a colour scale of its own)" : "",
-                              render::format_number(exaggeration, exaggeration < 1 ? 0.01 : 1.0));
+std::string terrain3d_caption(const PathFigureData& data, double exaggeration, bool land,
+                              bool collisions) {
+  std::string c = fmt::format(
+      "3D view of the seabed{} under a translucent sea surface at 0 m, depth exaggerated {}\u00D7",
+      land ? " and land (a colour scale of its own)" : "",
+      render::format_number(exaggeration, exaggeration < 1 ? 0.01 : 1.0));
   if (!data.paths.empty()) {
     const FigurePath& p = data.paths.front();
-    c += fmt::format("; the featured path ({}, {}) as a tube, with a translucent curtain and drop lines down to the "
-                     "seabed and its trace on it",
-                     p.label.empty() ? "path" : p.label, data.featured_note);
+    c += fmt::format(
+        "; the featured path ({}, {}) as a tube, with a translucent curtain and drop lines down to "
+        "the "
+        "seabed and its trace on it",
+        p.label.empty() ? "path" : p.label, data.featured_note);
     if (collisions) c += ", red spheres where it is too close to the seabed";
   }
   if (data.paths.size() > 1) c += "; the best path of each other algorithm as a thin line";
   c += "; start black, goal red";
-  if (!data.start_problem.empty()) c += fmt::format(" (the start is invalid: {})", data.start_problem);
+  if (!data.start_problem.empty())
+    c += fmt::format(" (the start is invalid: {})", data.start_problem);
   if (!data.goal_problem.empty()) c += fmt::format(" (the goal is invalid: {})", data.goal_problem);
   return c + ".";
 }
@@ -505,33 +529,41 @@ Terrain3dFigure draw_terrain3d(const terrain::Terrain& terrain, const PathFigure
   const ReliefColors relief(spec.colormap, seabed.shoalest_m, seabed.deepest_m, style);
 
   // Page layout: header, legend row, the scene, the colour bar on the right, footer below.
-  Terrain3dFigure fig{render::Canvas(spec.width_px, spec.height_px), nullptr, {}, depth.exaggeration,
-                      terrain3d_caption(data, depth.exaggeration, relief.has_land(), collisions), 0.0};
+  Terrain3dFigure fig{render::Canvas(spec.width_px, spec.height_px),
+                      nullptr,
+                      {},
+                      depth.exaggeration,
+                      terrain3d_caption(data, depth.exaggeration, relief.has_land(), collisions),
+                      0.0};
   render::Canvas& canvas = fig.canvas;
   const std::string title = data.title.empty()
                                 ? "Seabed and planned path (3D view)"
                                 : fmt::format("{}: seabed and planned path (3D view)", data.title);
   double y = draw_header(
       canvas, title,
-      terrain3d_subtitle(depth.exaggeration, contour_interval, spec, scene->camera.elevation_deg), style);
+      terrain3d_subtitle(depth.exaggeration, contour_interval, spec, scene->camera.elevation_deg),
+      style);
   std::vector<LegendItem> legend = path_legend_items(data, style);
   if (collisions) {
-    legend.push_back({.label = "too close to the seabed",
-                      .marker = render::MarkerStyle{.shape = render::MarkerShape::kCircle,
-                                                    .size_px = style.px(2.0 * style.scene_path.collision_radius),
-                                                    .fill = style.map_path.collision}});
+    legend.push_back(
+        {.label = "too close to the seabed",
+         .marker = render::MarkerStyle{.shape = render::MarkerShape::kCircle,
+                                       .size_px = style.px(2.0 * style.scene_path.collision_radius),
+                                       .fill = style.map_path.collision}});
   }
   y += draw_page_legend(canvas, y, legend, style).height + style.px(style.page.below_legend_3d);
   const double margin = style.px(style.page.margin);
   const render::ColorBarOptions bar = relief.color_bar(style.px(style.block.color_bar_width));
-  const double tick_px = style.px(style.font.axis3d_tick), label_px = style.px(style.font.axis3d_label);
+  const double tick_px = style.px(style.font.axis3d_tick),
+               label_px = style.px(style.font.axis3d_label);
   const double bar_w = render::color_bar_width(canvas, bar, tick_px, label_px);
   const double foot = footer_height(canvas, spec.credit, data.footer, style);
-  const Rect viewport{margin, y, spec.width_px - 2.0 * margin - bar_w - style.px(style.block.color_bar_gap),
+  const Rect viewport{margin, y,
+                      spec.width_px - 2.0 * margin - bar_w - style.px(style.block.color_bar_gap),
                       spec.height_px - y - margin - foot};
   if (viewport.width < 16.0 || viewport.height < 16.0) {
-    throw std::invalid_argument(
-        fmt::format("terrain3d: {}x{} px is too small for the figure", spec.width_px, spec.height_px));
+    throw std::invalid_argument(fmt::format("terrain3d: {}x{} px is too small for the figure",
+                                            spec.width_px, spec.height_px));
   }
 
   // Axes, with depth ticks fitted to the vertical edge as first seen.
@@ -546,8 +578,8 @@ Terrain3dFigure draw_terrain3d(const terrain::Terrain& terrain, const PathFigure
     const Projector project(*scene, viewport);
     const auto a = project({edges.x_vert, edges.y_near, -depth.floor_depth});
     const auto b = project({edges.x_vert, edges.y_near, 0.0});
-    show_depth_axis =
-        set_depth_ticks(axes, (a && b) ? std::hypot(a->x - b->x, a->y - b->y) : 0.0, depth.floor_depth);
+    show_depth_axis = set_depth_ticks(axes, (a && b) ? std::hypot(a->x - b->x, a->y - b->y) : 0.0,
+                                      depth.floor_depth);
     drop_clashing_corner_tick(axes, canvas, project, *scene, box, edges, style);
   }
   if (show_depth_axis) axes.z.label = "Depth (m)";
@@ -562,12 +594,15 @@ Terrain3dFigure draw_terrain3d(const terrain::Terrain& terrain, const PathFigure
   // Annotations: the colour bar close to what the scene covers (not at the page edge), the footer.
   const double bar_h = std::min({0.6 * viewport.height, style.px(style.block.color_bar_max_height),
                                  std::max(drawn.height, 0.3 * viewport.height)});
-  const double bar_x = std::clamp(drawn.right() + style.px(style.block.color_bar_offset),
-                                  viewport.right() - 0.25 * viewport.width, spec.width_px - margin - bar_w);
-  const double bar_y = std::clamp(drawn.center().y - 0.5 * bar_h, viewport.top(), viewport.bottom() - bar_h);
+  const double bar_x =
+      std::clamp(drawn.right() + style.px(style.block.color_bar_offset),
+                 viewport.right() - 0.25 * viewport.width, spec.width_px - margin - bar_w);
+  const double bar_y =
+      std::clamp(drawn.center().y - 0.5 * bar_h, viewport.top(), viewport.bottom() - bar_h);
   render::draw_color_bar(canvas, {bar_x, bar_y, bar.width_px, bar_h}, bar, tick_px, label_px);
   draw_footer(canvas, spec.credit, data.footer, margin, style);
-  fig.used_bottom = std::max(drawn.bottom(), bar_y + bar_h) + style.px(style.block.fit_inset) + margin + foot;
+  fig.used_bottom =
+      std::max(drawn.bottom(), bar_y + bar_h) + style.px(style.block.fit_inset) + margin + foot;
   return fig;
 }
 
@@ -582,7 +617,8 @@ Terrain3dFigure terrain3d_figure(const terrain::Terrain& terrain, const PathFigu
   // the block and its labels need (a wide, flat block gets a wide figure).
   Terrain3dFigure fig = draw_terrain3d(terrain, data, spec, seabed);
   const int fitted = std::clamp(static_cast<int>(std::ceil(fig.used_bottom)), 16, spec.height_px);
-  if (fitted < spec.height_px - 8) fig = draw_terrain3d(terrain, data, spec.sized(spec.width_px, fitted), seabed);
+  if (fitted < spec.height_px - 8)
+    fig = draw_terrain3d(terrain, data, spec.sized(spec.width_px, fitted), seabed);
   return fig;
 }
 

@@ -52,7 +52,9 @@ ConvergenceContent plan_convergence_content(const results::PlanRecord& record) {
   if (peers_left_out)
     c.subtitle += "; OMPL planners not shown (they count states checked, not evaluations)";
   c.y_label = "Excess length over the straight line (%)";
-  c.what = "The best path's excess length over the straight start\u2013goal line (from its cost E, eq. 6)";
+  c.what =
+      "The best path's excess length over the straight start\u2013goal line (from its cost E, eq. "
+      "6)";
   c.ceiling_label = "cost includes a collision penalty (infeasible)";
   return c;
 }
@@ -60,7 +62,8 @@ ConvergenceContent plan_convergence_content(const results::PlanRecord& record) {
 }  // namespace
 
 const std::vector<std::string>& plan_figure_names() {
-  static const std::vector<std::string> kNames = {"terrain3d", "plan_view", "depth_profile", "convergence"};
+  static const std::vector<std::string> kNames = {"terrain3d", "plan_view", "depth_profile",
+                                                  "convergence"};
   return kNames;
 }
 
@@ -78,16 +81,22 @@ PathFigureData plan_figure_data(const results::PlanRecord& record, const FigureS
   d.min_clearance_m = record.request.path.vehicle.min_clearance_m;
   if (!res.start.valid) d.start_problem = res.start.reason.empty() ? "invalid" : res.start.reason;
   if (!res.goal.valid) d.goal_problem = res.goal.reason.empty() ? "invalid" : res.goal.reason;
-  d.footer = fmt::format("{} run{} per algorithm, {} evaluations per run, seed {}", record.request.runs,
-                         record.request.runs == 1 ? "" : "s", record.request.max_evaluations, record.request.seed);
-  if (!spec.inputs_key.empty()) d.footer += fmt::format("; report inputs {}", spec.inputs_key.substr(0, 12));
+  d.footer = fmt::format("{} run{} per algorithm, {} evaluations per run, seed {}",
+                         record.request.runs, record.request.runs == 1 ? "" : "s",
+                         record.request.max_evaluations, record.request.seed);
+  if (!spec.inputs_key.empty())
+    d.footer += fmt::format("; report inputs {}", spec.inputs_key.substr(0, 12));
   // Looks by the algorithm's place in the request, as in the convergence and timing figures
   // (not by the order the paths are drawn in).
   auto add = [&](const planning::RunPlan& run) {
     const auto& ids = record.request.algorithms;
-    const auto at = static_cast<std::size_t>(std::find(ids.begin(), ids.end(), run.algorithm) - ids.begin());
+    const auto at =
+        static_cast<std::size_t>(std::find(ids.begin(), ids.end(), run.algorithm) - ids.begin());
     const SeriesLook look = spec.style.palette.look(run.algorithm, at);
-    FigurePath p{.label = algorithm_label(run.algorithm), .color = look.color, .points = run.path, .dash = look.dash,
+    FigurePath p{.label = algorithm_label(run.algorithm),
+                 .color = look.color,
+                 .points = run.path,
+                 .dash = look.dash,
                  .feasible = run.status == planning::PlanStatus::kFeasible};
     // What the vehicle flies: with vehicle limits the trajectory, its route points as markers.
     if (run.trajectory.shaped && run.trajectory.samples.size() >= 2) {
@@ -140,10 +149,12 @@ std::vector<ConvergenceSeries> plan_convergence_series(const results::PlanRecord
 }
 
 std::vector<ConvergenceSeries> excess_length_series(const results::PlanRecord& record,
-                                                    std::vector<ConvergenceSeries> series, double* ceiling) {
+                                                    std::vector<ConvergenceSeries> series,
+                                                    double* ceiling) {
   // E = ω1·E_L + ω2·C·(k1 + k2), eq. (6)–(8): without a collision E/ω1 is the path's length in the
   // planning frame. A cost of at least ω2·C carries a collision penalty: drawn on the ceiling.
-  const double w1 = record.request.path.cost.length_weight, w2 = record.request.path.cost.danger_weight;
+  const double w1 = record.request.path.cost.length_weight,
+               w2 = record.request.path.cost.danger_weight;
   const LocalPoint& a = record.result.start.local;
   const LocalPoint& b = record.result.goal.local;
   const double straight = std::hypot(b.x - a.x, b.y - a.y, b.z - a.z);
@@ -166,9 +177,11 @@ std::vector<ConvergenceSeries> excess_length_series(const results::PlanRecord& r
   return series;
 }
 
-std::vector<std::string> write_plan_figures(const fs::path& result_dir, const results::PlanRecord& record,
+std::vector<std::string> write_plan_figures(const fs::path& result_dir,
+                                            const results::PlanRecord& record,
                                             const terrain::Terrain& terrain, const FigureSpec& spec,
-                                            const FigureWriteOptions& options, render::Renderer* renderer) {
+                                            const FigureWriteOptions& options,
+                                            render::Renderer* renderer) {
   std::vector<std::string> known = plan_figure_names();
   known.insert(known.end(), timing_figure_names().begin(), timing_figure_names().end());
   detail::check_only(options, known);
@@ -182,7 +195,8 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const re
                  const std::string& caption, const FigureSpec& sized) {
     std::vector<render::PngText> text = detail::common_text(title);
     text.insert(text.end(), provenance.begin(), provenance.end());
-    pending.push_back(detail::render_figure(stem, canvas, sized, std::move(text), caption, *renderer));
+    pending.push_back(
+        detail::render_figure(stem, canvas, sized, std::move(text), caption, *renderer));
   };
 
   const int w = spec.width_px, h = spec.height_px;
@@ -214,14 +228,16 @@ std::vector<std::string> write_plan_figures(const fs::path& result_dir, const re
     const ConvergenceFigure fig = convergence_figure(excess, content, chart_spec);
     add("convergence", fig.canvas, content.title, fig.caption, chart_spec);
   }
-  const bool named = std::find(options.only.begin(), options.only.end(), "length_time") != options.only.end();
+  const bool named =
+      std::find(options.only.begin(), options.only.end(), "length_time") != options.only.end();
   if (!record.result.runs.empty() && (named || (options.timing_figures && options.only.empty()))) {
     const LengthTimeContent content{
         .title = length_time_title(record),
-        .subtitle = fmt::format("{} runs per algorithm, {} evaluations per run, seed {}", record.request.runs,
-                                record.request.max_evaluations, record.request.seed)};
-    const LengthTimeFigure fig =
-        length_time_figure(plan_length_time_series(record), straight_line_km(record), content, chart_spec);
+        .subtitle =
+            fmt::format("{} runs per algorithm, {} evaluations per run, seed {}",
+                        record.request.runs, record.request.max_evaluations, record.request.seed)};
+    const LengthTimeFigure fig = length_time_figure(plan_length_time_series(record),
+                                                    straight_line_km(record), content, chart_spec);
     add("length_time", fig.canvas, content.title, fig.caption, chart_spec);
   }
   return detail::write_all(result_dir, pending);

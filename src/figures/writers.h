@@ -68,11 +68,12 @@ std::vector<std::string> write_plan_figures(const std::filesystem::path& result_
                                             render::Renderer* renderer = nullptr);
 
 /// `series` with each best cost E turned into the path's excess length over the straight
-/// start–goal line in % ((E / (ω1 · |goal − start|) − 1) · 100, eq. 6 with E_D = 0); a cost carrying
-/// a collision penalty (E ≥ ω2 · C) is set above `*ceiling`, a power of ten over every feasible
-/// value, where the convergence figure draws it on its ceiling line.
+/// start–goal line in % ((E / (ω1 · |goal − start|) − 1) · 100, eq. 6 with E_D = 0); a cost
+/// carrying a collision penalty (E ≥ ω2 · C) is set above `*ceiling`, a power of ten over every
+/// feasible value, where the convergence figure draws it on its ceiling line.
 std::vector<ConvergenceSeries> excess_length_series(const results::PlanRecord& record,
-                                                    std::vector<ConvergenceSeries> series, double* ceiling);
+                                                    std::vector<ConvergenceSeries> series,
+                                                    double* ceiling);
 
 /// The convergence traces of one benchmark function and range (a traces.csv group).
 struct BenchTraceSet {

@@ -54,7 +54,8 @@ enum class AmfaUpdate {
                  // the start of the generation (its own position still changes under AFS)
 };
 
-/// Fitness transform that turns costs into roulette-wheel weights (roulette needs "bigger is better").
+/// Fitness transform that turns costs into roulette-wheel weights (roulette needs "bigger is
+/// better").
 enum class GaFitness {
   kWindowing,  // w_i = f_worst - f_i over the current population (scale-free; worst gets 0)
   kInverse,    // w_i = 1 / (1 + f_i - f_best)
@@ -109,9 +110,9 @@ struct AmfaOptions {
 };
 
 struct PsoOptions {
-  double inertia = 0.729;            // ω, in [0, 1]
-  double cognitive = 1.494;          // c1, >= 0
-  double social = 1.494;             // c2, >= 0
+  double inertia = 0.729;    // ω, in [0, 1]
+  double cognitive = 1.494;  // c1, >= 0
+  double social = 1.494;     // c2, >= 0
   // Vmax per dimension as a fraction of velocity_limit's reference, by default max(|lower|,
   // |upper|) (= the paper's Vmax = Xmax on its symmetric ranges; the max keeps Vmax > 0 for a range
   // like depth [-3000, 0]), > 0. Path planning needs far less (docs/algorithms.md, "Path problem")
@@ -122,11 +123,11 @@ struct PsoOptions {
 };
 
 struct GaOptions {
-  int bits_per_variable = 20;     // binary encoding resolution, in [2, 52]
-  double crossover_rate = 0.6;    // pc, single-point crossover, in [0, 1]
-  double mutation_rate = 0.0;     // pm per bit or per variable (see mutation); 0 means 1/n, n = D
+  int bits_per_variable = 20;   // binary encoding resolution, in [2, 52]
+  double crossover_rate = 0.6;  // pc, single-point crossover, in [0, 1]
+  double mutation_rate = 0.0;   // pm per bit or per variable (see mutation); 0 means 1/n, n = D
   GaMutation mutation = GaMutation::kPerVariable;  // what pm is the probability of (see docs)
-  bool elitism = true;            // keep the best individual (the paper does not say; see docs)
+  bool elitism = true;  // keep the best individual (the paper does not say; see docs)
   GaFitness fitness = GaFitness::kWindowing;  // cost → roulette weight (see docs/algorithms.md)
   void validate() const;
 };

@@ -13,9 +13,9 @@
 namespace auvplan::optim {
 namespace {
 
-constexpr std::array kFunctions = {TestFunction::kSphere,   TestFunction::kRosenbrock,
+constexpr std::array kFunctions = {TestFunction::kSphere,    TestFunction::kRosenbrock,
                                    TestFunction::kRastrigin, TestFunction::kGriewank,
-                                   TestFunction::kAckley,   TestFunction::kZakharov};
+                                   TestFunction::kAckley,    TestFunction::kZakharov};
 
 // Adding and subtracting 1.5·2^52 rounds to the nearest integer (ties to even) for |t| < 2^51 in
 // the default rounding mode; unlike std::nearbyint it vectorises with plain SSE2.
@@ -32,13 +32,23 @@ inline double cos_turns(double t) {
   const double th = s * (2.0 * std::numbers::pi);
   const double t2 = th * th;
   const double c =
-      1.0 + t2 * (-1.0 / 2 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 * (1.0 / 40320 +
-      t2 * (-1.0 / 3628800 + t2 * (1.0 / 479001600 + t2 * (-1.0 / 87178291200.0 +
-      t2 * (1.0 / 20922789888000.0))))))));
+      1.0 +
+      t2 * (-1.0 / 2 +
+            t2 * (1.0 / 24 +
+                  t2 * (-1.0 / 720 +
+                        t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
+                                                  t2 * (1.0 / 479001600 +
+                                                        t2 * (-1.0 / 87178291200.0 +
+                                                              t2 * (1.0 / 20922789888000.0))))))));
   const double sn =
-      th * (1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 +
-      t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800.0 + t2 * (-1.0 / 1307674368000.0 +
-      t2 * (1.0 / 355687428096000.0)))))))));
+      th * (1.0 + t2 * (-1.0 / 6 +
+                        t2 * (1.0 / 120 +
+                              t2 * (-1.0 / 5040 +
+                                    t2 * (1.0 / 362880 +
+                                          t2 * (-1.0 / 39916800 +
+                                                t2 * (1.0 / 6227020800.0 +
+                                                      t2 * (-1.0 / 1307674368000.0 +
+                                                            t2 * (1.0 / 355687428096000.0)))))))));
   // |q| = 0 → c, 2 → −c, 1 → −q·sin θ; the coefficients are exact small integers, so this
   // selects without rounding.
   const double a = std::fabs(q);
@@ -150,24 +160,36 @@ const std::vector<TestFunction>& all_test_functions() {
 
 std::string_view test_function_id(TestFunction f) {
   switch (f) {
-    case TestFunction::kSphere: return "sphere";
-    case TestFunction::kRosenbrock: return "rosenbrock";
-    case TestFunction::kRastrigin: return "rastrigin";
-    case TestFunction::kGriewank: return "griewank";
-    case TestFunction::kAckley: return "ackley";
-    case TestFunction::kZakharov: return "zakharov";
+    case TestFunction::kSphere:
+      return "sphere";
+    case TestFunction::kRosenbrock:
+      return "rosenbrock";
+    case TestFunction::kRastrigin:
+      return "rastrigin";
+    case TestFunction::kGriewank:
+      return "griewank";
+    case TestFunction::kAckley:
+      return "ackley";
+    case TestFunction::kZakharov:
+      return "zakharov";
   }
   return "?";
 }
 
 std::string_view test_function_display_name(TestFunction f) {
   switch (f) {
-    case TestFunction::kSphere: return "Sphere";
-    case TestFunction::kRosenbrock: return "Rosenbrock";
-    case TestFunction::kRastrigin: return "Rastrigin";
-    case TestFunction::kGriewank: return "Griewank";
-    case TestFunction::kAckley: return "Ackley";
-    case TestFunction::kZakharov: return "Zakharov";
+    case TestFunction::kSphere:
+      return "Sphere";
+    case TestFunction::kRosenbrock:
+      return "Rosenbrock";
+    case TestFunction::kRastrigin:
+      return "Rastrigin";
+    case TestFunction::kGriewank:
+      return "Griewank";
+    case TestFunction::kAckley:
+      return "Ackley";
+    case TestFunction::kZakharov:
+      return "Zakharov";
   }
   return "?";
 }
@@ -190,16 +212,19 @@ std::optional<RangeSet> parse_range_set(std::string_view id) {
 FunctionRange paper_range(TestFunction f, RangeSet r) {
   const bool small = r == RangeSet::kSmall;
   switch (f) {
-    case TestFunction::kSphere: return small ? FunctionRange{-5.12, 5.12} : FunctionRange{-100, 100};
+    case TestFunction::kSphere:
+      return small ? FunctionRange{-5.12, 5.12} : FunctionRange{-100, 100};
     case TestFunction::kRosenbrock:
       return small ? FunctionRange{-2.048, 2.048} : FunctionRange{-100, 100};
     case TestFunction::kRastrigin:
       return small ? FunctionRange{-5.12, 5.12} : FunctionRange{-100, 100};
-    case TestFunction::kGriewank: return small ? FunctionRange{-8, 8} : FunctionRange{-600, 600};
+    case TestFunction::kGriewank:
+      return small ? FunctionRange{-8, 8} : FunctionRange{-600, 600};
     // Table 3 prints ±23.768 (the usual range is ±32.768); we run what is printed.
     case TestFunction::kAckley:
       return small ? FunctionRange{-2.768, 2.768} : FunctionRange{-23.768, 23.768};
-    case TestFunction::kZakharov: return small ? FunctionRange{-5, 10} : FunctionRange{-50, 100};
+    case TestFunction::kZakharov:
+      return small ? FunctionRange{-5, 10} : FunctionRange{-50, 100};
   }
   throw std::logic_error("unknown test function");
 }
@@ -208,15 +233,16 @@ double optimum_coordinate(TestFunction f) { return f == TestFunction::kRosenbroc
 
 double evaluate_test_function(TestFunction f, std::span<const double> z) {
   if (z.empty() || (f == TestFunction::kRosenbrock && z.size() < 2)) {
-    throw std::invalid_argument(fmt::format("{}: dimension {} is too small", test_function_id(f), z.size()));
+    throw std::invalid_argument(
+        fmt::format("{}: dimension {} is too small", test_function_id(f), z.size()));
   }
   return evaluate_impl(f, z.data(), z.size(), nullptr);
 }
 
 double cos_2pi(double t) { return cos_turns(t); }
 
-BenchmarkFunction::BenchmarkFunction(TestFunction function, std::size_t dimension, FunctionRange range,
-                                     std::vector<double> shift)
+BenchmarkFunction::BenchmarkFunction(TestFunction function, std::size_t dimension,
+                                     FunctionRange range, std::vector<double> shift)
     : function_(function),
       bounds_(Bounds::uniform(dimension, range.lower, range.upper)),
       shift_(std::move(shift)) {
@@ -226,8 +252,9 @@ BenchmarkFunction::BenchmarkFunction(TestFunction function, std::size_t dimensio
                                             test_function_id(function), min_dimension, dimension));
   }
   if (!(std::isfinite(range.lower) && std::isfinite(range.upper) && range.lower < range.upper)) {
-    throw std::invalid_argument(fmt::format("{}: range must be finite with lower < upper, got [{}, {}]",
-                                            test_function_id(function), range.lower, range.upper));
+    throw std::invalid_argument(
+        fmt::format("{}: range must be finite with lower < upper, got [{}, {}]",
+                    test_function_id(function), range.lower, range.upper));
   }
   if (!shift_.empty() && shift_.size() != dimension) {
     throw std::invalid_argument(fmt::format("{}: shift has {} coordinates, expected {}",
@@ -239,8 +266,9 @@ BenchmarkFunction::BenchmarkFunction(TestFunction function, std::size_t dimensio
   }
 }
 
-BenchmarkFunction BenchmarkFunction::paper(TestFunction function, RangeSet range, std::size_t dimension,
-                                           bool shifted, std::uint64_t shift_seed) {
+BenchmarkFunction BenchmarkFunction::paper(TestFunction function, RangeSet range,
+                                           std::size_t dimension, bool shifted,
+                                           std::uint64_t shift_seed) {
   const FunctionRange r = paper_range(function, range);
   std::vector<double> shift;
   if (shifted) {

@@ -39,7 +39,8 @@ std::string_view range_set_id(RangeSet r);
 std::optional<RangeSet> parse_range_set(std::string_view id);
 /// The paper's range of `f` in range set `r` (Tables 1 and 3).
 FunctionRange paper_range(TestFunction f, RangeSet r);
-/// Where the unshifted function has its global minimum f* = 0 (1 for Rosenbrock, else 0), per coordinate.
+/// Where the unshifted function has its global minimum f* = 0 (1 for Rosenbrock, else 0), per
+/// coordinate.
 double optimum_coordinate(TestFunction f);
 
 /// f(z) of the unshifted function; z may be any finite point (no bounds). The formulas are

@@ -30,9 +30,10 @@ Evaluator::Evaluator(const Problem& problem, std::uint64_t budget, bool use_impr
   }
   for (std::size_t d = 0; d < b.lower.size(); ++d) {
     if (!(std::isfinite(b.lower[d]) && std::isfinite(b.upper[d]) && b.lower[d] <= b.upper[d])) {
-      throw std::invalid_argument(fmt::format("problem '{}': bounds of dimension {} must be finite "
-                                              "with lower <= upper, got [{}, {}]",
-                                              problem.name(), d, b.lower[d], b.upper[d]));
+      throw std::invalid_argument(
+          fmt::format("problem '{}': bounds of dimension {} must be finite "
+                      "with lower <= upper, got [{}, {}]",
+                      problem.name(), d, b.lower[d], b.upper[d]));
     }
   }
   best_point_.assign(b.lower.size(), 0.0);
@@ -41,22 +42,24 @@ Evaluator::Evaluator(const Problem& problem, std::uint64_t budget, bool use_impr
 double Evaluator::evaluate(std::span<double> x) {
   const Bounds& bounds = problem_.bounds();
   if (x.size() != bounds.dimension()) {
-    throw std::logic_error(fmt::format("optimizer evaluated a point of dimension {} on '{}' (dimension {})",
-                                       x.size(), problem_.name(), bounds.dimension()));
+    throw std::logic_error(
+        fmt::format("optimizer evaluated a point of dimension {} on '{}' (dimension {})", x.size(),
+                    problem_.name(), bounds.dimension()));
   }
   if (used_ >= budget_) {
-    throw std::logic_error(
-        fmt::format("optimizer exceeded its budget of {} evaluations on '{}'", budget_, problem_.name()));
+    throw std::logic_error(fmt::format("optimizer exceeded its budget of {} evaluations on '{}'",
+                                       budget_, problem_.name()));
   }
   if (const std::size_t d = first_outside(bounds, x); d < x.size()) {
-    throw std::logic_error(fmt::format("optimizer evaluated x[{}] = {} outside [{}, {}] on '{}'", d, x[d],
-                                       bounds.lower[d], bounds.upper[d], problem_.name()));
+    throw std::logic_error(fmt::format("optimizer evaluated x[{}] = {} outside [{}, {}] on '{}'", d,
+                                       x[d], bounds.lower[d], bounds.upper[d], problem_.name()));
   }
   if (use_improve_) {
     problem_.improve(x);
     if (const std::size_t d = first_outside(bounds, x); d < x.size()) {
       throw std::logic_error(fmt::format("improve() of '{}' moved x[{}] to {}, outside [{}, {}]",
-                                         problem_.name(), d, x[d], bounds.lower[d], bounds.upper[d]));
+                                         problem_.name(), d, x[d], bounds.lower[d],
+                                         bounds.upper[d]));
     }
   }
   double value = problem_.evaluate(std::span<const double>(x.data(), x.size()));
@@ -81,7 +84,8 @@ std::vector<TracePoint> sample_trace(const std::vector<TracePoint>& improvements
   for (const std::uint64_t c : checkpoints) {
     if (c < previous) throw std::invalid_argument("sample_trace: checkpoints must be ascending");
     previous = c;
-    while (k < improvements.size() && improvements[k].evaluations <= c) best = improvements[k++].best;
+    while (k < improvements.size() && improvements[k].evaluations <= c)
+      best = improvements[k++].best;
     out.push_back({c, best});
   }
   return out;

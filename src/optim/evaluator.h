@@ -24,9 +24,10 @@ class Evaluator {
   /// `budget` evaluations at most; `use_improve` enables the problem's repair hook.
   Evaluator(const Problem& problem, std::uint64_t budget, bool use_improve);
 
-  /// Evaluates x (after repairing it in place when the hook is enabled). Precondition: !exhausted();
-  /// x inside the bounds (clamped values are the optimizer's job). Throws std::logic_error when the
-  /// budget is exceeded or the dimension is wrong: both are bugs in the optimizer.
+  /// Evaluates x (after repairing it in place when the hook is enabled). Precondition:
+  /// !exhausted(); x inside the bounds (clamped values are the optimizer's job). Throws
+  /// std::logic_error when the budget is exceeded or the dimension is wrong: both are bugs in the
+  /// optimizer.
   double evaluate(std::span<double> x);
 
   bool exhausted() const { return used_ >= budget_; }
@@ -34,8 +35,8 @@ class Evaluator {
   std::uint64_t budget() const { return budget_; }
   std::uint64_t remaining() const { return budget_ - used_; }
   const Problem& problem() const { return problem_; }
-  /// Whether evaluate() applies the problem's improve() hook (enabled and the problem has one), i.e.
-  /// whether it may change the point it is given. GA uses it to know when to re-encode.
+  /// Whether evaluate() applies the problem's improve() hook (enabled and the problem has one),
+  /// i.e. whether it may change the point it is given. GA uses it to know when to re-encode.
   bool improves() const { return use_improve_; }
   std::size_t dimension() const { return problem_.bounds().dimension(); }
 
@@ -54,7 +55,8 @@ class Evaluator {
   std::vector<TracePoint> improvements_;
 };
 
-/// Best-so-far value at each checkpoint evaluation count, from an improvements list (step function).
+/// Best-so-far value at each checkpoint evaluation count, from an improvements list (step
+/// function).
 std::vector<TracePoint> sample_trace(const std::vector<TracePoint>& improvements,
                                      std::span<const std::uint64_t> checkpoints);
 

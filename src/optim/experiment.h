@@ -57,34 +57,37 @@ struct RunRecord {
   std::size_t algorithm = 0;  // index into ExperimentSpec::algorithms
   std::size_t problem = 0;    // index into ExperimentSpec::problems
   int run = 0;
-  std::uint64_t seed = 0;     // the run's RNG seed
+  std::uint64_t seed = 0;  // the run's RNG seed
   double best_value = 0.0;
   std::uint64_t evaluations = 0;
-  std::vector<double> best_point;          // empty unless keep_best_points
-  std::vector<TracePoint> trace;           // best-so-far at each checkpoint
-  std::vector<TracePoint> improvements;    // empty unless keep_improvements
+  std::vector<double> best_point;        // empty unless keep_best_points
+  std::vector<TracePoint> trace;         // best-so-far at each checkpoint
+  std::vector<TracePoint> improvements;  // empty unless keep_improvements
 };
 
 /// Called after each run finishes (from a worker thread, serialised by a lock): the record and how
 /// many runs are done out of the total. Must not throw.
-using ExperimentProgress = std::function<void(const RunRecord& record, std::size_t done, std::size_t total)>;
+using ExperimentProgress =
+    std::function<void(const RunRecord& record, std::size_t done, std::size_t total)>;
 
 /// Runs every (algorithm, problem, run) job on spec.threads threads. Records come back in a fixed
 /// order (algorithm-major, then problem, then run) and are byte-identical for any thread count.
 /// Throws std::invalid_argument for an empty or inconsistent spec (naming the field) and whatever
 /// an optimizer or problem throws.
-std::vector<RunRecord> run_experiment(const ExperimentSpec& spec, const ExperimentProgress& progress = {});
+std::vector<RunRecord> run_experiment(const ExperimentSpec& spec,
+                                      const ExperimentProgress& progress = {});
 
 /// Index of the record of (algorithm, problem, run) in run_experiment's result.
-inline std::size_t record_index(const ExperimentSpec& spec, std::size_t algorithm, std::size_t problem,
-                                int run) {
+inline std::size_t record_index(const ExperimentSpec& spec, std::size_t algorithm,
+                                std::size_t problem, int run) {
   return (algorithm * spec.problems.size() + problem) * static_cast<std::size_t>(spec.runs) +
          static_cast<std::size_t>(run);
 }
 
 /// Checkpoints for convergence traces up to `budget`: `per_decade` log-spaced counts per decade
 /// from 1, plus `linear` evenly spaced counts, plus the budget itself; ascending, unique.
-std::vector<std::uint64_t> trace_checkpoints(std::uint64_t budget, int per_decade = 10, int linear = 50);
+std::vector<std::uint64_t> trace_checkpoints(std::uint64_t budget, int per_decade = 10,
+                                             int linear = 50);
 
 /// Summary of a set of final values, as in the paper's Tables 2 and 4.
 struct RunStatistics {
@@ -93,8 +96,8 @@ struct RunStatistics {
   double worst = 0.0;
   double mean = 0.0;
   double median = 0.0;
-  double std = 0.0;               // sample standard deviation (n − 1); 0 for one run
-  std::size_t exact_zeros = 0;    // runs whose best is exactly 0.0
+  double std = 0.0;                 // sample standard deviation (n − 1); 0 for one run
+  std::size_t exact_zeros = 0;      // runs whose best is exactly 0.0
   std::size_t below_threshold = 0;  // runs whose best is < threshold
 };
 

@@ -54,8 +54,9 @@ class FireflyRun {
       sort_by_value();
       // t/N of eq. (4) as the fraction of the post-initialisation budget already spent: equal to
       // generation/total-generations when every generation costs the same, exact otherwise.
-      const double progress =
-          after_init == 0 ? 1.0 : static_cast<double>(ev_.used() - init_used) / static_cast<double>(after_init);
+      const double progress = after_init == 0 ? 1.0
+                                              : static_cast<double>(ev_.used() - init_used) /
+                                                    static_cast<double>(after_init);
       gamma_ = p_.gamma_begin + progress * (p_.gamma_end - p_.gamma_begin);
       alpha_ = p_.alpha_begin + progress * (p_.alpha_end - p_.alpha_begin);
       if (p_.jacobi) {
@@ -125,10 +126,14 @@ class FireflyRun {
   // s of the step for the scalar variants, from a (mean) Euclidean distance r.
   double scalar_scale(double r) const {
     switch (p_.step) {
-      case AmfaStep::kLiteral: return r;
-      case AmfaStep::kRootD: return r / std::sqrt(static_cast<double>(dim_));
-      case AmfaStep::kFixed: return 1.0;
-      case AmfaStep::kPerCoordinate: break;
+      case AmfaStep::kLiteral:
+        return r;
+      case AmfaStep::kRootD:
+        return r / std::sqrt(static_cast<double>(dim_));
+      case AmfaStep::kFixed:
+        return 1.0;
+      case AmfaStep::kPerCoordinate:
+        break;
     }
     return 1.0;
   }
@@ -233,7 +238,8 @@ RunResult run_firefly(const FireflyParams& p, int population, const Problem& pro
 
 }  // namespace
 
-RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const {
+RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& settings,
+                                Rng& rng) const {
   const FireflyParams p{.beta0 = options_.beta0,
                         .gamma_begin = options_.gamma,
                         .gamma_end = options_.gamma,
@@ -250,7 +256,8 @@ RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& setti
   return run_firefly(p, population_, problem, settings, rng);
 }
 
-RunResult AmfaOptimizer::minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const {
+RunResult AmfaOptimizer::minimize(const Problem& problem, const RunSettings& settings,
+                                  Rng& rng) const {
   const FireflyParams p{.beta0 = options_.beta0,
                         .gamma_begin = options_.gamma_begin,
                         .gamma_end = options_.gamma_end,

@@ -21,7 +21,8 @@ class Mutation {
     const double mean = static_cast<double>(length) * p;
     use_count_ = p > 0.0 && p <= 0.25 && mean <= 32.0;
     if (!use_count_) return;
-    // pmf(0) = (1 − p)^L, pmf(k+1) = pmf(k)·(L − k)/(k + 1)·p/(1 − p); stop once the tail is < 2^-60.
+    // pmf(0) = (1 − p)^L, pmf(k+1) = pmf(k)·(L − k)/(k + 1)·p/(1 − p); stop once the tail is <
+    // 2^-60.
     double pmf = std::exp(static_cast<double>(length) * std::log1p(-p));
     double cdf = 0.0;
     const double ratio = p / (1.0 - p);
@@ -112,9 +113,9 @@ class GaRun {
       for (std::size_t i = 0; i < m; ++i) cumulative[i] = (total += weights[i]);
       std::size_t produced = 0;
       if (o_.elitism) {
-        const auto best = std::min_element(pop_.begin(), pop_.end(), [](const auto& l, const auto& r) {
-          return l.value < r.value;
-        });
+        const auto best =
+            std::min_element(pop_.begin(), pop_.end(),
+                             [](const auto& l, const auto& r) { return l.value < r.value; });
         next[0] = *best;
         produced = 1;
       }
@@ -154,7 +155,8 @@ class GaRun {
     const double inv = 1.0 / static_cast<double>(max_gene_);
     for (std::size_t d = 0; d < dim_; ++d) {
       const double w = b_.upper[d] - b_.lower[d];
-      x_[d] = std::clamp(b_.lower[d] + w * (static_cast<double>(genes[d]) * inv), b_.lower[d], b_.upper[d]);
+      x_[d] = std::clamp(b_.lower[d] + w * (static_cast<double>(genes[d]) * inv), b_.lower[d],
+                         b_.upper[d]);
     }
     const double f = ev_.evaluate(std::span<double>(x_.data(), dim_));
     if (ev_.improves()) encode(x_.data(), genes.data());
@@ -234,7 +236,8 @@ class GaRun {
 
 }  // namespace
 
-RunResult GaOptimizer::minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const {
+RunResult GaOptimizer::minimize(const Problem& problem, const RunSettings& settings,
+                                Rng& rng) const {
   detail::check_settings(settings);
   Evaluator ev(problem, settings.max_evaluations, settings.use_improve);
   GaRun run(options_, problem.bounds(), ev, rng);

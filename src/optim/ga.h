@@ -19,7 +19,8 @@ namespace auvplan::optim {
 class GaOptimizer final : public Optimizer {
  public:
   /// `options` must be valid (make_optimizer validates); population >= 2.
-  GaOptimizer(const GaOptions& options, int population) : options_(options), population_(population) {}
+  GaOptimizer(const GaOptions& options, int population)
+      : options_(options), population_(population) {}
   std::string_view id() const override { return "ga"; }
   RunResult minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const override;
 

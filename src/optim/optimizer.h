@@ -40,7 +40,8 @@ class Optimizer {
  public:
   virtual ~Optimizer() = default;
   virtual std::string_view id() const = 0;
-  virtual RunResult minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const = 0;
+  virtual RunResult minimize(const Problem& problem, const RunSettings& settings,
+                             Rng& rng) const = 0;
 };
 
 /// Stable ids of every optimizer, in report order.

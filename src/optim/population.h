@@ -19,8 +19,8 @@ namespace auvplan::optim::detail {
 struct Population {
   std::size_t size = 0;
   std::size_t dimension = 0;
-  std::vector<double> x;       // size × dimension
-  std::vector<double> value;   // size
+  std::vector<double> x;      // size × dimension
+  std::vector<double> value;  // size
   double* row(std::size_t i) { return x.data() + i * dimension; }
   const double* row(std::size_t i) const { return x.data() + i * dimension; }
 };
@@ -58,7 +58,8 @@ inline double evaluate_point(Evaluator& ev, double* x, std::size_t dim, bool kee
 }
 
 /// draw_initial, then evaluates the points in order (keeping repaired points unless
-/// `keep_repaired` is false). Stops early when the budget runs out; returns how many were evaluated.
+/// `keep_repaired` is false). Stops early when the budget runs out; returns how many were
+/// evaluated.
 inline std::size_t initialize(Population& pop, std::size_t size, Evaluator& ev, Rng& rng,
                               bool keep_repaired = true) {
   draw_initial(pop, size, ev.problem().bounds(), rng);
@@ -83,7 +84,8 @@ struct UniformPair {
 };
 inline UniformPair uniform_pair(Rng& rng) {
   const std::uint64_t u = rng.next_u64();
-  return {static_cast<double>(u >> 32) * 0x1.0p-32, static_cast<double>(u & 0xffffffffULL) * 0x1.0p-32};
+  return {static_cast<double>(u >> 32) * 0x1.0p-32,
+          static_cast<double>(u & 0xffffffffULL) * 0x1.0p-32};
 }
 
 /// eps[d] uniform in [-0.5, 0.5), 32-bit resolution, two coordinates per 64-bit draw.

@@ -19,8 +19,8 @@ struct Bounds {
   }
 };
 
-/// A minimisation problem. Open set: the six benchmark functions, the AUV path cost, anything a user
-/// adds. Implementations are immutable after construction and safe to share between threads.
+/// A minimisation problem. Open set: the six benchmark functions, the AUV path cost, anything a
+/// user adds. Implementations are immutable after construction and safe to share between threads.
 class Problem {
  public:
   virtual ~Problem() = default;

@@ -9,7 +9,8 @@
 
 namespace auvplan::optim {
 
-RunResult PsoOptimizer::minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const {
+RunResult PsoOptimizer::minimize(const Problem& problem, const RunSettings& settings,
+                                 Rng& rng) const {
   detail::check_settings(settings);
   Evaluator ev(problem, settings.max_evaluations, settings.use_improve);
   const Bounds& b = problem.bounds();

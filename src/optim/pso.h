@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Particle swarm optimisation, the paper's baseline (section 5.1; parameters of its reference [10]).
+// Particle swarm optimisation, the paper's baseline (section 5.1; parameters of its reference
+// [10]).
 #pragma once
 
 #include <string_view>
@@ -20,7 +21,8 @@ namespace auvplan::optim {
 class PsoOptimizer final : public Optimizer {
  public:
   /// `options` must be valid (make_optimizer validates); population >= 2.
-  PsoOptimizer(const PsoOptions& options, int population) : options_(options), population_(population) {}
+  PsoOptimizer(const PsoOptions& options, int population)
+      : options_(options), population_(population) {}
   std::string_view id() const override { return "pso"; }
   RunResult minimize(const Problem& problem, const RunSettings& settings, Rng& rng) const override;
 

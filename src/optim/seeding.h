@@ -21,7 +21,8 @@ constexpr std::uint64_t stable_hash(std::string_view text) {
 /// Seed of item `index` of the stream named `key` under `base_seed`: derive_seed(base_seed ^
 /// stable_hash(key), index). Naming streams by a stable key (e.g. "sphere/small") rather than by a
 /// position in a list keeps a result the same whatever else was selected in the same experiment.
-constexpr std::uint64_t stream_seed(std::uint64_t base_seed, std::string_view key, std::uint64_t index) {
+constexpr std::uint64_t stream_seed(std::uint64_t base_seed, std::string_view key,
+                                    std::uint64_t index) {
   return derive_seed(base_seed ^ stable_hash(key), index);
 }
 

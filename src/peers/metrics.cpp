@@ -99,10 +99,10 @@ std::string metrics_csv(const planning::PlanResult& result) {
       "turning_rad,evaluations,seconds\n";
   for (const auto& run : result.runs) {
     const PathMetrics m = path_metrics(run);
-    out +=
-        fmt::format("{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.6f}\n", csv::quote(run.algorithm),
-                    run.run, planning::to_string(run.status), m.length_planning_m, m.length_km,
-                    m.min_clearance_m, m.mean_clearance_m, m.turning_rad, m.evaluations, m.seconds);
+    out += fmt::format("{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.6f}\n",
+                       csv::quote(run.algorithm), run.run, planning::to_string(run.status),
+                       m.length_planning_m, m.length_km, m.min_clearance_m, m.mean_clearance_m,
+                       m.turning_rad, m.evaluations, m.seconds);
   }
   return out;
 }

@@ -16,7 +16,7 @@ using schema::number;
 using schema::open;
 
 namespace {
-constexpr double kMaxDepthM = 11000.0;  // deeper than the Challenger Deep: a file's typo guard
+constexpr double kMaxDepthM = 11000.0;   // deeper than the Challenger Deep: a file's typo guard
 constexpr double kMaxTurnRadiusM = 1e6;  // a turn radius wider than any region
 constexpr double kMaxSpeedMS = 100.0;    // faster than any underwater vehicle
 }  // namespace

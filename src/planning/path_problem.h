@@ -105,8 +105,9 @@ class LimitCounter {
   /// point(i) (a LocalPoint for i in [0, count)) to `terms`.
   template <typename PointAt>
   void count(std::size_t count, PointAt point, CostTerms& terms) const {
-    visit(count, point, [&](std::size_t) { ++terms.steep_segments; },
-          [&](std::size_t) { ++terms.cramped_segments; });
+    visit(
+        count, point, [&](std::size_t) { ++terms.steep_segments; },
+        [&](std::size_t) { ++terms.cramped_segments; });
   }
   /// Calls steep(s) for every steep segment s (from point s to s + 1) and cramped(s) for every
   /// cramped one, in order.

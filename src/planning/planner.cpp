@@ -166,9 +166,10 @@ std::string sign_hint(const terrain::Terrain& terrain, const EndpointCheck& end)
   const auto land = std::count_if(z.begin(), z.end(), [](double v) { return v > 0.0; });
   const double share = static_cast<double>(land) / static_cast<double>(z.size());
   if (share <= 0.5) return {};
-  return fmt::format("; {:.0f} % of the seabed grid is above sea level too: if the file holds "
-                     "depths (positive down), set bathymetry.sign: depth",
-                     std::floor(100.0 * share));
+  return fmt::format(
+      "; {:.0f} % of the seabed grid is above sea level too: if the file holds "
+      "depths (positive down), set bathymetry.sign: depth",
+      std::floor(100.0 * share));
 }
 
 }  // namespace
@@ -189,7 +190,8 @@ void finish_run(const PathProblem& problem, RunPlan& run, double check_step) {
   run.status = run.trajectory_check.feasible ? PlanStatus::kFeasible : PlanStatus::kInfeasible;
 }
 
-void locate_run(const LocalFrame& frame, RunPlan& run, const GeoPoint& start, const GeoPoint& goal) {
+void locate_run(const LocalFrame& frame, RunPlan& run, const GeoPoint& start,
+                const GeoPoint& goal) {
   run.geo_path = geo_path(frame, run.path, start, goal);
   if (!run.trajectory.shaped) run.length_km = real_length_km(run.geo_path);
   auto& samples = run.trajectory.samples;
@@ -285,8 +287,8 @@ PlanResult plan_path(const terrain::Terrain& terrain, const PlanRequest& request
   std::mutex progress_mutex;
   std::size_t done = 0;
 
-  result.threads = static_cast<unsigned>(
-      std::min<std::size_t>(resolve_thread_count(request.threads), std::max<std::size_t>(total, 1)));
+  result.threads = static_cast<unsigned>(std::min<std::size_t>(
+      resolve_thread_count(request.threads), std::max<std::size_t>(total, 1)));
   parallel_for(total, request.threads, [&](std::size_t task) {
     const std::size_t a = task / runs_per_algorithm;
     const std::size_t r = task % runs_per_algorithm;

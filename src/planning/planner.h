@@ -49,7 +49,7 @@ struct PlanRequest {
   /// derive_seed(seed, r) as always, so one run of a larger experiment can be planned on its
   /// own and gives what it gives there (a sweep's jobs). 0 for every plan of `auvplan plan`.
   int first_run = 0;
-  std::uint64_t seed = 1;                       // run r uses Rng(derive_seed(seed, r))
+  std::uint64_t seed = 1;   // run r uses Rng(derive_seed(seed, r))
   unsigned threads = 1;     // worker threads, 0 = all cores; never changes results
   bool use_improve = true;  // apply the enabled operators through the
                             // optimizer's improve() hook; false = none

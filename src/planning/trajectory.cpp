@@ -426,7 +426,8 @@ std::vector<std::size_t> simplify_samples(const Trajectory& trajectory, double t
     const auto p = real(i), pa = real(a), pb = real(b);
     double ab[3], ap[3], len2 = 0.0, t = 0.0;
     for (int d = 0; d < 3; ++d) ab[d] = pb[d] - pa[d], ap[d] = p[d] - pa[d], len2 += ab[d] * ab[d];
-    if (len2 > 0.0) t = std::clamp((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / len2, 0.0, 1.0);
+    if (len2 > 0.0)
+      t = std::clamp((ap[0] * ab[0] + ap[1] * ab[1] + ap[2] * ab[2]) / len2, 0.0, 1.0);
     double d2 = 0.0;
     for (int d = 0; d < 3; ++d) d2 += (ap[d] - t * ab[d]) * (ap[d] - t * ab[d]);
     return std::sqrt(d2);

@@ -12,9 +12,11 @@
 namespace auvplan::render {
 namespace {
 
-std::vector<std::pair<double, std::string>> ticks_for(const Axis3DOptions& a, double lo, double hi) {
+std::vector<std::pair<double, std::string>> ticks_for(const Axis3DOptions& a, double lo,
+                                                      double hi) {
   if (a.target_ticks < 2) {
-    throw std::invalid_argument(fmt::format("axes box target_ticks must be >= 2, got {}", a.target_ticks));
+    throw std::invalid_argument(
+        fmt::format("axes box target_ticks must be >= 2, got {}", a.target_ticks));
   }
   std::vector<std::pair<double, std::string>> out;
   auto label = [&](double v, double step, const std::string& automatic) {
@@ -52,8 +54,11 @@ void add_axes_box(Scene& scene, const Box3& b, const AxesBoxOptions& o) {
   const double z0 = b.min.z;
 
   const Line3Style edge{.color = o.color, .width_px = o.line_width_px};
-  scene.add_line({{b.min.x, b.min.y, z0}, {b.max.x, b.min.y, z0}, {b.max.x, b.max.y, z0},
-                  {b.min.x, b.max.y, z0}, {b.min.x, b.min.y, z0}},
+  scene.add_line({{b.min.x, b.min.y, z0},
+                  {b.max.x, b.min.y, z0},
+                  {b.max.x, b.max.y, z0},
+                  {b.min.x, b.max.y, z0},
+                  {b.min.x, b.min.y, z0}},
                  edge);
   // Vertical edge at the far end of the near x edge, where the z labels do not collide with y's.
   const double x_vert = x_near == b.max.x ? b.min.x : b.max.x;
@@ -73,14 +78,17 @@ void add_axes_box(Scene& scene, const Box3& b, const AxesBoxOptions& o) {
   const double zspan = b.max.z - b.min.z;
   for (const auto& [v, label] : ticks_for(o.z, b.min.z, b.max.z)) {
     if (v < b.min.z - 1e-9 * zspan || v > b.max.z + 1e-9 * zspan) continue;
-    scene.add_line({{x_vert, y_near, v}, {x_vert + xv_out * o.tick_fraction * dx, y_near, v}}, edge);
+    scene.add_line({{x_vert, y_near, v}, {x_vert + xv_out * o.tick_fraction * dx, y_near, v}},
+                   edge);
     scene.add_label({x_vert + xv_out * o.label_fraction * dx, y_near, v}, label, o.tick_style);
   }
   if (!o.x.label.empty()) {
-    scene.add_label({0.5 * (b.min.x + b.max.x), y_near + y_out * o.title_fraction * dy, z0}, o.x.label, o.label_style);
+    scene.add_label({0.5 * (b.min.x + b.max.x), y_near + y_out * o.title_fraction * dy, z0},
+                    o.x.label, o.label_style);
   }
   if (!o.y.label.empty()) {
-    scene.add_label({x_near + x_out * o.title_fraction * dx, 0.5 * (b.min.y + b.max.y), z0}, o.y.label, o.label_style);
+    scene.add_label({x_near + x_out * o.title_fraction * dx, 0.5 * (b.min.y + b.max.y), z0},
+                    o.y.label, o.label_style);
   }
   if (!o.z.label.empty() && o.z_title_on_top) {
     TextStyle st = o.label_style;

@@ -11,9 +11,9 @@ namespace auvplan::render {
 
 /// One axis of a 3D axes box.
 struct Axis3DOptions {
-  std::string label{};             ///< axis title, e.g. "Longitude"
-  int target_ticks = 5;            ///< about this many ticks (nice 1-2-5 steps), >= 2
-  std::vector<double> ticks{};     ///< explicit tick values (data units); empty = automatic
+  std::string label{};          ///< axis title, e.g. "Longitude"
+  int target_ticks = 5;         ///< about this many ticks (nice 1-2-5 steps), >= 2
+  std::vector<double> ticks{};  ///< explicit tick values (data units); empty = automatic
   std::function<std::string(double)> format{};  ///< tick label from a data value; null = number
   /// Tick label from a data value and the tick step (automatic ticks: their nice step; explicit
   /// ones: the gap between the first two), for labels with the decimals the step needs. Takes
@@ -28,13 +28,17 @@ struct AxesBoxOptions {
   Axis3DOptions z{};
   Color color = Color::hex(0x444444);
   double line_width_px = 1.0;
-  TextStyle tick_style{.size_px = 12.0, .color = Color::hex(0x222222), .halign = HAlign::kCenter,
+  TextStyle tick_style{.size_px = 12.0,
+                       .color = Color::hex(0x222222),
+                       .halign = HAlign::kCenter,
                        .valign = VAlign::kMiddle};
-  TextStyle label_style{.size_px = 14.0, .color = Color::hex(0x222222), .halign = HAlign::kCenter,
+  TextStyle label_style{.size_px = 14.0,
+                        .color = Color::hex(0x222222),
+                        .halign = HAlign::kCenter,
                         .valign = VAlign::kMiddle};
-  double tick_fraction = 0.015;    ///< tick length, fraction of the box's horizontal size
-  double label_fraction = 0.06;    ///< tick-label offset from the box, same unit
-  double title_fraction = 0.17;    ///< axis-title offset from the box, same unit
+  double tick_fraction = 0.015;  ///< tick length, fraction of the box's horizontal size
+  double label_fraction = 0.06;  ///< tick-label offset from the box, same unit
+  double title_fraction = 0.17;  ///< axis-title offset from the box, same unit
   /// Put the z title above the top end of the vertical edge, centred on it, instead of beside
   /// its middle, where it meets the tick labels when the edge points away from the viewer.
   bool z_title_on_top = false;

@@ -11,10 +11,13 @@ namespace auvplan::render {
 namespace {
 
 void check_line_style(const LineStyle& s) {
-  if (!(s.width_px > 0.0)) throw std::invalid_argument(fmt::format("line width_px must be > 0, got {}", s.width_px));
-  if (s.dash.size() % 2 != 0) throw std::invalid_argument("line dash needs an even number of lengths");
+  if (!(s.width_px > 0.0))
+    throw std::invalid_argument(fmt::format("line width_px must be > 0, got {}", s.width_px));
+  if (s.dash.size() % 2 != 0)
+    throw std::invalid_argument("line dash needs an even number of lengths");
   for (double d : s.dash) {
-    if (!(d > 0.0)) throw std::invalid_argument(fmt::format("line dash lengths must be > 0, got {}", d));
+    if (!(d > 0.0))
+      throw std::invalid_argument(fmt::format("line dash lengths must be > 0, got {}", d));
   }
 }
 
@@ -23,7 +26,8 @@ void check_line_style(const LineStyle& s) {
 Canvas::Canvas(int width, int height, Color background, std::shared_ptr<const Font> font)
     : width_(width), height_(height), background_(background), font_(std::move(font)) {
   if (width < 1 || height < 1 || width > 16384 || height > 16384) {
-    throw std::invalid_argument(fmt::format("canvas size must be in [1, 16384], got {}x{}", width, height));
+    throw std::invalid_argument(
+        fmt::format("canvas size must be in [1, 16384], got {}x{}", width, height));
   }
   if (!font_) throw std::invalid_argument("canvas font must not be null");
 }
@@ -37,12 +41,12 @@ void Canvas::polyline(std::span<const Vec2> points, const LineStyle& style,
                       std::span<const Color> colors, bool closed) {
   check_line_style(style);
   if (!colors.empty() && colors.size() != points.size()) {
-    throw std::invalid_argument(fmt::format("polyline colors: expected {} values, got {}",
-                                            points.size(), colors.size()));
+    throw std::invalid_argument(
+        fmt::format("polyline colors: expected {} values, got {}", points.size(), colors.size()));
   }
   if (points.size() < 2) return;
-  commands_.emplace_back(LineCmd{{points.begin(), points.end()}, {colors.begin(), colors.end()},
-                                 style, closed});
+  commands_.emplace_back(
+      LineCmd{{points.begin(), points.end()}, {colors.begin(), colors.end()}, style, closed});
 }
 
 void Canvas::fill_rect(const Rect& rect, Color color) {
@@ -51,8 +55,8 @@ void Canvas::fill_rect(const Rect& rect, Color color) {
 }
 
 void Canvas::stroke_rect(const Rect& r, const LineStyle& style) {
-  const Vec2 pts[4] = {{r.left(), r.top()}, {r.right(), r.top()}, {r.right(), r.bottom()},
-                       {r.left(), r.bottom()}};
+  const Vec2 pts[4] = {
+      {r.left(), r.top()}, {r.right(), r.top()}, {r.right(), r.bottom()}, {r.left(), r.bottom()}};
   polyline(pts, style, {}, true);
 }
 
@@ -75,7 +79,8 @@ void Canvas::image(const Rect& dst, std::shared_ptr<const Image> image, ImageFil
 }
 
 void Canvas::text(Vec2 anchor, std::string_view utf8, const TextStyle& style) {
-  if (!(style.size_px > 0.0)) throw std::invalid_argument(fmt::format("text size_px must be > 0, got {}", style.size_px));
+  if (!(style.size_px > 0.0))
+    throw std::invalid_argument(fmt::format("text size_px must be > 0, got {}", style.size_px));
   if (utf8.empty()) return;
   commands_.emplace_back(TextCmd{anchor, std::string(utf8), style});
 }
@@ -91,15 +96,25 @@ Rect Canvas::text_bounds(Vec2 anchor, std::string_view utf8, const TextStyle& st
   if (style.halign == HAlign::kRight) x0 = -m.width;
   double base = 0.0;
   switch (style.valign) {
-    case VAlign::kTop: base = m.ascent; break;
-    case VAlign::kMiddle: base = 0.5 * (m.ascent - m.descent); break;
-    case VAlign::kBaseline: base = 0.0; break;
-    case VAlign::kBottom: base = -m.descent; break;
+    case VAlign::kTop:
+      base = m.ascent;
+      break;
+    case VAlign::kMiddle:
+      base = 0.5 * (m.ascent - m.descent);
+      break;
+    case VAlign::kBaseline:
+      base = 0.0;
+      break;
+    case VAlign::kBottom:
+      base = -m.descent;
+      break;
   }
   const double theta = style.rotation_deg * std::numbers::pi / 180.0;
   const double c = std::cos(theta), s = std::sin(theta);
-  const Vec2 local[4] = {{x0, base - m.ascent}, {x0 + m.width, base - m.ascent},
-                         {x0 + m.width, base + m.descent}, {x0, base + m.descent}};
+  const Vec2 local[4] = {{x0, base - m.ascent},
+                         {x0 + m.width, base - m.ascent},
+                         {x0 + m.width, base + m.descent},
+                         {x0, base + m.descent}};
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (const Vec2& p : local) {
     const double x = anchor.x + p.x * c + p.y * s, y = anchor.y - p.x * s + p.y * c;

@@ -21,8 +21,8 @@ enum class LineCap { kButt, kSquare, kRound };
 /// Stroke of a 2D line: colour, width and optional dash pattern, all in output pixels.
 struct LineStyle {
   Color color = colors::kBlack;
-  double width_px = 1.0;           ///< > 0; lines are anti-aliased analytically at any width
-  std::vector<double> dash{};        ///< on/off lengths in px (even count, each > 0); empty = solid
+  double width_px = 1.0;       ///< > 0; lines are anti-aliased analytically at any width
+  std::vector<double> dash{};  ///< on/off lengths in px (even count, each > 0); empty = solid
   LineCap cap = LineCap::kButt;
 };
 
@@ -31,9 +31,9 @@ enum class MarkerShape { kCircle, kSquare, kDiamond, kTriangleUp, kTriangleDown,
 /// A 2D point marker: shape, diameter, fill and edge.
 struct MarkerStyle {
   MarkerShape shape = MarkerShape::kCircle;
-  double size_px = 8.0;                 ///< outer diameter
-  Color fill = colors::kBlack;          ///< ignored by kCross and kPlus
-  Color edge = colors::kTransparent;    ///< outline (and the strokes of kCross and kPlus)
+  double size_px = 8.0;               ///< outer diameter
+  Color fill = colors::kBlack;        ///< ignored by kCross and kPlus
+  Color edge = colors::kTransparent;  ///< outline (and the strokes of kCross and kPlus)
   double edge_width_px = 1.0;
 };
 
@@ -45,14 +45,42 @@ enum class ImageFilter { kNearest, kLinear };
 /// size things before anything is drawn.
 class Canvas {
  public:
-  struct LineCmd { std::vector<Vec2> points; std::vector<Color> colors; LineStyle style; bool closed; };
-  struct PolygonCmd { std::vector<Vec2> points; Color color; };
-  struct RectCmd { Rect rect; Color color; };
-  struct MarkerCmd { std::vector<Vec2> centers; MarkerStyle style; };
-  struct ImageCmd { Rect dst; std::shared_ptr<const Image> image; ImageFilter filter; };
-  struct TextCmd { Vec2 anchor; std::string text; TextStyle style; };
-  struct ClipCmd { bool push; Rect rect; };
-  struct SceneCmd { std::shared_ptr<const Scene> scene; Rect viewport; };
+  struct LineCmd {
+    std::vector<Vec2> points;
+    std::vector<Color> colors;
+    LineStyle style;
+    bool closed;
+  };
+  struct PolygonCmd {
+    std::vector<Vec2> points;
+    Color color;
+  };
+  struct RectCmd {
+    Rect rect;
+    Color color;
+  };
+  struct MarkerCmd {
+    std::vector<Vec2> centers;
+    MarkerStyle style;
+  };
+  struct ImageCmd {
+    Rect dst;
+    std::shared_ptr<const Image> image;
+    ImageFilter filter;
+  };
+  struct TextCmd {
+    Vec2 anchor;
+    std::string text;
+    TextStyle style;
+  };
+  struct ClipCmd {
+    bool push;
+    Rect rect;
+  };
+  struct SceneCmd {
+    std::shared_ptr<const Scene> scene;
+    Rect viewport;
+  };
   using Command =
       std::variant<LineCmd, PolygonCmd, RectCmd, MarkerCmd, ImageCmd, TextCmd, ClipCmd, SceneCmd>;
 
@@ -63,7 +91,9 @@ class Canvas {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  Rect bounds() const { return {0.0, 0.0, static_cast<double>(width_), static_cast<double>(height_)}; }
+  Rect bounds() const {
+    return {0.0, 0.0, static_cast<double>(width_), static_cast<double>(height_)};
+  }
   Color background() const { return background_; }
   const Font& font() const { return *font_; }
   const std::shared_ptr<const Font>& font_ptr() const { return font_; }

@@ -10,10 +10,10 @@
 namespace auvplan::render {
 namespace {
 
-constexpr double kPad = 8.0;        // around the chart area
-constexpr double kTickLen = 5.0;    // major tick, outward
+constexpr double kPad = 8.0;      // around the chart area
+constexpr double kTickLen = 5.0;  // major tick, outward
 constexpr double kMinorLen = 3.0;
-constexpr double kTickGap = 3.0;    // tick to label
+constexpr double kTickGap = 3.0;  // tick to label
 
 void check_sizes(const char* what, std::size_t a, std::size_t b) {
   if (a != b) throw std::invalid_argument(fmt::format("{}: x has {} values, y has {}", what, a, b));
@@ -40,7 +40,8 @@ Range axis_range(const AxisOptions& axis, const std::vector<double>& values, con
       throw std::invalid_argument(fmt::format("chart {} axis: log10 limits must be > 0", name));
     }
     if (!have_data && (!axis.min || !axis.max)) {
-      throw std::invalid_argument(fmt::format("chart {} axis: log10 scale needs positive data or min and max", name));
+      throw std::invalid_argument(
+          fmt::format("chart {} axis: log10 scale needs positive data or min and max", name));
     }
     double l = axis.min ? std::log10(*axis.min) : std::log10(lo);
     double h = axis.max ? std::log10(*axis.max) : std::log10(hi);
@@ -52,7 +53,10 @@ Range axis_range(const AxisOptions& axis, const std::vector<double>& values, con
       if (!axis.max) h = std::ceil(h - 1e-9);
     }
     if (h <= l) {
-      if (!axis.max) h = l + 1.0; else l = h - 1.0;
+      if (!axis.max)
+        h = l + 1.0;
+      else
+        l = h - 1.0;
     }
     return {std::pow(10.0, l), std::pow(10.0, h)};
   }
@@ -77,8 +81,8 @@ Range axis_range(const AxisOptions& axis, const std::vector<double>& values, con
 }
 
 std::vector<Tick> make_ticks(const AxisOptions& axis, double lo, double hi, int target) {
-  std::vector<Tick> ticks = axis.scale == AxisScale::kLog10 ? log_ticks(lo, hi, target)
-                                                            : linear_ticks(lo, hi, target);
+  std::vector<Tick> ticks =
+      axis.scale == AxisScale::kLog10 ? log_ticks(lo, hi, target) : linear_ticks(lo, hi, target);
   if (axis.step_format) {
     const double step = axis.scale == AxisScale::kLog10 ? 0.0 : linear_tick_step(lo, hi, target);
     for (Tick& t : ticks) {
@@ -159,7 +163,8 @@ Vec2 ChartLayout::to_px(double x, double y) const { return {x_to_px(x), y_to_px(
 Chart::Chart(ChartOptions options) : options_(std::move(options)) {
   for (const AxisOptions* a : {&options_.x, &options_.y}) {
     if (a->target_ticks < 2) {
-      throw std::invalid_argument(fmt::format("chart axis target_ticks must be >= 2, got {}", a->target_ticks));
+      throw std::invalid_argument(
+          fmt::format("chart axis target_ticks must be >= 2, got {}", a->target_ticks));
     }
   }
 }
@@ -237,16 +242,21 @@ ChartLayout Chart::layout(const Canvas& canvas, const Rect& area) const {
   std::vector<Tick> yt = make_ticks(o.y, l.y_min, l.y_max, o.y.target_ticks);
   std::vector<Tick> xt = make_ticks(o.x, l.x_min, l.x_max, o.x.target_ticks);
   double ytick_w = 0.0;
-  for (const Tick& t : yt) ytick_w = std::max(ytick_w, canvas.measure_text(t.label, o.tick_font_px).width);
+  for (const Tick& t : yt)
+    ytick_w = std::max(ytick_w, canvas.measure_text(t.label, o.tick_font_px).width);
   double xtick_half = 0.0;
-  for (const Tick& t : xt) xtick_half = std::max(xtick_half, 0.5 * canvas.measure_text(t.label, o.tick_font_px).width);
+  for (const Tick& t : xt)
+    xtick_half = std::max(xtick_half, 0.5 * canvas.measure_text(t.label, o.tick_font_px).width);
 
   const double label_h = canvas.measure_text("Ag", o.label_font_px).height();
-  const double title_h = o.title.empty() ? 0.0 : canvas.measure_text(o.title, o.title_font_px).height() + 8.0;
-  double left = area.left() + kPad + (o.y.label.empty() ? 0.0 : label_h + 6.0) + ytick_w + kTickLen + kTickGap;
+  const double title_h =
+      o.title.empty() ? 0.0 : canvas.measure_text(o.title, o.title_font_px).height() + 8.0;
+  double left = area.left() + kPad + (o.y.label.empty() ? 0.0 : label_h + 6.0) + ytick_w +
+                kTickLen + kTickGap;
   double right = area.right() - kPad - std::max(0.0, xtick_half - 2.0);
   double top = area.top() + kPad + title_h + 0.5 * tick_h;
-  double bottom = area.bottom() - kPad - (o.x.label.empty() ? 0.0 : label_h + 4.0) - tick_h - kTickLen - kTickGap;
+  double bottom = area.bottom() - kPad - (o.x.label.empty() ? 0.0 : label_h + 4.0) - tick_h -
+                  kTickLen - kTickGap;
   if (o.color_bar) {
     right = area.right() - kPad - 14.0 -
             color_bar_width(canvas, *o.color_bar, o.tick_font_px, o.label_font_px);
@@ -256,15 +266,16 @@ ChartLayout Chart::layout(const Canvas& canvas, const Rect& area) const {
   top = std::round(top);
   bottom = std::round(bottom);
   if (right - left < 10.0 || bottom - top < 10.0) {
-    throw std::invalid_argument(fmt::format("chart area {}x{} px is too small for its labels",
-                                            area.width, area.height));
+    throw std::invalid_argument(
+        fmt::format("chart area {}x{} px is too small for its labels", area.width, area.height));
   }
   l.plot = {left, top, right - left, bottom - top};
   if (o.aspect > 0.0) {
     auto span = [](double a, double b, AxisScale s) {
       return s == AxisScale::kLog10 ? std::log10(b) - std::log10(a) : b - a;
     };
-    const double ratio = o.aspect * span(l.y_min, l.y_max, l.y_scale) / span(l.x_min, l.x_max, l.x_scale);
+    const double ratio =
+        o.aspect * span(l.y_min, l.y_max, l.y_scale) / span(l.x_min, l.x_max, l.x_scale);
     if (l.plot.height > l.plot.width * ratio) {
       const double h = std::round(l.plot.width * ratio);
       l.plot.y += std::round(0.5 * (l.plot.height - h));
@@ -287,8 +298,9 @@ ChartLayout Chart::layout(const Canvas& canvas, const Rect& area) const {
       for (std::size_t i = 0; i < tk.size(); ++i) {
         if (tk[i].label.empty()) continue;
         const double p = horizontal ? l.x_to_px(tk[i].value) : l.y_to_px(tk[i].value);
-        const double half = horizontal ? 0.5 * canvas.measure_text(tk[i].label, o.tick_font_px).width
-                                       : 0.5 * tick_h;
+        const double half = horizontal
+                                ? 0.5 * canvas.measure_text(tk[i].label, o.tick_font_px).width
+                                : 0.5 * tick_h;
         labelled.push_back(i);
         ext.emplace_back(p - half, p + half);
       }
@@ -338,7 +350,8 @@ ChartLayout Chart::layout(const Canvas& canvas, const Rect& area) const {
   l.x_ticks = std::move(xt);
   l.y_ticks = std::move(yt);
   if (o.color_bar) {
-    l.color_bar_box = Rect{l.plot.right() + 14.0, l.plot.top(), o.color_bar->width_px, l.plot.height};
+    l.color_bar_box =
+        Rect{l.plot.right() + 14.0, l.plot.top(), o.color_bar->width_px, l.plot.height};
   }
   return l;
 }
@@ -385,7 +398,8 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
       if (run.size() < 2) continue;
       std::vector<Vec2> poly;
       for (std::size_t i : run) poly.push_back(l.to_px(s.x[i], s.upper[i]));
-      for (auto it = run.rbegin(); it != run.rend(); ++it) poly.push_back(l.to_px(s.x[*it], s.lower[*it]));
+      for (auto it = run.rbegin(); it != run.rend(); ++it)
+        poly.push_back(l.to_px(s.x[*it], s.lower[*it]));
       canvas.fill_polygon(poly, s.color);
     }
   }
@@ -426,18 +440,24 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
   for (const Tick& t : l.x_ticks) {
     if (t.label.empty()) continue;
     canvas.text({l.x_to_px(t.value), p.bottom() + kTickLen + kTickGap}, t.label,
-                {.size_px = o.tick_font_px, .color = o.text_color, .halign = HAlign::kCenter,
+                {.size_px = o.tick_font_px,
+                 .color = o.text_color,
+                 .halign = HAlign::kCenter,
                  .valign = VAlign::kTop});
   }
   for (const Tick& t : l.y_ticks) {
     if (t.label.empty()) continue;
     canvas.text({p.left() - kTickLen - kTickGap, l.y_to_px(t.value)}, t.label,
-                {.size_px = o.tick_font_px, .color = o.text_color, .halign = HAlign::kRight,
+                {.size_px = o.tick_font_px,
+                 .color = o.text_color,
+                 .halign = HAlign::kRight,
                  .valign = VAlign::kMiddle});
   }
   const double tick_h = canvas.measure_text("0", o.tick_font_px).height();
   if (!o.x.label.empty()) {
-    const TextStyle st{.size_px = o.label_font_px, .color = o.text_color, .halign = HAlign::kCenter,
+    const TextStyle st{.size_px = o.label_font_px,
+                       .color = o.text_color,
+                       .halign = HAlign::kCenter,
                        .valign = VAlign::kTop};
     const Vec2 at{p.center().x, p.bottom() + kTickLen + kTickGap + tick_h + 4.0};
     canvas.text(at, o.x.label, st);
@@ -450,14 +470,19 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
     // it gets a smaller font instead, down to 60 %.
     const double natural = canvas.measure_text(o.y.label, o.label_font_px).width;
     const double fit = natural > p.height ? std::max(0.6, p.height / natural) : 1.0;
-    const TextStyle st{.size_px = o.label_font_px * fit, .color = o.text_color, .halign = HAlign::kCenter,
-                       .valign = VAlign::kBottom, .rotation_deg = 90.0};
+    const TextStyle st{.size_px = o.label_font_px * fit,
+                       .color = o.text_color,
+                       .halign = HAlign::kCenter,
+                       .valign = VAlign::kBottom,
+                       .rotation_deg = 90.0};
     const Vec2 at{p.left() - kTickLen - kTickGap - ytick_w - 6.0, p.center().y};
     canvas.text(at, o.y.label, st);
     l.text_boxes.push_back(canvas.text_bounds(at, o.y.label, st));
   }
   if (!o.title.empty()) {
-    const TextStyle st{.size_px = o.title_font_px, .color = o.text_color, .halign = HAlign::kCenter,
+    const TextStyle st{.size_px = o.title_font_px,
+                       .color = o.text_color,
+                       .halign = HAlign::kCenter,
                        .valign = VAlign::kBottom};
     const Vec2 at{p.center().x, p.top() - 0.5 * tick_h - 6.0};
     canvas.text(at, o.title, st);
@@ -473,8 +498,10 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
     entries.push_back({label, {}, {}, {}});
     return entries.back();
   };
-  for (const auto& s : polygons_) if (!s.label.empty()) entry(s.label).swatch = s.color;
-  for (const auto& s : bands_) if (!s.label.empty()) entry(s.label).swatch = s.color;
+  for (const auto& s : polygons_)
+    if (!s.label.empty()) entry(s.label).swatch = s.color;
+  for (const auto& s : bands_)
+    if (!s.label.empty()) entry(s.label).swatch = s.color;
   for (const auto& s : lines_) {
     if (s.label.empty()) continue;
     LegendEntry& e = entry(s.label);
@@ -483,15 +510,18 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
     if (!s.colors.empty()) e.line->color = s.colors[s.colors.size() / 2];
     e.marker = s.markers;
   }
-  for (const auto& s : scatters_) if (!s.label.empty()) entry(s.label).marker = s.style;
+  for (const auto& s : scatters_)
+    if (!s.label.empty()) entry(s.label).marker = s.style;
   if (!entries.empty() && o.legend != LegendPlacement::kNone) {
     const double fs = o.legend_font_px;
     const double row_h = std::round(fs * 1.5);
     const double sw = 26.0, pad = 7.0;
     double text_w = 0.0;
-    for (const LegendEntry& e : entries) text_w = std::max(text_w, canvas.measure_text(e.label, fs).width);
+    for (const LegendEntry& e : entries)
+      text_w = std::max(text_w, canvas.measure_text(e.label, fs).width);
     const double w = std::ceil(pad + sw + 6.0 + text_w + pad);
-    const double h = std::ceil(2 * pad + row_h * static_cast<double>(entries.size()) - (row_h - fs * 1.2));
+    const double h =
+        std::ceil(2 * pad + row_h * static_cast<double>(entries.size()) - (row_h - fs * 1.2));
     const double inset = 8.0;
     const Rect candidates[] = {
         {p.right() - inset - w, p.top() + inset, w, h},
@@ -505,10 +535,18 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
     };
     Rect box = candidates[0];
     switch (o.legend) {
-      case LegendPlacement::kUpperLeft: box = candidates[1]; break;
-      case LegendPlacement::kLowerLeft: box = candidates[2]; break;
-      case LegendPlacement::kLowerRight: box = candidates[3]; break;
-      case LegendPlacement::kUpperRight: box = candidates[0]; break;
+      case LegendPlacement::kUpperLeft:
+        box = candidates[1];
+        break;
+      case LegendPlacement::kLowerLeft:
+        box = candidates[2];
+        break;
+      case LegendPlacement::kLowerRight:
+        box = candidates[3];
+        break;
+      case LegendPlacement::kUpperRight:
+        box = candidates[0];
+        break;
       default: {
         // Score each candidate by the data it would hide: line, marker and outline samples
         // (points plus every ~3 px along segments) count 10 each, and a grid of points inside the
@@ -527,8 +565,10 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
           }
         };
         std::vector<std::vector<Vec2>> fills;
-        for (const auto& s : lines_) for (const auto& r : runs(l, s.x, s.y)) sample_run(r);
-        for (const auto& s : scatters_) for (const auto& r : runs(l, s.x, s.y)) sample_run(r);
+        for (const auto& s : lines_)
+          for (const auto& r : runs(l, s.x, s.y)) sample_run(r);
+        for (const auto& s : scatters_)
+          for (const auto& r : runs(l, s.x, s.y)) sample_run(r);
         for (const auto& s : polygons_) {
           for (const auto& r : runs(l, s.x, s.y)) fills.push_back(r);
         }
@@ -548,7 +588,8 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
           bool in = false;
           for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
             if ((poly[i].y > q.y) != (poly[j].y > q.y) &&
-                q.x < poly[j].x + (poly[i].x - poly[j].x) * (q.y - poly[j].y) / (poly[i].y - poly[j].y)) {
+                q.x < poly[j].x +
+                          (poly[i].x - poly[j].x) * (q.y - poly[j].y) / (poly[i].y - poly[j].y)) {
               in = !in;
             }
           }
@@ -587,7 +628,8 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
       const LegendEntry& e = entries[i];
       const double cy = box.y + pad + 0.6 * fs + row_h * static_cast<double>(i);
       const double x0 = box.x + pad, x1 = x0 + sw;
-      if (e.swatch) canvas.fill_rect({x0, std::round(cy - 0.45 * fs), sw, std::round(0.9 * fs)}, *e.swatch);
+      if (e.swatch)
+        canvas.fill_rect({x0, std::round(cy - 0.45 * fs), sw, std::round(0.9 * fs)}, *e.swatch);
       if (e.line) canvas.line({x0, cy}, {x1, cy}, *e.line);
       if (e.marker) canvas.marker({0.5 * (x0 + x1), cy}, *e.marker);
       canvas.text({x1 + 6.0, cy}, e.label,
@@ -597,8 +639,8 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
   }
 
   if (o.color_bar) {
-    const std::vector<Rect> boxes =
-        draw_color_bar(canvas, *l.color_bar_box, *o.color_bar, o.tick_font_px, o.label_font_px, o.text_color);
+    const std::vector<Rect> boxes = draw_color_bar(canvas, *l.color_bar_box, *o.color_bar,
+                                                   o.tick_font_px, o.label_font_px, o.text_color);
     l.text_boxes.insert(l.text_boxes.end(), boxes.begin(), boxes.end());
   }
   return l;
@@ -631,7 +673,8 @@ double color_bar_width(const Canvas& canvas, const ColorBarOptions& o, double ti
   for (const Tick& t : color_bar_ticks(o, 0.0, 0.0)) {
     label_w = std::max(label_w, canvas.measure_text(t.label, tick_font_px).width);
   }
-  const double title = o.label.empty() ? 0.0 : canvas.measure_text("Ag", label_font_px).height() + 6.0;
+  const double title =
+      o.label.empty() ? 0.0 : canvas.measure_text("Ag", label_font_px).height() + 6.0;
   return o.width_px + kTickLen + kTickGap + label_w + title;
 }
 
@@ -648,7 +691,10 @@ std::vector<Rect> draw_color_bar(Canvas& canvas, const Rect& bar, const ColorBar
   for (int r = 0; r < n; ++r) {
     const double f = (r + 0.5) / n;
     const double v = o.min_at_top ? lo + f * (hi - lo) : hi - f * (hi - lo);
-    img->set(0, r, o.color_of ? o.color_of(v) : o.hinge ? map.map_hinged(v, lo, *o.hinge, hi) : map.map(v, lo, hi));
+    img->set(0, r,
+             o.color_of ? o.color_of(v)
+             : o.hinge  ? map.map_hinged(v, lo, *o.hinge, hi)
+                        : map.map(v, lo, hi));
   }
   canvas.image(bar, img, ImageFilter::kNearest);
   const LineStyle axis{.color = Color::hex(0x444444), .width_px = 1.0};
@@ -667,8 +713,11 @@ std::vector<Rect> draw_color_bar(Canvas& canvas, const Rect& bar, const ColorBar
     boxes.push_back(b);
   }
   if (!o.label.empty()) {
-    const TextStyle st{.size_px = label_font_px, .color = text_color, .halign = HAlign::kCenter,
-                       .valign = VAlign::kTop, .rotation_deg = 90.0};
+    const TextStyle st{.size_px = label_font_px,
+                       .color = text_color,
+                       .halign = HAlign::kCenter,
+                       .valign = VAlign::kTop,
+                       .rotation_deg = 90.0};
     const Vec2 at{bar.right() + kTickLen + kTickGap + label_w + 6.0, bar.center().y};
     canvas.text(at, o.label, st);
     boxes.push_back(canvas.text_bounds(at, o.label, st));
@@ -697,9 +746,12 @@ Rect draw_scale_bar(Canvas& canvas, Vec2 origin, double px_per_unit, const std::
   const double y = origin.y;
   canvas.line({origin.x, y}, {origin.x + len_px, y}, bar);
   canvas.line({origin.x, y + 1.0}, {origin.x, y - 6.0}, {.color = colors::kBlack, .width_px = 1.5});
-  canvas.line({origin.x + len_px, y + 1.0}, {origin.x + len_px, y - 6.0}, {.color = colors::kBlack, .width_px = 1.5});
+  canvas.line({origin.x + len_px, y + 1.0}, {origin.x + len_px, y - 6.0},
+              {.color = colors::kBlack, .width_px = 1.5});
   canvas.text({origin.x + 0.5 * len_px, y - 8.0}, label,
-              {.size_px = font_px, .color = colors::kBlack, .halign = HAlign::kCenter,
+              {.size_px = font_px,
+               .color = colors::kBlack,
+               .halign = HAlign::kCenter,
                .valign = VAlign::kBottom});
   return box;
 }

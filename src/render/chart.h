@@ -15,14 +15,14 @@ namespace auvplan::render {
 
 /// One axis of a chart.
 struct AxisOptions {
-  std::string label{};                 ///< axis title with units, e.g. "Depth (m)"
+  std::string label{};  ///< axis title with units, e.g. "Depth (m)"
   AxisScale scale = AxisScale::kLinear;
-  std::optional<double> min{};         ///< data range; unset = from the data
+  std::optional<double> min{};  ///< data range; unset = from the data
   std::optional<double> max{};
-  bool nice = true;                    ///< widen an automatic linear range to whole ticks
-  double padding = 0.0;                ///< automatic ranges grow by this fraction on each side
-  bool reversed = false;               ///< values grow right-to-left / top-to-bottom (depth)
-  int target_ticks = 6;                ///< about this many labelled ticks, >= 2
+  bool nice = true;       ///< widen an automatic linear range to whole ticks
+  double padding = 0.0;   ///< automatic ranges grow by this fraction on each side
+  bool reversed = false;  ///< values grow right-to-left / top-to-bottom (depth)
+  int target_ticks = 6;   ///< about this many labelled ticks, >= 2
   std::function<std::string(double)> format{};  ///< tick label text; null = automatic
   /// Tick label text from the value and the tick step, so labels get the decimals that step
   /// needs ("16.5°N" at 0.5° steps, "16°N" at 1°). When labels do not fit, the chart asks for
@@ -30,7 +30,7 @@ struct AxisOptions {
   /// the tick's own decade, 10^floor(log10 v). Takes precedence over `format`; null = `format`
   /// or automatic.
   std::function<std::string(double value, double step)> step_format{};
-  bool grid = true;                    ///< light grid lines at major ticks
+  bool grid = true;  ///< light grid lines at major ticks
 };
 
 /// Where the legend goes; kAuto picks the corner inside the plot that covers the least data.
@@ -39,11 +39,11 @@ enum class LegendPlacement { kAuto, kUpperRight, kUpperLeft, kLowerLeft, kLowerR
 /// A polyline series in data coordinates. Non-finite points (and non-positive ones on log axes)
 /// break the line.
 struct LineSeries {
-  std::string label{};                 ///< legend text; empty = not in the legend
+  std::string label{};  ///< legend text; empty = not in the legend
   std::vector<double> x{};
   std::vector<double> y{};
   LineStyle style{};
-  std::vector<Color> colors{};         ///< per point (e.g. path coloured by depth); empty = style
+  std::vector<Color> colors{};           ///< per point (e.g. path coloured by depth); empty = style
   std::optional<MarkerStyle> markers{};  ///< markers at the points
 };
 
@@ -90,11 +90,11 @@ struct Annotation {
 
 /// A vertical colour bar: gradient, ticks, tick labels and a label (e.g. "Depth (m)").
 struct ColorBarOptions {
-  std::string colormap = "deep";       ///< Colormap::named id
-  double min = 0.0;                    ///< value at the bottom (or top if min_at_top)
+  std::string colormap = "deep";  ///< Colormap::named id
+  double min = 0.0;               ///< value at the bottom (or top if min_at_top)
   double max = 1.0;
-  std::optional<double> hinge{};       ///< for hinged maps (topo): Colormap::map_hinged
-  bool min_at_top = false;             ///< true for depth: shallow at the top, deep at the bottom
+  std::optional<double> hinge{};  ///< for hinged maps (topo): Colormap::map_hinged
+  bool min_at_top = false;        ///< true for depth: shallow at the top, deep at the bottom
   std::string label{};
   int target_ticks = 6;
   std::function<std::string(double)> format{};

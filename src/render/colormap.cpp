@@ -19,7 +19,8 @@ namespace auvplan::render {
 namespace {
 
 constexpr std::array<std::string_view, 10> kEmbedded = {
-    "deep", "topo", "viridis", "cividis", "batlow", "thermal", "haline", "ice", "okabe_ito", "tab10"};
+    "deep",    "topo",   "viridis", "cividis",   "batlow",
+    "thermal", "haline", "ice",     "okabe_ito", "tab10"};
 
 bool is_categorical(std::string_view id) { return id == "okabe_ito" || id == "tab10"; }
 
@@ -31,7 +32,9 @@ double linear_to_srgb(double c) {
   return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
 constexpr double kWhiteX = 0.95047, kWhiteY = 1.0, kWhiteZ = 1.08883;
-double lab_f(double t) { return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0; }
+double lab_f(double t) {
+  return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0;
+}
 double lab_finv(double t) {
   return t * t * t > 216.0 / 24389.0 ? t * t * t : (116.0 * t - 16.0) * 27.0 / 24389.0;
 }
@@ -50,16 +53,18 @@ Color from_lab(const std::array<double, 3>& lab) {
   const double r = 3.2406 * x - 1.5372 * y - 0.4986 * z;
   const double g = -0.9689 * x + 1.8758 * y + 0.0415 * z;
   const double b = 0.0557 * x - 0.2040 * y + 1.0570 * z;
-  auto enc = [](double v) { return static_cast<float>(std::clamp(linear_to_srgb(std::clamp(v, 0.0, 1.0)), 0.0, 1.0)); };
+  auto enc = [](double v) {
+    return static_cast<float>(std::clamp(linear_to_srgb(std::clamp(v, 0.0, 1.0)), 0.0, 1.0));
+  };
   return {enc(r), enc(g), enc(b), 1.0f};
 }
 
 // Blue (59, 76, 192) – light grey (221, 221, 221) – red (180, 4, 38): the end and middle colours
 // of Moreland's "cool to warm" map, joined by straight lines in CIELAB (not his Msh path).
 std::vector<Color> build_diverging() {
-  const std::array<std::array<double, 3>, 3> anchors = {
-      to_lab(Color::rgb8(59, 76, 192)), to_lab(Color::rgb8(221, 221, 221)),
-      to_lab(Color::rgb8(180, 4, 38))};
+  const std::array<std::array<double, 3>, 3> anchors = {to_lab(Color::rgb8(59, 76, 192)),
+                                                        to_lab(Color::rgb8(221, 221, 221)),
+                                                        to_lab(Color::rgb8(180, 4, 38))};
   std::vector<Color> out;
   constexpr int kN = 256;
   for (int i = 0; i < kN; ++i) {
@@ -67,7 +72,8 @@ std::vector<Color> build_diverging() {
     const int seg = t < 1.0 ? 0 : 1;
     const double u = t - seg;
     std::array<double, 3> lab{};
-    for (int k = 0; k < 3; ++k) lab[k] = anchors[seg][k] + u * (anchors[seg + 1][k] - anchors[seg][k]);
+    for (int k = 0; k < 3; ++k)
+      lab[k] = anchors[seg][k] + u * (anchors[seg + 1][k] - anchors[seg][k]);
     out.push_back(from_lab(lab));
   }
   return out;
@@ -111,9 +117,9 @@ Colormap load_base(std::string_view id) {
       const std::string path = fmt::format("data/colormaps/{}.csv", id);
       const std::string_view text = detail::embedded_resource(path);
       if (text.empty()) throw std::logic_error("colormap " + path + " is not embedded");
-      return Colormap(std::string(id), parse_colormap_csv(text, path),
-                      is_categorical(id) ? Colormap::Kind::kCategorical
-                                         : Colormap::Kind::kContinuous);
+      return Colormap(
+          std::string(id), parse_colormap_csv(text, path),
+          is_categorical(id) ? Colormap::Kind::kCategorical : Colormap::Kind::kContinuous);
     }
   }
   std::string known_list;

@@ -186,7 +186,7 @@ const GlyphAtlas& Font::atlas(double pixel_size) const {
   atlas->height = height;
   for (std::size_t i = 0; i < cps.size(); ++i) {
     const stbtt_packedchar& p = packed[i];
-    atlas->glyphs[static_cast<std::uint32_t>(cps[i])] = {p.x0, p.y0, p.x1, p.y1,
+    atlas->glyphs[static_cast<std::uint32_t>(cps[i])] = {p.x0,   p.y0,   p.x1,    p.y1,
                                                          p.xoff, p.yoff, p.xoff2, p.yoff2};
   }
   atlas->id = g_next_atlas_id.fetch_add(1);
@@ -212,10 +212,18 @@ std::vector<GlyphQuad> Font::layout(std::string_view utf8, const TextStyle& styl
   if (style.halign == HAlign::kRight) dx = -m.width;
   double dy = 0.0;  // baseline offset, y down
   switch (style.valign) {
-    case VAlign::kTop: dy = m.ascent; break;
-    case VAlign::kMiddle: dy = 0.5 * (m.ascent - m.descent); break;
-    case VAlign::kBaseline: dy = 0.0; break;
-    case VAlign::kBottom: dy = -m.descent; break;
+    case VAlign::kTop:
+      dy = m.ascent;
+      break;
+    case VAlign::kMiddle:
+      dy = 0.5 * (m.ascent - m.descent);
+      break;
+    case VAlign::kBaseline:
+      dy = 0.0;
+      break;
+    case VAlign::kBottom:
+      dy = -m.descent;
+      break;
   }
   const double theta = style.rotation_deg * std::numbers::pi / 180.0;
   const double c = std::cos(theta), s = std::sin(theta);

@@ -22,11 +22,11 @@ enum class VAlign { kTop, kMiddle, kBaseline, kBottom };
 
 /// How a text run looks and where it sits relative to its anchor point.
 struct TextStyle {
-  double size_px = 12.0;           ///< em size in output pixels (CSS-like font-size), > 0
-  Color color = colors::kBlack;    ///< fill colour (alpha multiplies coverage)
-  HAlign halign = HAlign::kLeft;   ///< horizontal anchor
+  double size_px = 12.0;              ///< em size in output pixels (CSS-like font-size), > 0
+  Color color = colors::kBlack;       ///< fill colour (alpha multiplies coverage)
+  HAlign halign = HAlign::kLeft;      ///< horizontal anchor
   VAlign valign = VAlign::kBaseline;  ///< vertical anchor
-  double rotation_deg = 0.0;       ///< counter-clockwise rotation about the anchor; 90 for y labels
+  double rotation_deg = 0.0;  ///< counter-clockwise rotation about the anchor; 90 for y labels
 };
 
 /// Size of a text run in pixels: advance width, and the font's ascent/descent at that size.
@@ -49,15 +49,15 @@ struct GlyphQuad {
 /// but GL-free: the backend uploads `coverage` as a texture.
 struct GlyphAtlas {
   struct Glyph {
-    std::uint16_t x0, y0, x1, y1;  ///< atlas pixel rectangle
+    std::uint16_t x0, y0, x1, y1;    ///< atlas pixel rectangle
     float xoff, yoff, xoff2, yoff2;  ///< quad relative to the pen, in atlas pixels
   };
   double pixel_size = 0.0;  ///< em size the glyphs were rasterised at
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> coverage{};  ///< width × height, row 0 at the top
+  std::vector<std::uint8_t> coverage{};   ///< width × height, row 0 at the top
   std::map<std::uint32_t, Glyph> glyphs;  ///< by Unicode code point
-  std::uint64_t id = 0;  ///< process-unique, for texture caches
+  std::uint64_t id = 0;                   ///< process-unique, for texture caches
 };
 
 /// A TrueType font (stb_truetype): measures text and lays it out as glyph quads. Covers ASCII,

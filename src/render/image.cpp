@@ -91,7 +91,8 @@ Image::Image(int width, int height, Color fill) : width_(width), height_(height)
 const std::uint8_t* Image::at(int x, int y) const {
   assert(x >= 0 && x < width_ && y >= 0 && y < height_);
   return pixels_.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                           static_cast<std::size_t>(x)) * 3;
+                           static_cast<std::size_t>(x)) *
+                              3;
 }
 
 std::uint8_t* Image::at(int x, int y) {
@@ -115,7 +116,8 @@ void PngOptions::validate() const {
     throw std::invalid_argument(
         fmt::format("png.compression_level must be in [1, 9], got {}", compression_level));
   }
-  if (!(dpi >= 0.0) || dpi > 1e6) throw std::invalid_argument(fmt::format("png.dpi must be in [0, 1e6], got {}", dpi));
+  if (!(dpi >= 0.0) || dpi > 1e6)
+    throw std::invalid_argument(fmt::format("png.dpi must be in [0, 1e6], got {}", dpi));
 }
 
 std::uint32_t crc32(std::span<const std::uint8_t> bytes, std::uint32_t crc) {
@@ -140,12 +142,12 @@ std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& optio
   if (options.dpi > 0.0) chunks.push_back(make_phys_chunk(options.dpi));
   for (const PngText& t : options.text) chunks.push_back(make_text_chunk(t));
 
-  std::vector<std::uint8_t> png =
-      detail::stb_encode_png_rgb(image.pixels().data(), image.width(), image.height(),
-                                 options.compression_level);
+  std::vector<std::uint8_t> png = detail::stb_encode_png_rgb(
+      image.pixels().data(), image.width(), image.height(), options.compression_level);
   // stb writes signature (8) + IHDR (4 + 4 + 13 + 4 = 25): insert the tEXt chunks right after.
   constexpr std::size_t kAfterIhdr = 8 + 25;
-  if (png.size() < kAfterIhdr || std::string_view(reinterpret_cast<const char*>(&png[12]), 4) != "IHDR") {
+  if (png.size() < kAfterIhdr ||
+      std::string_view(reinterpret_cast<const char*>(&png[12]), 4) != "IHDR") {
     throw std::runtime_error("stb_image_write produced an unexpected PNG layout");
   }
   // Sized up front and filled with memcpy (GCC 12 warns falsely about chained vector inserts).
@@ -201,7 +203,8 @@ Image decode_png(std::span<const std::uint8_t> bytes, const std::string& label) 
   int w = 0, h = 0;
   std::string reason;
   std::vector<std::uint8_t> rgb = detail::stb_decode_rgb(bytes, w, h, reason);
-  if (rgb.empty()) throw InputError(fmt::format("{}: error: not a readable PNG: {}", label, reason));
+  if (rgb.empty())
+    throw InputError(fmt::format("{}: error: not a readable PNG: {}", label, reason));
   Image img(w, h);
   std::copy(rgb.begin(), rgb.end(), img.pixels().begin());
   return img;
@@ -209,8 +212,8 @@ Image decode_png(std::span<const std::uint8_t> bytes, const std::string& label) 
 
 Image read_png(const std::filesystem::path& path) {
   const std::string data = read_file(path);
-  return decode_png(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(data.data()),
-                                                  data.size()),
+  return decode_png(std::span<const std::uint8_t>(
+                        reinterpret_cast<const std::uint8_t*>(data.data()), data.size()),
                     path.string());
 }
 
@@ -234,7 +237,8 @@ std::vector<PngText> read_png_text(std::span<const std::uint8_t> bytes, const st
       const std::string_view data(reinterpret_cast<const char*>(body.data()) + 4, length);
       const std::size_t nul = data.find('\0');
       if (nul == std::string_view::npos) {
-        throw InputError(fmt::format("{}: error: tEXt chunk without keyword at byte {}", label, pos));
+        throw InputError(
+            fmt::format("{}: error: tEXt chunk without keyword at byte {}", label, pos));
       }
       out.emplace_back(std::string(data.substr(0, nul)), std::string(data.substr(nul + 1)));
     }

@@ -15,9 +15,9 @@ namespace auvplan::render {
 /// (benchmarks/render_bench.cpp): 2× supersampling is about twice as fast as 4× MSAA here and looks
 /// the same, so it is the default.
 enum class Antialiasing {
-  kNone,            ///< one sample per pixel (lines and discs are still analytically smoothed)
-  kSupersample2x,   ///< render at 2× width and height, average 2×2 blocks
-  kMsaa4x,          ///< 4 samples per pixel, resolved before read-back
+  kNone,           ///< one sample per pixel (lines and discs are still analytically smoothed)
+  kSupersample2x,  ///< render at 2× width and height, average 2×2 blocks
+  kMsaa4x,         ///< 4 samples per pixel, resolved before read-back
 };
 
 /// Options of a Renderer.

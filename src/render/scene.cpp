@@ -59,7 +59,8 @@ void Camera::validate() const {
         fmt::format("camera.elevation_deg must be in (-90, 90), got {}", elevation_deg));
   }
   if (!std::isfinite(azimuth_deg)) {
-    throw std::invalid_argument(fmt::format("camera.azimuth_deg must be finite, got {}", azimuth_deg));
+    throw std::invalid_argument(
+        fmt::format("camera.azimuth_deg must be finite, got {}", azimuth_deg));
   }
   check_positive(distance, "camera.distance");
   if (!(fov_y_deg > 0.0 && fov_y_deg < 170.0)) {
@@ -73,7 +74,8 @@ Camera fit_camera(const Box3& box, double aspect, const Camera& view, double mar
   if (box.empty()) throw std::invalid_argument("fit_camera: the box is empty");
   check_positive(aspect, "fit_camera aspect");
   if (!(margin >= 0.0 && margin <= 0.45)) {
-    throw std::invalid_argument(fmt::format("fit_camera margin must be in [0, 0.45], got {}", margin));
+    throw std::invalid_argument(
+        fmt::format("fit_camera margin must be in [0, 0.45], got {}", margin));
   }
   Camera cam = view;
   cam.validate();
@@ -187,12 +189,15 @@ Mesh height_field_mesh(const HeightField& field, std::span<const Color> colors,
         fmt::format("height field z must have nx*ny = {} values, got {}", n, field.z.size()));
   }
   if (!colors.empty() && colors.size() != n) {
-    throw std::invalid_argument(fmt::format("height field colors: expected {} values, got {}", n, colors.size()));
+    throw std::invalid_argument(
+        fmt::format("height field colors: expected {} values, got {}", n, colors.size()));
   }
   if (!scalars.empty() && scalars.size() != n) {
-    throw std::invalid_argument(fmt::format("height field scalars: expected {} values, got {}", n, scalars.size()));
+    throw std::invalid_argument(
+        fmt::format("height field scalars: expected {} values, got {}", n, scalars.size()));
   }
-  if (field.dx == 0.0 || field.dy == 0.0) throw std::invalid_argument("height field dx, dy must be non-zero");
+  if (field.dx == 0.0 || field.dy == 0.0)
+    throw std::invalid_argument("height field dx, dy must be non-zero");
   Mesh mesh;
   mesh.positions.resize(n);
   for (int j = 0; j < field.ny; ++j) {
@@ -222,20 +227,25 @@ Mesh height_field_mesh(const HeightField& field, std::span<const Color> colors,
 void Scene::add_mesh(Mesh mesh, const ContourStyle& contours) {
   const std::size_t n = mesh.positions.size();
   if (!mesh.normals.empty() && mesh.normals.size() != n) {
-    throw std::invalid_argument(fmt::format("mesh normals: expected {} values, got {}", n, mesh.normals.size()));
+    throw std::invalid_argument(
+        fmt::format("mesh normals: expected {} values, got {}", n, mesh.normals.size()));
   }
   if (!mesh.colors.empty() && mesh.colors.size() != n) {
-    throw std::invalid_argument(fmt::format("mesh colors: expected {} values, got {}", n, mesh.colors.size()));
+    throw std::invalid_argument(
+        fmt::format("mesh colors: expected {} values, got {}", n, mesh.colors.size()));
   }
   if (!mesh.scalars.empty() && mesh.scalars.size() != n) {
-    throw std::invalid_argument(fmt::format("mesh scalars: expected {} values, got {}", n, mesh.scalars.size()));
+    throw std::invalid_argument(
+        fmt::format("mesh scalars: expected {} values, got {}", n, mesh.scalars.size()));
   }
   if (mesh.indices.size() % 3 != 0) throw std::invalid_argument("mesh indices must come in threes");
   if (!(mesh.opacity > 0.0f && mesh.opacity <= 1.0f)) {
-    throw std::invalid_argument(fmt::format("mesh opacity must be in (0, 1], got {}", mesh.opacity));
+    throw std::invalid_argument(
+        fmt::format("mesh opacity must be in (0, 1], got {}", mesh.opacity));
   }
   for (std::uint32_t i : mesh.indices) {
-    if (i >= n) throw std::invalid_argument(fmt::format("mesh index {} out of range (n = {})", i, n));
+    if (i >= n)
+      throw std::invalid_argument(fmt::format("mesh index {} out of range (n = {})", i, n));
   }
   if (contours.interval < 0.0 || contours.width_px <= 0.0 || contours.major_every < 0) {
     throw std::invalid_argument("contours: interval must be >= 0, width_px > 0, major_every >= 0");
@@ -258,7 +268,8 @@ void Scene::add_tube(std::vector<Vec3> points, const TubeStyle& style, std::vect
     throw std::invalid_argument("tube colors must match its points");
   }
   check_positive(style.radius, "tube.radius");
-  if (style.sides < 3) throw std::invalid_argument(fmt::format("tube.sides must be >= 3, got {}", style.sides));
+  if (style.sides < 3)
+    throw std::invalid_argument(fmt::format("tube.sides must be >= 3, got {}", style.sides));
   tubes_.push_back({std::move(points), std::move(colors), style});
 }
 
@@ -279,8 +290,10 @@ Box3 Scene::data_bounds() const {
       if (std::isfinite(p.z)) b.extend(p);
     }
   }
-  for (const auto& l : lines_) for (const Vec3& p : l.points) b.extend(p);
-  for (const auto& t : tubes_) for (const Vec3& p : t.points) b.extend(p);
+  for (const auto& l : lines_)
+    for (const Vec3& p : l.points) b.extend(p);
+  for (const auto& t : tubes_)
+    for (const Vec3& p : t.points) b.extend(p);
   for (const auto& s : spheres_) b.extend(s.center);
   for (const auto& l : labels_) b.extend(l.position);  // so fitted cameras keep labels in view
   return b;
@@ -346,7 +359,8 @@ std::optional<Vec3> ScenePoseCache::project(Vec3 data_point) const {
 }
 
 double Scene::world_per_pixel(Vec3 world_point, double viewport_height_px) const {
-  if (camera.projection == Projection::kOrthographic) return camera.ortho_height / viewport_height_px;
+  if (camera.projection == Projection::kOrthographic)
+    return camera.ortho_height / viewport_height_px;
   const CameraFrame f = camera_frame(camera.azimuth_deg, camera.elevation_deg);
   const double dist =
       std::max(glm::dot(to_glm(world_point) - to_glm(camera.eye()), f.forward), 1e-9);

@@ -18,17 +18,18 @@ enum class Projection { kPerspective, kOrthographic };
 /// bearing `azimuth_deg` (clockwise from +y towards +x: 180 puts the camera south of the target,
 /// looking north) and `elevation_deg` above the horizontal plane.
 struct Camera {
-  Vec3 target{};                 ///< point looked at, world units
-  double azimuth_deg = 200.0;    ///< bearing of the eye from the target, degrees
-  double elevation_deg = 30.0;   ///< in (-90, 90) degrees
-  double distance = 10.0;        ///< eye to target, world units, > 0
+  Vec3 target{};                ///< point looked at, world units
+  double azimuth_deg = 200.0;   ///< bearing of the eye from the target, degrees
+  double elevation_deg = 30.0;  ///< in (-90, 90) degrees
+  double distance = 10.0;       ///< eye to target, world units, > 0
   Projection projection = Projection::kPerspective;
-  double fov_y_deg = 30.0;       ///< perspective: vertical field of view, (0, 170) degrees
-  double ortho_height = 10.0;    ///< orthographic: world units visible vertically, > 0
+  double fov_y_deg = 30.0;     ///< perspective: vertical field of view, (0, 170) degrees
+  double ortho_height = 10.0;  ///< orthographic: world units visible vertically, > 0
 
   /// Eye position in world units.
   Vec3 eye() const;
-  /// Throws std::invalid_argument naming the field ("camera.elevation_deg must be in (-90, 90), got 95").
+  /// Throws std::invalid_argument naming the field ("camera.elevation_deg must be in (-90, 90), got
+  /// 95").
   void validate() const;
 };
 
@@ -42,35 +43,35 @@ Camera fit_camera(const Box3& world_box, double aspect, const Camera& view, doub
 /// a flat uniformly coloured surface renders one colour). Meshes use the light below; tubes and
 /// spheres use a headlight from above-left of the eye, so markers read as round at any view.
 struct Lighting {
-  double azimuth_deg = 315.0;    ///< bearing the light comes from (315 = north-west, hillshade style)
-  double elevation_deg = 45.0;   ///< light elevation above the horizon, degrees
-  bool camera_relative = false;  ///< true: azimuth is relative to the camera's bearing
-  double ambient = 0.35;         ///< ambient fraction of the base colour, [0, 1]
-  double diffuse = 0.65;         ///< Lambert fraction, [0, 1]
-  double specular = 0.06;        ///< mesh highlight strength (white), [0, 1]
-  double shininess = 32.0;       ///< Blinn–Phong exponent, > 0
-  double marker_specular = 0.35; ///< highlight strength of tubes and spheres, [0, 1]
+  double azimuth_deg = 315.0;  ///< bearing the light comes from (315 = north-west, hillshade style)
+  double elevation_deg = 45.0;    ///< light elevation above the horizon, degrees
+  bool camera_relative = false;   ///< true: azimuth is relative to the camera's bearing
+  double ambient = 0.35;          ///< ambient fraction of the base colour, [0, 1]
+  double diffuse = 0.65;          ///< Lambert fraction, [0, 1]
+  double specular = 0.06;         ///< mesh highlight strength (white), [0, 1]
+  double shininess = 32.0;        ///< Blinn–Phong exponent, > 0
+  double marker_specular = 0.35;  ///< highlight strength of tubes and spheres, [0, 1]
   double marker_shininess = 40.0;
 };
 
 /// Iso-lines of a mesh's per-vertex scalar, drawn in the fragment shader with a constant width in
 /// pixels. Lines lie at offset + k·interval for integer k.
 struct ContourStyle {
-  double interval = 0.0;           ///< scalar spacing of lines; 0 disables contours
-  double offset = 0.0;             ///< a value that lies on a line
-  double width_px = 1.0;           ///< line width in output pixels
+  double interval = 0.0;                         ///< scalar spacing of lines; 0 disables contours
+  double offset = 0.0;                           ///< a value that lies on a line
+  double width_px = 1.0;                         ///< line width in output pixels
   Color color = Color{0.0f, 0.0f, 0.0f, 0.45f};  ///< line colour; alpha blends over the surface
-  int major_every = 0;             ///< every n-th line (counting from offset) is major; 0 = none
-  double major_width_px = 1.8;     ///< width of major lines
+  int major_every = 0;          ///< every n-th line (counting from offset) is major; 0 = none
+  double major_width_px = 1.8;  ///< width of major lines
 };
 
 /// A triangle mesh in scene data coordinates.
 struct Mesh {
   std::vector<Vec3> positions{};
-  std::vector<Vec3> normals{};        ///< per vertex; empty = computed (area-weighted) after scaling
-  std::vector<Color> colors{};        ///< per vertex (alpha ignored); empty = `color` everywhere
+  std::vector<Vec3> normals{};  ///< per vertex; empty = computed (area-weighted) after scaling
+  std::vector<Color> colors{};  ///< per vertex (alpha ignored); empty = `color` everywhere
   Color color = Color::hex(0xB0B0B0);
-  std::vector<float> scalars{};       ///< per vertex, for contour lines; empty = no contours
+  std::vector<float> scalars{};          ///< per vertex, for contour lines; empty = no contours
   std::vector<std::uint32_t> indices{};  ///< three per triangle (both sides are lit)
   /// Opacity, (0, 1]: below 1 the mesh is drawn after the opaque meshes and lines, blended and
   /// without writing depth (a translucent sea surface, a curtain under a path).
@@ -126,11 +127,30 @@ struct SphereStyle {
 /// lives in world coordinates. GL-free; draw it with Canvas::scene().
 class Scene {
  public:
-  struct MeshItem { Mesh mesh; ContourStyle contours; };
-  struct LineItem { std::vector<Vec3> points; std::vector<Color> colors; Line3Style style; };
-  struct TubeItem { std::vector<Vec3> points; std::vector<Color> colors; TubeStyle style; };
-  struct SphereItem { Vec3 center; SphereStyle style; };
-  struct LabelItem { Vec3 position; std::string text; TextStyle style; Vec2 offset_px; };
+  struct MeshItem {
+    Mesh mesh;
+    ContourStyle contours;
+  };
+  struct LineItem {
+    std::vector<Vec3> points;
+    std::vector<Color> colors;
+    Line3Style style;
+  };
+  struct TubeItem {
+    std::vector<Vec3> points;
+    std::vector<Color> colors;
+    TubeStyle style;
+  };
+  struct SphereItem {
+    Vec3 center;
+    SphereStyle style;
+  };
+  struct LabelItem {
+    Vec3 position;
+    std::string text;
+    TextStyle style;
+    Vec2 offset_px;
+  };
 
   Vec3 scale{1.0, 1.0, 1.0};  ///< world = data × scale, each > 0
   Camera camera;
@@ -139,8 +159,7 @@ class Scene {
   /// Adds a mesh. Throws std::invalid_argument when attribute sizes or indices are inconsistent.
   void add_mesh(Mesh mesh, const ContourStyle& contours = {});
   /// Adds a thick line through `points` (>= 2), optional per-point colours.
-  void add_line(std::vector<Vec3> points, const Line3Style& style,
-                std::vector<Color> colors = {});
+  void add_line(std::vector<Vec3> points, const Line3Style& style, std::vector<Color> colors = {});
   /// Adds a tube through `points` (>= 2), optional per-point colours.
   void add_tube(std::vector<Vec3> points, const TubeStyle& style, std::vector<Color> colors = {});
   void add_sphere(Vec3 center, const SphereStyle& style);

@@ -21,7 +21,9 @@ std::string num(double v) {
 }
 
 std::string rgb(Color c) {
-  auto b = [](float v) { return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+  auto b = [](float v) {
+    return static_cast<int>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  };
   return fmt::format("#{:02x}{:02x}{:02x}", b(c.r), b(c.g), b(c.b));
 }
 
@@ -53,11 +55,20 @@ std::string escape(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -85,7 +96,8 @@ std::string image_element(const Rect& dst, const Image& image, ImageFilter filte
 
 class SvgWriter {
  public:
-  SvgWriter(const Canvas& canvas, const SceneRasterizer& rasterize) : canvas_(canvas), rasterize_(rasterize) {}
+  SvgWriter(const Canvas& canvas, const SceneRasterizer& rasterize)
+      : canvas_(canvas), rasterize_(rasterize) {}
 
   void operator()(const Canvas::LineCmd& c) {
     const LineStyle& st = c.style;
@@ -101,15 +113,17 @@ class SvgWriter {
       const Color m{0.5f * (a.r + b.r), 0.5f * (a.g + b.g), 0.5f * (a.b + b.b), 0.5f * (a.a + b.a)};
       const Vec2 seg[2] = {c.points[i], c.points[i + 1]};
       out_ += fmt::format("<polyline points=\"{}\" fill=\"none\" {}/>\n", points_attr(seg),
-                          stroke_attr(m, st.width_px, st.dash, st.cap == LineCap::kButt ? LineCap::kRound : st.cap));
+                          stroke_attr(m, st.width_px, st.dash,
+                                      st.cap == LineCap::kButt ? LineCap::kRound : st.cap));
     }
   }
   void operator()(const Canvas::PolygonCmd& c) {
-    out_ += fmt::format("<polygon points=\"{}\" {} fill-rule=\"evenodd\"/>\n", points_attr(c.points), fill_attr(c.color));
+    out_ += fmt::format("<polygon points=\"{}\" {} fill-rule=\"evenodd\"/>\n",
+                        points_attr(c.points), fill_attr(c.color));
   }
   void operator()(const Canvas::RectCmd& c) {
-    out_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" {}/>\n", num(c.rect.x), num(c.rect.y),
-                        num(c.rect.width), num(c.rect.height), fill_attr(c.color));
+    out_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" {}/>\n", num(c.rect.x),
+                        num(c.rect.y), num(c.rect.width), num(c.rect.height), fill_attr(c.color));
   }
   void operator()(const Canvas::MarkerCmd& c) {
     for (const Vec2& p : c.centers) marker(p, c.style);
@@ -121,19 +135,31 @@ class SvgWriter {
     // The baseline where the canvas puts it; the horizontal anchor as SVG's text-anchor.
     double base = 0.0;
     switch (st.valign) {
-      case VAlign::kTop: base = m.ascent; break;
-      case VAlign::kMiddle: base = 0.5 * (m.ascent - m.descent); break;
-      case VAlign::kBaseline: base = 0.0; break;
-      case VAlign::kBottom: base = -m.descent; break;
+      case VAlign::kTop:
+        base = m.ascent;
+        break;
+      case VAlign::kMiddle:
+        base = 0.5 * (m.ascent - m.descent);
+        break;
+      case VAlign::kBaseline:
+        base = 0.0;
+        break;
+      case VAlign::kBottom:
+        base = -m.descent;
+        break;
     }
-    const char* anchor = st.halign == HAlign::kCenter ? "middle" : st.halign == HAlign::kRight ? "end" : "start";
+    const char* anchor = st.halign == HAlign::kCenter  ? "middle"
+                         : st.halign == HAlign::kRight ? "end"
+                                                       : "start";
     std::string transform;
     if (st.rotation_deg != 0.0) {
-      transform = fmt::format(" transform=\"rotate({} {} {})\"", num(-st.rotation_deg), num(c.anchor.x), num(c.anchor.y));
+      transform = fmt::format(" transform=\"rotate({} {} {})\"", num(-st.rotation_deg),
+                              num(c.anchor.x), num(c.anchor.y));
     }
-    out_ += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\" {}{}>{}</text>\n", num(c.anchor.x),
-                        num(c.anchor.y + base), num(st.size_px), anchor, fill_attr(st.color), transform,
-                        escape(c.text));
+    out_ +=
+        fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\" {}{}>{}</text>\n",
+                    num(c.anchor.x), num(c.anchor.y + base), num(st.size_px), anchor,
+                    fill_attr(st.color), transform, escape(c.text));
   }
   void operator()(const Canvas::ClipCmd& c) {
     if (!c.push) {
@@ -142,7 +168,8 @@ class SvgWriter {
     }
     const int id = ++clips_;
     out_ += fmt::format(
-        "<clipPath id=\"c{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3}\" height=\"{4}\"/></clipPath><g "
+        "<clipPath id=\"c{0}\"><rect x=\"{1}\" y=\"{2}\" width=\"{3}\" "
+        "height=\"{4}\"/></clipPath><g "
         "clip-path=\"url(#c{0})\">\n",
         id, num(c.rect.x), num(c.rect.y), num(c.rect.width), num(c.rect.height));
   }
@@ -161,7 +188,8 @@ class SvgWriter {
   void marker(Vec2 c, const MarkerStyle& s) {
     const double r = 0.5 * s.size_px;
     const bool edged = s.edge.a > 0.0f && s.edge_width_px > 0.0;
-    const std::string edge = edged ? stroke_attr(s.edge, s.edge_width_px) : std::string("stroke=\"none\"");
+    const std::string edge =
+        edged ? stroke_attr(s.edge, s.edge_width_px) : std::string("stroke=\"none\"");
     std::vector<Vec2> shape;
     switch (s.shape) {
       case MarkerShape::kCircle:
@@ -174,10 +202,11 @@ class SvgWriter {
         const Color color = edged ? s.edge : s.fill;
         const double w = edged ? s.edge_width_px : std::max(1.5, 0.18 * s.size_px);
         const bool x = s.shape == MarkerShape::kCross;
-        out_ += fmt::format("<path d=\"M{} {}L{} {}M{} {}L{} {}\" fill=\"none\" {}/>\n", num(c.x - a),
-                            num(x ? c.y - a : c.y), num(c.x + a), num(x ? c.y + a : c.y), num(x ? c.x - a : c.x),
-                            num(x ? c.y + a : c.y - a), num(x ? c.x + a : c.x), num(x ? c.y - a : c.y + a),
-                            stroke_attr(color, w));
+        out_ +=
+            fmt::format("<path d=\"M{} {}L{} {}M{} {}L{} {}\" fill=\"none\" {}/>\n", num(c.x - a),
+                        num(x ? c.y - a : c.y), num(c.x + a), num(x ? c.y + a : c.y),
+                        num(x ? c.x - a : c.x), num(x ? c.y + a : c.y - a), num(x ? c.x + a : c.x),
+                        num(x ? c.y - a : c.y + a), stroke_attr(color, w));
         return;
       }
       case MarkerShape::kSquare: {
@@ -185,15 +214,20 @@ class SvgWriter {
         shape = {{c.x - h, c.y - h}, {c.x + h, c.y - h}, {c.x + h, c.y + h}, {c.x - h, c.y + h}};
         break;
       }
-      case MarkerShape::kDiamond: shape = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}}; break;
+      case MarkerShape::kDiamond:
+        shape = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}};
+        break;
       case MarkerShape::kTriangleUp:
-        shape = {{c.x, c.y - r}, {c.x + 0.866 * r, c.y + 0.5 * r}, {c.x - 0.866 * r, c.y + 0.5 * r}};
+        shape = {
+            {c.x, c.y - r}, {c.x + 0.866 * r, c.y + 0.5 * r}, {c.x - 0.866 * r, c.y + 0.5 * r}};
         break;
       case MarkerShape::kTriangleDown:
-        shape = {{c.x, c.y + r}, {c.x - 0.866 * r, c.y - 0.5 * r}, {c.x + 0.866 * r, c.y - 0.5 * r}};
+        shape = {
+            {c.x, c.y + r}, {c.x - 0.866 * r, c.y - 0.5 * r}, {c.x + 0.866 * r, c.y - 0.5 * r}};
         break;
     }
-    out_ += fmt::format("<polygon points=\"{}\" {} {}/>\n", points_attr(shape), fill_attr(s.fill), edge);
+    out_ += fmt::format("<polygon points=\"{}\" {} {}/>\n", points_attr(shape), fill_attr(s.fill),
+                        edge);
   }
 
   const Canvas& canvas_;
@@ -205,13 +239,15 @@ class SvgWriter {
 }  // namespace
 
 std::string base64(std::span<const std::uint8_t> bytes) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::uint32_t n = (static_cast<std::uint32_t>(bytes[i]) << 16) |
-                            (i + 1 < bytes.size() ? static_cast<std::uint32_t>(bytes[i + 1]) << 8 : 0U) |
-                            (i + 2 < bytes.size() ? static_cast<std::uint32_t>(bytes[i + 2]) : 0U);
+    const std::uint32_t n =
+        (static_cast<std::uint32_t>(bytes[i]) << 16) |
+        (i + 1 < bytes.size() ? static_cast<std::uint32_t>(bytes[i + 1]) << 8 : 0U) |
+        (i + 2 < bytes.size() ? static_cast<std::uint32_t>(bytes[i + 2]) : 0U);
     out += kAlphabet[(n >> 18) & 63];
     out += kAlphabet[(n >> 12) & 63];
     out += i + 1 < bytes.size() ? kAlphabet[(n >> 6) & 63] : '=';
@@ -220,11 +256,13 @@ std::string base64(std::span<const std::uint8_t> bytes) {
   return out;
 }
 
-std::string svg_document(const Canvas& canvas, const SceneRasterizer& rasterize, const SvgOptions& options) {
+std::string svg_document(const Canvas& canvas, const SceneRasterizer& rasterize,
+                         const SvgOptions& options) {
   const double w = canvas.width(), h = canvas.height();
-  const std::string size = options.dpi > 0.0 ? fmt::format("width=\"{}mm\" height=\"{}mm\"", num(w / options.dpi * 25.4),
-                                                           num(h / options.dpi * 25.4))
-                                             : fmt::format("width=\"{}\" height=\"{}\"", num(w), num(h));
+  const std::string size =
+      options.dpi > 0.0 ? fmt::format("width=\"{}mm\" height=\"{}mm\"", num(w / options.dpi * 25.4),
+                                      num(h / options.dpi * 25.4))
+                        : fmt::format("width=\"{}\" height=\"{}\"", num(w), num(h));
   std::string out = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" {} viewBox=\"0 0 {} {}\" "
@@ -232,7 +270,8 @@ std::string svg_document(const Canvas& canvas, const SceneRasterizer& rasterize,
       size, num(w), num(h));
   if (!options.title.empty()) out += "<title>" + escape(options.title) + "</title>\n";
   if (!options.description.empty()) out += "<desc>" + escape(options.description) + "</desc>\n";
-  out += fmt::format("<rect width=\"{}\" height=\"{}\" {}/>\n", num(w), num(h), fill_attr(canvas.background()));
+  out += fmt::format("<rect width=\"{}\" height=\"{}\" {}/>\n", num(w), num(h),
+                     fill_attr(canvas.background()));
   SvgWriter writer(canvas, rasterize);
   for (const Canvas::Command& c : canvas.commands()) std::visit(writer, c);
   return out + writer.take() + "</svg>\n";

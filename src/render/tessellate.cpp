@@ -21,14 +21,22 @@ Vec2 normalized(Vec2 a) {
 }
 
 Vertex2D vtx(Vec2 p, Color c, Mode2D mode, double u = 0, double v = 0, double w = 0) {
-  return {static_cast<float>(p.x), static_cast<float>(p.y), c.r, c.g, c.b, c.a,
-          static_cast<float>(u), static_cast<float>(v), static_cast<float>(w),
+  return {static_cast<float>(p.x),
+          static_cast<float>(p.y),
+          c.r,
+          c.g,
+          c.b,
+          c.a,
+          static_cast<float>(u),
+          static_cast<float>(v),
+          static_cast<float>(w),
           static_cast<float>(static_cast<int>(mode))};
 }
 
 Color lerp(Color a, Color b, double t) {
   const auto u = static_cast<float>(t);
-  return {a.r + u * (b.r - a.r), a.g + u * (b.g - a.g), a.b + u * (b.b - a.b), a.a + u * (b.a - a.a)};
+  return {a.r + u * (b.r - a.r), a.g + u * (b.g - a.g), a.b + u * (b.b - a.b),
+          a.a + u * (b.a - a.a)};
 }
 
 std::optional<Rect> intersect(const std::optional<Rect>& a, const Rect& b) {
@@ -92,7 +100,8 @@ Batch2D& Tessellator2D::batch_for(DrawList2D& out, const GlyphAtlas* atlas, cons
   if (!out.batches.empty()) {
     Batch2D& b = out.batches.back();
     const bool atlas_ok = atlas == nullptr || b.atlas == nullptr || b.atlas == atlas;
-    const bool image_ok = image == nullptr || b.image == nullptr || (b.image == image && b.filter == filter);
+    const bool image_ok =
+        image == nullptr || b.image == nullptr || (b.image == image && b.filter == filter);
     if (!b.stencil_polygon && same_clip(b.clip, clip_) && atlas_ok && image_ok &&
         b.first + b.count == out.vertices.size()) {
       if (atlas != nullptr) b.atlas = atlas;
@@ -138,12 +147,15 @@ void Tessellator2D::add(const Canvas::Command& command, DrawList2D& out) {
           }
           b.cover_first = out.vertices.size();
           const Vec2 q[4] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-          for (int k : {0, 1, 2, 0, 2, 3}) out.vertices.push_back(vtx(q[k], cmd.color, Mode2D::kSolid));
+          for (int k : {0, 1, 2, 0, 2, 3})
+            out.vertices.push_back(vtx(q[k], cmd.color, Mode2D::kSolid));
           b.count = out.vertices.size() - b.first;
           out.batches.push_back(b);
         } else if constexpr (std::is_same_v<T, Canvas::RectCmd>) {
           const Rect& r = cmd.rect;
-          add_convex({{r.left(), r.top()}, {r.right(), r.top()}, {r.right(), r.bottom()},
+          add_convex({{r.left(), r.top()},
+                      {r.right(), r.top()},
+                      {r.right(), r.bottom()},
                       {r.left(), r.bottom()}},
                      cmd.color, out);
         } else if constexpr (std::is_same_v<T, Canvas::MarkerCmd>) {
@@ -151,7 +163,9 @@ void Tessellator2D::add(const Canvas::Command& command, DrawList2D& out) {
         } else if constexpr (std::is_same_v<T, Canvas::ImageCmd>) {
           Batch2D& b = batch_for(out, nullptr, cmd.image.get(), cmd.filter);
           const Rect& r = cmd.dst;
-          const Vec2 q[4] = {{r.left(), r.top()}, {r.right(), r.top()}, {r.right(), r.bottom()},
+          const Vec2 q[4] = {{r.left(), r.top()},
+                             {r.right(), r.top()},
+                             {r.right(), r.bottom()},
                              {r.left(), r.bottom()}};
           const double uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
           for (int k : {0, 1, 2, 0, 2, 3}) {
@@ -203,7 +217,8 @@ void Tessellator2D::add_convex(const std::vector<Vec2>& pts, Color color, DrawLi
 void Tessellator2D::add_disc(Vec2 c, double radius, Color color, DrawList2D& out) {
   Batch2D& b = batch_for(out, nullptr, nullptr, ImageFilter::kLinear);
   const double e = radius + 1.0;
-  const Vec2 q[4] = {{c.x - e, c.y - e}, {c.x + e, c.y - e}, {c.x + e, c.y + e}, {c.x - e, c.y + e}};
+  const Vec2 q[4] = {
+      {c.x - e, c.y - e}, {c.x + e, c.y - e}, {c.x + e, c.y + e}, {c.x - e, c.y + e}};
   const double off[4][2] = {{-e, -e}, {e, -e}, {e, e}, {-e, e}};
   for (int k : {0, 1, 2, 0, 2, 3}) {
     out.vertices.push_back(vtx(q[k], color, Mode2D::kDisc, off[k][0], off[k][1], radius));
@@ -271,8 +286,11 @@ void Tessellator2D::add_stroke(const std::vector<Vec2>& pts, const std::vector<C
       const double a0 = 2 * kPi * k / kSegs, a1 = 2 * kPi * (k + 1) / kSegs;
       // Circumscribed polygon so the fringe is complete between rim vertices.
       const double r = e / std::cos(kPi / kSegs);
-      tri(centre, vtx({c.x + r * std::cos(a0), c.y + r * std::sin(a0)}, col, Mode2D::kLine, e, hw, coverage),
-          vtx({c.x + r * std::cos(a1), c.y + r * std::sin(a1)}, col, Mode2D::kLine, e, hw, coverage));
+      tri(centre,
+          vtx({c.x + r * std::cos(a0), c.y + r * std::sin(a0)}, col, Mode2D::kLine, e, hw,
+              coverage),
+          vtx({c.x + r * std::cos(a1), c.y + r * std::sin(a1)}, col, Mode2D::kLine, e, hw,
+              coverage));
     }
   };
   // Offset (left side, length e) of point k for segment `seg`, mitred with its neighbour when
@@ -376,10 +394,12 @@ void Tessellator2D::add_markers(const Canvas::MarkerCmd& cmd, DrawList2D& out) {
         shape = {{c.x, c.y - r}, {c.x + r, c.y}, {c.x, c.y + r}, {c.x - r, c.y}};
         break;
       case MarkerShape::kTriangleUp:
-        shape = {{c.x, c.y - r}, {c.x + 0.866 * r, c.y + 0.5 * r}, {c.x - 0.866 * r, c.y + 0.5 * r}};
+        shape = {
+            {c.x, c.y - r}, {c.x + 0.866 * r, c.y + 0.5 * r}, {c.x - 0.866 * r, c.y + 0.5 * r}};
         break;
       case MarkerShape::kTriangleDown:
-        shape = {{c.x, c.y + r}, {c.x - 0.866 * r, c.y - 0.5 * r}, {c.x + 0.866 * r, c.y - 0.5 * r}};
+        shape = {
+            {c.x, c.y + r}, {c.x - 0.866 * r, c.y - 0.5 * r}, {c.x + 0.866 * r, c.y - 0.5 * r}};
         break;
     }
     add_convex(shape, s.fill, out);
@@ -404,16 +424,25 @@ V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 V3 operator*(V3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double dot3(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross3(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V3 cross3(V3 a, V3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
 V3 norm3(V3 a, V3 fallback = {0, 0, 1}) {
   const double l = std::sqrt(dot3(a, a));
   return l > 1e-300 ? a * (1.0 / l) : fallback;
 }
 
 MeshVertex mesh_vertex(V3 p, V3 n, Color c, float scalar = 0.0f) {
-  return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
-          static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z),
-          c.r, c.g, c.b, scalar};
+  return {static_cast<float>(p.x),
+          static_cast<float>(p.y),
+          static_cast<float>(p.z),
+          static_cast<float>(n.x),
+          static_cast<float>(n.y),
+          static_cast<float>(n.z),
+          c.r,
+          c.g,
+          c.b,
+          scalar};
 }
 
 }  // namespace
@@ -450,8 +479,9 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
     }
     batch.vertices.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      batch.vertices[i] = mesh_vertex(pos[i], norm3(nrm[i]), m.colors.empty() ? m.color : m.colors[i],
-                                      m.scalars.empty() ? 0.0f : m.scalars[i]);
+      batch.vertices[i] =
+          mesh_vertex(pos[i], norm3(nrm[i]), m.colors.empty() ? m.color : m.colors[i],
+                      m.scalars.empty() ? 0.0f : m.scalars[i]);
     }
     batch.indices = m.indices;
     batch.opacity = m.opacity;
@@ -462,7 +492,8 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
   const Vec3 target = scene.camera.target;
   for (const Scene::TubeItem& item : scene.tubes()) {
     const TubeStyle& s = item.style;
-    const double radius = s.unit == SizeUnit::kWorld ? s.radius : s.radius * scene.world_per_pixel(target, vh);
+    const double radius =
+        s.unit == SizeUnit::kWorld ? s.radius : s.radius * scene.world_per_pixel(target, vh);
     std::vector<V3> p;
     std::vector<Color> cols;
     for (std::size_t i = 0; i < item.points.size(); ++i) {
@@ -479,10 +510,12 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
     const auto sides = static_cast<std::size_t>(s.sides);
     // Parallel-transported frames keep the tube from twisting.
     V3 tangent = norm3(p[1] - p[0]);
-    V3 normal = std::abs(tangent.z) < 0.9 ? norm3(cross3(tangent, {0, 0, 1})) : norm3(cross3(tangent, {1, 0, 0}));
+    V3 normal = std::abs(tangent.z) < 0.9 ? norm3(cross3(tangent, {0, 0, 1}))
+                                          : norm3(cross3(tangent, {1, 0, 0}));
     for (std::size_t k = 0; k < n; ++k) {
-      const V3 tk = k == 0 ? norm3(p[1] - p[0])
-                           : k + 1 == n ? norm3(p[k] - p[k - 1]) : norm3(p[k + 1] - p[k - 1], tangent);
+      const V3 tk = k == 0       ? norm3(p[1] - p[0])
+                    : k + 1 == n ? norm3(p[k] - p[k - 1])
+                                 : norm3(p[k + 1] - p[k - 1], tangent);
       normal = norm3(normal - tk * dot3(normal, tk), normal);
       tangent = tk;
       const V3 binormal = cross3(tk, normal);
@@ -532,7 +565,8 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
   for (const Scene::SphereItem& item : scene.spheres()) {
     const SphereStyle& s = item.style;
     const Vec3 wc = scene.to_world(item.center);
-    const double radius = s.unit == SizeUnit::kWorld ? s.radius : s.radius * scene.world_per_pixel(wc, vh);
+    const double radius =
+        s.unit == SizeUnit::kWorld ? s.radius : s.radius * scene.world_per_pixel(wc, vh);
     const V3 c = rel(item.center);
     MeshBatch& batch = spheres[s.on_top ? 1 : 0];
     const auto base = static_cast<std::uint32_t>(batch.vertices.size());
@@ -591,9 +625,12 @@ SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport) {
   }
 
   const Lighting& l = scene.lighting;
-  const double laz = (l.camera_relative ? l.azimuth_deg + scene.camera.azimuth_deg + 180.0 : l.azimuth_deg) * kPi / 180.0;
+  const double laz =
+      (l.camera_relative ? l.azimuth_deg + scene.camera.azimuth_deg + 180.0 : l.azimuth_deg) * kPi /
+      180.0;
   const double lel = l.elevation_deg * kPi / 180.0;
-  const V3 ld = norm3({std::cos(lel) * std::sin(laz), std::cos(lel) * std::cos(laz), std::sin(lel)});
+  const V3 ld =
+      norm3({std::cos(lel) * std::sin(laz), std::cos(lel) * std::cos(laz), std::sin(lel)});
   const Vec3 eye = scene.camera.eye();
   const V3 vd = norm3(V3{eye.x, eye.y, eye.z} - V3{target.x, target.y, target.z});
   g.light_dir[0] = static_cast<float>(ld.x);

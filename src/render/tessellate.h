@@ -27,12 +27,12 @@ struct Vertex2D {
 
 /// A run of triangles sharing textures, clip and fill method.
 struct Batch2D {
-  std::size_t first = 0;  ///< first vertex
-  std::size_t count = 0;  ///< vertex count (multiple of 3)
+  std::size_t first = 0;              ///< first vertex
+  std::size_t count = 0;              ///< vertex count (multiple of 3)
   const GlyphAtlas* atlas = nullptr;  ///< for kText vertices
   const Image* image = nullptr;       ///< for kImage vertices
   ImageFilter filter = ImageFilter::kLinear;
-  std::optional<Rect> clip;           ///< scissor in output pixels
+  std::optional<Rect> clip;  ///< scissor in output pixels
   /// Even–odd polygon: the first `cover_first - first` vertices are a fan for the stencil, the
   /// rest a covering quad drawn where the stencil is set.
   bool stencil_polygon = false;
@@ -119,9 +119,9 @@ struct SceneGeometry {
   CameraMatrices matrices;
   std::vector<MeshBatch> meshes{};
   std::vector<LineBatch> lines{};
-  float light_dir[3];  ///< unit vector towards the light, world
+  float light_dir[3];      ///< unit vector towards the light, world
   float headlight_dir[3];  ///< towards the markers' light: above-left of the eye, world
-  float view_dir[3];   ///< unit vector towards the viewer (at infinity), world
+  float view_dir[3];       ///< unit vector towards the viewer (at infinity), world
 };
 
 SceneGeometry build_scene_geometry(const Scene& scene, const Rect& viewport);

@@ -25,7 +25,8 @@ std::string superscript(int n) {
 
 double nice_step(double raw) {
   if (!(raw > 0.0) || !std::isfinite(raw)) {
-    throw std::invalid_argument(fmt::format("nice_step needs a positive finite value, got {}", raw));
+    throw std::invalid_argument(
+        fmt::format("nice_step needs a positive finite value, got {}", raw));
   }
   const double exponent = std::floor(std::log10(raw));
   const double base = std::pow(10.0, exponent);
@@ -71,13 +72,15 @@ std::string format_number(double value, double step) {
     if (m == "1") return std::string(value < 0 ? kMinus : "") + format_power_of_ten(e);
     return std::string(value < 0 ? kMinus : "") + m + "\u00D7" + format_power_of_ten(e);
   }
-  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(std::abs(step)) + 1e-9)), 0, 12);
+  const int decimals =
+      std::clamp(static_cast<int>(-std::floor(std::log10(std::abs(step)) + 1e-9)), 0, 12);
   std::string s = fmt::format("{:.{}f}", std::abs(value), decimals);
   return value < 0 ? kMinus + s : s;
 }
 
 std::vector<Tick> linear_ticks(double lo, double hi, int target_count) {
-  if (!(lo < hi)) throw std::invalid_argument(fmt::format("linear_ticks needs lo < hi, got [{}, {}]", lo, hi));
+  if (!(lo < hi))
+    throw std::invalid_argument(fmt::format("linear_ticks needs lo < hi, got [{}, {}]", lo, hi));
   const double step = linear_tick_step(lo, hi, target_count);
   const double tol = step * 1e-6;
   std::vector<Tick> ticks;
@@ -99,7 +102,8 @@ std::vector<Tick> log_ticks(double lo, double hi, int max_major) {
   const int e0 = static_cast<int>(std::ceil(llo - 1e-9));
   const int e1 = static_cast<int>(std::floor(lhi + 1e-9));
   const int decades = std::max(1, e1 - e0);
-  const int stride = std::max(1, static_cast<int>(std::ceil(static_cast<double>(decades) / std::max(1, max_major - 1))));
+  const int stride = std::max(
+      1, static_cast<int>(std::ceil(static_cast<double>(decades) / std::max(1, max_major - 1))));
   std::vector<Tick> ticks;
   const bool few = lhi - llo < 2.0 + 1e-9;
   const int first = static_cast<int>(std::floor(llo));
@@ -120,7 +124,8 @@ std::vector<Tick> log_ticks(double lo, double hi, int max_major) {
       }
     }
   }
-  std::sort(ticks.begin(), ticks.end(), [](const Tick& a, const Tick& b) { return a.value < b.value; });
+  std::sort(ticks.begin(), ticks.end(),
+            [](const Tick& a, const Tick& b) { return a.value < b.value; });
   return ticks;
 }
 

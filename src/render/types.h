@@ -31,7 +31,9 @@ struct Rect {
   double top() const { return y; }
   double bottom() const { return y + height; }
   Vec2 center() const { return {x + 0.5 * width, y + 0.5 * height}; }
-  bool contains(Vec2 p) const { return p.x >= x && p.x <= x + width && p.y >= y && p.y <= y + height; }
+  bool contains(Vec2 p) const {
+    return p.x >= x && p.x <= x + width && p.y >= y && p.y <= y + height;
+  }
   /// True when the two rectangles share interior area (touching edges do not count).
   bool overlaps(const Rect& o) const {
     return x < o.x + o.width && o.x < x + width && y < o.y + o.height && o.y < y + height;

@@ -12,11 +12,11 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/input_limits.h"
+#include "figures/length_time.h"
+#include "figures/writers.h"
 #include "optim/benchmark_functions.h"
 #include "optim/optimizer.h"
 #include "peers/peer_ids.h"
-#include "figures/length_time.h"
-#include "figures/writers.h"
 #include "render/image.h"
 #include "scenario/scenario_loader.h"
 
@@ -80,13 +80,15 @@ ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
       read_algorithm_parameters(dir / "result.json", s.record.request.algorithms);
   const bool ran = !s.record.result.runs.empty();
   for (const auto& name : {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv",
-                            "path.geojson", "trace.csv"}) {
+                           "path.geojson", "trace.csv"}) {
     if (!ran && std::string(name) != "result.json") continue;
     s.files.push_back(join_path(folder, name));
   }
   const std::string paper = paper_figure > 0 ? fmt::format(" (paper Figure {})", paper_figure) : "";
   std::vector<std::string> stems = figures::plan_figure_names();
-  if (ran) stems.insert(stems.end(), figures::timing_figure_names().begin(), figures::timing_figure_names().end());
+  if (ran)
+    stems.insert(stems.end(), figures::timing_figure_names().begin(),
+                 figures::timing_figure_names().end());
   for (const auto& stem : stems) {
     std::string t, caption;
     if (stem == "terrain3d") {
@@ -189,7 +191,8 @@ FigureRef make_figure_ref(const std::filesystem::path& report_dir, const std::st
     try {
       const std::string bytes = read_file(report_dir / file);
       for (const auto& [key, text] : render::read_png_text(
-               std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()), file)) {
+               std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+               file)) {
         if (key == "Description" && !text.empty()) f.caption = text;
       }
     } catch (const std::exception&) {
@@ -208,7 +211,8 @@ std::string algorithm_display_name(const std::string& id) {
 }
 
 const results::BenchTableRow* find_table_row(const BenchReport& bench, const std::string& range,
-                                    const std::string& function, const std::string& algorithm) {
+                                             const std::string& function,
+                                             const std::string& algorithm) {
   for (const auto& r : bench.rows) {
     if (r.range == range && r.function == function && r.algorithm == algorithm) return &r;
   }
@@ -238,8 +242,9 @@ std::vector<std::string> bench_functions(const BenchReport& bench) {
   std::vector<std::string> out;
   for (const auto f : optim::all_test_functions()) {
     const std::string id(optim::test_function_id(f));
-    const bool present = std::any_of(bench.rows.begin(), bench.rows.end(),
-                                     [&](const results::BenchTableRow& r) { return r.function == id; });
+    const bool present =
+        std::any_of(bench.rows.begin(), bench.rows.end(),
+                    [&](const results::BenchTableRow& r) { return r.function == id; });
     if (present) out.push_back(id);
   }
   return out;

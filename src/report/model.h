@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "results/plan_results.h"
 #include "results/bench_readers.h"
+#include "results/plan_results.h"
 #include "results/sweep_analysis.h"
 #include "scenario/scenario.h"
 
@@ -20,12 +20,12 @@ namespace auvplan::report {
 struct FigureRef {
   std::string
       file;  // path relative to the report folder, '/'-separated ("paper-exp1/plan_view.png")
-  std::string title;    // "Figure 17: terrain and path in 3D"
-  std::string caption;  // what it shows: the figure's own Description (written from what it
-                        // draws), else a fixed sentence
-  std::string alt;      // the image's alt text, naming the figure and its subject
+  std::string title;     // "Figure 17: terrain and path in 3D"
+  std::string caption;   // what it shows: the figure's own Description (written from what it
+                         // draws), else a fixed sentence
+  std::string alt;       // the image's alt text, naming the figure and its subject
   bool has_svg = false;  // a vector copy (same stem, .svg) lies beside it
-  int width_px = 0;     // the PNG's size (from its header); 0 when the file is missing
+  int width_px = 0;      // the PNG's size (from its header); 0 when the file is missing
   int height_px = 0;
   bool exists =
       false;  // the file is there (a missing figure is shown as such, not as a broken image)
@@ -36,14 +36,15 @@ struct ScenarioReport {
   std::string id;      // folder name, also the page anchor ("paper-exp1")
   std::string folder;  // result folder relative to the report folder ("paper-exp1")
   std::string title;   // section heading ("Experiment 1 (paper Figure 17)" or the scenario name)
-  std::string description;  // the scenario's description, may be empty
-  std::string inputs_key;   // the reuse key of the folder (report_inputs.h)
-  bool reused = false;      // results taken from an earlier run rather than recomputed
-  results::PlanRecord record;        // the result folder's content
+  std::string description;     // the scenario's description, may be empty
+  std::string inputs_key;      // the reuse key of the folder (report_inputs.h)
+  bool reused = false;         // results taken from an earlier run rather than recomputed
+  results::PlanRecord record;  // the result folder's content
   std::optional<scenario::Scenario> scenario;  // the resolved scenario of result.json, parsed
                                                // (nullopt if it no longer parses)
-  std::vector<results::BenchAlgorithmInfo> algorithm_parameters;  // the algorithms run, with their
-                                                         // parameters as result.json lists them
+  std::vector<results::BenchAlgorithmInfo>
+      algorithm_parameters;        // the algorithms run, with their
+                                   // parameters as result.json lists them
   std::vector<FigureRef> figures;  // terrain3d, plan_view, depth_profile, convergence
   std::vector<std::string> files;  // data files of the best run, relative to the report folder
 };
@@ -55,18 +56,18 @@ struct BenchReport {
   bool reused = false;
   results::BenchSummaryInfo summary;         // settings and algorithms
   std::vector<results::BenchTableRow> rows;  // tables.csv
-  std::vector<FigureRef> figures;   // Figures 5–16 (empty for the ablation)
-  std::vector<std::string> files;   // data files in the folder, relative to the report folder
+  std::vector<FigureRef> figures;            // Figures 5–16 (empty for the ablation)
+  std::vector<std::string> files;  // data files in the folder, relative to the report folder
 };
 
 /// A benchmark suite's sweep (`auvplan report --suite DIR`).
 struct SuiteReport {
-  std::string folder;                 // the sweep folder relative to the report folder, '/'-
-                                      // separated ("" when the page is written into it)
-  results::SweepManifest manifest;    // its sweep.json
-  results::SweepAnalysis analysis;    // the statistics of its jobs
-  std::vector<FigureRef> figures;     // performance profile, excess ECDF, overview
-  std::vector<std::string> files;     // its tables, relative to the report folder
+  std::string folder;               // the sweep folder relative to the report folder, '/'-
+                                    // separated ("" when the page is written into it)
+  results::SweepManifest manifest;  // its sweep.json
+  results::SweepAnalysis analysis;  // the statistics of its jobs
+  std::vector<FigureRef> figures;   // performance profile, excess ECDF, overview
+  std::vector<std::string> files;   // its tables, relative to the report folder
 };
 
 /// The whole report.
@@ -76,8 +77,8 @@ struct ReportModel {
   std::string tool_version;  // auvplan version
   std::string git_commit;    // commit the binary was built from
   std::string command;       // the command that made the report, for the reader to re-run
-  std::optional<BenchReport> bench;     // paper: Tables 2 and 4, Figures 5–16
-  std::optional<BenchReport> ablation;  // paper: the AMFA ablation
+  std::optional<BenchReport> bench;        // paper: Tables 2 and 4, Figures 5–16
+  std::optional<BenchReport> ablation;     // paper: the AMFA ablation
   std::optional<BenchReport> pagmo_bench;  // paper: our PSO and GA beside pagmo2's algorithms
   std::optional<SuiteReport> suite;        // --suite: a benchmark suite's sweep
   std::vector<ScenarioReport> scenarios;
@@ -110,11 +111,13 @@ std::string algorithm_display_name(const std::string& id);
 
 /// The table rows of one range set ("small" or "wide") and one algorithm label, or nullptr.
 const results::BenchTableRow* find_table_row(const BenchReport& bench, const std::string& range,
-                                    const std::string& function, const std::string& algorithm);
+                                             const std::string& function,
+                                             const std::string& algorithm);
 
 /// What distinguishes an ablation variant from the first (base) algorithm of `summary`: the
 /// options that differ, as "autonomous_flight = false"; "the default AMFA" for the base itself.
-std::string variant_description(const results::BenchSummaryInfo& summary, const results::BenchAlgorithmInfo& variant);
+std::string variant_description(const results::BenchSummaryInfo& summary,
+                                const results::BenchAlgorithmInfo& variant);
 
 /// Functions of a benchmark in the paper's order, as they appear in its rows.
 std::vector<std::string> bench_functions(const BenchReport& bench);

@@ -51,11 +51,10 @@ std::string bathymetry_text(const terrain::BathymetrySource& b) {
                : fmt::format("{} (variable {})", g->path.filename().string(), g->variable);
   }
   const auto& syn = std::get<terrain::SyntheticSource>(b);
-  const std::size_t features =
-      syn.features.size() + static_cast<std::size_t>(syn.random_seamounts);
+  const std::size_t features = syn.features.size() + static_cast<std::size_t>(syn.random_seamounts);
   return fmt::format("synthetic (seed {}, base depth {} m, {} feature{}, {} × {} nodes)", syn.seed,
-                     format_m(syn.base_depth_m), features, features == 1 ? "" : "s",
-                     syn.resolution, syn.resolution);
+                     format_m(syn.base_depth_m), features, features == 1 ? "" : "s", syn.resolution,
+                     syn.resolution);
 }
 
 std::string options_text(const results::BenchAlgorithmInfo& a) {
@@ -239,10 +238,11 @@ namespace {
 // One row per algorithm of `bench` (its label, or its display name with `display_names`, then
 // `describe(algorithm)`), one column per function
 // with the mean final value and the runs below 1e-8; the lowest mean of each column in bold.
-PageTable means_table(const BenchReport& bench, const std::string& range, std::string id,
-                      const std::string& row_heading, const std::string& describe_heading,
-                      const std::function<std::string(const results::BenchAlgorithmInfo&)>& describe,
-                      bool display_names) {
+PageTable means_table(
+    const BenchReport& bench, const std::string& range, std::string id,
+    const std::string& row_heading, const std::string& describe_heading,
+    const std::function<std::string(const results::BenchAlgorithmInfo&)>& describe,
+    bool display_names) {
   PageTable t;
   t.id = std::move(id);
   const auto& algs = bench.summary.algorithms;
@@ -268,7 +268,8 @@ PageTable means_table(const BenchReport& bench, const std::string& range, std::s
     for (std::size_t f = 0; f < functions.size(); ++f) {
       const results::BenchTableRow* r = find_table_row(bench, range, functions[f], a.label);
       PageCell c =
-          num(r ? fmt::format("{} ({})", results::format_table_value(r->mean), r->below_threshold) : "—");
+          num(r ? fmt::format("{} ({})", results::format_table_value(r->mean), r->below_threshold)
+                : "—");
       c.best = r != nullptr && r->mean == best[f];
       row.push_back(std::move(c));
     }
@@ -288,7 +289,10 @@ PageTable means_table(const BenchReport& bench, const std::string& range, std::s
 PageTable ablation_table(const BenchReport& ablation, const std::string& range) {
   return means_table(
       ablation, range, fmt::format("ablation-{}", range), "Variant", "Changes",
-      [&](const results::BenchAlgorithmInfo& a) { return variant_description(ablation.summary, a); }, false);
+      [&](const results::BenchAlgorithmInfo& a) {
+        return variant_description(ablation.summary, a);
+      },
+      false);
 }
 
 PageTable pagmo_table(const BenchReport& bench, const std::string& range) {

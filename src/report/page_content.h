@@ -105,7 +105,8 @@ inline constexpr const char* kPeersCaveat =
     "the same path for a seed on every machine.";
 
 inline constexpr const char* kPagmoLede =
-    "A cross-check of our PSO and GA against a trusted library: pagmo2's PSO, SGA, DE and CMA-ES on "
+    "A cross-check of our PSO and GA against a trusted library: pagmo2's PSO, SGA, DE and CMA-ES "
+    "on "
     "the same six functions, ranges, dimension, population, evaluation budget and initial "
     "populations (a different implementation, labelled as such). The report runs few runs to stay "
     "within its time budget; docs/peers.md has the paper's 30 and the command that runs them.";

@@ -3,9 +3,9 @@
 
 #include <fmt/format.h>
 
+#include "core/html.h"
 #include "report/page_content.h"
 #include "report/suite_content.h"
-#include "core/html.h"
 
 namespace auvplan::report {
 namespace {
@@ -164,11 +164,10 @@ void write_figures(Html& h, const std::vector<FigureRef>& figures, bool pairs) {
     h.raw("<figure>");
     if (f.exists) {
       // The full PNG scaled by CSS is the thumbnail; the link opens it at full size.
-      h.raw(
-          fmt::format("<a href=\"{0}\"><img src=\"{0}\" width=\"{1}\" height=\"{2}\" alt=\"{3}\" "
-                      "loading=\"lazy\"></a>",
-                      url_path(f.file), f.width_px, f.height_px,
-                      html_escape(f.alt.empty() ? f.title : f.alt)));
+      h.raw(fmt::format(
+          "<a href=\"{0}\"><img src=\"{0}\" width=\"{1}\" height=\"{2}\" alt=\"{3}\" "
+          "loading=\"lazy\"></a>",
+          url_path(f.file), f.width_px, f.height_px, html_escape(f.alt.empty() ? f.title : f.alt)));
     } else {
       h.raw("<div class=\"missing\">");
       h.text(fmt::format("missing: {}", f.file));

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "report/page_content.h"
 #include "report/model.h"
+#include "report/page_content.h"
 
 namespace auvplan::report {
 

@@ -95,8 +95,8 @@ PageTable suite_stats_table(const SuiteReport& s) {
   PageTable t;
   t.id = "suite-stats";
   const std::string base = algorithm_display_name(s.analysis.baseline);
-  t.head.push_back({head("Scenario"), head("Algorithm"), head("Success"),
-                    head("Median excess (%)"), head("IQR (%)"), head("p (Holm)"), head("A12"),
+  t.head.push_back({head("Scenario"), head("Algorithm"), head("Success"), head("Median excess (%)"),
+                    head("IQR (%)"), head("p (Holm)"), head("A12"),
                     head(fmt::format("vs {}", base))});
   const std::size_t n_alg = s.analysis.algorithms.size();
   for (std::size_t i = 0; i < s.analysis.stats.size(); ++i) {
@@ -150,9 +150,11 @@ PageTable suite_ranks_table(const SuiteReport& s) {
       best = std::min(best, a.stats[sc * n_alg + al].median_excess);
     }
     std::size_t tied = 0;
-    for (std::size_t al = 0; al < n_alg; ++al) tied += a.stats[sc * n_alg + al].median_excess == best;
+    for (std::size_t al = 0; al < n_alg; ++al)
+      tied += a.stats[sc * n_alg + al].median_excess == best;
     for (std::size_t al = 0; al < n_alg; ++al) {
-      if (a.stats[sc * n_alg + al].median_excess == best) wins[al] += 1.0 / static_cast<double>(tied);
+      if (a.stats[sc * n_alg + al].median_excess == best)
+        wins[al] += 1.0 / static_cast<double>(tied);
     }
   }
   for (const std::size_t al : order) {

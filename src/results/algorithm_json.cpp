@@ -122,7 +122,8 @@ double PlanJsonReader::number(const PlanJson& parent, const std::string& key,
 std::int64_t PlanJsonReader::integer(const PlanJson& parent, const std::string& key,
                                      const std::string& path) const {
   const PlanJson& v = member(parent, key, path);
-  if (!v.is_number_integer()) fail(join(path, key), "expected an integer, got " + excerpt(v.dump()));
+  if (!v.is_number_integer())
+    fail(join(path, key), "expected an integer, got " + excerpt(v.dump()));
   return v.get<std::int64_t>();
 }
 

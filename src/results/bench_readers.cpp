@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <map>
 #include <cstdlib>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -51,10 +51,14 @@ std::string scalar_text(const nlohmann::ordered_json& v) {
 // An int-valued setting: nlohmann's get<int>() would convert 1e300 or 2^40 without a word (and a
 // float out of range is undefined behaviour).
 int checked_int(const nlohmann::ordered_json& v) {
-  if (!v.is_number_integer()) throw nlohmann::json::type_error::create(302, "expected an integer, got " + excerpt(v.dump()), &v);
-  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > 2147483647u
-                             : (v.get<std::int64_t>() < -2147483647 - 1 || v.get<std::int64_t>() > 2147483647)) {
-    throw nlohmann::json::out_of_range::create(406, "expected a 32-bit integer, got " + v.dump(), &v);
+  if (!v.is_number_integer())
+    throw nlohmann::json::type_error::create(302, "expected an integer, got " + excerpt(v.dump()),
+                                             &v);
+  if (v.is_number_unsigned()
+          ? v.get<std::uint64_t>() > 2147483647u
+          : (v.get<std::int64_t>() < -2147483647 - 1 || v.get<std::int64_t>() > 2147483647)) {
+    throw nlohmann::json::out_of_range::create(406, "expected a 32-bit integer, got " + v.dump(),
+                                               &v);
   }
   return static_cast<int>(v.get<std::int64_t>());
 }
@@ -114,14 +118,17 @@ std::vector<BenchTableRow> read_bench_tables(const std::filesystem::path& tables
     r.function = f[2];
     if (!parse_double(f[3], r.lower) || !parse_double(f[4], r.upper))
       throw bad("lower/upper: expected numbers");
-    if (!parse_int(f[5], shifted)) throw bad("shifted: expected 0 or 1, got " + quoted_excerpt(f[5]));
+    if (!parse_int(f[5], shifted))
+      throw bad("shifted: expected 0 or 1, got " + quoted_excerpt(f[5]));
     r.shifted = shifted != 0;
     r.algorithm = f[6];
-    if (!parse_int(f[7], r.runs)) throw bad("runs: expected an integer, got " + quoted_excerpt(f[7]));
+    if (!parse_int(f[7], r.runs))
+      throw bad("runs: expected an integer, got " + quoted_excerpt(f[7]));
     double* stats[] = {&r.best, &r.mean, &r.median, &r.std, &r.worst};
     for (int i = 0; i < 5; ++i) {
       if (!parse_double(f[8 + i], *stats[i]))
-        throw bad(fmt::format("field {}: expected a number, got {}", 9 + i, quoted_excerpt(f[8 + i])));
+        throw bad(
+            fmt::format("field {}: expected a number, got {}", 9 + i, quoted_excerpt(f[8 + i])));
     }
     if (!parse_int(f[13], r.exact_zeros) || !parse_int(f[14], r.below_threshold))
       throw bad("counts: expected integers");
@@ -179,50 +186,66 @@ BenchSummaryInfo read_bench_summary(const std::filesystem::path& summary_json) {
 std::vector<BenchTraces> read_bench_traces(const std::filesystem::path& traces_csv) {
   const std::string file = traces_csv.string();
   // (function, range) → label → run → trace, with labels kept in order of first appearance.
-  std::map<std::pair<int, int>, std::vector<std::pair<std::string, std::map<long, std::vector<optim::TracePoint>>>>> groups;
+  std::map<std::pair<int, int>,
+           std::vector<std::pair<std::string, std::map<long, std::vector<optim::TracePoint>>>>>
+      groups;
   const std::vector<csv::Record> records = read_records(traces_csv);
   if (records.empty()) throw InputError(fmt::format("{}: error: the file is empty", file));
   if (joined(records[0]) != kTracesHeader) {
     throw InputError(fmt::format("{}:{}: error: expected the header '{}', got {}", file,
-                                 records[0].line, kTracesHeader, quoted_excerpt(joined(records[0]))));
+                                 records[0].line, kTracesHeader,
+                                 quoted_excerpt(joined(records[0]))));
   }
   for (std::size_t index = 1; index < records.size(); ++index) {
     const std::vector<std::string>& f = records[index].fields;
     const std::size_t line_no = records[index].line;
     if (f.size() != 6) {
-      throw InputError(fmt::format("{}:{}: error: expected 6 fields, got {}", file, line_no, f.size()));
+      throw InputError(
+          fmt::format("{}:{}: error: expected 6 fields, got {}", file, line_no, f.size()));
     }
     int fi = -1, ri = -1;
     for (int k = 0; k < 6; ++k) fi = f[1] == kFunctions[k] ? k : fi;
     for (int k = 0; k < 2; ++k) ri = f[2] == kRanges[k] ? k : ri;
-    if (fi < 0) throw InputError(fmt::format("{}:{}: error: function: unknown value {}", file, line_no, quoted_excerpt(f[1])));
-    if (ri < 0) throw InputError(fmt::format("{}:{}: error: range: unknown value {} (expected small or wide)", file, line_no, quoted_excerpt(f[2])));
+    if (fi < 0)
+      throw InputError(fmt::format("{}:{}: error: function: unknown value {}", file, line_no,
+                                   quoted_excerpt(f[1])));
+    if (ri < 0)
+      throw InputError(fmt::format("{}:{}: error: range: unknown value {} (expected small or wide)",
+                                   file, line_no, quoted_excerpt(f[2])));
     long run = 0;
     std::uint64_t evals = 0;
     const auto r1 = std::from_chars(f[3].data(), f[3].data() + f[3].size(), run);
     if (r1.ec != std::errc() || r1.ptr != f[3].data() + f[3].size() || run < 0) {
-      throw InputError(fmt::format("{}:{}: error: run: expected a non-negative integer, got {}", file, line_no, quoted_excerpt(f[3])));
+      throw InputError(fmt::format("{}:{}: error: run: expected a non-negative integer, got {}",
+                                   file, line_no, quoted_excerpt(f[3])));
     }
     const auto r2 = std::from_chars(f[4].data(), f[4].data() + f[4].size(), evals);
     if (r2.ec != std::errc() || r2.ptr != f[4].data() + f[4].size()) {
-      throw InputError(fmt::format("{}:{}: error: evaluations: expected a non-negative integer, got {}", file, line_no, quoted_excerpt(f[4])));
+      throw InputError(
+          fmt::format("{}:{}: error: evaluations: expected a non-negative integer, got {}", file,
+                      line_no, quoted_excerpt(f[4])));
     }
     char* stop = nullptr;
     const double best = std::strtod(f[5].c_str(), &stop);
     if (f[5].empty() || stop != f[5].c_str() + f[5].size()) {
-      throw InputError(fmt::format("{}:{}: error: best: expected a number, got {}", file, line_no, quoted_excerpt(f[5])));
+      throw InputError(fmt::format("{}:{}: error: best: expected a number, got {}", file, line_no,
+                                   quoted_excerpt(f[5])));
     }
-    if (f[0].empty()) throw InputError(fmt::format("{}:{}: error: algorithm: expected a label, got ''", file, line_no));
+    if (f[0].empty())
+      throw InputError(
+          fmt::format("{}:{}: error: algorithm: expected a label, got ''", file, line_no));
     auto& labels = groups[{ri, fi}];
-    auto it = std::find_if(labels.begin(), labels.end(), [&](const auto& e) { return e.first == f[0]; });
+    auto it =
+        std::find_if(labels.begin(), labels.end(), [&](const auto& e) { return e.first == f[0]; });
     if (it == labels.end()) {
       labels.emplace_back(f[0], std::map<long, std::vector<optim::TracePoint>>{});
       it = std::prev(labels.end());
     }
     auto& trace = it->second[run];
     if (!trace.empty() && trace.back().evaluations > evals) {
-      throw InputError(fmt::format("{}:{}: error: evaluations: expected >= {} (rows of a run in order), got {}",
-                                   file, line_no, trace.back().evaluations, evals));
+      throw InputError(
+          fmt::format("{}:{}: error: evaluations: expected >= {} (rows of a run in order), got {}",
+                      file, line_no, trace.back().evaluations, evals));
     }
     trace.push_back({evals, best});
   }

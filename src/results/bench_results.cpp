@@ -117,9 +117,10 @@ std::string bench_runs_csv(const BenchData& d) {
   std::string out = "algorithm,function,range,shifted,run,seed,evaluations,best\n";
   for (const RunRecord& r : d.records) {
     const BenchCase& c = d.cases[r.problem];
-    out += fmt::format("{},{},{},{},{},{},{},{}\n", csv::quote(d.spec.algorithms[r.algorithm].label),
-                       case_function(c), case_range(c), d.shifted ? 1 : 0, r.run, r.seed,
-                       r.evaluations, exact(r.best_value));
+    out +=
+        fmt::format("{},{},{},{},{},{},{},{}\n", csv::quote(d.spec.algorithms[r.algorithm].label),
+                    case_function(c), case_range(c), d.shifted ? 1 : 0, r.run, r.seed,
+                    r.evaluations, exact(r.best_value));
   }
   return out;
 }
@@ -128,8 +129,9 @@ std::string bench_traces_csv(const BenchData& d) {
   std::string out = "algorithm,function,range,run,evaluations,best\n";
   for (const RunRecord& r : d.records) {
     const BenchCase& c = d.cases[r.problem];
-    const std::string head = fmt::format("{},{},{},{},", csv::quote(d.spec.algorithms[r.algorithm].label),
-                                         case_function(c), case_range(c), r.run);
+    const std::string head =
+        fmt::format("{},{},{},{},", csv::quote(d.spec.algorithms[r.algorithm].label),
+                    case_function(c), case_range(c), r.run);
     for (const auto& t : r.trace)
       out += fmt::format("{}{},{}\n", head, t.evaluations, exact(t.best));
   }
@@ -153,11 +155,11 @@ std::string bench_tables_csv(const BenchData& d) {
       };
       out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                          c.range == RangeSet::kSmall ? 2 : 4, case_range(c), case_function(c),
-                         exact(c.bounds.lower), exact(c.bounds.upper), d.shifted ? 1 : 0, csv::quote(alg.label),
-                         s.runs, exact(s.best), exact(s.mean), exact(s.median), exact(s.std),
-                         exact(s.worst), s.exact_zeros, s.below_threshold, csv::quote(paper("best")),
-                         csv::quote(paper("mean")), csv::quote(paper("std")),
-                         csv::quote(paper("zero_runs")));
+                         exact(c.bounds.lower), exact(c.bounds.upper), d.shifted ? 1 : 0,
+                         csv::quote(alg.label), s.runs, exact(s.best), exact(s.mean),
+                         exact(s.median), exact(s.std), exact(s.worst), s.exact_zeros,
+                         s.below_threshold, csv::quote(paper("best")), csv::quote(paper("mean")),
+                         csv::quote(paper("std")), csv::quote(paper("zero_runs")));
     }
   }
   return out;
@@ -323,6 +325,5 @@ std::vector<std::string> write_bench_outputs(const std::filesystem::path& dir, c
   for (const auto& [name, text] : outputs) write_file_atomically(dir / name, text);
   return names;
 }
-
 
 }  // namespace auvplan::results

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
-// The paper's Tables 2 and 4, embedded so `auvplan bench` needs no data files at run time. Must stay
-// byte-identical to data/liu2015-tables-2-4.csv (tests/report/bench_results_test.cpp checks it).
+// The paper's Tables 2 and 4, embedded so `auvplan bench` needs no data files at run time. Must
+// stay byte-identical to data/liu2015-tables-2-4.csv (tests/report/bench_results_test.cpp checks
+// it).
 #include <string_view>
 
 namespace auvplan::results::detail {
 
 extern const std::string_view kPaperTablesCsv;
-const std::string_view kPaperTablesCsv = R"csv(# Liu, Zhao, Gao, Liu (2015), Tables 2 (small ranges, Table 1) and 4 (wide ranges, Table 3), transcribed from
+const std::string_view kPaperTablesCsv =
+    R"csv(# Liu, Zhao, Gao, Liu (2015), Tables 2 (small ranges, Table 1) and 4 (wide ranges, Table 3), transcribed from
 # the paper's text. D=30, population 40, 60,000 evaluations, 30 runs. Values as printed, in plain E notation
 # ("00E+00" in the paper is written 0). zero_runs is the paper's "0" times row.
 # Internal inconsistencies in the paper itself, kept as printed: small Rosenbrock AMFA has 21 zero runs out of

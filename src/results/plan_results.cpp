@@ -135,21 +135,21 @@ Json trajectory_json(const planning::RunPlan& r, double speed_m_s) {
 Json run_json(const planning::RunPlan& r, double speed_m_s) {
   const std::string folder = run_folder(r.algorithm, r.run);
   Json j = {{"algorithm", r.algorithm},
-          {"run", r.run},
-          {"seed", r.seed},
-          {"status", planning::to_string(r.status)},
-          {"folder", folder},
-          {"cost",
-           {{"total", r.cost.total},
-            {"length", r.cost.length},
-            {"danger", r.cost.danger},
-            {"route_points_inside", r.cost.route_points_inside},
-            {"evaluating_points_inside", r.cost.evaluating_points_inside}}},
-          {"length_planning", r.length_planning},
-          {"length_km", r.length_km},
-          {"evaluations", r.evaluations},
-          {"trace_points", r.trace.size()},
-          {"check", check_json(r.check)}};
+            {"run", r.run},
+            {"seed", r.seed},
+            {"status", planning::to_string(r.status)},
+            {"folder", folder},
+            {"cost",
+             {{"total", r.cost.total},
+              {"length", r.cost.length},
+              {"danger", r.cost.danger},
+              {"route_points_inside", r.cost.route_points_inside},
+              {"evaluating_points_inside", r.cost.evaluating_points_inside}}},
+            {"length_planning", r.length_planning},
+            {"length_km", r.length_km},
+            {"evaluations", r.evaluations},
+            {"trace_points", r.trace.size()},
+            {"check", check_json(r.check)}};
   if (r.trajectory.shaped) {
     j["cost"]["steep_segments"] = r.cost.steep_segments;
     j["cost"]["cramped_segments"] = r.cost.cramped_segments;
@@ -182,7 +182,8 @@ LocalPoint read_local(const PlanJsonReader& r, const Json& j, const std::string&
   return {r.number(j, "x", path), r.number(j, "y", path), r.number(j, "z", path)};
 }
 
-planning::PathOptions read_path_options(const PlanJsonReader& r, const Json& j, const std::string& p) {
+planning::PathOptions read_path_options(const PlanJsonReader& r, const Json& j,
+                                        const std::string& p) {
   planning::PathOptions o;
   o.route_points = static_cast<int>(r.integer(j, "route_points", p));
   const Json& c = r.member(j, "cost", p);
@@ -241,7 +242,8 @@ void read_trajectory(const PlanJsonReader& r, const Json& jr, const std::string&
   }
   const Json& fr = r.array(t, "fillet_radius_m", tp);
   for (std::size_t i = 0; i < fr.size(); ++i) {
-    if (!fr[i].is_number()) r.fail(fmt::format("{}.fillet_radius_m[{}]", tp, i), "expected a number");
+    if (!fr[i].is_number())
+      r.fail(fmt::format("{}.fillet_radius_m[{}]", tp, i), "expected a number");
     tr.fillet_radius_m.push_back(fr[i].get<double>());
   }
   tr.horizontal_compression = 0.0;  // set by the caller from the frame
@@ -251,7 +253,8 @@ void read_trajectory(const PlanJsonReader& r, const Json& jr, const std::string&
   tc.feasible = r.boolean(c, "feasible", cp);
   tc.pitch = read_extreme(r, r.member(c, "pitch_deg", cp), cp + ".pitch_deg");
   tc.turn = read_extreme(r, r.member(c, "turn_radius_m", cp), cp + ".turn_radius_m");
-  tc.shallowest = read_extreme(r, r.member(c, "shallowest_depth_m", cp), cp + ".shallowest_depth_m");
+  tc.shallowest =
+      read_extreme(r, r.member(c, "shallowest_depth_m", cp), cp + ".shallowest_depth_m");
   tc.deepest = read_extreme(r, r.member(c, "deepest_depth_m", cp), cp + ".deepest_depth_m");
   tc.clearance = read_extreme(r, r.member(c, "clearance_m", cp), cp + ".clearance_m");
   tc.path = run.check;
@@ -262,8 +265,7 @@ void read_trajectory(const PlanJsonReader& r, const Json& jr, const std::string&
   const std::uint64_t samples = r.unsigned_integer(t, "samples", tp);
   if (samples != tr.samples.size()) {
     throw InputError(fmt::format("{}: error: expected {} samples (result.json), got {}",
-                                 (folder / "trajectory.csv").string(), samples,
-                                 tr.samples.size()));
+                                 (folder / "trajectory.csv").string(), samples, tr.samples.size()));
   }
 }
 
@@ -298,7 +300,8 @@ planning::PathCheck read_check(const PlanJsonReader& r, const Json& j, const std
   return c;
 }
 
-planning::EndpointCheck read_endpoint(const PlanJsonReader& r, const Json& j, const std::string& p) {
+planning::EndpointCheck read_endpoint(const PlanJsonReader& r, const Json& j,
+                                      const std::string& p) {
   planning::EndpointCheck e;
   e.valid = r.boolean(j, "valid", p);
   e.local = read_local(r, j, p);
@@ -312,8 +315,8 @@ T parse_field(const std::filesystem::path& file, std::size_t line, const std::st
   T value{};
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size()) {
-    throw InputError(
-        fmt::format("{}:{}: error: expected a number, got {}", file.string(), line, quoted_excerpt(s)));
+    throw InputError(fmt::format("{}:{}: error: expected a number, got {}", file.string(), line,
+                                 quoted_excerpt(s)));
   }
   return value;
 }
@@ -335,8 +338,8 @@ std::vector<csv::Record> read_csv(const std::filesystem::path& file, const std::
   std::string got;
   for (const auto& f : rows[0].fields) got += (got.empty() ? "" : ",") + f;
   if (got != header) {
-    throw InputError(fmt::format("{}:{}: error: expected the header '{}', got {}",
-                                 file.string(), rows[0].line, header, quoted_excerpt(got)));
+    throw InputError(fmt::format("{}:{}: error: expected the header '{}', got {}", file.string(),
+                                 rows[0].line, header, quoted_excerpt(got)));
   }
   for (std::size_t i = 1; i < rows.size(); ++i) {
     if (rows[i].fields.size() != columns) {
@@ -362,9 +365,8 @@ void read_path_csv(const std::filesystem::path& file, planning::RunPlan& run) {
     const auto& f = rows[i].fields;
     const std::size_t line = rows[i].line;
     if (parse_field<std::size_t>(file, line, f[0]) != i) {
-      throw InputError(
-          fmt::format("{}:{}: error: expected index {}, got {}", file.string(), line, i,
-                      quoted_excerpt(f[0])));
+      throw InputError(fmt::format("{}:{}: error: expected index {}, got {}", file.string(), line,
+                                   i, quoted_excerpt(f[0])));
     }
     run.geo_path.push_back({parse_field<double>(file, line, f[1]),
                             parse_field<double>(file, line, f[2]),
@@ -391,8 +393,7 @@ void read_trajectory_csv(const std::filesystem::path& file, planning::RunPlan& r
     t.along_km = number(3);
     t.heading_deg = number(4);
     t.pitch_deg = number(5);
-    t.turn_radius_m =
-        f[6] == "inf" ? std::numeric_limits<double>::infinity() : number(6);
+    t.turn_radius_m = f[6] == "inf" ? std::numeric_limits<double>::infinity() : number(6);
     t.clearance_m = number(7);
     t.p = {number(9), number(10), number(11)};
     samples.push_back(t);
@@ -504,9 +505,10 @@ std::string plan_result_json(const PlanRecord& record) {
   j["runs"] = std::move(runs);
   Json run_seconds = Json::array();
   for (const auto& r : res.runs) run_seconds.push_back(r.seconds);
-  j["timing"] = {
-      {"threads", q.threads},          {"threads_used", res.threads},
-      {"total_seconds", res.seconds}, {"run_seconds", run_seconds}};
+  j["timing"] = {{"threads", q.threads},
+                 {"threads_used", res.threads},
+                 {"total_seconds", res.seconds},
+                 {"run_seconds", run_seconds}};
   return j.dump(2) + "\n";
 }
 
@@ -540,9 +542,9 @@ std::string path_geojson(const planning::RunPlan& run) {
     for (const auto& g : piece) coords.push_back(position(g));
     lines.push_back(std::move(coords));
   }
-  const Json geometry =
-      pieces.size() == 1 ? Json{{"type", "LineString"}, {"coordinates", lines[0]}}
-                         : Json{{"type", "MultiLineString"}, {"coordinates", lines}};
+  const Json geometry = pieces.size() == 1
+                            ? Json{{"type", "LineString"}, {"coordinates", lines[0]}}
+                            : Json{{"type", "MultiLineString"}, {"coordinates", lines}};
   auto point = [&position](const GeoPoint& g, const char* role) {
     return Json{{"type", "Feature"},
                 {"geometry", {{"type", "Point"}, {"coordinates", position(g)}}},
@@ -575,8 +577,8 @@ std::string trajectory_csv(const planning::RunPlan& run, double speed_m_s) {
     const std::string time =
         speed_m_s > 0.0 ? fmt::format("{}", t.along_km * 1000.0 / speed_m_s) : "";
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", t.geo.lon_deg, t.geo.lat_deg,
-                       t.geo.depth_m, t.along_km, t.heading_deg, t.pitch_deg, radius,
-                       t.clearance_m, time, t.p.x, t.p.y, t.p.z);
+                       t.geo.depth_m, t.along_km, t.heading_deg, t.pitch_deg, radius, t.clearance_m,
+                       time, t.p.x, t.p.y, t.p.z);
   }
   return out;
 }
@@ -648,15 +650,16 @@ std::string mission_plan(const planning::RunPlan& run, double speed_m_s) {
   int jump = 1;
   for (const std::size_t i : planning::simplify_samples(run.trajectory, kMissionToleranceM)) {
     const GeoPoint& g = samples[i].geo;
-    items.push_back({{"AMSLAltAboveTerrain", nullptr},
-                     {"Altitude", -g.depth_m},
-                     {"AltitudeMode", 1},
-                     {"autoContinue", true},
-                     {"command", 16},
-                     {"doJumpId", jump++},
-                     {"frame", 3},
-                     {"params", {0, 0, 0, nullptr, g.lat_deg, normalized_lon(g.lon_deg), -g.depth_m}},
-                     {"type", "SimpleItem"}});
+    items.push_back(
+        {{"AMSLAltAboveTerrain", nullptr},
+         {"Altitude", -g.depth_m},
+         {"AltitudeMode", 1},
+         {"autoContinue", true},
+         {"command", 16},
+         {"doJumpId", jump++},
+         {"frame", 3},
+         {"params", {0, 0, 0, nullptr, g.lat_deg, normalized_lon(g.lon_deg), -g.depth_m}},
+         {"type", "SimpleItem"}});
   }
   const GeoPoint home = samples.empty() ? GeoPoint{} : samples.front().geo;
   const double speed = speed_m_s > 0.0 ? speed_m_s : 1.0;
@@ -683,10 +686,10 @@ std::string summary_csv(const planning::PlanResult& result) {
       "algorithm,runs,feasible_runs,success_rate,best_cost,median_cost,worst_cost,mean_cost,"
       "best_run,best_length_km,median_length_km,median_min_clearance_m\n";
   for (const auto& s : result.summaries) {
-    out +=
-        fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv::quote(s.algorithm), s.runs, s.feasible_runs,
-                    s.success_rate, s.best_cost, s.median_cost, s.worst_cost, s.mean_cost,
-                    s.best_run, s.best_length_km, s.median_length_km, s.median_min_clearance_m);
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", csv::quote(s.algorithm), s.runs,
+                       s.feasible_runs, s.success_rate, s.best_cost, s.median_cost, s.worst_cost,
+                       s.mean_cost, s.best_run, s.best_length_km, s.median_length_km,
+                       s.median_min_clearance_m);
   }
   return out;
 }
@@ -702,7 +705,8 @@ void write_plan_results(const std::filesystem::path& dir, const PlanRecord& reco
     files.emplace_back(folder / "path.geojson", path_geojson(run));
     files.emplace_back(folder / "trace.csv", trace_csv(run));
     // A shaped trajectory is not the route: keep it for every run (figures draw them all).
-    if (run.trajectory.shaped) files.emplace_back(folder / "trajectory.csv", trajectory_csv(run, speed));
+    if (run.trajectory.shaped)
+      files.emplace_back(folder / "trajectory.csv", trajectory_csv(run, speed));
   }
   if (res.best) {
     const auto& best = res.runs.at(*res.best);
@@ -790,9 +794,9 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     if (projection == to_string(Projection::kAzimuthalEquidistant)) {
       res.projection = Projection::kAzimuthalEquidistant;
     } else if (projection != to_string(Projection::kEquirectangular)) {
-      r.fail("frame.projection",
-             fmt::format("expected azimuthal_equidistant or equirectangular, got \"{}\"",
-                         projection));
+      r.fail(
+          "frame.projection",
+          fmt::format("expected azimuthal_equidistant or equirectangular, got \"{}\"", projection));
     }
     res.scale_error = r.number(frame, "scale_error", "frame");
   }
@@ -853,9 +857,8 @@ PlanRecord load_plan_results(const std::filesystem::path& dir) {
     }
     const std::string folder = r.string(jr, "folder", p);
     if (folder != run_folder(run.algorithm, run.run)) {
-      r.fail(p + ".folder",
-             fmt::format("expected '{}', got {}", run_folder(run.algorithm, run.run),
-                         quoted_excerpt(folder)));
+      r.fail(p + ".folder", fmt::format("expected '{}', got {}", run_folder(run.algorithm, run.run),
+                                        quoted_excerpt(folder)));
     }
     const Json& c = r.member(jr, "cost", p);
     const std::string cp = p + ".cost";

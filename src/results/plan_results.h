@@ -106,9 +106,10 @@ std::string scenario_folder_name(const std::string& scenario_name);
 /// Run folder of run `run` of `algorithm`, relative to the result folder ("runs/amfa-003").
 std::string run_folder(const std::string& algorithm, int run);
 
-/// Each algorithm of record.request with its parameters as compact JSON, from the writer result.json
-/// uses, so figures (PNG tEXt chunks) and the result file never disagree: population and the
-/// optimizer's block, or the OMPL settings for an OMPL planner. In request.algorithms order.
+/// Each algorithm of record.request with its parameters as compact JSON, from the writer
+/// result.json uses, so figures (PNG tEXt chunks) and the result file never disagree: population
+/// and the optimizer's block, or the OMPL settings for an OMPL planner. In request.algorithms
+/// order.
 std::vector<std::pair<std::string, std::string>> algorithm_parameters_json(
     const PlanRecord& record);
 

@@ -39,8 +39,8 @@ JobTable index_jobs(const SweepManifest& m, const std::vector<SweepJobResult>& j
     while (s < m.scenarios.size() && m.scenarios[s].name != j.scenario) ++s;
     while (a < m.algorithms.size() && m.algorithms[a] != j.algorithm) ++a;
     if (s == m.scenarios.size() || a == m.algorithms.size() || j.run < 0 || j.run >= m.runs) {
-      throw std::invalid_argument(fmt::format("sweep analysis: job {} {} run {} is not in the sweep",
-                                              j.scenario, j.algorithm, j.run));
+      throw std::invalid_argument(fmt::format(
+          "sweep analysis: job {} {} run {} is not in the sweep", j.scenario, j.algorithm, j.run));
     }
     auto& slot = t[s][a][static_cast<std::size_t>(j.run)];
     if (slot != nullptr) {
@@ -53,9 +53,8 @@ JobTable index_jobs(const SweepManifest& m, const std::vector<SweepJobResult>& j
     for (std::size_t a = 0; a < t[s].size(); ++a) {
       for (std::size_t r = 0; r < t[s][a].size(); ++r) {
         if (t[s][a][r] == nullptr) {
-          throw std::invalid_argument(
-              fmt::format("sweep analysis: job {} {} run {} is missing", m.scenarios[s].name,
-                          m.algorithms[a], r));
+          throw std::invalid_argument(fmt::format("sweep analysis: job {} {} run {} is missing",
+                                                  m.scenarios[s].name, m.algorithms[a], r));
         }
       }
     }
@@ -203,12 +202,11 @@ std::string suite_csv(const SweepAnalysis& a) {
       "scenario,straight_km,best_known_km,best_known_by,reference,reference_km,"
       "reference_over_straight_pct,best_found_km,best_found_by,runs,feasible_runs\n";
   for (const auto& r : a.suite) {
-    out += csv::row({r.scenario, number(r.straight_km),
-                     r.best_known_km > 0.0 ? number(r.best_known_km) : "", r.best_known_by,
-                     r.reference, number(r.reference_km),
-                     number(100.0 * (r.reference_km / r.straight_km - 1.0)),
-                     number(r.best_found_km), r.best_found_by, std::to_string(r.runs),
-                     std::to_string(r.feasible_runs)});
+    out += csv::row(
+        {r.scenario, number(r.straight_km), r.best_known_km > 0.0 ? number(r.best_known_km) : "",
+         r.best_known_by, r.reference, number(r.reference_km),
+         number(100.0 * (r.reference_km / r.straight_km - 1.0)), number(r.best_found_km),
+         r.best_found_by, std::to_string(r.runs), std::to_string(r.feasible_runs)});
   }
   return out;
 }
@@ -218,11 +216,11 @@ std::string stats_csv(const SweepAnalysis& a) {
       "scenario,algorithm,baseline,runs,success,median_excess,q25_excess,q75_excess,p_value,"
       "p_holm,a12,test,feasible_runs,median_length_km,best_length_km\n";
   for (const auto& r : a.stats) {
-    out += csv::row({r.scenario, r.algorithm, r.baseline, std::to_string(r.runs),
-                     number(r.success), number(r.median_excess), number(r.q25_excess),
-                     number(r.q75_excess), optional_number(r.p_value), optional_number(r.p_holm),
-                     optional_number(r.a12), r.test, std::to_string(r.feasible_runs),
-                     number(r.median_length_km), number(r.best_length_km)});
+    out += csv::row({r.scenario, r.algorithm, r.baseline, std::to_string(r.runs), number(r.success),
+                     number(r.median_excess), number(r.q25_excess), number(r.q75_excess),
+                     optional_number(r.p_value), optional_number(r.p_holm), optional_number(r.a12),
+                     r.test, std::to_string(r.feasible_runs), number(r.median_length_km),
+                     number(r.best_length_km)});
   }
   return out;
 }
@@ -270,21 +268,20 @@ std::string analysis_json(const SweepAnalysis& a) {
   PlanJson j = {{"format", "auvplan.sweep-analysis"},
                 {"format_version", kSweepFormatVersion},
                 {"baseline", a.baseline},
-                {"excess", "100 * (length_km / reference_km - 1); +inf for a run that fails the "
-                           "final check"},
+                {"excess",
+                 "100 * (length_km / reference_km - 1); +inf for a run that fails the "
+                 "final check"},
                 {"holm_family", a.holm_family},
                 {"alpha", a.alpha}};
   if (a.friedman) {
     const auto& f = *a.friedman;
     // JSON has no infinity: an infinite F (every scenario ranks alike) is written as null.
     auto finite_or_null = [](double v) { return std::isfinite(v) ? PlanJson(v) : PlanJson(); };
-    j["friedman"] = {{"scenarios", f.blocks},
-                     {"algorithms", f.treatments},
-                     {"score", "median excess"},
-                     {"chi_square", f.chi_square},
-                     {"p_value", f.p_value},
-                     {"iman_davenport_f", finite_or_null(f.iman_davenport_f)},
-                     {"f_p_value", f.f_p_value}};
+    j["friedman"] = {
+        {"scenarios", f.blocks},    {"algorithms", f.treatments},
+        {"score", "median excess"}, {"chi_square", f.chi_square},
+        {"p_value", f.p_value},     {"iman_davenport_f", finite_or_null(f.iman_davenport_f)},
+        {"f_p_value", f.f_p_value}};
   }
   if (a.critical_difference) {
     j["nemenyi"] = {{"critical_difference", *a.critical_difference}, {"groups", a.cd_groups}};

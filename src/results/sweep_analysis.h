@@ -38,10 +38,10 @@ struct SuiteRow {
   double straight_km = 0.0;    // straight line start–goal, real km
   double best_known_km = 0.0;  // 0 = none recorded
   std::string best_known_by{};
-  double reference_km = 0.0;      // what the excess is measured against (+inf: nothing feasible)
-  std::string reference{};        // "best_known" or "sweep_best"
-  double best_found_km = 0.0;     // shortest feasible run of the sweep; +inf when none
-  std::string best_found_by{};    // "ga run 3"; empty when none
+  double reference_km = 0.0;        // what the excess is measured against (+inf: nothing feasible)
+  std::string reference{};          // "best_known" or "sweep_best"
+  double best_found_km = 0.0;       // shortest feasible run of the sweep; +inf when none
+  std::string best_found_by{};      // "ga run 3"; empty when none
   int runs = 0, feasible_runs = 0;  // over every algorithm
 };
 
@@ -52,27 +52,27 @@ struct StatsRow {
   int feasible_runs = 0;
   double success = 0.0;        // feasible_runs / runs
   double median_excess = 0.0;  // percent over the reference; +inf when half or more failed
-  double q25_excess = 0.0, q75_excess = 0.0;  // quartiles (type 7), percent
-  double median_length_km = 0.0;              // +inf when half or more failed
-  double best_length_km = 0.0;                // shortest feasible; +inf when none
+  double q25_excess = 0.0, q75_excess = 0.0;         // quartiles (type 7), percent
+  double median_length_km = 0.0;                     // +inf when half or more failed
+  double best_length_km = 0.0;                       // shortest feasible; +inf when none
   std::optional<double> p_value{}, p_holm{}, a12{};  // against the baseline; unset in its row
   std::string test{};  // "exact" or "asymptotic" (stats::MwuMethod), empty in the baseline's row
 };
 
 /// Everything analyze_sweep() computes.
 struct SweepAnalysis {
-  std::string baseline;                 // the algorithm the others are tested against
-  std::vector<std::string> algorithms;  // the sweep's, in order
-  std::vector<std::string> scenarios;   // the sweep's, in order
-  std::vector<SuiteRow> suite;          // one per scenario
-  std::vector<StatsRow> stats;          // scenario-major, algorithms in order
-  std::size_t holm_family = 0;          // comparisons Holm's adjustment ran over
-  std::optional<stats::FriedmanResult> friedman;  // with >= 2 algorithms
-  double alpha = 0.05;                            // level of the critical difference
-  std::optional<double> critical_difference;      // Nemenyi CD (2 to 10 algorithms)
+  std::string baseline;                             // the algorithm the others are tested against
+  std::vector<std::string> algorithms;              // the sweep's, in order
+  std::vector<std::string> scenarios;               // the sweep's, in order
+  std::vector<SuiteRow> suite;                      // one per scenario
+  std::vector<StatsRow> stats;                      // scenario-major, algorithms in order
+  std::size_t holm_family = 0;                      // comparisons Holm's adjustment ran over
+  std::optional<stats::FriedmanResult> friedman;    // with >= 2 algorithms
+  double alpha = 0.05;                              // level of the critical difference
+  std::optional<double> critical_difference;        // Nemenyi CD (2 to 10 algorithms)
   std::vector<std::vector<std::string>> cd_groups;  // algorithms not told apart, by mean rank
-  std::vector<stats::StepCurve> profiles;  // per algorithm, on median lengths
-  std::vector<stats::StepCurve> ecdfs;     // per algorithm, of the excess over every run
+  std::vector<stats::StepCurve> profiles;           // per algorithm, on median lengths
+  std::vector<stats::StepCurve> ecdfs;              // per algorithm, of the excess over every run
   std::map<std::string, double> reference_km;  // scenario → reference length (runs.csv's excess)
 };
 

@@ -63,8 +63,8 @@ std::map<std::string, ReferenceLength> load_reference_lengths(const std::filesys
   try {
     records = csv::parse(text);
   } catch (const csv::ParseError& e) {
-    throw InputError(fmt::format("{}:{}:{}: error: {}", file.string(), e.line(), e.column(),
-                                 e.what()));
+    throw InputError(
+        fmt::format("{}:{}:{}: error: {}", file.string(), e.line(), e.column(), e.what()));
   }
   const std::vector<std::string> header = {"scenario", "best_known_km", "found_by"};
   if (records.empty() || records.front().fields != header) {
@@ -80,8 +80,8 @@ std::map<std::string, ReferenceLength> load_reference_lengths(const std::filesys
     }
     const double km = parse_number(rec.fields[1], at + ": best_known_km");
     if (!(km > 0.0) || !std::isfinite(km)) {
-      throw InputError(fmt::format("{}: best_known_km: expected a number > 0, got {}", at,
-                                   rec.fields[1]));
+      throw InputError(
+          fmt::format("{}: best_known_km: expected a number > 0, got {}", at, rec.fields[1]));
     }
     if (!out.emplace(rec.fields[0], ReferenceLength{km, rec.fields[2]}).second) {
       throw InputError(fmt::format("{}: scenario '{}' is listed twice", at, rec.fields[0]));
@@ -138,28 +138,27 @@ std::string sweep_job_json(const SweepJobResult& job, const std::string& sweep_i
   for (const GeoPoint& p : job.path) path.push_back({p.lon_deg, p.lat_deg, p.depth_m});
   // JSON has no infinity; every value here is finite for a run that ran.
   auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };
-  const Json j = {
-      {"format", kJobFormat},
-      {"format_version", kSweepFormatVersion},
-      {"sweep_id", sweep_id},
-      {"scenario", job.scenario},
-      {"algorithm", job.algorithm},
-      {"run", job.run},
-      {"seed", job.seed},
-      {"status", std::string(planning::to_string(job.status))},
-      {"length_km", finite(job.length_km)},
-      {"length_planning_m", finite(job.length_planning_m)},
-      {"cost", finite(job.cost)},
-      {"min_clearance_m", finite(job.min_clearance_m)},
-      {"mean_clearance_m", finite(job.mean_clearance_m)},
-      {"turning_rad", finite(job.turning_rad)},
-      {"evaluations", job.evaluations},
-      {"path", path},
-      {"timing",
-       {{"plan_seconds", job.plan_seconds},
-        {"job_seconds", job.job_seconds},
-        {"host", job.host},
-        {"shard", job.shard}}}};
+  const Json j = {{"format", kJobFormat},
+                  {"format_version", kSweepFormatVersion},
+                  {"sweep_id", sweep_id},
+                  {"scenario", job.scenario},
+                  {"algorithm", job.algorithm},
+                  {"run", job.run},
+                  {"seed", job.seed},
+                  {"status", std::string(planning::to_string(job.status))},
+                  {"length_km", finite(job.length_km)},
+                  {"length_planning_m", finite(job.length_planning_m)},
+                  {"cost", finite(job.cost)},
+                  {"min_clearance_m", finite(job.min_clearance_m)},
+                  {"mean_clearance_m", finite(job.mean_clearance_m)},
+                  {"turning_rad", finite(job.turning_rad)},
+                  {"evaluations", job.evaluations},
+                  {"path", path},
+                  {"timing",
+                   {{"plan_seconds", job.plan_seconds},
+                    {"job_seconds", job.job_seconds},
+                    {"host", job.host},
+                    {"shard", job.shard}}}};
   return j.dump(2) + "\n";
 }
 
@@ -250,8 +249,8 @@ SweepManifest load_sweep_manifest(const std::filesystem::path& dir) {
   m.shard_index = static_cast<int>(r.integer(shard, "index", "shard"));
   m.shard_count = static_cast<int>(r.integer(shard, "count", "shard"));
   if (m.shard_count < 1 || m.shard_index < 1 || m.shard_index > m.shard_count) {
-    r.fail("shard", fmt::format("expected 1 <= index <= count, got {}/{}", m.shard_index,
-                                m.shard_count));
+    r.fail("shard",
+           fmt::format("expected 1 <= index <= count, got {}/{}", m.shard_index, m.shard_count));
   }
   const Json& scenarios = r.array(j, "scenarios", "");
   std::set<std::string> names;

@@ -51,17 +51,17 @@ std::map<std::string, ReferenceLength> load_reference_lengths(const std::filesys
 /// One scenario of a sweep.
 struct SweepScenario {
   std::string name{};             // unique within the sweep; its jobs' folder is
-                                // scenario_folder_name(name)
+                                  // scenario_folder_name(name)
   std::string file{};             // the scenario file as given (not part of the sweep's identity)
-  std::string file_sha256{};    // SHA-256 of the file's bytes
+  std::string file_sha256{};      // SHA-256 of the file's bytes
   std::string settings_sha256{};  // SHA-256 of everything that decides its results (the resolved
-                                // scenario with the sweep's overrides, ResultInputs::settings)
+                                  // scenario with the sweep's overrides, ResultInputs::settings)
   std::string resolved_yaml{};    // the resolved scenario, to rebuild its seabed for figures
   std::string description{};      // the scenario's description (may be empty)
-  double straight_km = 0.0;     // straight line from start to goal, real kilometres
-  double best_known_km = 0.0;   // reference length, real km; 0 = none (the sweep's own best
-                                // feasible run is the reference then)
-  std::string best_known_by{};  // how the reference was found (empty without one)
+  double straight_km = 0.0;       // straight line from start to goal, real kilometres
+  double best_known_km = 0.0;     // reference length, real km; 0 = none (the sweep's own best
+                                  // feasible run is the reference then)
+  std::string best_known_by{};    // how the reference was found (empty without one)
 };
 
 /// What a sweep folder holds: the jobs it is made of and the slice of them this folder ran.
@@ -102,8 +102,8 @@ std::vector<SweepJobRef> shard_jobs(const SweepManifest& manifest, int index, in
 struct SweepJobResult {
   std::string scenario{};   // scenario name
   std::string algorithm{};  // algorithm id
-  int run = 0;            // run index
-  std::uint64_t seed = 0;  // the run's seed (OMPL: the process-wide OMPL seed)
+  int run = 0;              // run index
+  std::uint64_t seed = 0;   // the run's seed (OMPL: the process-wide OMPL seed)
   planning::PlanStatus status = planning::PlanStatus::kInfeasible;
   double length_km = 0.0;          // real length, kilometres
   double length_planning_m = 0.0;  // length in the planning frame, metres
@@ -112,12 +112,12 @@ struct SweepJobResult {
   double mean_clearance_m = 0.0;   // final check: mean height above the seabed along the path
   double turning_rad = 0.0;        // sum of real turning angles at the vertices
   std::uint64_t evaluations = 0;   // objective evaluations (OMPL: states checked)
-  std::vector<GeoPoint> path{};      // the run's path, start to goal
+  std::vector<GeoPoint> path{};    // the run's path, start to goal
   // Wall clock (machine-dependent; kept out of every table but timings.csv):
   double plan_seconds = 0.0;  // the planner's own time for the run
   double job_seconds = 0.0;   // the whole job: preparing, planning, writing its file
-  std::string host{};           // the machine that ran it
-  std::string shard{};          // "K/N" of the sweep that ran it
+  std::string host{};         // the machine that ran it
+  std::string shard{};        // "K/N" of the sweep that ran it
 };
 
 /// The job file of `algorithm` run `run` on `scenario`, relative to the sweep folder:

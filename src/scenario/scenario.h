@@ -131,7 +131,7 @@ struct Scenario {
                                         // 111.12 = the paper's (section 5.2); in (0, 1e6]
   Projection projection = Projection::kAzimuthalEquidistant;  // frame.projection; the paper's
                                                               // scenarios say equirectangular
-  planning::PathOptions path;           // route points, cost, vehicle limits, operators
+  planning::PathOptions path;  // route points, cost, vehicle limits, operators
   PlannerSettings planner;
   RenderSettings render;
 };

@@ -608,15 +608,14 @@ terrain::SyntheticFeature read_feature(const Context& ctx, const Value& item) {
 terrain::BathymetrySource read_bathymetry(const MapReader& root, const fs::path& base_dir) {
   const MapReader b(root.ctx(), root.require("bathymetry"), "a mapping (source, …)");
   const Context& ctx = b.ctx();
-  const std::vector<std::string> all = {
-      "source",       "path",        "variable",         "sign",     "nodata",    "seed",
-      "base_depth_m", "roughness_m", "random_seamounts", "features", "resolution",
-      "georeferencing"};
+  const std::vector<std::string> all = {"source",       "path",        "variable",
+                                        "sign",         "nodata",      "seed",
+                                        "base_depth_m", "roughness_m", "random_seamounts",
+                                        "features",     "resolution",  "georeferencing"};
   if (!b.has("source")) b.allow(all);
   const SourceKind kind = read_enum(ctx, b.require("source"), kSources);
   switch (kind) {
-    case SourceKind::kEtopo5:
-    {
+    case SourceKind::kEtopo5: {
       b.allow({"source", "georeferencing"}, " for source etopo5");
       terrain::Etopo5Source etopo5;
       for (const auto& field : terrain::etopo5_fields().fields) {
@@ -688,9 +687,9 @@ PointRead read_point(const MapReader& root, std::string_view key) {
 
 void check_inside(const Context& ctx, const PointRead& p, const GeoBox& box) {
   if (box.contains(p.point.lon_deg, p.point.lat_deg)) return;
-  ctx.fail(p.self, fmt::format("({}, {}) is outside the region {}",
-                               format_lon_short(p.point.lon_deg),
-                               format_lat_short(p.point.lat_deg), format_box(box)));
+  ctx.fail(p.self,
+           fmt::format("({}, {}) is outside the region {}", format_lon_short(p.point.lon_deg),
+                       format_lat_short(p.point.lat_deg), format_box(box)));
 }
 
 planning::CostOptions read_cost(const MapReader& root) {
@@ -744,7 +743,8 @@ std::vector<std::string> read_id_list(const Context& ctx, const Value& v,
   const auto table = string_table<std::string>(ids);
   if (v.node.IsScalar()) return {read_enum(ctx, v, table)};
   if (!v.node.IsSequence() || v.node.size() == 0) {
-    ctx.fail(v, fmt::format("expected a list of {} ({}), got {}", what, join(ids), describe(v.node)));
+    ctx.fail(v,
+             fmt::format("expected a list of {} ({}), got {}", what, join(ids), describe(v.node)));
   }
   std::vector<std::string> out;
   std::size_t i = 0;
@@ -795,7 +795,9 @@ PlannerSettings read_planner(const MapReader& root, PlannerSettings planner) {
               FieldHook<PlannerSettings>([&ctx](const auto& field, const auto& v, auto& o) {
                 const int population = o.options.population;
                 if (field.key == "algorithms") {
-                  if (v) o.algorithms = read_id_list(ctx, *v, algorithm_ids(), "algorithm ids", "algorithm");
+                  if (v)
+                    o.algorithms =
+                        read_id_list(ctx, *v, algorithm_ids(), "algorithm ids", "algorithm");
                 } else if (field.key == "evaluations") {
                   // Its lower bound is the population read just before.
                   if (v) {
@@ -823,24 +825,26 @@ RenderSettings read_render(const MapReader& root, const std::vector<std::string>
   const auto m = root.section("render");
   if (!m) return r;
   const Context& ctx = m->ctx();
-  read_fields(*m, render_fields(), r,
-              FieldHook<RenderSettings>([&](const auto& field, const auto& v, auto& o) {
-                if (field.key == "formats") {
-                  if (v) o.formats = read_id_list(ctx, *v, figure_format_names(), "figure formats", "format");
-                } else if (field.key == "featured") {
-                  if (!v) return true;
-                  field.set(o, read_field_value(ctx, *v, field));
-                  if (o.featured != "best" &&
-                      std::find(algorithms.begin(), algorithms.end(), o.featured) == algorithms.end()) {
-                    ctx.fail(*v, fmt::format("expected \"best\" or an algorithm of planner.algorithms "
-                                             "({}), got {}",
-                                             join(algorithms), quote(o.featured)));
-                  }
-                } else {
-                  return false;
-                }
-                return true;
-              }));
+  read_fields(
+      *m, render_fields(), r,
+      FieldHook<RenderSettings>([&](const auto& field, const auto& v, auto& o) {
+        if (field.key == "formats") {
+          if (v)
+            o.formats = read_id_list(ctx, *v, figure_format_names(), "figure formats", "format");
+        } else if (field.key == "featured") {
+          if (!v) return true;
+          field.set(o, read_field_value(ctx, *v, field));
+          if (o.featured != "best" &&
+              std::find(algorithms.begin(), algorithms.end(), o.featured) == algorithms.end()) {
+            ctx.fail(*v, fmt::format("expected \"best\" or an algorithm of planner.algorithms "
+                                     "({}), got {}",
+                                     join(algorithms), quote(o.featured)));
+          }
+        } else {
+          return false;
+        }
+        return true;
+      }));
   return r;
 }
 

@@ -174,24 +174,23 @@ const schema::Table<RenderSettings>& render_fields() {
         number("height_px", &O::height_px, closed(16, 8192), "image height").with_unit("px")};
     fields = schema::join(fields, schema::rebase(camera_fields().fields, &O::camera, "camera."));
     fields = schema::join(
-        fields, {number("vertical_exaggeration", &O::vertical_exaggeration, closed(0, 1000),
-                        "depth scale of the 3D view; 0 = automatic"),
-                 schema::choice("colormap", &O::colormap, colormap_names(), "depth colours"),
-                 number("contour_interval_m", &O::contour_interval_m, closed(0, 10000),
-                        "depth between contour lines; 0 = automatic")
-                     .with_unit("m"),
-                 flag("show_contours", &O::show_contours, "draw depth contours in plan views"),
-                 schema::choice("featured", &O::featured, featured_ids(),
-                                "the path the figures feature: the best run, or an algorithm's best")
-                     .documented_as("\"best\" or an algorithm of planner.algorithms"),
-                 flag("other_paths", &O::other_paths,
-                      "also draw the other algorithms' best paths, muted"),
-                 number("width_mm", &O::width_mm, closed(0, 2000),
-                        "print width; 0 = width_px as given")
-                     .with_unit("mm"),
-                 number("dpi", &O::dpi, closed(50, 2400), "print resolution, written into PNGs"),
-                 schema::list("formats", &O::formats, figure_format_names(),
-                              "figure files: png, svg (each at most once)")});
+        fields,
+        {number("vertical_exaggeration", &O::vertical_exaggeration, closed(0, 1000),
+                "depth scale of the 3D view; 0 = automatic"),
+         schema::choice("colormap", &O::colormap, colormap_names(), "depth colours"),
+         number("contour_interval_m", &O::contour_interval_m, closed(0, 10000),
+                "depth between contour lines; 0 = automatic")
+             .with_unit("m"),
+         flag("show_contours", &O::show_contours, "draw depth contours in plan views"),
+         schema::choice("featured", &O::featured, featured_ids(),
+                        "the path the figures feature: the best run, or an algorithm's best")
+             .documented_as("\"best\" or an algorithm of planner.algorithms"),
+         flag("other_paths", &O::other_paths, "also draw the other algorithms' best paths, muted"),
+         number("width_mm", &O::width_mm, closed(0, 2000), "print width; 0 = width_px as given")
+             .with_unit("mm"),
+         number("dpi", &O::dpi, closed(50, 2400), "print resolution, written into PNGs"),
+         schema::list("formats", &O::formats, figure_format_names(),
+                      "figure files: png, svg (each at most once)")});
     return schema::Table<O>{"render", std::move(fields)};
   }();
   return kTable;

@@ -157,9 +157,9 @@ Opened open_source(const GridFileSource& source, const std::string& where) {
     if (o.ds->GetRasterCount() >= 1) return o;
     std::string list;
     for (const auto& [var, name] : subs) list += (list.empty() ? "" : ", ") + var;
-    fail(where, subs.empty() ? "the file holds no raster"
-                             : "the file holds several variables; name one (variables: " + list +
-                                   ")");
+    fail(where, subs.empty()
+                    ? "the file holds no raster"
+                    : "the file holds several variables; name one (variables: " + list + ")");
   }
   for (const auto& [var, name] : subs) {
     if (var == source.variable) {
@@ -190,7 +190,7 @@ struct Axis {
   double first = 0.0;
   double step = 0.0;
   bool reversed = false;
-  double lo() const { return first - 0.5 * step; }               // pixel-corner coverage
+  double lo() const { return first - 0.5 * step; }  // pixel-corner coverage
   double hi() const { return first + (n - 0.5) * step; }
   int raster_index(int e) const { return reversed ? n - 1 - e : e; }
 };
@@ -409,8 +409,8 @@ GeoGrid cut_raster(const GridFileSource& source, const GeoBox& region, const Geo
   double gt[6];
   if (ds.GetGeoTransform(gt) != CE_None) fail(where, "the raster has no georeferencing");
   if (gt[2] != 0.0 || gt[4] != 0.0) fail(where, "rotated rasters are not supported");
-  if (const OGRSpatialReference* srs = ds.GetSpatialRef(); srs != nullptr && !srs->IsEmpty() &&
-                                                           !srs->IsGeographic()) {
+  if (const OGRSpatialReference* srs = ds.GetSpatialRef();
+      srs != nullptr && !srs->IsEmpty() && !srs->IsGeographic()) {
     const char* name = srs->GetName();
     fail(where, std::string("expected geographic longitude/latitude coordinates, got '") +
                     (name != nullptr ? name : "a projected CRS") +

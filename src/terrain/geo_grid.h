@@ -19,12 +19,12 @@ inline constexpr double kMaxAbsElevationM = 12000.0;
 /// at (lon0_deg + i·dlon_deg, lat0_deg + j·dlat_deg), row j = 0 is the southernmost. Node positions
 /// are the raster's own value positions (pixel centres), not rounded to a nominal spacing.
 struct GeoGrid {
-  int nx = 0, ny = 0;               // nodes along longitude (east) and latitude (north)
-  double lon0_deg = 0.0;            // longitude of the western nodes, in the request's convention
-  double lat0_deg = 0.0;            // latitude of the southern nodes
-  double dlon_deg = 0.0;            // node spacing east, degrees, > 0
-  double dlat_deg = 0.0;            // node spacing north, degrees, > 0
-  std::vector<double> z{};          // elevation at node (i, j) = z[j * nx + i], metres, up positive
+  int nx = 0, ny = 0;       // nodes along longitude (east) and latitude (north)
+  double lon0_deg = 0.0;    // longitude of the western nodes, in the request's convention
+  double lat0_deg = 0.0;    // latitude of the southern nodes
+  double dlon_deg = 0.0;    // node spacing east, degrees, > 0
+  double dlat_deg = 0.0;    // node spacing north, degrees, > 0
+  std::vector<double> z{};  // elevation at node (i, j) = z[j * nx + i], metres, up positive
 
   double at(int i, int j) const { return z[static_cast<std::size_t>(j) * nx + i]; }
   double lon_deg(int i) const { return lon0_deg + dlon_deg * i; }
@@ -33,14 +33,14 @@ struct GeoGrid {
 
 /// What a reader found, for provenance in results and reports.
 struct GridInfo {
-  std::string description;          // "ETOPO5 (NOAA NGDC 1988) …/etopo5.cdf, variable ROSE"
-  std::string gdal_name;            // what was passed to GDALOpen (NETCDF:"…":ROSE for a variable)
-  int raster_nx = 0, raster_ny = 0; // size of the whole raster, pixels
-  int first_column = 0;             // raster column of the cut's western node (before any wrap)
-  int first_row = 0;                // raster row of the cut's northern node (GDAL row order)
-  bool south_up = false;            // the raster's rows run south to north (positive pixel height)
-  bool wrapped = false;             // the cut crosses the raster's longitude seam
-  int filled_nodes = 0;             // nodata nodes filled (NodataPolicy::kFill)
+  std::string description;  // "ETOPO5 (NOAA NGDC 1988) …/etopo5.cdf, variable ROSE"
+  std::string gdal_name;    // what was passed to GDALOpen (NETCDF:"…":ROSE for a variable)
+  int raster_nx = 0, raster_ny = 0;  // size of the whole raster, pixels
+  int first_column = 0;              // raster column of the cut's western node (before any wrap)
+  int first_row = 0;                 // raster row of the cut's northern node (GDAL row order)
+  bool south_up = false;             // the raster's rows run south to north (positive pixel height)
+  bool wrapped = false;              // the cut crosses the raster's longitude seam
+  int filled_nodes = 0;              // nodata nodes filled (NodataPolicy::kFill)
   std::vector<std::string> warnings{};  // "PATH: warning: …" lines for the user (filled holes)
 };
 

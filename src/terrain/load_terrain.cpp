@@ -127,11 +127,11 @@ Terrain load_terrain(const BathymetrySource& source, const LocalFrame& frame, Gr
           Terrain synthetic(frame, synthetic_grid(s, frame));
           if (info != nullptr) {
             *info = GridInfo{};
-            info->description =
-                fmt::format("synthetic seabed (seed {}, base depth {:g} m, roughness {:g} m, {} "
-                            "features, {} random seamounts, {} x {} nodes)",
-                            s.seed, s.base_depth_m, s.roughness_m, s.features.size(),
-                            s.random_seamounts, s.resolution, s.resolution);
+            info->description = fmt::format(
+                "synthetic seabed (seed {}, base depth {:g} m, roughness {:g} m, {} "
+                "features, {} random seamounts, {} x {} nodes)",
+                s.seed, s.base_depth_m, s.roughness_m, s.features.size(), s.random_seamounts,
+                s.resolution, s.resolution);
           }
           return synthetic;
         }

@@ -33,10 +33,9 @@ void check_grid(const ElevationGrid& g) {
   }
   for (std::size_t k = 0; k < g.z.size(); ++k) {
     if (!std::isfinite(g.z[k])) {
-      throw std::invalid_argument("terrain grid value at node (" +
-                                  std::to_string(k % static_cast<std::size_t>(g.nx)) + ", " +
-                                  std::to_string(k / static_cast<std::size_t>(g.nx)) +
-                                  ") is not finite");
+      throw std::invalid_argument(
+          "terrain grid value at node (" + std::to_string(k % static_cast<std::size_t>(g.nx)) +
+          ", " + std::to_string(k / static_cast<std::size_t>(g.nx)) + ") is not finite");
     }
   }
 }
@@ -47,7 +46,9 @@ void check_grid(const ElevationGrid& g) {
 std::vector<double> padded_grid(const ElevationGrid& g) {
   const int px = g.nx + 2, py = g.ny + 2;
   std::vector<double> p(static_cast<std::size_t>(px) * py);
-  auto at = [&](int i, int j) -> double& { return p[static_cast<std::size_t>(j + 1) * px + i + 1]; };
+  auto at = [&](int i, int j) -> double& {
+    return p[static_cast<std::size_t>(j + 1) * px + i + 1];
+  };
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) at(i, j) = g.at(i, j);
     at(-1, j) = 2.0 * at(0, j) - at(1, j);
@@ -236,9 +237,8 @@ ElevationGrid resample(const Terrain& terrain, const Rect& rect, int nx, int ny)
     throw std::invalid_argument("resample needs a non-empty finite rectangle");
   }
   ElevationGrid g = spanning_grid(rect, nx, ny);
-  for_each_node(g, rect, [&](std::size_t k, double x, double y) {
-    g.z[k] = terrain.elevation(x, y);
-  });
+  for_each_node(g, rect,
+                [&](std::size_t k, double x, double y) { g.z[k] = terrain.elevation(x, y); });
   return g;
 }
 
@@ -290,9 +290,8 @@ DepthRange region_depth_range(const Terrain& terrain) {
   const LocalPoint e = frame.local_from_geo({box.lon_max_deg, box.center_lat_deg(), 0.0});
   const LocalPoint s = frame.local_from_geo({box.center_lon_deg(), box.lat_min_deg, 0.0});
   const LocalPoint n = frame.local_from_geo({box.center_lon_deg(), box.lat_max_deg, 0.0});
-  const auto [nx, ny] =
-      sample_size(std::hypot(e.x - w.x, e.y - w.y), std::hypot(n.x - s.x, n.y - s.y),
-                  kRegionSampleNodes);
+  const auto [nx, ny] = sample_size(std::hypot(e.x - w.x, e.y - w.y),
+                                    std::hypot(n.x - s.x, n.y - s.y), kRegionSampleNodes);
   return depth_range(resample_geographic(terrain, nx, ny));
 }
 

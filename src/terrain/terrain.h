@@ -14,10 +14,10 @@ namespace auvplan::terrain {
 /// A regular grid of seabed elevations in a region's planning frame (core/geo.h: x east, y north,
 /// z up, metres; x and y divided by the frame's horizontal compression).
 struct ElevationGrid {
-  int nx = 0, ny = 0;          // nodes along x (east) and y (north), each >= 2
-  double x0 = 0.0, y0 = 0.0;   // planning-frame position of node (0, 0), the south-west corner
-  double dx = 1.0, dy = 1.0;   // node spacing, planning-frame units, > 0
-  std::vector<double> z{};     // seabed elevation at node (i, j) = z[j * nx + i], metres, up positive
+  int nx = 0, ny = 0;         // nodes along x (east) and y (north), each >= 2
+  double x0 = 0.0, y0 = 0.0;  // planning-frame position of node (0, 0), the south-west corner
+  double dx = 1.0, dy = 1.0;  // node spacing, planning-frame units, > 0
+  std::vector<double> z{};  // seabed elevation at node (i, j) = z[j * nx + i], metres, up positive
 
   double at(int i, int j) const { return z[static_cast<std::size_t>(j) * nx + i]; }
   double x_max() const { return x0 + dx * (nx - 1); }

@@ -11,17 +11,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <regex>
 #include <set>
 #include <string>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "render/image.h"
 #include "core/sha256.h"
+#include "render/image.h"
 #include "results/result_inputs.h"
 
 namespace auvplan::app {
@@ -396,8 +396,7 @@ TEST(ReportPeers, PeersSectionComparesAmfaWithTheBestOmplPlanner) {
   const std::string ratio = fmt::format("{:.3f}", median_km("amfa") / best_peer);
   const auto peers_at = html.find("id=\"peers\"");
   const auto peers_end = html.find("</section>", peers_at);
-  EXPECT_NE(html.substr(peers_at, peers_end - peers_at).find(">" + ratio + "<"),
-            std::string::npos)
+  EXPECT_NE(html.substr(peers_at, peers_end - peers_at).find(">" + ratio + "<"), std::string::npos)
       << "ratio " << ratio;
 
   bool ok = false;
@@ -425,11 +424,10 @@ TEST(ReportPaper, OneRunOfEverythingHasEverySection) {
   const ReportOutcome outcome = build_report(o);
   const std::string html = read_file(out / "index.html");
   for (const char* needle :
-       {"id=\"table2\"", "id=\"table4\"", "id=\"convergence\"", "id=\"ablation\"",
-        "id=\"peers\"", "id=\"pagmo-small\"", "id=\"pagmo-wide\"", "id=\"sc-paper-exp1\"",
-        "id=\"sc-paper-exp2\"", "pagmo2 CMA-ES (different implementation)",
-        "pagmo2 2.18", "OMPL Informed RRT*", "OMPL BIT*",
-        "AMFA / best OMPL length", "Path length against wall time"}) {
+       {"id=\"table2\"", "id=\"table4\"", "id=\"convergence\"", "id=\"ablation\"", "id=\"peers\"",
+        "id=\"pagmo-small\"", "id=\"pagmo-wide\"", "id=\"sc-paper-exp1\"", "id=\"sc-paper-exp2\"",
+        "pagmo2 CMA-ES (different implementation)", "pagmo2 2.18", "OMPL Informed RRT*",
+        "OMPL BIT*", "AMFA / best OMPL length", "Path length against wall time"}) {
     EXPECT_NE(html.find(needle), std::string::npos) << "missing: " << needle;
   }
   ASSERT_TRUE(outcome.model.bench && outcome.model.ablation && outcome.model.pagmo_bench);

@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "app/run_plan.h"
-#include "core/geodesic.h"
 #include "core/atomic_file.h"
+#include "core/geodesic.h"
 #include "results/plan_results.h"
 
 namespace auvplan::app {
@@ -177,9 +177,10 @@ TEST_F(VehiclePlan, TrajectoryCsvReDerivedAloneAgreesWithTheFinalCheck) {
       const auto [ax, ay] = east_north(r, rows[k - 1]);
       const auto [bx, by] = east_north(r, rows[k + 1]);
       const double area2 = std::fabs(ax * by - ay * bx);
-      const double la = std::hypot(ax, ay), lb = std::hypot(bx, by), lc = std::hypot(bx - ax, by - ay);
-      const double radius = area2 > 0.0 ? la * lb * lc / (2.0 * area2)
-                                        : std::numeric_limits<double>::infinity();
+      const double la = std::hypot(ax, ay), lb = std::hypot(bx, by),
+                   lc = std::hypot(bx - ax, by - ay);
+      const double radius =
+          area2 > 0.0 ? la * lb * lc / (2.0 * area2) : std::numeric_limits<double>::infinity();
       if (std::isfinite(radius) && radius < 1e5) {
         EXPECT_NEAR(radius, r.radius, 1e-3 * radius) << "row " << k;
       }
@@ -265,9 +266,9 @@ sys.exit(1 if errors else 0)
 TEST_F(VehiclePlan, MissionFilesParseAndFollowTheTrajectory) {
   const fs::path script = dir_ / "check_mission.py", log = dir_ / "check_mission.log";
   write_file_atomically(script, std::string(kMissionChecker));
-  const std::string cmd = fmt::format("python3 '{}' '{}' {} {} > '{}' 2>&1", script.string(),
-                                      out().string(), kMinDepth, results::kMissionToleranceM,
-                                      log.string());
+  const std::string cmd =
+      fmt::format("python3 '{}' '{}' {} {} > '{}' 2>&1", script.string(), out().string(), kMinDepth,
+                  results::kMissionToleranceM, log.string());
   const bool ok = std::system(cmd.c_str()) == 0;
   EXPECT_TRUE(ok) << read_file(log);
 }
@@ -277,7 +278,8 @@ TEST_F(VehiclePlan, CheckerRejectsAMissionThatLeavesTheTrajectory) {
   fs::create_directories(copy);
   for (const char* f : {"trajectory.csv", "trajectory.kml"}) fs::copy_file(out() / f, copy / f);
   auto plan = nlohmann::json::parse(read_file(out() / "mission.plan"));
-  plan["mission"]["items"][1]["params"][4] = plan["mission"]["items"][1]["params"][4].get<double>() + 0.01;
+  plan["mission"]["items"][1]["params"][4] =
+      plan["mission"]["items"][1]["params"][4].get<double>() + 0.01;
   write_file_atomically(copy / "mission.plan", plan.dump(2));
   const fs::path script = dir_ / "check_mission.py";
   write_file_atomically(script, std::string(kMissionChecker));
@@ -298,7 +300,8 @@ TEST_F(VehiclePlan, ReadsBackExactlyWithEveryRunsTrajectory) {
 }
 
 TEST(PlanOutputs, WithoutLimitsResultJsonIsWhatItWasAndTheTrajectoryIsTheRoute) {
-  const fs::path dir = fs::temp_directory_path() / ("auvplan-nolimits-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvplan-nolimits-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const fs::path scenario = fs::path(AUVPLAN_SOURCE_DIR) / "scenarios/tiny-ridge.yaml";
   const PlanJob job = prepare_plan(scenario, {.evaluations = 300}, 1);
@@ -310,8 +313,8 @@ TEST(PlanOutputs, WithoutLimitsResultJsonIsWhatItWasAndTheTrajectoryIsTheRoute) 
   auto doc = nlohmann::json::parse(read_file(dir / "result.json"));
   doc.erase("scenario");
   const std::string text = doc.dump();
-  for (const char* key : {"trajectory", "max_pitch_deg", "contracting_rule", "steep_segments",
-                          "\"update\""}) {
+  for (const char* key :
+       {"trajectory", "max_pitch_deg", "contracting_rule", "steep_segments", "\"update\""}) {
     EXPECT_EQ(text.find(key), std::string::npos) << key;
   }
   const planning::RunPlan& best = record.result.runs.at(*record.result.best);

@@ -44,8 +44,8 @@ TEST(ShippedScenarios, TheCanyonIsTheOnlyWayThrough) {
   // The vehicle needs the seabed deeper than its min depth plus its clearance.
   const double needed = vehicle.min_depth_m + vehicle.min_clearance_m;
   // Along the canyon's axis (its two features, ends trimmed) there is room everywhere …
-  const std::pair<double, double> axis[] = {{0.1, 0.2 + 0.5 * 0.05 / 0.45}, {0.5, 0.7},
-                                            {0.9, 0.25 + 0.45 * 0.05 / 0.45}};
+  const std::pair<double, double> axis[] = {
+      {0.1, 0.2 + 0.5 * 0.05 / 0.45}, {0.5, 0.7}, {0.9, 0.25 + 0.45 * 0.05 / 0.45}};
   double shallowest_on_axis = std::numeric_limits<double>::infinity();
   for (int leg = 0; leg < 2; ++leg) {
     for (int k = 0; k <= 100; ++k) {

@@ -182,7 +182,8 @@ TEST(Sweep, RefusesAFolderOfAnotherSweep) {
     merge_sweeps({.inputs = {root / "out", suite}, .output_dir = root / "merged"});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (suite).string() + ": error: not a sweep folder (no sweep.json)");
+    EXPECT_EQ(std::string(e.what()),
+              (suite).string() + ": error: not a sweep folder (no sweep.json)");
   }
   EXPECT_FALSE(fs::exists(root / "merged"));
   fs::remove_all(root);

@@ -13,8 +13,23 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<std::string> small_bench(const std::string& dir, const std::string& threads) {
-  return {"bench", "--functions", "sphere,rastrigin", "--ranges", "small", "--runs", "3", "--evaluations",
-          "500", "--dimension", "5", "--population", "10", "--threads", threads, "-o", dir};
+  return {"bench",
+          "--functions",
+          "sphere,rastrigin",
+          "--ranges",
+          "small",
+          "--runs",
+          "3",
+          "--evaluations",
+          "500",
+          "--dimension",
+          "5",
+          "--population",
+          "10",
+          "--threads",
+          threads,
+          "-o",
+          dir};
 }
 
 TEST(BenchCommand, WritesEveryOutputAndIsIdenticalForAnyThreadCount) {
@@ -39,8 +54,9 @@ TEST(BenchCommand, WritesEveryOutputAndIsIdenticalForAnyThreadCount) {
 
 TEST(BenchCommand, ShiftAndAblation) {
   const std::string dir = make_temp_dir("bench-ablation");
-  const auto r = run_auvplan({"bench", "--functions", "ackley", "--ranges", "wide", "--runs", "2", "--evaluations",
-                              "300", "--dimension", "4", "--population", "6", "--shift", "--ablation", "-o", dir});
+  const auto r = run_auvplan({"bench", "--functions", "ackley", "--ranges", "wide", "--runs", "2",
+                              "--evaluations", "300", "--dimension", "4", "--population", "6",
+                              "--shift", "--ablation", "-o", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string ab = slurp(fs::path(dir) / "ablation.md");
   EXPECT_NE(ab.find("amfa-no-afs"), std::string::npos);
@@ -58,7 +74,8 @@ TEST(BenchCommand, BadOptionsExitTwoAndWriteNothing) {
   auto r = run_auvplan({"bench", "--functions", "sphear", "-o", out.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err,
-            "auvplan bench: --functions: unknown value 'sphear' (expected one of: sphere, rosenbrock, rastrigin, "
+            "auvplan bench: --functions: unknown value 'sphear' (expected one of: sphere, "
+            "rosenbrock, rastrigin, "
             "griewank, ackley, zakharov)\n");
   r = run_auvplan({"bench", "--runs", "0", "-o", out.string()});
   EXPECT_EQ(r.exit_code, 2);
@@ -74,8 +91,9 @@ TEST(BenchCommand, BadOptionsExitTwoAndWriteNothing) {
 TEST(BenchCommand, HelpListsTheOptions) {
   const auto r = run_auvplan({"bench", "--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* o : {"--functions", "--ranges", "--algorithms", "--runs", "--evaluations", "--dimension",
-                        "--population", "--seed", "--threads", "--shift", "--ablation", "--output"}) {
+  for (const char* o :
+       {"--functions", "--ranges", "--algorithms", "--runs", "--evaluations", "--dimension",
+        "--population", "--seed", "--threads", "--shift", "--ablation", "--output"}) {
     EXPECT_NE(r.out.find(o), std::string::npos) << o;
   }
 }

@@ -82,11 +82,10 @@ TEST(CheckCommand, EveryFileIsCheckedEvenAfterAnInvalidOne) {
                               "tests/data/scenarios/valid/minimal.yaml", "no-such.yaml"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "tests/data/scenarios/valid/minimal.yaml: ok\n");
-  EXPECT_EQ(
-      r.err,
-      "tests/data/scenarios/invalid/nan.yaml:7:20: error: vehicle.min_clearance_m: "
-      "expected a finite number, got '.nan'\n"
-      "no-such.yaml: error: cannot read: No such file or directory\n");
+  EXPECT_EQ(r.err,
+            "tests/data/scenarios/invalid/nan.yaml:7:20: error: vehicle.min_clearance_m: "
+            "expected a finite number, got '.nan'\n"
+            "no-such.yaml: error: cannot read: No such file or directory\n");
 }
 
 TEST(CheckCommand, EveryInvalidFixtureIsRejectedCleanlyAndWritesNothing) {

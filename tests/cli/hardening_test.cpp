@@ -42,7 +42,8 @@ std::map<std::string, std::string> files_under(const fs::path& root) {
   std::error_code ec;
   if (!fs::exists(root, ec)) return out;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.is_regular_file()) out[e.path().lexically_relative(root).generic_string()] = slurp(e.path());
+    if (e.is_regular_file())
+      out[e.path().lexically_relative(root).generic_string()] = slurp(e.path());
   }
   return out;
 }
@@ -89,11 +90,19 @@ std::size_t staged_files(const fs::path& target) {
 }
 
 std::vector<std::string> plan_args(const fs::path& out, const std::string& algorithm, int runs) {
-  return {"plan",          "scenarios/tiny-ridge.yaml", "-o", out.string(), "--no-figures",
-          "--threads",     "1",
-          "--algorithm",   algorithm,
-          "--runs",        std::to_string(runs),
-          "--evaluations", "300"};
+  return {"plan",
+          "scenarios/tiny-ridge.yaml",
+          "-o",
+          out.string(),
+          "--no-figures",
+          "--threads",
+          "1",
+          "--algorithm",
+          algorithm,
+          "--runs",
+          std::to_string(runs),
+          "--evaluations",
+          "300"};
 }
 
 // ---- data loss ---------------------------------------------------------------------------------
@@ -124,8 +133,8 @@ TEST(Hardening, AnInvalidStartRemovesNoFileItDidNotWrite) {
               std::string("start: {lon_deg: 0.005, lat_deg: 0.025, depth_m: 600}").size(),
               "start: {lon_deg: 0.025, lat_deg: 0.025, depth_m: 900}");  // inside the ridge
   put(base / "invalid.yaml", bad);
-  const auto r = run_auvplan({"plan", (base / "invalid.yaml").string(), "-o", out.string(),
-                              "--no-figures"});
+  const auto r =
+      run_auvplan({"plan", (base / "invalid.yaml").string(), "-o", out.string(), "--no-figures"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(slurp(out / "metrics.md"), "my metrics");
   EXPECT_EQ(slurp(out / "path.csv"), "my path");
@@ -178,8 +187,8 @@ TEST(Hardening, APlanKilledWhileWritingLeavesTheOldFolderOrTheNew) {
   fs::remove_all(base);
 }
 
-// A full disk (a 2 MiB tmpfs, room for one small plan but not for a second beside it; needs root): "could not write" has its own status and message, and
-// the earlier result folder is left whole.
+// A full disk (a 2 MiB tmpfs, room for one small plan but not for a second beside it; needs root):
+// "could not write" has its own status and message, and the earlier result folder is left whole.
 TEST(Hardening, AFullDiskExitsThreeAndLeavesTheOldFolder) {
   const fs::path base = make_temp_dir("harden-full");
   const fs::path mnt = base / "tmpfs";
@@ -219,7 +228,8 @@ TEST(Hardening, ReportWithALateInputErrorWritesNothing) {
   fs::remove_all(base);
 }
 
-// ---- concurrent writers --------------------------------------------------------------------------
+// ---- concurrent writers
+// --------------------------------------------------------------------------
 
 TEST(Hardening, ASecondWriterIsTurnedAwayAndToldWhoHoldsTheFolder) {
   const fs::path base = make_temp_dir("harden-two");
@@ -233,9 +243,8 @@ TEST(Hardening, ASecondWriterIsTurnedAwayAndToldWhoHoldsTheFolder) {
   }
   const auto second = run_auvplan(plan_args(out, "pso", 1));
   EXPECT_EQ(second.exit_code, 3);
-  EXPECT_THAT(second.err,
-              HasSubstr(out.string() + ": error: cannot write: auvplan (pid " +
-                        std::to_string(first) + ", since "));
+  EXPECT_THAT(second.err, HasSubstr(out.string() + ": error: cannot write: auvplan (pid " +
+                                    std::to_string(first) + ", since "));
   EXPECT_THAT(second.err, HasSubstr("auvplan plan scenarios/tiny-ridge.yaml -o " + out.string()));
   int status = 0;
   ::waitpid(first, &status, 0);
@@ -246,13 +255,15 @@ TEST(Hardening, ASecondWriterIsTurnedAwayAndToldWhoHoldsTheFolder) {
   fs::remove_all(base);
 }
 
-// ---- crash, hang -----------------------------------------------------------------------------------
+// ---- crash, hang
+// -----------------------------------------------------------------------------------
 
 TEST(Hardening, CompareOfADeeplyNestedResultIsALocatedError) {
   const fs::path base = make_temp_dir("harden-deep");
   fs::copy(AUVPLAN_SOURCE_DIR "/tests/data/compare/golden/tiny", base / "golden");
   fs::copy(AUVPLAN_SOURCE_DIR "/tests/data/compare/golden/tiny", base / "new");
-  put(base / "new/result.json", "{\"a\": " + std::string(70000, '[') + std::string(70000, ']') + "}");
+  put(base / "new/result.json",
+      "{\"a\": " + std::string(70000, '[') + std::string(70000, ']') + "}");
   const auto r = run_auvplan({"compare", (base / "golden").string(), (base / "new").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr((base / "new/result.json").string() +
@@ -269,7 +280,8 @@ TEST(Hardening, CheckOfAFifoFailsAtOnce) {
   fs::remove_all(base);
 }
 
-// ---- silent corruption, memory ---------------------------------------------------------------------
+// ---- silent corruption, memory
+// ---------------------------------------------------------------------
 
 // file-source.yaml (lon 111-113, lat 15.5-17, start and goal 100 m deep) over `file`, elevations.
 std::string grid_yaml(const std::string& file) {
@@ -285,7 +297,8 @@ void write_grid_scenario(const fs::path& dir, const char* driver, const std::str
                          int width, int height, double (*value)(int, int), const char** options,
                          bool write_values = true) {
   GDALAllRegister();
-  GDALDriver* mem = GetGDALDriverManager()->GetDriverByName(std::string(driver) == "netCDF" ? "MEM" : driver);
+  GDALDriver* mem =
+      GetGDALDriverManager()->GetDriverByName(std::string(driver) == "netCDF" ? "MEM" : driver);
   GDALDataset* ds = mem->Create(std::string(driver) == "netCDF" ? "" : (dir / file).c_str(), width,
                                 height, 1, GDT_Float32, const_cast<char**>(options));
   double gt[6] = {111.0, 2.0 / width, 0.0, 17.5, 0.0, -2.0 / height};
@@ -293,7 +306,8 @@ void write_grid_scenario(const fs::path& dir, const char* driver, const std::str
   if (write_values) {
     std::vector<float> row(static_cast<std::size_t>(width));
     for (int j = 0; j < height; ++j) {
-      for (int i = 0; i < width; ++i) row[static_cast<std::size_t>(i)] = static_cast<float>(value(i, j));
+      for (int i = 0; i < width; ++i)
+        row[static_cast<std::size_t>(i)] = static_cast<float>(value(i, j));
       ASSERT_EQ(ds->GetRasterBand(1)->RasterIO(GF_Write, 0, j, width, 1, row.data(), width, 1,
                                                GDT_Float32, 0, 0, nullptr),
                 CE_None);
@@ -340,8 +354,8 @@ TEST(Hardening, AHugeSparseTiffIsRefusedAtOnceNamingTheSize) {
   const char* options[] = {"TILED=YES", "SPARSE_OK=TRUE", nullptr};
   write_grid_scenario(base, "GTiff", "big.tif", 20000, 20000, deep, options, false);
   EXPECT_LT(fs::file_size(base / "big.tif"), 2u << 20);
-  const auto r = run_auvplan({"plan", (base / "s.yaml").string(), "-o", (base / "out").string(),
-                              "--max-memory", "4G"});
+  const auto r = run_auvplan(
+      {"plan", (base / "s.yaml").string(), "-o", (base / "out").string(), "--max-memory", "4G"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr("nodes needs "));
   EXPECT_THAT(r.err, HasSubstr("more than the memory budget of 4.0 GiB (set by --max-memory)"));
@@ -355,8 +369,8 @@ TEST(Hardening, APngBombIsRefusedByCompareFromItsHeader) {
   fs::copy(AUVPLAN_SOURCE_DIR "/tests/data/compare/golden/tiny", base / "new");
   fs::copy_file(AUVPLAN_SOURCE_DIR "/tests/fuzz/corpus-png/bomb-40000x40000.png",
                 base / "new/plot.png", fs::copy_options::overwrite_existing);
-  const auto r = run_auvplan({"compare", (base / "golden").string(), (base / "new").string(),
-                              "--max-memory", "1G"});
+  const auto r = run_auvplan(
+      {"compare", (base / "golden").string(), (base / "new").string(), "--max-memory", "1G"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_THAT(r.err, HasSubstr((base / "new/plot.png").string() +
                                ": error: decoding a PNG of 40000 x 40000 pixels needs "));
@@ -364,7 +378,8 @@ TEST(Hardening, APngBombIsRefusedByCompareFromItsHeader) {
   fs::remove_all(base);
 }
 
-// ---- stale reuse -------------------------------------------------------------------------------------
+// ---- stale reuse
+// -------------------------------------------------------------------------------------
 
 // The same path, size and time but other cells: the report plans again.
 TEST(Hardening, ReportReusesAFolderOnlyForTheSameSeabedCells) {
@@ -398,26 +413,31 @@ TEST(Hardening, ReportReusesAFolderOnlyForTheSameSeabedCells) {
   fs::remove_all(base);
 }
 
-// ---- the command line obeys the loader's limits -------------------------------------------------------
+// ---- the command line obeys the loader's limits
+// -------------------------------------------------------
 
 TEST(Hardening, OverridesOutsideTheLoadersRangesAreRejected) {
   const auto time = run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "--ompl-time", "1e300",
                                  "--algorithm", "ompl-rrtconnect"});
   EXPECT_EQ(time.exit_code, 2);
-  EXPECT_EQ(time.err, "auvplan plan: --ompl-time: expected a number in (0, 1000000] "
-                      "(planner.ompl.time_limit_s), got 1e+300\n");
-  const auto evals = run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "--evaluations",
-                                  "20000000000"});
+  EXPECT_EQ(time.err,
+            "auvplan plan: --ompl-time: expected a number in (0, 1000000] "
+            "(planner.ompl.time_limit_s), got 1e+300\n");
+  const auto evals =
+      run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "--evaluations", "20000000000"});
   EXPECT_EQ(evals.exit_code, 2);
-  EXPECT_EQ(evals.err, "auvplan plan: --evaluations: expected an integer in [12, 10000000000] "
-                       "(planner.evaluations), got 20000000000\n");
+  EXPECT_EQ(evals.err,
+            "auvplan plan: --evaluations: expected an integer in [12, 10000000000] "
+            "(planner.evaluations), got 20000000000\n");
 }
 
-// ---- messages --------------------------------------------------------------------------------------
+// ---- messages
+// --------------------------------------------------------------------------------------
 
 TEST(Hardening, HugeValuesAreEchoedShortened) {
   // (One argument may hold at most 128 KiB: execve's limit.)
-  const auto r = run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "--seed", std::string(100000, '9')});
+  const auto r =
+      run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "--seed", std::string(100000, '9')});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_LT(r.err.size(), 300u);
   EXPECT_THAT(r.err, HasSubstr("--seed: expected a non-negative integer, got '999"));
@@ -438,8 +458,8 @@ TEST(Hardening, AHugeScenarioNameGivesAShortFolderAndShortLines) {
                               "--no-figures", "--evaluations", "300"});
   EXPECT_LE(r.exit_code, 1) << r.err.substr(0, 500);
   EXPECT_LT(r.err.size(), 2000u);
-  const auto folder = run_auvplan({"report", (base / "s.yaml").string(), "-o",
-                                   (base / "report").string(), "--runs", "1"});
+  const auto folder = run_auvplan(
+      {"report", (base / "s.yaml").string(), "-o", (base / "report").string(), "--runs", "1"});
   EXPECT_LE(folder.exit_code, 1) << folder.err.substr(0, 500);
   std::size_t longest = 0;
   for (const auto& e : fs::directory_iterator(base / "report")) {
@@ -452,7 +472,8 @@ TEST(Hardening, AHugeScenarioNameGivesAShortFolderAndShortLines) {
 TEST(Hardening, GdalWarningsAreTheToolsOwnLines) {
   const fs::path base = make_temp_dir("harden-warn");
   write_grid_scenario(base, "GTiff", "g.tif", 20, 20, deep, nullptr);
-  // PhotometricInterpretation (262) renumbered to an unknown tag: libtiff warns, reads all the same.
+  // PhotometricInterpretation (262) renumbered to an unknown tag: libtiff warns, reads all the
+  // same.
   std::string tif = slurp(base / "g.tif");
   const auto u16 = [&tif](std::size_t at) {
     return unsigned(static_cast<unsigned char>(tif[at])) |
@@ -461,7 +482,8 @@ TEST(Hardening, GdalWarningsAreTheToolsOwnLines) {
   const std::size_t ifd = u16(4) | std::size_t{u16(6)} << 16;
   for (unsigned i = 0; i < u16(ifd); ++i) {
     const std::size_t entry = ifd + 2 + 12 * i;
-    if (u16(entry) == 262) tif[entry] = static_cast<char>(0xe8), tif[entry + 1] = static_cast<char>(0xfd);
+    if (u16(entry) == 262)
+      tif[entry] = static_cast<char>(0xe8), tif[entry + 1] = static_cast<char>(0xfd);
   }
   put(base / "g.tif", tif);
   const auto r = run_auvplan({"check", (base / "s.yaml").string()});
@@ -469,7 +491,8 @@ TEST(Hardening, GdalWarningsAreTheToolsOwnLines) {
   const auto p = run_auvplan({"plan", (base / "s.yaml").string(), "-o", (base / "out").string(),
                               "--no-figures", "--evaluations", "300"});
   EXPECT_LE(p.exit_code, 1) << p.err;
-  EXPECT_THAT(p.err, HasSubstr((base / "g.tif").string() + ": warning: GDAL: TIFFReadDirectoryCheckOrder:"));
+  EXPECT_THAT(p.err, HasSubstr((base / "g.tif").string() +
+                               ": warning: GDAL: TIFFReadDirectoryCheckOrder:"));
   EXPECT_THAT(p.err, Not(HasSubstr("Warning 1:")));  // GDAL's own stderr printer
   fs::remove_all(base);
 }

@@ -38,7 +38,8 @@ TEST(Cli, VersionPrintsProjectVersion) {
 // commit must report the new one. (The binary is built from the tree the tests run in.)
 TEST(Cli, VersionNamesTheCommitOfTheCheckout) {
   std::string head;
-  if (FILE* p = ::popen("git -C \"" AUVPLAN_SOURCE_DIR "\" rev-parse --short=10 HEAD 2>/dev/null", "r")) {
+  if (FILE* p =
+          ::popen("git -C \"" AUVPLAN_SOURCE_DIR "\" rev-parse --short=10 HEAD 2>/dev/null", "r")) {
     char buf[64] = {};
     if (std::fgets(buf, sizeof buf, p) != nullptr) head = buf;
     ::pclose(p);

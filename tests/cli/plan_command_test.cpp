@@ -29,10 +29,9 @@ TEST(PlanCommand, TinyRidgeWritesAFeasibleResultFolder) {
   EXPECT_EQ(r.out.rfind("feasible: feasible path found (amfa run 0)", 0), 0u) << r.out;
   EXPECT_NE(r.err.find("plan tiny-ridge: 1/1 (100%)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" amfa run 0: feasible, cost "), std::string::npos) << r.err;
-  for (const char* f :
-       {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv", "path.geojson",
-        "trace.csv", "runs/amfa-000/path.csv", "runs/amfa-000/path.geojson",
-        "runs/amfa-000/trace.csv"}) {
+  for (const char* f : {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv",
+                        "path.geojson", "trace.csv", "runs/amfa-000/path.csv",
+                        "runs/amfa-000/path.geojson", "runs/amfa-000/trace.csv"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const auto j = result_json(dir);
@@ -140,8 +139,7 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
        "auvplan plan: --evaluations: expected at least the population (12), got 5\n"},
       {{"plan", "scenarios/tiny-ridge.yaml", "-o", dir.string(), "--seed", "x"},
        "auvplan plan: --seed: expected a non-negative integer, got 'x'\n"},
-      {{"plan", "no/such.yaml", "-o", dir.string()},
-       "no/such.yaml: error: cannot read"},
+      {{"plan", "no/such.yaml", "-o", dir.string()}, "no/such.yaml: error: cannot read"},
       {{"plan", "-o", dir.string()},
        "auvplan plan: missing argument; usage: auvplan plan SCENARIO"},
       {{"plan", "scenarios/tiny-ridge.yaml", "--frobnicate"},
@@ -161,8 +159,7 @@ TEST(PlanCommand, BadInputExitsTwoAndWritesNothing) {
   std::ofstream(file) << "x";
   const auto r = run_auvplan({"plan", "scenarios/tiny-ridge.yaml", "-o", file.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, file.string() +
-                       ": error: the output path exists and is not a folder\n");
+  EXPECT_EQ(r.err, file.string() + ": error: the output path exists and is not a folder\n");
   EXPECT_EQ(slurp(file), "x");
   fs::remove_all(base);
 }

@@ -62,7 +62,8 @@ TEST(RenderCommand, RerendersEveryPlanFigure) {
   remove_pngs(dir);
   const CliResult r = run_auvplan({"render", dir.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(pngs(dir), ElementsAre("convergence.png", "depth_profile.png", "plan_view.png", "terrain3d.png"));
+  EXPECT_THAT(pngs(dir), ElementsAre("convergence.png", "depth_profile.png", "plan_view.png",
+                                     "terrain3d.png"));
   EXPECT_THAT(r.out, HasSubstr((dir / "terrain3d.png").string()));
   // tiny-ridge asks for 640 × 480; the 3D view fits its canvas to the region's aspect (never taller
   // than asked), the profile is half as tall, the convergence plot 3/4.
@@ -82,8 +83,8 @@ TEST(RenderCommand, RerendersEveryPlanFigure) {
 TEST(RenderCommand, OnlyAndSize) {
   const fs::path& dir = plan_dir();
   remove_pngs(dir);
-  const CliResult r =
-      run_auvplan({"render", dir.string(), "--only", "plan_view,depth_profile", "--width", "320", "--height", "300"});
+  const CliResult r = run_auvplan({"render", dir.string(), "--only", "plan_view,depth_profile",
+                                   "--width", "320", "--height", "300"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(pngs(dir), ElementsAre("depth_profile.png", "plan_view.png"));
   const auto [w, h] = png_size(dir / "plan_view.png");  // the map's aspect, never taller than asked
@@ -98,8 +99,8 @@ TEST(RenderCommand, TimingFiguresOnlyWithTheFlag) {
   remove_pngs(dir);
   CliResult r = run_auvplan({"render", dir.string(), "--timing-figures"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(pngs(dir), ElementsAre("convergence.png", "depth_profile.png", "length_time.png", "plan_view.png",
-                                     "terrain3d.png"));
+  EXPECT_THAT(pngs(dir), ElementsAre("convergence.png", "depth_profile.png", "length_time.png",
+                                     "plan_view.png", "terrain3d.png"));
   EXPECT_THAT(r.out, HasSubstr((dir / "length_time.png").string()));
   EXPECT_EQ(png_size(dir / "length_time.png"), std::make_pair(640, 360));
   // Without the flag it is neither written nor replaced; named in --only it is written alone.
@@ -118,8 +119,9 @@ TEST(RenderCommand, BadOptionsExitTwoAndWriteNothing) {
   remove_pngs(dir);
   CliResult r = run_auvplan({"render", dir.string(), "--only", "terrain"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("--only: unknown value 'terrain' (expected one of: terrain3d, plan_view, "
-                               "depth_profile, convergence, length_time)"));
+  EXPECT_THAT(r.err,
+              HasSubstr("--only: unknown value 'terrain' (expected one of: terrain3d, plan_view, "
+                        "depth_profile, convergence, length_time)"));
   r = run_auvplan({"render", dir.string(), "--width", "8"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--width: expected an integer in [16, 16384], got 8"));
@@ -149,7 +151,8 @@ TEST(RenderCommand, BadFoldersExitTwoAndWriteNothing) {
   // A damaged traces.csv.
   const fs::path bench = tmp / "bench";
   fs::create_directories(bench);
-  write(bench / "traces.csv", "algorithm,function,range,run,evaluations,best\namfa,sphere,small,0,100,1\namfa,sphere\n");
+  write(bench / "traces.csv",
+        "algorithm,function,range,run,evaluations,best\namfa,sphere,small,0,100,1\namfa,sphere\n");
   r = run_auvplan({"render", bench.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("traces.csv:3: error: expected 6 fields, got 2"));

@@ -50,7 +50,8 @@ TEST(ReportCommand, UsageAndInputErrorsExitWithTwoAndWriteNothing) {
   const std::string dir = make_temp_dir("report-bad");
   const CliResult none = run_auvplan({"report", "-o", dir + "/r"});
   EXPECT_EQ(none.exit_code, 2);
-  EXPECT_NE(none.err.find("expected at least one SCENARIO, --paper or --suite DIR"), std::string::npos)
+  EXPECT_NE(none.err.find("expected at least one SCENARIO, --paper or --suite DIR"),
+            std::string::npos)
       << none.err;
 
   const CliResult missing = run_auvplan({"report", "no/such.yaml", "-o", dir + "/r"});

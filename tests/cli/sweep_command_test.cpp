@@ -15,8 +15,13 @@ namespace fs = std::filesystem;
 
 TEST(SweepCommand, ShardsMergeAndReport) {
   const fs::path dir = make_temp_dir("sweep-cli");
-  const std::vector<std::string> common = {"scenarios/tiny-ridge.yaml", "--algorithms", "amfa,ga",
-                                           "--runs", "2", "--evaluations", "400"};
+  const std::vector<std::string> common = {"scenarios/tiny-ridge.yaml",
+                                           "--algorithms",
+                                           "amfa,ga",
+                                           "--runs",
+                                           "2",
+                                           "--evaluations",
+                                           "400"};
   auto sweep = [&](const std::vector<std::string>& extra) {
     std::vector<std::string> args = {"sweep"};
     args.insert(args.end(), common.begin(), common.end());

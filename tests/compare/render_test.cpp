@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "test_figures.h"
+#include "compare/image.h"
 #include "core/rng.h"
 #include "render/renderer.h"
-#include "compare/image.h"
+#include "test_figures.h"
 
 namespace auvplan::compare {
 namespace {

@@ -70,8 +70,8 @@ TEST(Antimeridian, LongitudesNormalisedAndLinesCutAt180) {
   EXPECT_EQ(normalized_lon(-157.35), -157.35);
   EXPECT_EQ(normalized_lon(180.0), 180.0);
   EXPECT_EQ(normalized_lon(-540.0), -180.0);
-  const GeoPoint path[] = {{179.0, 10.0, 100.0}, {179.5, 11.0, 200.0}, {180.5, 12.0, 400.0},
-                           {181.0, 12.0, 400.0}};
+  const GeoPoint path[] = {
+      {179.0, 10.0, 100.0}, {179.5, 11.0, 200.0}, {180.5, 12.0, 400.0}, {181.0, 12.0, 400.0}};
   const auto pieces = split_at_antimeridian(path);
   ASSERT_EQ(pieces.size(), 2u);
   ASSERT_EQ(pieces[0].size(), 3u);

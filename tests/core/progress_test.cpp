@@ -104,8 +104,10 @@ TEST(Progress, BarRedrawsInPlaceAndEndsWithTheSummaryLine) {
   }
   const std::string text = cap.text();
   // Four redraws, each starting with a carriage return, then the cleared final line.
-  EXPECT_NE(text.find("\rbench [######..................] 1/4  25% 1.00 s, 3.00 s left  sphere/small\x1b[K"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(
+          "\rbench [######..................] 1/4  25% 1.00 s, 3.00 s left  sphere/small\x1b[K"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("\rbench [########################] 4/4 100% 4.00 s"), std::string::npos);
   EXPECT_TRUE(text.ends_with("\r\x1b[Kbench: done in 4.00 s\n")) << text;

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "test_util.h"
 #include "core/geodesic.h"
 #include "figures/common.h"
 #include "figures/contours.h"
@@ -14,6 +13,7 @@
 #include "figures/furniture.h"
 #include "figures/profile.h"
 #include "figures/writers.h"
+#include "test_util.h"
 
 namespace auvplan::figures {
 namespace {
@@ -207,8 +207,9 @@ TEST(PlanFigureData, DrawsTheTrajectoryWithItsRoutePointsWhenLimitsShapedIt) {
   plain.path = {{0, 0, -100}, {50, -40, -110}, {100, 0, -100}};
   record.result.runs = {shaped, plain};
   record.result.best = 0;
-  record.result.summaries = {planning::summarize_runs("amfa", std::span(record.result.runs).first(1)),
-                             planning::summarize_runs("fa", std::span(record.result.runs).subspan(1))};
+  record.result.summaries = {
+      planning::summarize_runs("amfa", std::span(record.result.runs).first(1)),
+      planning::summarize_runs("fa", std::span(record.result.runs).subspan(1))};
   const PathFigureData d = plan_figure_data(record);
   ASSERT_EQ(d.paths.size(), 2u);
   ASSERT_EQ(d.paths[0].points.size(), 11u);  // the trajectory's samples …

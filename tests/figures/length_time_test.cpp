@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "test_util.h"
-#include "render/image.h"
 #include "figures/length_time.h"
+#include "render/image.h"
+#include "test_util.h"
 
 namespace auvplan::figures {
 namespace {

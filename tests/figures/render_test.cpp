@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "test_util.h"
-#include "render/image.h"
-#include "render/ticks.h"
 #include "figures/convergence.h"
 #include "figures/plan_view.h"
 #include "figures/profile.h"
 #include "figures/terrain3d.h"
+#include "render/image.h"
+#include "render/ticks.h"
+#include "test_util.h"
 
 namespace auvplan::figures {
 namespace {
@@ -51,7 +51,8 @@ struct Seamount {
     data.start = {r.x_min + 0.1 * (r.x_max - r.x_min), ym - 2000.0, -400.0};
     data.goal = {r.x_max - 0.1 * (r.x_max - r.x_min), ym + 2000.0, -300.0};
     data.min_clearance_m = 50.0;
-    data.paths.push_back({"AMFA", algorithm_color("amfa", 0), testing::straight_path(data.start, data.goal, 8)});
+    data.paths.push_back(
+        {"AMFA", algorithm_color("amfa", 0), testing::straight_path(data.start, data.goal, 8)});
   }
 };
 
@@ -60,7 +61,8 @@ TEST(Terrain3dFigure, StartProjectsBlackAndGoalRed) {
   const FigureSpec o = FigureSpec{}.sized(480, 360);
   const Terrain3dFigure fig = terrain3d_figure(s.terrain, s.data, o);
   const render::Image img = testing::renderer().render(fig.canvas);
-  const auto ps = fig.scene->project({s.data.start.x, s.data.start.y, s.data.start.z}, fig.viewport);
+  const auto ps =
+      fig.scene->project({s.data.start.x, s.data.start.y, s.data.start.z}, fig.viewport);
   const auto pg = fig.scene->project({s.data.goal.x, s.data.goal.y, s.data.goal.z}, fig.viewport);
   ASSERT_TRUE(ps && pg);
   ASSERT_TRUE(fig.viewport.contains({ps->x, ps->y}) && fig.viewport.contains({pg->x, pg->y}));
@@ -110,12 +112,15 @@ TEST(PlanViewFigure, FlatSeabedIsOneColour) {
   const render::Image img = testing::renderer().render(fig.canvas);
   // The middle half of the map holds nothing but seabed (furniture sits in the corners).
   const render::Rect plot = fig.layout.plot;
-  const int x0 = static_cast<int>(plot.x + 0.3 * plot.width), x1 = static_cast<int>(plot.x + 0.7 * plot.width);
-  const int y0 = static_cast<int>(plot.y + 0.3 * plot.height), y1 = static_cast<int>(plot.y + 0.7 * plot.height);
+  const int x0 = static_cast<int>(plot.x + 0.3 * plot.width),
+            x1 = static_cast<int>(plot.x + 0.7 * plot.width);
+  const int y0 = static_cast<int>(plot.y + 0.3 * plot.height),
+            y1 = static_cast<int>(plot.y + 0.7 * plot.height);
   const Color ref = img.color_at(x0, y0);
   int differing = 0;
   for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) differing += channel_distance(img.color_at(x, y), ref) > 1 ? 1 : 0;
+    for (int x = x0; x < x1; ++x)
+      differing += channel_distance(img.color_at(x, y), ref) > 1 ? 1 : 0;
   }
   EXPECT_EQ(differing, 0);
   // And it is the map's colour for that depth (the middle of the colour map when the range is 0).
@@ -151,7 +156,8 @@ TEST(PlanViewFigure, EndpointsAreBlackAndRed) {
   const render::Image img = testing::renderer().render(fig.canvas);
   const GeoPoint a = s.terrain.frame().geo_from_local(s.data.start);
   const GeoPoint b = s.terrain.frame().geo_from_local(s.data.goal);
-  const Color start = mean_around(img, fig.layout.x_to_px(a.lon_deg), fig.layout.y_to_px(a.lat_deg));
+  const Color start =
+      mean_around(img, fig.layout.x_to_px(a.lon_deg), fig.layout.y_to_px(a.lat_deg));
   const Color goal = mean_around(img, fig.layout.x_to_px(b.lon_deg), fig.layout.y_to_px(b.lat_deg));
   EXPECT_LT(std::max({start.r, start.g, start.b}), 0.2f);
   EXPECT_GT(goal.r, 0.6f);
@@ -180,8 +186,11 @@ TEST(ProfileFigure, SeabedFillLiesBelowThePath) {
     // The minimum-clearance label sits in the water: look beside it.
     if (std::abs(x - fig.layout.x_to_px(p.min_clearance_along_km)) < 150.0) continue;
     // Below the seabed line: rock colour. Between the path and the clearance band: not rock.
-    EXPECT_LE(channel_distance(img.color_at(static_cast<int>(x), static_cast<int>(y_bed + 6.0)), seabed), 3);
-    EXPECT_GT(channel_distance(img.color_at(static_cast<int>(x), static_cast<int>(y_water)), seabed), 40);
+    EXPECT_LE(
+        channel_distance(img.color_at(static_cast<int>(x), static_cast<int>(y_bed + 6.0)), seabed),
+        3);
+    EXPECT_GT(
+        channel_distance(img.color_at(static_cast<int>(x), static_cast<int>(y_water)), seabed), 40);
     ++checked;
   }
   EXPECT_GE(checked, 5);
@@ -189,9 +198,12 @@ TEST(ProfileFigure, SeabedFillLiesBelowThePath) {
 }
 
 TEST(ConvergenceFigure, LogAxisHasTicksAtPowersOfTen) {
-  ConvergenceSeries a{"AMFA", algorithm_color("amfa", 0), {{{1, 1e4}, {500, 30.0}, {900, 0.02}}}, 1000};
-  ConvergenceSeries b{"PSO", algorithm_color("pso", 0),
-                      {{{1, 2e4}, {700, 5.0}}, {{1, 9e3}, {600, 1.0}}, {{1, 3e4}, {300, 2.0}}}, 1000};
+  ConvergenceSeries a{
+      "AMFA", algorithm_color("amfa", 0), {{{1, 1e4}, {500, 30.0}, {900, 0.02}}}, 1000};
+  ConvergenceSeries b{"PSO",
+                      algorithm_color("pso", 0),
+                      {{{1, 2e4}, {700, 5.0}}, {{1, 9e3}, {600, 1.0}}, {{1, 3e4}, {300, 2.0}}},
+                      1000};
   const ConvergenceFigure fig = convergence_figure({a, b}, {}, FigureSpec{}.sized(640, 400));
   ASSERT_EQ(fig.layout.y_scale, render::AxisScale::kLog10);
   int majors = 0;

@@ -28,13 +28,15 @@ results::SweepAnalysis analysis() {
   a.ecdfs = {stats::ecdf(std::vector<double>{0.0, 5.0, 50.0, kInf}),
              stats::ecdf(std::vector<double>{0.05, 2.0, 3.0, 4.0})};
   for (const auto& sc : a.scenarios) {
-    for (const auto& al : a.algorithms) a.stats.push_back({.scenario = sc, .algorithm = al, .runs = 2});
+    for (const auto& al : a.algorithms)
+      a.stats.push_back({.scenario = sc, .algorithm = al, .runs = 2});
   }
   return a;
 }
 
 TEST(SuiteFigures, ProfileAxisSpansTheRatios) {
-  const SuiteChartFigure f = performance_profile_figure(analysis(), {.width_px = 700, .height_px = 450});
+  const SuiteChartFigure f =
+      performance_profile_figure(analysis(), {.width_px = 700, .height_px = 450});
   EXPECT_EQ(f.layout.x_scale, render::AxisScale::kLog10);
   EXPECT_DOUBLE_EQ(f.layout.x_min, 1.0);
   EXPECT_GE(f.layout.x_max, 2.0);  // the largest ratio, 20/10
@@ -55,9 +57,8 @@ TEST(SuiteFigures, EcdfStartsAtATenthOfAPercent) {
 TEST(SuiteFigures, OverviewDrawsObstaclesInGrey) {
   // A seabed 500 m deep with a bank 20 m deep in the middle third (x): with 30 m clearance the
   // bank is an obstacle.
-  const terrain::Terrain t = testing::make_terrain([](double x, double) {
-    return x > 5600.0 && x < 11200.0 ? -20.0 : -500.0;
-  });
+  const terrain::Terrain t = testing::make_terrain(
+      [](double x, double) { return x > 5600.0 && x < 11200.0 ? -20.0 : -500.0; });
   SuiteMap m{.title = "bank",
              .subtitle = "test",
              .terrain = &t,
@@ -67,8 +68,8 @@ TEST(SuiteFigures, OverviewDrawsObstaclesInGrey) {
              .start = {10.02, 40.1, 100.0},
              .goal = {10.18, 40.1, 100.0}};
   std::vector<SuiteMap> maps(5, m);
-  const render::Canvas c = suite_overview_figure(maps, {.columns = 3, .tile_width_px = 300,
-                                                        .tile_height_px = 280});
+  const render::Canvas c =
+      suite_overview_figure(maps, {.columns = 3, .tile_width_px = 300, .tile_height_px = 280});
   EXPECT_EQ(c.width(), 900);
   EXPECT_GT(c.height(), 2 * 280);
   const render::Image img = testing::renderer().render(c);
@@ -88,11 +89,12 @@ TEST(SuiteFigures, OverviewDrawsObstaclesInGrey) {
 }
 
 TEST(SuiteFigures, WritesTheThreeFiles) {
-  const fs::path dir = fs::temp_directory_path() / ("auvplan-suite-fig-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvplan-suite-fig-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const terrain::Terrain t = testing::flat_terrain(300.0);
-  const SuiteMap m{.title = "flat", .terrain = &t, .start = {10.05, 40.1, 50.0},
-                   .goal = {10.15, 40.1, 50.0}};
+  const SuiteMap m{
+      .title = "flat", .terrain = &t, .start = {10.05, 40.1, 50.0}, .goal = {10.15, 40.1, 50.0}};
   const auto names = write_suite_figures(dir, analysis(), {m}, "abc", &testing::renderer());
   EXPECT_EQ(names, (std::vector<std::string>{"performance_profile.png", "excess_ecdf.png",
                                              "suite_overview.png"}));

@@ -6,8 +6,8 @@
 #include <functional>
 #include <vector>
 
-#include "render/renderer.h"
 #include "figures/common.h"
+#include "render/renderer.h"
 #include "terrain/terrain.h"
 
 namespace auvplan::figures::testing {

@@ -10,9 +10,9 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "test_util.h"
-#include "render/image.h"
 #include "figures/writers.h"
+#include "render/image.h"
+#include "test_util.h"
 
 namespace auvplan::figures {
 namespace {
@@ -63,7 +63,8 @@ TEST(FigureNames, PaperOrder) {
   EXPECT_EQ(names[4], "fig09_ackley_small");
   EXPECT_EQ(names[6], "fig11_sphere_wide");
   EXPECT_EQ(names.back(), "fig16_zakharov_wide");
-  EXPECT_THAT(plan_figure_names(), ::testing::ElementsAre("terrain3d", "plan_view", "depth_profile", "convergence"));
+  EXPECT_THAT(plan_figure_names(),
+              ::testing::ElementsAre("terrain3d", "plan_view", "depth_profile", "convergence"));
 }
 
 TEST(BenchTraces, GroupsByFunctionRangeAlgorithmAndRun) {
@@ -95,29 +96,35 @@ TEST(BenchTraces, BadFilesNameTheLine) {
     return std::string("no error");
   };
   EXPECT_EQ(message("algo,function\n"),
-            f.string() + ":1: error: expected the header 'algorithm,function,range,run,evaluations,best', got 'algo,function'");
+            f.string() +
+                ":1: error: expected the header 'algorithm,function,range,run,evaluations,best', "
+                "got 'algo,function'");
   EXPECT_EQ(message("algorithm,function,range,run,evaluations,best\namfa,sphere,small,0,100\n"),
             f.string() + ":2: error: expected 6 fields, got 5");
   EXPECT_EQ(message("algorithm,function,range,run,evaluations,best\namfa,spheer,small,0,100,1\n"),
             f.string() + ":2: error: function: unknown value 'spheer'");
   EXPECT_EQ(message("algorithm,function,range,run,evaluations,best\namfa,sphere,small,0,100,x\n"),
             f.string() + ":2: error: best: expected a number, got 'x'");
-  EXPECT_EQ(message("algorithm,function,range,run,evaluations,best\namfa,sphere,small,0,200,1\namfa,sphere,small,0,100,1\n"),
-            f.string() + ":3: error: evaluations: expected >= 200 (rows of a run in order), got 100");
+  EXPECT_EQ(
+      message("algorithm,function,range,run,evaluations,best\namfa,sphere,small,0,200,1\namfa,"
+              "sphere,small,0,100,1\n"),
+      f.string() + ":3: error: evaluations: expected >= 200 (rows of a run in order), got 100");
 }
 
 TEST(BenchFigures, WritesOnePngPerFunctionAndRangeWithProvenance) {
   const fs::path dir = fresh_dir("bench");
   write_file_atomically(dir / "traces.csv", std::string(kTraces));
-  write_file_atomically(dir / "summary.json",
-                        std::string(R"({"version": "9.9.9", "commit": "abc1234", "settings": {"dimension": 30,
+  write_file_atomically(
+      dir / "summary.json",
+      std::string(R"({"version": "9.9.9", "commit": "abc1234", "settings": {"dimension": 30,
                         "runs": 2, "seed": 77, "population": 40},
                         "algorithms": [{"label": "amfa", "name": "AMFA", "options": {"population": 40, "beta0": 1.0}}]})"));
   FigureWriteOptions o;
   const FigureSpec spec = bench_figure_spec({.width_px = 400, .height_px = 300});
   const auto names = write_bench_figures(dir, spec, o, &testing::renderer());
   EXPECT_THAT(names, ::testing::ElementsAre("fig05_sphere_small.png", "fig15_ackley_wide.png"));
-  EXPECT_THAT(pngs_in(dir), ::testing::ElementsAre("fig05_sphere_small.png", "fig15_ackley_wide.png"));
+  EXPECT_THAT(pngs_in(dir),
+              ::testing::ElementsAre("fig05_sphere_small.png", "fig15_ackley_wide.png"));
   const fs::path png = dir / "fig05_sphere_small.png";
   EXPECT_EQ(text_chunk(png, "auvplan:seed"), "77");
   EXPECT_EQ(text_chunk(png, "auvplan:result_version"), "9.9.9");
@@ -221,8 +228,8 @@ TEST(PlanFigures, TimingFiguresOnlyWhenAskedFor) {
   FigureWriteOptions o;
   o.timing_figures = true;
   EXPECT_THAT(write_plan_figures(dir, rec, t, settings, o, &testing::renderer()),
-              ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png", "convergence.png",
-                                     "length_time.png"));
+              ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png",
+                                     "convergence.png", "length_time.png"));
   EXPECT_EQ(render::read_png(dir / "length_time.png").height(), 225);
   EXPECT_EQ(text_chunk(dir / "length_time.png", "auvplan:seed"), "5");
   // Named in `only`, it is written without the flag; with the flag and another name, it is not.
@@ -250,7 +257,8 @@ TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
   const fs::path dir = fresh_dir("plan");
   const FigureSpec settings = FigureSpec{}.sized(400, 300);
   const auto names = write_plan_figures(dir, rec, t, settings, {}, &testing::renderer());
-  EXPECT_THAT(names, ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png", "convergence.png"));
+  EXPECT_THAT(names, ::testing::ElementsAre("terrain3d.png", "plan_view.png", "depth_profile.png",
+                                            "convergence.png"));
   EXPECT_EQ(render::read_png(dir / "depth_profile.png").height(), 240);  // H/2 = 150 is too flat
   EXPECT_EQ(render::read_png(dir / "convergence.png").height(), 225);
   EXPECT_EQ(text_chunk(dir / "terrain3d.png", "auvplan:scenario_sha256"), std::string(64, 'a'));
@@ -261,7 +269,8 @@ TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
   const std::string amfa = text_chunk(dir / "plan_view.png", "auvplan:params:amfa");
   EXPECT_THAT(amfa, ::testing::HasSubstr("\"beta0\":1.0"));
   EXPECT_THAT(amfa, ::testing::HasSubstr("\"population\":"));
-  EXPECT_THAT(text_chunk(dir / "terrain3d.png", "auvplan:params:pso"), ::testing::HasSubstr("\"inertia\":"));
+  EXPECT_THAT(text_chunk(dir / "terrain3d.png", "auvplan:params:pso"),
+              ::testing::HasSubstr("\"inertia\":"));
   // The wall-clock figure is not written unless asked for.
   EXPECT_FALSE(fs::exists(dir / "length_time.png"));
 
@@ -274,7 +283,8 @@ TEST(PlanFigures, PrimaryIsTheBestRunAndAllFourAreWritten) {
               ::testing::ElementsAre("terrain3d.png", "plan_view.png"));
   FigureWriteOptions bad;
   bad.only = {"terrain"};
-  EXPECT_THROW(write_plan_figures(dir2, rec, t, settings, bad, &testing::renderer()), std::invalid_argument);
+  EXPECT_THROW(write_plan_figures(dir2, rec, t, settings, bad, &testing::renderer()),
+               std::invalid_argument);
   EXPECT_THROW(write_plan_figures(dir2, rec, t, settings.sized(8, 300), {}, &testing::renderer()),
                std::invalid_argument);
 }

@@ -11,10 +11,10 @@
 #include <span>
 #include <string>
 
+#include "compare/image.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "render/image.h"
-#include "compare/image.h"
 
 namespace {
 

@@ -56,8 +56,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const fs::path& dir = fuzz_dir();
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  const char* names[] = {"result.json", "tables.csv", "traces.csv", "summary.json",
-                         "report-inputs.json", "compare.json"};
+  const char* names[] = {"result.json",  "tables.csv",         "traces.csv",
+                         "summary.json", "report-inputs.json", "compare.json"};
   const int which = data[0] % 6;
   const fs::path file = dir / names[which];
   {
@@ -66,11 +66,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     switch (which) {
-      case 0: (void)results::load_plan_results(dir); break;
-      case 1: (void)results::read_bench_tables(file); break;
-      case 2: (void)results::read_bench_traces(file); break;
-      case 3: (void)results::read_bench_summary(file); break;
-      case 4: (void)results::read_result_inputs(dir); break;
+      case 0:
+        (void)results::load_plan_results(dir);
+        break;
+      case 1:
+        (void)results::read_bench_tables(file);
+        break;
+      case 2:
+        (void)results::read_bench_traces(file);
+        break;
+      case 3:
+        (void)results::read_bench_summary(file);
+        break;
+      case 4:
+        (void)results::read_result_inputs(dir);
+        break;
       default: {
         const auto diff = compare::compare_json(text, text, {}, file.string(), file.string());
         if (!diff.changes.empty()) bug("a document differs from itself", text);

@@ -26,7 +26,9 @@ long double ref_rosenbrock(const std::vector<double>& x) {
 }
 long double ref_rastrigin(const std::vector<double>& x) {
   long double s = 0;
-  for (double v : x) s += static_cast<long double>(v) * v - 10 * std::cos(2 * std::numbers::pi_v<long double> * v) + 10;
+  for (double v : x)
+    s += static_cast<long double>(v) * v - 10 * std::cos(2 * std::numbers::pi_v<long double> * v) +
+         10;
   return s;
 }
 long double ref_griewank(const std::vector<double>& x) {
@@ -44,7 +46,8 @@ long double ref_ackley(const std::vector<double>& x) {
     s += static_cast<long double>(v) * v;
     c += std::cos(2 * std::numbers::pi_v<long double> * v);
   }
-  return -20 * std::exp(-0.2L * std::sqrt(s / d)) - std::exp(c / d) + 20 + std::numbers::e_v<long double>;
+  return -20 * std::exp(-0.2L * std::sqrt(s / d)) - std::exp(c / d) + 20 +
+         std::numbers::e_v<long double>;
 }
 long double ref_zakharov(const std::vector<double>& x) {
   long double s1 = 0, s2 = 0;
@@ -57,12 +60,18 @@ long double ref_zakharov(const std::vector<double>& x) {
 
 long double reference(TestFunction f, const std::vector<double>& x) {
   switch (f) {
-    case TestFunction::kSphere: return ref_sphere(x);
-    case TestFunction::kRosenbrock: return ref_rosenbrock(x);
-    case TestFunction::kRastrigin: return ref_rastrigin(x);
-    case TestFunction::kGriewank: return ref_griewank(x);
-    case TestFunction::kAckley: return ref_ackley(x);
-    case TestFunction::kZakharov: return ref_zakharov(x);
+    case TestFunction::kSphere:
+      return ref_sphere(x);
+    case TestFunction::kRosenbrock:
+      return ref_rosenbrock(x);
+    case TestFunction::kRastrigin:
+      return ref_rastrigin(x);
+    case TestFunction::kGriewank:
+      return ref_griewank(x);
+    case TestFunction::kAckley:
+      return ref_ackley(x);
+    case TestFunction::kZakharov:
+      return ref_zakharov(x);
   }
   return 0;
 }
@@ -85,7 +94,8 @@ TEST(TestFunctions, KnownValuesAtSimplePoints) {
   // Zakharov: s1 = 5, s2 = 0.5·1 + 0.5·2·2 = 2.5 → 5 + 6.25 + 39.0625.
   EXPECT_DOUBLE_EQ(evaluate_test_function(TestFunction::kZakharov, x), 50.3125);
   // Rastrigin at 0.5 per coordinate: 0.25 + 10 + 10 = 20.25 each.
-  EXPECT_DOUBLE_EQ(evaluate_test_function(TestFunction::kRastrigin, std::vector<double>{0.5, 0.5}), 40.5);
+  EXPECT_DOUBLE_EQ(evaluate_test_function(TestFunction::kRastrigin, std::vector<double>{0.5, 0.5}),
+                   40.5);
 }
 
 TEST(TestFunctions, MatchIndependentLongDoubleReferences) {
@@ -95,7 +105,8 @@ TEST(TestFunctions, MatchIndependentLongDoubleReferences) {
         std::vector<double> x(dim);
         for (std::size_t i = 0; i < dim; ++i) {
           // Deterministic, irregular points over several magnitudes.
-          x[i] = std::sin(1.7 * static_cast<double>(i + 1) + 0.37 * k) * std::pow(10.0, (k % 5) - 2);
+          x[i] =
+              std::sin(1.7 * static_cast<double>(i + 1) + 0.37 * k) * std::pow(10.0, (k % 5) - 2);
         }
         const double got = evaluate_test_function(f, x);
         const auto want = static_cast<double>(reference(f, x));
@@ -130,7 +141,8 @@ TEST(TestFunctions, PaperRanges) {
 }
 
 TEST(TestFunctions, IdsRoundTrip) {
-  for (const TestFunction f : all_test_functions()) EXPECT_EQ(parse_test_function(test_function_id(f)), f);
+  for (const TestFunction f : all_test_functions())
+    EXPECT_EQ(parse_test_function(test_function_id(f)), f);
   EXPECT_FALSE(parse_test_function("sphear").has_value());
   EXPECT_EQ(parse_range_set("wide"), RangeSet::kWide);
   EXPECT_FALSE(parse_range_set("medium").has_value());
@@ -148,7 +160,8 @@ TEST(BenchmarkFunction, ShiftMovesTheOptimumInsideTheRange) {
     }
     EXPECT_EQ(p.evaluate(o), 0.0) << test_function_id(f);
     // The origin is no longer optimal.
-    EXPECT_GT(p.evaluate(std::vector<double>(30, optimum_coordinate(f))), 1e-3) << test_function_id(f);
+    EXPECT_GT(p.evaluate(std::vector<double>(30, optimum_coordinate(f))), 1e-3)
+        << test_function_id(f);
     // Fixed per seed, different for another seed.
     EXPECT_EQ(BenchmarkFunction::paper(f, RangeSet::kSmall, 30, true, 42).shift(), p.shift());
     EXPECT_NE(BenchmarkFunction::paper(f, RangeSet::kSmall, 30, true, 43).shift(), p.shift());
@@ -160,7 +173,8 @@ TEST(BenchmarkFunction, ShiftedValueIsTheFunctionAtTheShiftedPoint) {
   const std::vector<double> x = {0.1, -0.2, 0.3, 1.0, -1.5};
   std::vector<double> z(5);
   for (std::size_t i = 0; i < 5; ++i) z[i] = x[i] - p.shift()[i] + 1.0;
-  EXPECT_NEAR(p.evaluate(x), static_cast<double>(ref_rosenbrock(z)), 1e-12 * static_cast<double>(ref_rosenbrock(z)));
+  EXPECT_NEAR(p.evaluate(x), static_cast<double>(ref_rosenbrock(z)),
+              1e-12 * static_cast<double>(ref_rosenbrock(z)));
 }
 
 TEST(BenchmarkFunction, UnshiftedMatchesFreeFunctionAndHasPaperBounds) {

@@ -28,7 +28,8 @@ ExperimentSpec small_spec() {
     o.population = 8;
     s.algorithms.push_back({id, id, o});
   }
-  s.problems = {entry(TestFunction::kRastrigin, RangeSet::kSmall), entry(TestFunction::kZakharov, RangeSet::kWide)};
+  s.problems = {entry(TestFunction::kRastrigin, RangeSet::kSmall),
+                entry(TestFunction::kZakharov, RangeSet::kWide)};
   s.runs = 3;
   s.seed = 99;
   s.settings.max_evaluations = 700;

@@ -36,8 +36,8 @@ class Flat : public Problem {
 
 // Checks that candidate c is a random walk from x[i] with per-coordinate half-width
 // alpha/2 · mean_{k≠i} |x_i,d − x_k,d| (the default per-coordinate step).
-bool is_walk_of(const std::vector<double>& c, const std::vector<std::vector<double>>& x, std::size_t i,
-                double alpha) {
+bool is_walk_of(const std::vector<double>& c, const std::vector<std::vector<double>>& x,
+                std::size_t i, double alpha) {
   bool moved = false;
   for (std::size_t d = 0; d < c.size(); ++d) {
     double scale = 0.0;
@@ -105,7 +105,8 @@ TEST(Amfa, EvaluationModesDiffer) {
   AmfaOptions sweep;
   sweep.evaluation = FireflyEvaluation::kEachSweep;
   Rng a(1), b(1);
-  const auto ra = AmfaOptimizer(AmfaOptions{}, 10).minimize(f, RunSettings{.max_evaluations = 2000}, a);
+  const auto ra =
+      AmfaOptimizer(AmfaOptions{}, 10).minimize(f, RunSettings{.max_evaluations = 2000}, a);
   const auto rb = AmfaOptimizer(sweep, 10).minimize(f, RunSettings{.max_evaluations = 2000}, b);
   EXPECT_NE(ra.best_value, rb.best_value);
 }
@@ -117,7 +118,8 @@ TEST(Amfa, DefaultReadingGoesFarBeyondTheLiteralOneIn30D) {
   AmfaOptions literal;
   literal.step = AmfaStep::kLiteral;
   Rng a(11), b(11);
-  const auto def = AmfaOptimizer(AmfaOptions{}, 40).minimize(f, RunSettings{.max_evaluations = 20000}, a);
+  const auto def =
+      AmfaOptimizer(AmfaOptions{}, 40).minimize(f, RunSettings{.max_evaluations = 20000}, a);
   const auto lit = AmfaOptimizer(literal, 40).minimize(f, RunSettings{.max_evaluations = 20000}, b);
   EXPECT_LT(def.best_value, 1.0);
   EXPECT_GT(lit.best_value, 50.0);

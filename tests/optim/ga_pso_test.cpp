@@ -23,13 +23,13 @@ using testing::SnapToPoint;
 constexpr int kBits = 8;
 Bounds byte_bounds() { return Bounds::uniform(5, 0.0, 255.0); }
 
-std::vector<std::uint64_t> genes_of(const std::vector<double> &x) {
+std::vector<std::uint64_t> genes_of(const std::vector<double>& x) {
   std::vector<std::uint64_t> g;
   for (double v : x) g.push_back(static_cast<std::uint64_t>(std::llround(v)));
   return g;
 }
 
-double cost(const std::vector<double> &x) {
+double cost(const std::vector<double>& x) {
   double s = 0.0;
   for (double v : x) s += (v - 100.0) * (v - 100.0);
   return s;
@@ -57,7 +57,7 @@ std::vector<std::vector<double>> ga_points(GaMutation mutation, double rate, std
 // both cost the same, selection is uniform and the parent ambiguous, so that
 // child is skipped.
 std::vector<std::vector<std::uint64_t>> flips_from_parent(
-    const std::vector<std::vector<double>> &pts) {
+    const std::vector<std::vector<double>>& pts) {
   std::vector<std::vector<std::uint64_t>> out;
   std::size_t best = cost(pts[0]) <= cost(pts[1]) ? 0 : 1;
   std::size_t other = 1 - best;
@@ -88,7 +88,7 @@ TEST(Ga, PerVariableMutationFlipsExactlyOneBitOfEveryMutatedVariable) {
     const auto flips = flips_from_parent(pts);
     ASSERT_GT(flips.size(), 300u);
     std::uint64_t used = 0;
-    for (const auto &child : flips) {
+    for (const auto& child : flips) {
       for (const std::uint64_t x : child) {
         ASSERT_EQ(std::popcount(x), 1) << "seed " << seed;
         used |= x;
@@ -103,7 +103,7 @@ TEST(Ga, PerVariableMutationMutatesAboutDTimesPmVariables) {
   // each by one bit.
   std::size_t children = 0, mutated = 0;
   for (std::uint64_t seed : {4u, 5u, 6u, 7u}) {
-    for (const auto &child : flips_from_parent(ga_points(GaMutation::kPerVariable, 0.2, seed))) {
+    for (const auto& child : flips_from_parent(ga_points(GaMutation::kPerVariable, 0.2, seed))) {
       ++children;
       for (const std::uint64_t x : child) {
         ASSERT_LE(std::popcount(x), 1);
@@ -119,7 +119,7 @@ TEST(Ga, PerBitMutationFlipsSeveralBitsOfAVariable) {
   // The other reading at the same nominal rate, per bit: ~L·pm = 8 flips per
   // child, several bits of one variable at a time.
   int most = 0;
-  for (const auto &child : flips_from_parent(ga_points(GaMutation::kPerBit, 0.2, 4))) {
+  for (const auto& child : flips_from_parent(ga_points(GaMutation::kPerBit, 0.2, 4))) {
     for (const std::uint64_t x : child) most = std::max(most, std::popcount(x));
   }
   EXPECT_GE(most, 3);
@@ -137,7 +137,7 @@ double largest_pso_step(PsoVelocityLimit limit) {
   Rng rng(3);
   make_optimizer("pso", o)->minimize(p, RunSettings{.max_evaluations = 400}, rng);
   double largest = 0.0;
-  const auto &pts = p.points();
+  const auto& pts = p.points();
   for (std::size_t k = 4; k < pts.size(); ++k) {
     largest = std::max(largest, std::fabs(pts[k][0] - pts[k - 4][0]));  // particle k mod 4
   }
@@ -158,7 +158,7 @@ TEST(Pso, VmaxIsAFractionOfTheBoundMagnitudeOrOfHalfTheRange) {
 // ImproveHookIsHonouredAndKept); Baldwinian ones keep their own coordinates,
 // while the run's best point is still the repaired one.
 TEST(RepairMemory, BaldwinianOptimizersKeepTheirOwnCoordinates) {
-  for (const char *id : {"pso", "amfa"}) {
+  for (const char* id : {"pso", "amfa"}) {
     AlgorithmOptions o;
     o.population = 10;
     o.pso.repair = RepairMemory::kBaldwinian;
@@ -170,7 +170,7 @@ TEST(RepairMemory, BaldwinianOptimizersKeepTheirOwnCoordinates) {
     const RunResult r = make_optimizer(id, o)->minimize(
         p, RunSettings{.max_evaluations = 2000, .use_improve = true}, rng);
     ASSERT_EQ(p.proposed().size(), 2000u) << id;
-    for (const auto &x : p.evaluated()) ASSERT_EQ(x, p_point) << id;
+    for (const auto& x : p.evaluated()) ASSERT_EQ(x, p_point) << id;
     EXPECT_EQ(r.best_point, p_point) << id;
     std::size_t close = 0, total = 0;
     for (std::size_t k = 1000; k < p.proposed().size(); ++k) {
@@ -184,7 +184,7 @@ TEST(RepairMemory, BaldwinianOptimizersKeepTheirOwnCoordinates) {
 }
 
 TEST(RepairMemory, BaldwinianIsTheSameAsLamarckianWithoutARepairHook) {
-  for (const char *id : {"pso", "amfa"}) {
+  for (const char* id : {"pso", "amfa"}) {
     AlgorithmOptions lamarck, baldwin;
     lamarck.population = baldwin.population = 10;
     baldwin.pso.repair = baldwin.amfa.repair = RepairMemory::kBaldwinian;

@@ -84,7 +84,9 @@ class OptimizerContract : public ::testing::TestWithParam<Case> {
 };
 
 // Asymmetric, per-dimension bounds with the optimum in a corner region, so clamping is exercised.
-Bounds odd_bounds() { return Bounds{{-5.0, 0.0, -1.0, 10.0, -100.0}, {10.0, 1.0, 1.0, 12.0, -99.0}}; }
+Bounds odd_bounds() {
+  return Bounds{{-5.0, 0.0, -1.0, 10.0, -100.0}, {10.0, 1.0, 1.0, 12.0, -99.0}};
+}
 
 TEST_P(OptimizerContract, SameSeedSameResult) {
   const auto opt = make();
@@ -156,7 +158,7 @@ TEST_P(OptimizerContract, ImproveHookIsHonouredAndKept) {
   // proposes points near P once its population has been repaired; a Baldwinian one does not.
   AlgorithmOptions o = GetParam().options;
   o.population = 10;
-  o.fa.alpha = 1e-4;         // FA's fixed random step would otherwise keep it ±0.5 from P
+  o.fa.alpha = 1e-4;          // FA's fixed random step would otherwise keep it ±0.5 from P
   o.amfa.alpha_begin = 1e-4;  // (for the fixed-step ablation variant)
   o.amfa.alpha_end = 1e-4;
   o.ga.mutation_rate = 1e-3;
@@ -165,7 +167,8 @@ TEST_P(OptimizerContract, ImproveHookIsHonouredAndKept) {
   const std::vector<double> p_point(6, -2.0);
   SnapToPoint p(b, p_point);
   Rng rng(77);
-  const RunResult r = opt->minimize(p, RunSettings{.max_evaluations = 4000, .use_improve = true}, rng);
+  const RunResult r =
+      opt->minimize(p, RunSettings{.max_evaluations = 4000, .use_improve = true}, rng);
   ASSERT_EQ(p.proposed().size(), 4000u);  // once per evaluation
   for (const auto& x : p.evaluated()) ASSERT_EQ(x, p_point);
   EXPECT_EQ(r.best_point, p_point);

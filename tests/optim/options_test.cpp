@@ -61,10 +61,12 @@ TEST(AlgorithmOptions, MessagesNameTheFieldTheRuleAndTheValue) {
   EXPECT_EQ(check([](auto& o) { o.fa.gamma = -0.5; }), "fa.gamma must be >= 0, got -0.5");
   EXPECT_EQ(check([](auto& o) { o.amfa.alpha_end = std::numeric_limits<double>::quiet_NaN(); }),
             "amfa.alpha_end must be a finite number, got nan");
-  EXPECT_EQ(check([](auto& o) { o.amfa.gamma_begin = -1; }), "amfa.gamma_begin must be >= 0, got -1");
+  EXPECT_EQ(check([](auto& o) { o.amfa.gamma_begin = -1; }),
+            "amfa.gamma_begin must be >= 0, got -1");
   EXPECT_EQ(check([](auto& o) { o.ga.bits_per_variable = 60; }),
             "ga.bits_per_variable must be in [2, 52], got 60");
-  EXPECT_EQ(check([](auto& o) { o.ga.crossover_rate = 2; }), "ga.crossover_rate must be in [0, 1], got 2");
+  EXPECT_EQ(check([](auto& o) { o.ga.crossover_rate = 2; }),
+            "ga.crossover_rate must be in [0, 1], got 2");
   EXPECT_EQ(check([](auto& o) { o.ga.mutation_rate = -0.1; }),
             "ga.mutation_rate must be in [0, 1], got -0.1");
 }
@@ -73,11 +75,13 @@ TEST(MakeOptimizer, ValidatesOptionsAndIds) {
   AlgorithmOptions bad;
   bad.pso.inertia = 1.3;
   for (const auto& id : optimizer_ids()) {
-    EXPECT_EQ(message_of([&] { make_optimizer(id, bad); }), "pso.inertia must be in [0, 1], got 1.3");
+    EXPECT_EQ(message_of([&] { make_optimizer(id, bad); }),
+              "pso.inertia must be in [0, 1], got 1.3");
   }
   EXPECT_EQ(message_of([] { make_optimizer("psoo", AlgorithmOptions{}); }),
             "unknown optimizer 'psoo' (expected one of: amfa, fa, pso, ga)");
-  for (const auto& id : optimizer_ids()) EXPECT_EQ(make_optimizer(id, AlgorithmOptions{})->id(), id);
+  for (const auto& id : optimizer_ids())
+    EXPECT_EQ(make_optimizer(id, AlgorithmOptions{})->id(), id);
   EXPECT_EQ(optimizer_ids(), (std::vector<std::string>{"amfa", "fa", "pso", "ga"}));
   EXPECT_EQ(optimizer_display_name("fa"), "Basic FA");
   EXPECT_EQ(optimizer_display_name("amfa"), "AMFA");

@@ -16,7 +16,8 @@ namespace auvplan::optim::testing {
 /// recording is fine: each test uses its own instance from one thread).
 class RecordingSphere : public Problem {
  public:
-  RecordingSphere(Bounds bounds, std::vector<double> center) : bounds_(std::move(bounds)), center_(std::move(center)) {}
+  RecordingSphere(Bounds bounds, std::vector<double> center)
+      : bounds_(std::move(bounds)), center_(std::move(center)) {}
   std::string name() const override { return "recording-sphere"; }
   const Bounds& bounds() const override { return bounds_; }
   double evaluate(std::span<const double> x) const override {
@@ -37,7 +38,8 @@ class RecordingSphere : public Problem {
 /// points handed to improve() (before repair) and to evaluate() (after).
 class SnapToPoint : public Problem {
  public:
-  SnapToPoint(Bounds bounds, std::vector<double> p) : bounds_(std::move(bounds)), p_(std::move(p)) {}
+  SnapToPoint(Bounds bounds, std::vector<double> p)
+      : bounds_(std::move(bounds)), p_(std::move(p)) {}
   std::string name() const override { return "snap"; }
   const Bounds& bounds() const override { return bounds_; }
   double evaluate(std::span<const double> x) const override {

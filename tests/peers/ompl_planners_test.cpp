@@ -68,8 +68,7 @@ TEST_P(EveryOmplPlanner, CrossesTheRidgeAndPassesOurFinalCheck) {
   // The real length is the geodesic one of the geographic path; with compression 1 the frame's
   // own length is within the frame's scale error of it.
   EXPECT_DOUBLE_EQ(p.length_km, planning::real_length_km(p.geo_path));
-  EXPECT_NEAR(p.length_km / (p.length_planning / 1000.0), 1.0,
-              t.frame().scale_error().worst);
+  EXPECT_NEAR(p.length_km / (p.length_planning / 1000.0), 1.0, t.frame().scale_error().worst);
   EXPECT_GT(p.length_planning, 8000.0);
   EXPECT_EQ(p.cost.total, polyline_cost(problem, p.path).total);
   EXPECT_EQ(p.cost.route_points_inside + p.cost.evaluating_points_inside, 0);

@@ -154,7 +154,8 @@ TEST(Trajectory, ARouteWithRoomForEveryFilletKeepsTheTurnRadius) {
       route.push_back({r * std::cos(a), r * std::sin(a), -500.0 + rng.uniform(-50.0, 50.0)});
     }
     CostTerms t;
-    counter.count(route.size(), [&](std::size_t i) { return route[i]; }, t);
+    counter.count(
+        route.size(), [&](std::size_t i) { return route[i]; }, t);
     bool clear = true;
     for (const auto& p : route) clear = clear && !obstacles.inside(p.x, p.y, p.z);
     if (t.cramped_segments > 0 || !clear) continue;

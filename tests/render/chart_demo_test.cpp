@@ -52,11 +52,12 @@ TEST(ChartDemo, Convergence) {
 
 TEST(ChartDemo, DepthProfileWithColorBar) {
   Canvas canvas(1200, 600);
-  Chart chart({.title = "Depth profile along the planned path",
-               .x = {.label = "Along-track distance (km)"},
-               .y = {.label = "Depth (m)", .reversed = true},
-               .color_bar = ColorBarOptions{.colormap = "deep", .min = 0, .max = 3000,
-                                            .min_at_top = true, .label = "Depth (m)"}});
+  Chart chart(
+      {.title = "Depth profile along the planned path",
+       .x = {.label = "Along-track distance (km)"},
+       .y = {.label = "Depth (m)", .reversed = true},
+       .color_bar = ColorBarOptions{
+           .colormap = "deep", .min = 0, .max = 3000, .min_at_top = true, .label = "Depth (m)"}});
   PolygonSeries seabed{.label = "Seabed", .color = Color::hex(0xC8B89A)};
   LineSeries path{.label = "Path", .style = {.color = Color::hex(0xD55E00), .width_px = 2.0}};
   BandSeries clearance{.label = "Clearance", .color = Color::hex(0x56B4E9, 0.3f)};
@@ -80,7 +81,9 @@ TEST(ChartDemo, DepthProfileWithColorBar) {
   chart.add_polygon(seabed);
   chart.add_band(clearance);
   chart.add_line(path);
-  chart.add_annotation({.x = 75, .y = 800, .text = "min clearance 60 m",
+  chart.add_annotation({.x = 75,
+                        .y = 800,
+                        .text = "min clearance 60 m",
                         .style = {.size_px = 12, .halign = HAlign::kCenter}});
   const ChartLayout l = chart.draw(canvas, canvas.bounds());
   draw_scale_bar(canvas, {l.plot.left() + 20, l.plot.bottom() - 20}, l.plot.width / 150.0, "km");

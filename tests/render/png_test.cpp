@@ -15,7 +15,8 @@ namespace {
 Image gradient(int w, int h) {
   Image img(w, h);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) img.set(x, y, Color::rgb8(x * 7 % 256, y * 11 % 256, (x + y) % 256));
+    for (int x = 0; x < w; ++x)
+      img.set(x, y, Color::rgb8(x * 7 % 256, y * 11 % 256, (x + y) % 256));
   }
   return img;
 }
@@ -51,7 +52,8 @@ TEST(Png, CorruptChunkIsReported) {
   std::vector<std::uint8_t> png = encode_png(gradient(4, 4), {.text = {{"Key", "value"}}});
   png[33 + 8 + 2] ^= 0xFF;  // inside the tEXt data
   EXPECT_THAT([&] { read_png_text(png, "x.png"); },
-              testing::ThrowsMessage<InputError>(testing::HasSubstr("x.png: error: PNG chunk CRC mismatch")));
+              testing::ThrowsMessage<InputError>(
+                  testing::HasSubstr("x.png: error: PNG chunk CRC mismatch")));
 }
 
 TEST(Png, BadOptionsNameTheField) {
@@ -62,7 +64,8 @@ TEST(Png, BadOptionsNameTheField) {
 }
 
 TEST(Png, WriteIsAtomicAndReadable) {
-  const auto path = std::filesystem::path(AUVPLAN_BINARY_DIR) / "render_test_output" / "roundtrip.png";
+  const auto path =
+      std::filesystem::path(AUVPLAN_BINARY_DIR) / "render_test_output" / "roundtrip.png";
   const Image img = gradient(16, 9);
   write_png(path, img);
   EXPECT_EQ(read_png(path), img);
@@ -71,7 +74,8 @@ TEST(Png, WriteIsAtomicAndReadable) {
 TEST(Png, GarbageIsAnInputError) {
   const std::vector<std::uint8_t> junk = {1, 2, 3, 4, 5};
   EXPECT_THAT([&] { decode_png(junk, "junk.png"); },
-              testing::ThrowsMessage<InputError>(testing::HasSubstr("junk.png: error: not a readable PNG")));
+              testing::ThrowsMessage<InputError>(
+                  testing::HasSubstr("junk.png: error: not a readable PNG")));
   EXPECT_THROW(read_png_text(junk), InputError);
 }
 

@@ -18,7 +18,7 @@ namespace {
 TEST(Colormap, HaxbyRunsFromDeepBlueToWhiteThroughGreenAndYellow) {
   const Colormap& h = Colormap::named("haxby");
   ASSERT_EQ(h.size(), 32U);
-  EXPECT_EQ(h.at(0.0), Color::rgb8(10, 0, 121));  // deepest slice: dark blue
+  EXPECT_EQ(h.at(0.0), Color::rgb8(10, 0, 121));     // deepest slice: dark blue
   EXPECT_EQ(h.at(1.0), Color::rgb8(255, 254, 253));  // the table's last node, near white
   // Node colours of GMT 6.4's haxby.cpt: node 13 is the blue-green 124/235/200, node 16 (middle)
   // green, node 20 orange; every node colour is a control point.

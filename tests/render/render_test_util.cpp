@@ -72,9 +72,8 @@ void expect_matches_golden(const Image& actual, const std::string& name, int max
     save_output(actual, name + ".actual");
     save_output(d.diff, name + ".diff");
     ADD_FAILURE() << fmt::format(
-        "{}: max channel difference {} (allowed {}), mean {:.4f} (allowed {}); see {}", name,
-        d.max, max_channel_diff, d.mean, max_mean_diff,
-        (output_dir() / (name + ".diff.png")).string());
+        "{}: max channel difference {} (allowed {}), mean {:.4f} (allowed {}); see {}", name, d.max,
+        max_channel_diff, d.mean, max_mean_diff, (output_dir() / (name + ".diff.png")).string());
   }
 }
 

@@ -17,9 +17,9 @@ Image render(const Canvas& canvas);
 
 /// Per-channel differences of two equally sized images.
 struct ImageDiff {
-  int max = 0;          ///< largest channel difference, 0–255
-  double mean = 0.0;    ///< mean channel difference
-  Image diff;           ///< |a − b| per channel, amplified ×4 for viewing
+  int max = 0;        ///< largest channel difference, 0–255
+  double mean = 0.0;  ///< mean channel difference
+  Image diff;         ///< |a − b| per channel, amplified ×4 for viewing
 };
 ImageDiff diff_images(const Image& a, const Image& b);
 

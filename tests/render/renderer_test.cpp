@@ -23,7 +23,8 @@ bool near(Color a, Color b, float tol = 0.02f) {
 }
 
 Scene flat_scene(Color color) {
-  HeightField hf{.nx = 8, .ny = 8, .x0 = 0, .y0 = 0, .dx = 1, .dy = 1, .z = std::vector<double>(64, 0.0)};
+  HeightField hf{
+      .nx = 8, .ny = 8, .x0 = 0, .y0 = 0, .dx = 1, .dy = 1, .z = std::vector<double>(64, 0.0)};
   Mesh mesh = height_field_mesh(hf);
   mesh.color = color;
   Scene scene;
@@ -103,7 +104,8 @@ TEST(Renderer, TerrainHidesAPathBehindItUnlessOnTop) {
     wall.color = Color::hex(0x808080);
     Scene scene;
     scene.add_mesh(wall);
-    scene.add_line({{-1, 1, 0}, {1, 1, 0}}, {.color = Color::hex(0xFF0000), .width_px = 4, .on_top = on_top});
+    scene.add_line({{-1, 1, 0}, {1, 1, 0}},
+                   {.color = Color::hex(0xFF0000), .width_px = 4, .on_top = on_top});
     scene.camera = {.target = {0, 0, 0}, .azimuth_deg = 180, .elevation_deg = 0, .distance = 10};
     canvas.scene(std::move(scene), canvas.bounds());
     return render(canvas);
@@ -118,8 +120,11 @@ TEST(Renderer, TerrainHidesAPathBehindItUnlessOnTop) {
 TEST(Renderer, MarkerCentresAreTheirFill) {
   Canvas canvas(100, 60);
   canvas.marker({30.3, 30.7}, {.size_px = 9, .fill = colors::kBlack});
-  canvas.marker({70, 30}, {.shape = MarkerShape::kSquare, .size_px = 9, .fill = Color::hex(0xFF0000),
-                           .edge = colors::kBlack, .edge_width_px = 1});
+  canvas.marker({70, 30}, {.shape = MarkerShape::kSquare,
+                           .size_px = 9,
+                           .fill = Color::hex(0xFF0000),
+                           .edge = colors::kBlack,
+                           .edge_width_px = 1});
   const Image img = render(canvas);
   EXPECT_EQ(img.color_at(30, 30), Color::rgb8(0, 0, 0));
   EXPECT_EQ(img.color_at(70, 30), Color::rgb8(255, 0, 0));
@@ -129,7 +134,9 @@ TEST(Renderer, MarkerCentresAreTheirFill) {
 TEST(Renderer, TextStaysInsideItsMeasuredBox) {
   for (double rotation : {0.0, 90.0}) {
     Canvas canvas(240, 240);
-    const TextStyle style{.size_px = 13, .halign = HAlign::kCenter, .valign = VAlign::kMiddle,
+    const TextStyle style{.size_px = 13,
+                          .halign = HAlign::kCenter,
+                          .valign = VAlign::kMiddle,
                           .rotation_deg = rotation};
     const std::string text = "Depth (m) \u22121500";
     canvas.text({120, 120}, text, style);
@@ -225,8 +232,13 @@ TEST(Golden, Small3DScene) {
 
 TEST(Golden, SmallChart) {
   Canvas canvas(240, 160);
-  Chart chart({.title = "Chart", .x = {.label = "x"}, .y = {.label = "cost", .scale = AxisScale::kLog10},
-               .tick_font_px = 11, .label_font_px = 11, .title_font_px = 12, .legend_font_px = 11});
+  Chart chart({.title = "Chart",
+               .x = {.label = "x"},
+               .y = {.label = "cost", .scale = AxisScale::kLog10},
+               .tick_font_px = 11,
+               .label_font_px = 11,
+               .title_font_px = 12,
+               .legend_font_px = 11});
   LineSeries a{.label = "a", .style = {.color = Color::hex(0x0072B2), .width_px = 1.5}};
   for (int i = 0; i <= 20; ++i) {
     a.x.push_back(i);
@@ -278,8 +290,10 @@ TEST(Chart, LegendAvoidsTheData) {
   const ChartLayout l = chart.draw(canvas, canvas.bounds());
   ASSERT_TRUE(l.legend_box);
   // The diagonal leaves the upper-left and lower-right corners free.
-  const bool upper_left = l.legend_box->center().x < l.plot.center().x && l.legend_box->center().y < l.plot.center().y;
-  const bool lower_right = l.legend_box->center().x > l.plot.center().x && l.legend_box->center().y > l.plot.center().y;
+  const bool upper_left =
+      l.legend_box->center().x < l.plot.center().x && l.legend_box->center().y < l.plot.center().y;
+  const bool lower_right =
+      l.legend_box->center().x > l.plot.center().x && l.legend_box->center().y > l.plot.center().y;
   EXPECT_TRUE(upper_left || lower_right);
 }
 

@@ -86,7 +86,8 @@ TEST(Colormap, EmbeddedMapsLoadWithTheirEnds) {
   EXPECT_EQ(Colormap::named("deep_r").at(0.0), deep.at(1.0));
   EXPECT_EQ(Colormap::named("okabe_ito").kind(), Colormap::Kind::kCategorical);
   EXPECT_EQ(Colormap::named("okabe_ito").category(5), Color::hex(0x0072B2));
-  for (const std::string& name : Colormap::names()) EXPECT_GE(Colormap::named(name).size(), 8U) << name;
+  for (const std::string& name : Colormap::names())
+    EXPECT_GE(Colormap::named(name).size(), 8U) << name;
 }
 
 TEST(Colormap, UnknownNameListsTheKnownOnes) {
@@ -94,7 +95,8 @@ TEST(Colormap, UnknownNameListsTheKnownOnes) {
     Colormap::named("jet");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown colormap 'jet' (expected one of: deep, topo"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("unknown colormap 'jet' (expected one of: deep, topo"),
+              std::string::npos);
   }
 }
 

@@ -12,9 +12,9 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "report/model.h"
 #include "report/page_content.h"
 #include "report/page_markdown.h"
-#include "report/model.h"
 
 namespace auvplan::report {
 namespace {
@@ -56,18 +56,18 @@ TEST(Thousands, GroupsDigits) {
 
 TEST(VariantDescription, NamesTheOptionsThatDifferFromTheBase) {
   results::BenchSummaryInfo s;
-  s.algorithms.push_back({.label = "amfa",
-                          .id = "amfa",
-                          .name = "AMFA",
-                          .options = {{"population", "40"},
-                                      {"step", "per_coordinate"},
-                                      {"autonomous_flight", "true"}}});
-  s.algorithms.push_back({.label = "amfa-no-afs",
-                          .id = "amfa",
-                          .name = "amfa-no-afs",
-                          .options = {{"population", "40"},
-                                      {"step", "per_coordinate"},
-                                      {"autonomous_flight", "false"}}});
+  s.algorithms.push_back(
+      {.label = "amfa",
+       .id = "amfa",
+       .name = "AMFA",
+       .options = {
+           {"population", "40"}, {"step", "per_coordinate"}, {"autonomous_flight", "true"}}});
+  s.algorithms.push_back(
+      {.label = "amfa-no-afs",
+       .id = "amfa",
+       .name = "amfa-no-afs",
+       .options = {
+           {"population", "40"}, {"step", "per_coordinate"}, {"autonomous_flight", "false"}}});
   EXPECT_EQ(variant_description(s, s.algorithms[0]), "the default AMFA");
   EXPECT_EQ(variant_description(s, s.algorithms[1]), "autonomous_flight = false");
 }

@@ -15,22 +15,36 @@ SuiteReport made_up_suite() {
   results::SweepManifest& m = s.manifest;
   m.algorithms = {"amfa", "ga"};
   m.runs = 10;
-  m.scenarios = {{.name = "strait", .description = "A strait closed by an island.",
-                  .straight_km = 100.0, .best_known_km = 110.0, .best_known_by = "bitstar 60 s"},
+  m.scenarios = {{.name = "strait",
+                  .description = "A strait closed by an island.",
+                  .straight_km = 100.0,
+                  .best_known_km = 110.0,
+                  .best_known_by = "bitstar 60 s"},
                  {.name = "maze", .straight_km = 10.0}};
   std::vector<results::SweepJobResult> jobs;
   for (int r = 0; r < 10; ++r) {
     // strait: AMFA 130–139 km, GA 111–120 km; maze: both 11 km, GA's run 9 fails.
-    jobs.push_back({.scenario = "strait", .algorithm = "amfa", .run = r,
-                    .status = planning::PlanStatus::kFeasible, .length_km = 130.0 + r});
-    jobs.push_back({.scenario = "strait", .algorithm = "ga", .run = r,
-                    .status = planning::PlanStatus::kFeasible, .length_km = 111.0 + r});
-    jobs.push_back({.scenario = "maze", .algorithm = "amfa", .run = r,
-                    .status = planning::PlanStatus::kFeasible, .length_km = 11.0});
-    jobs.push_back({.scenario = "maze", .algorithm = "ga", .run = r,
-                    .status = r == 9 ? planning::PlanStatus::kInfeasible
-                                     : planning::PlanStatus::kFeasible,
+    jobs.push_back({.scenario = "strait",
+                    .algorithm = "amfa",
+                    .run = r,
+                    .status = planning::PlanStatus::kFeasible,
+                    .length_km = 130.0 + r});
+    jobs.push_back({.scenario = "strait",
+                    .algorithm = "ga",
+                    .run = r,
+                    .status = planning::PlanStatus::kFeasible,
+                    .length_km = 111.0 + r});
+    jobs.push_back({.scenario = "maze",
+                    .algorithm = "amfa",
+                    .run = r,
+                    .status = planning::PlanStatus::kFeasible,
                     .length_km = 11.0});
+    jobs.push_back(
+        {.scenario = "maze",
+         .algorithm = "ga",
+         .run = r,
+         .status = r == 9 ? planning::PlanStatus::kInfeasible : planning::PlanStatus::kFeasible,
+         .length_km = 11.0});
   }
   s.analysis = results::analyze_sweep(m, jobs, "amfa");
   return s;
@@ -55,8 +69,8 @@ TEST(SuiteContent, ScenariosAndRanks) {
   const PageTable sc = suite_scenarios_table(s);
   ASSERT_EQ(sc.body.size(), 2u);
   EXPECT_EQ(sc.body[0][2].text, "110.000");
-  EXPECT_EQ(sc.body[0][3].text, "10.0");   // 110 km is 10 % over the straight 100 km
-  EXPECT_EQ(sc.body[1][2].text, "—");      // no best known: the sweep's best is the reference
+  EXPECT_EQ(sc.body[0][3].text, "10.0");  // 110 km is 10 % over the straight 100 km
+  EXPECT_EQ(sc.body[1][2].text, "—");     // no best known: the sweep's best is the reference
   EXPECT_EQ(sc.body[1][4].text, "(none: the sweep's best)");
   const PageTable r = suite_ranks_table(s);
   ASSERT_EQ(r.body.size(), 2u);

@@ -28,7 +28,8 @@ BenchData tiny() {
     const auto f = TestFunction::kSphere;
     d.cases.push_back({f, r, optim::paper_range(f, r), {}});
     d.spec.problems.push_back({std::string("sphere/") + std::string(optim::range_set_id(r)),
-                               std::make_shared<optim::BenchmarkFunction>(optim::BenchmarkFunction::paper(f, r, 3, false, 1))});
+                               std::make_shared<optim::BenchmarkFunction>(
+                                   optim::BenchmarkFunction::paper(f, r, 3, false, 1))});
   }
   d.spec.runs = 2;
   d.spec.seed = 5;
@@ -74,12 +75,15 @@ TEST(BenchResults, EmbeddedPaperTableEqualsTheRepositoryFile) {
 TEST(BenchResults, RunsAndTracesCsv) {
   const BenchData d = tiny();
   const std::string runs = bench_runs_csv(d);
-  EXPECT_EQ(runs.substr(0, runs.find('\n')), "algorithm,function,range,shifted,run,seed,evaluations,best");
-  EXPECT_NE(runs.find("amfa,sphere,small,0,1,1001,100,3.1999999999999999e-11\n"), std::string::npos) << runs;
+  EXPECT_EQ(runs.substr(0, runs.find('\n')),
+            "algorithm,function,range,shifted,run,seed,evaluations,best");
+  EXPECT_NE(runs.find("amfa,sphere,small,0,1,1001,100,3.1999999999999999e-11\n"), std::string::npos)
+      << runs;
   const std::string traces = bench_traces_csv(d);
   EXPECT_EQ(traces.substr(0, traces.find('\n')), "algorithm,function,range,run,evaluations,best");
   EXPECT_NE(traces.find("amfa-no-afs,sphere,wide,0,1,50\n"), std::string::npos);
-  EXPECT_NE(traces.find("amfa-no-afs,sphere,wide,0,100,1.0000000000000001e-09\n"), std::string::npos);
+  EXPECT_NE(traces.find("amfa-no-afs,sphere,wide,0,100,1.0000000000000001e-09\n"),
+            std::string::npos);
 }
 
 TEST(BenchResults, TablesCsvHasOurStatisticsAndThePapersValues) {
@@ -90,7 +94,9 @@ TEST(BenchResults, TablesCsvHasOurStatisticsAndThePapersValues) {
       << t;
   EXPECT_NE(t.find(",1,2,0,5.58E-13,1.73E-12,22\n"), std::string::npos) << t;
   // A variant has no paper values.
-  EXPECT_NE(t.find("4,wide,sphere,-100,100,0,amfa-no-afs,2,0,5.0000000000000003e-10,"), std::string::npos) << t;
+  EXPECT_NE(t.find("4,wide,sphere,-100,100,0,amfa-no-afs,2,0,5.0000000000000003e-10,"),
+            std::string::npos)
+      << t;
   EXPECT_NE(t.find(",1,2,,,,\n"), std::string::npos) << t;
 }
 
@@ -130,8 +136,8 @@ TEST(BenchResults, WritesEveryFile) {
   BenchData d = tiny();
   d.ablation = true;
   const auto files = write_bench_outputs(dir, d);
-  EXPECT_EQ(files, (std::vector<std::string>{"runs.csv", "traces.csv", "tables.csv", "table2.md", "table4.md",
-                                             "ablation.md", "summary.json"}));
+  EXPECT_EQ(files, (std::vector<std::string>{"runs.csv", "traces.csv", "tables.csv", "table2.md",
+                                             "table4.md", "ablation.md", "summary.json"}));
   for (const auto& f : files) EXPECT_TRUE(fs::exists(dir / f)) << f;
   fs::remove_all(dir);
 }

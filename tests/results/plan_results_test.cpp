@@ -10,10 +10,10 @@
 #include <string>
 
 #include "core/atomic_file.h"
-#include "core/output_folder.h"
 #include "core/error.h"
-#include "results/algorithm_json.h"
+#include "core/output_folder.h"
 #include "core/sha256.h"
+#include "results/algorithm_json.h"
 
 namespace auvplan::results {
 namespace {
@@ -114,10 +114,9 @@ TEST(PlanResults, WriteThenReadRoundTripsEveryField) {
   const fs::path dir = fresh_dir("roundtrip");
   const PlanRecord in = make_record();
   write_plan_results(dir, in);
-  for (const char* f :
-       {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv", "path.geojson",
-        "trace.csv",
-        "runs/amfa-000/path.csv", "runs/amfa-001/trace.csv", "runs/pso-001/path.geojson"}) {
+  for (const char* f : {"result.json", "summary.csv", "metrics.csv", "metrics.md", "path.csv",
+                        "path.geojson", "trace.csv", "runs/amfa-000/path.csv",
+                        "runs/amfa-001/trace.csv", "runs/pso-001/path.geojson"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
   const PlanRecord out = load_plan_results(dir);
@@ -302,13 +301,22 @@ TEST(PlanResults, ReaderErrorsNameFileAndKey) {
 optim::AlgorithmOptions every_option_changed() {
   optim::AlgorithmOptions o;
   o.population = 17;
-  o.amfa = {0.5, 0.1, 0.2, 1.5, 0.05, optim::AmfaStep::kFixed, optim::AttractionSign::kLiteral,
-            optim::DistanceMetric::kNormalized, false, optim::BrightestMove::kStay,
-            optim::FireflyEvaluation::kEachSweep, optim::RepairMemory::kBaldwinian};
+  o.amfa = {0.5,
+            0.1,
+            0.2,
+            1.5,
+            0.05,
+            optim::AmfaStep::kFixed,
+            optim::AttractionSign::kLiteral,
+            optim::DistanceMetric::kNormalized,
+            false,
+            optim::BrightestMove::kStay,
+            optim::FireflyEvaluation::kEachSweep,
+            optim::RepairMemory::kBaldwinian};
   o.fa = {2.0, 0.01, 0.25, optim::DistanceMetric::kNormalized,
           optim::FireflyEvaluation::kEachSweep};
-  o.pso = {0.5, 2.0, 2.05, 0.2, optim::PsoVelocityLimit::kHalfRange,
-           optim::RepairMemory::kBaldwinian};
+  o.pso = {
+      0.5, 2.0, 2.05, 0.2, optim::PsoVelocityLimit::kHalfRange, optim::RepairMemory::kBaldwinian};
   o.ga = {16, 0.9, 0.01, optim::GaMutation::kPerBit, false, optim::GaFitness::kInverse};
   return o;
 }
@@ -486,9 +494,8 @@ TEST(PlanResults, AnInvalidEndpointRemovesAnEarlierPlansOutputsButNotTheUsers) {
   ASSERT_TRUE(fs::exists(dir / "metrics.csv"));
   write_through_transaction(dir, invalid);
   EXPECT_TRUE(fs::exists(dir / "result.json"));
-  for (const char* gone :
-       {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv", "metrics.md",
-        "runs/amfa-000"}) {
+  for (const char* gone : {"path.csv", "path.geojson", "trace.csv", "summary.csv", "metrics.csv",
+                           "metrics.md", "runs/amfa-000"}) {
     EXPECT_FALSE(fs::exists(dir / gone)) << gone;
   }
   EXPECT_EQ(read_file(dir / "notes/metrics.md"), "mine\n");
@@ -523,7 +530,6 @@ TEST(PlanResults, FrameIsRecordedAndOlderFilesReadAsTheLegacyFrame) {
                                  "equirectangular, got \"mercator\"");
   fs::remove_all(dir);
 }
-
 
 }  // namespace
 }  // namespace auvplan::results

@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 fs::path fresh_dir(const std::string& tag) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("auvplan-sweep-results-" + tag + "-" + std::to_string(::getpid()));
+  const fs::path dir = fs::temp_directory_path() /
+                       ("auvplan-sweep-results-" + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -39,12 +39,21 @@ SweepManifest manifest(int runs = 3) {
   m.runs = runs;
   m.tool_version = "0.1.0";
   m.git_commit = "abc1234";
-  m.scenarios = {{.name = "strait", .file = "suite/strait.yaml", .file_sha256 = "f1",
-                  .settings_sha256 = "s1", .resolved_yaml = "name: strait\n",
-                  .description = "a strait", .straight_km = 100.0, .best_known_km = 110.0,
+  m.scenarios = {{.name = "strait",
+                  .file = "suite/strait.yaml",
+                  .file_sha256 = "f1",
+                  .settings_sha256 = "s1",
+                  .resolved_yaml = "name: strait\n",
+                  .description = "a strait",
+                  .straight_km = 100.0,
+                  .best_known_km = 110.0,
                   .best_known_by = "ompl-bitstar 60 s"},
-                 {.name = "maze", .file = "suite/maze.yaml", .file_sha256 = "f2",
-                  .settings_sha256 = "s2", .resolved_yaml = "name: maze\n", .description = "",
+                 {.name = "maze",
+                  .file = "suite/maze.yaml",
+                  .file_sha256 = "f2",
+                  .settings_sha256 = "s2",
+                  .resolved_yaml = "name: maze\n",
+                  .description = "",
                   .straight_km = 10.0}};
   return m;
 }
@@ -135,9 +144,9 @@ TEST(SweepFiles, JobAndManifestReadBack) {
     load_sweep_job(dir / rel, "another");
     FAIL() << "a job of another sweep was accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              (dir / rel).string() + ": error: sweep_id: expected another (this sweep), got " +
-                  m.sweep_id());
+    EXPECT_EQ(std::string(e.what()), (dir / rel).string() +
+                                         ": error: sweep_id: expected another (this sweep), got " +
+                                         m.sweep_id());
   }
   fs::remove_all(dir);
 }
@@ -154,16 +163,17 @@ TEST(SweepFiles, ManifestWhoseIdDoesNotMatchIsRejected) {
 TEST(ReferenceCsv, ReadsLengthsAndReportsWhereItIsWrong) {
   const fs::path dir = fresh_dir("reference");
   const fs::path file = dir / "reference.csv";
-  write_file_atomically(file,
-                        "scenario,best_known_km,found_by\nstrait,110.5,\"bitstar, 60 s\"\nmaze,9\n");
+  write_file_atomically(
+      file, "scenario,best_known_km,found_by\nstrait,110.5,\"bitstar, 60 s\"\nmaze,9\n");
   try {
     load_reference_lengths(file);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), file.string() + ":3: error: expected 3 fields, got 2");
   }
-  write_file_atomically(file, "scenario,best_known_km,found_by\nstrait,110.5,\"bitstar, 60 s\"\n"
-                              "maze,-1,x\n");
+  write_file_atomically(file,
+                        "scenario,best_known_km,found_by\nstrait,110.5,\"bitstar, 60 s\"\n"
+                        "maze,-1,x\n");
   try {
     load_reference_lengths(file);
     FAIL();
@@ -182,8 +192,8 @@ TEST(ReferenceCsv, ReadsLengthsAndReportsWhereItIsWrong) {
 }
 
 TEST(RunsCsv, ExcessOverTheReferenceAndFailuresAsInfinity) {
-  const std::string csv = sweep_runs_csv({job("strait", "amfa", 0, 121.0), job("strait", "ga", 0, 5.0, false)},
-                                         {{"strait", 110.0}});
+  const std::string csv = sweep_runs_csv(
+      {job("strait", "amfa", 0, 121.0), job("strait", "ga", 0, 5.0, false)}, {{"strait", 110.0}});
   EXPECT_EQ(csv,
             "scenario,algorithm,run,seed,status,length_km,excess_pct,cost,min_clearance_m,"
             "mean_clearance_m,turning_rad,evaluations\n"
@@ -196,17 +206,16 @@ std::vector<SweepJobResult> hand_sweep() {
   std::vector<SweepJobResult> jobs;
   // strait (best known 110): AMFA 121, 132, 143 (10 %, 20 %, 30 %); GA 111.1, 112.2 and a failure;
   // BIT* 110, 110, 110 (0 %).
-  for (const auto& [alg, lengths] :
-       std::vector<std::pair<std::string, std::vector<double>>>{{"amfa", {121, 132, 143}},
-                                                                {"ga", {111.1, 112.2, 50}},
-                                                                {"ompl-bitstar", {110, 110, 110}}}) {
-    for (int r = 0; r < 3; ++r) jobs.push_back(job("strait", alg, r, lengths[r], !(alg == "ga" && r == 2)));
+  for (const auto& [alg, lengths] : std::vector<std::pair<std::string, std::vector<double>>>{
+           {"amfa", {121, 132, 143}},
+           {"ga", {111.1, 112.2, 50}},
+           {"ompl-bitstar", {110, 110, 110}}}) {
+    for (int r = 0; r < 3; ++r)
+      jobs.push_back(job("strait", alg, r, lengths[r], !(alg == "ga" && r == 2)));
   }
   // maze (no best known: the sweep's best, 10.5 by GA run 1, is the reference).
-  for (const auto& [alg, lengths] :
-       std::vector<std::pair<std::string, std::vector<double>>>{{"amfa", {12, 13, 14}},
-                                                                {"ga", {11, 10.5, 11}},
-                                                                {"ompl-bitstar", {11.5, 12.5, 10.5}}}) {
+  for (const auto& [alg, lengths] : std::vector<std::pair<std::string, std::vector<double>>>{
+           {"amfa", {12, 13, 14}}, {"ga", {11, 10.5, 11}}, {"ompl-bitstar", {11.5, 12.5, 10.5}}}) {
     for (int r = 0; r < 3; ++r) jobs.push_back(job("maze", alg, r, lengths[r]));
   }
   return jobs;

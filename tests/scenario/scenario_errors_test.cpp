@@ -47,7 +47,8 @@ const std::vector<Case> kCases = {
      "description, region, bathymetry, start, goal, frame, path, cost, vehicle, "
      "operators, planner, render)"},
     {"unknown-key-for-source",
-     "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source, georeferencing)"},
+     "5:3: error: bathymetry: unknown key 'seed' (valid keys for source etopo5: source, "
+     "georeferencing)"},
     {"bad-enum",
      "7:22: error: planner.algorithms[1]: unknown value 'psoo' (expected one of: amfa, fa, pso, "
      "ga, ompl-rrtconnect, ompl-rrtstar, ompl-informedrrtstar, ompl-bitstar)"},
@@ -159,7 +160,8 @@ const std::vector<Case> kCases = {
      "8:3: error: goal: unknown key 'depth' (did you mean 'depth_m'? valid keys: lon_deg, lat_deg, "
      "depth_m)"},
     {"key-in-capitals",
-     "7:3: error: planner: unknown key 'SEED' (did you mean 'seed'? valid keys: profile, algorithms, "
+     "7:3: error: planner: unknown key 'SEED' (did you mean 'seed'? valid keys: profile, "
+     "algorithms, "
      "population, evaluations, runs, seed, use_improve, amfa, fa, pso, ga, ompl)"},
     {"id-in-capitals",
      "7:16: error: planner.algorithms[0]: unknown value 'AMFA' (did you mean 'amfa'? expected one "

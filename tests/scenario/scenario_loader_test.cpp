@@ -516,7 +516,7 @@ TEST(ScenarioLoader, NoSuggestionForAFarOffKey) {
       error_of(kMinimal + "render: {zzzzzz: 1}\n"),
       "s.yaml:5:10: error: render: unknown key 'zzzzzz' (valid keys: width_px, height_px, camera, "
       "vertical_exaggeration, colormap, contour_interval_m, show_contours, featured, other_paths, "
-            "width_mm, dpi, formats)");
+      "width_mm, dpi, formats)");
 }
 
 TEST(ScenarioLoader, UnknownKeyIsReportedBeforeAMissingOne) {
@@ -565,8 +565,8 @@ TEST(ScenarioLoader, IntegerLimitsAndNotation) {
 TEST(ScenarioLoader, OmplPlannersAndTheirSettings) {
   // Only OMPL planners, no optimizer: valid; "" is how the resolved scenario says "no matching".
   const Scenario s = parse_scenario(
-      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n",
-      "s.yaml", ".");
+      kMinimal + "planner:\n  algorithms: ompl-bitstar\n  ompl: {match_time_of: \"\"}\n", "s.yaml",
+      ".");
   EXPECT_EQ(s.planner.algorithms, std::vector<std::string>{"ompl-bitstar"});
   EXPECT_EQ(s.planner.ompl.match_time_of, "");
   expect_round_trip(s);

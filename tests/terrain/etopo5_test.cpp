@@ -182,15 +182,17 @@ TEST(Etopo5, BoxAcrossTheGreenwichSeamJoinsBothEnds) {
   const GeoGrid east = read_etopo5(GeoBox{0.0, 1.0, 5.0, 6.0});
   ASSERT_EQ(seam.ny, west.ny);
   // The western nodes are the raster's last columns, the eastern ones its first.
-  const int w = static_cast<int>(std::lround((seam.lon0_deg + 360.0 - west.lon0_deg) / west.dlon_deg));
+  const int w =
+      static_cast<int>(std::lround((seam.lon0_deg + 360.0 - west.lon0_deg) / west.dlon_deg));
   ASSERT_GE(w, 0);
   EXPECT_NEAR(seam.lon0_deg + 360.0, west.lon_deg(w), 1e-9);
   for (int j = 0; j < seam.ny; ++j) EXPECT_EQ(seam.at(0, j), west.at(w, j));
   const int e0 = static_cast<int>(std::lround(-seam.lon0_deg / seam.dlon_deg)) + 1;  // first ≥ 0
   for (int j = 0; j < seam.ny; ++j) {
-    EXPECT_EQ(seam.at(e0, j), east.at(static_cast<int>(std::lround(
-                                          (seam.lon_deg(e0) - east.lon0_deg) / east.dlon_deg)),
-                                      j));
+    EXPECT_EQ(
+        seam.at(e0, j),
+        east.at(static_cast<int>(std::lround((seam.lon_deg(e0) - east.lon0_deg) / east.dlon_deg)),
+                j));
   }
 }
 

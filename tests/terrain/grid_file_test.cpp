@@ -50,18 +50,17 @@ struct Raster {
   int width = 0, height = 0;
   double gt[6] = {0, 1, 0, 0, 0, -1};
   std::optional<double> nodata{};
-  int epsg = 0;  // 0: no CRS
-  std::function<double(double lon, double lat)> value{};// at pixel centres
-  std::vector<std::pair<int, int>> holes{};            // (column, row) set to nodata
+  int epsg = 0;                                           // 0: no CRS
+  std::function<double(double lon, double lat)> value{};  // at pixel centres
+  std::vector<std::pair<int, int>> holes{};               // (column, row) set to nodata
 };
 
 // Writes `r` with GDAL (driver "GTiff", or "netCDF" with one variable per band_count).
 void write_raster(const fs::path& path, const Raster& r, const char* driver = "GTiff",
                   int band_count = 1) {
   GDALAllRegister();
-  GDALDriver* drv = GetGDALDriverManager()->GetDriverByName(driver == std::string("netCDF")
-                                                                  ? "MEM"
-                                                                  : driver);
+  GDALDriver* drv =
+      GetGDALDriverManager()->GetDriverByName(driver == std::string("netCDF") ? "MEM" : driver);
   ASSERT_NE(drv, nullptr);
   GDALDataset* ds = drv->Create(driver == std::string("netCDF") ? "" : path.c_str(), r.width,
                                 r.height, band_count, GDT_Float64, nullptr);
@@ -100,9 +99,7 @@ void write_raster(const fs::path& path, const Raster& r, const char* driver = "G
   GDALClose(ds);
 }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::string input_error(const std::function<void()>& f) {
   try {
@@ -223,8 +220,9 @@ TEST(GridFile, AsciiGridCornerAndCentreRegistrationGiveTheSameNodes) {
 
 TEST(GridFile, DepthSignIsNegated) {
   TempDir dir;
-  write_text(dir / "d.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-                            "100 200\n300 400\n");
+  write_text(dir / "d.asc",
+             "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+             "100 200\n300 400\n");
   const GeoBox box{0.0, 2.0, 0.0, 2.0};
   const GeoGrid up = read_grid({.path = dir / "d.asc"}, box);
   const GeoGrid down = read_grid({.path = dir / "d.asc", .sign = ValueSign::kDepth}, box);
@@ -270,15 +268,16 @@ TEST(GridFile, NodataFillAveragesTheNeighbours) {
 
 TEST(GridFile, NodataEverywhereCannotBeFilled) {
   TempDir dir;
-  write_text(dir / "n.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-                            "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n");
-  EXPECT_THAT(input_error([&] {
-                read_grid({.path = dir / "n.asc", .nodata = NodataPolicy::kFill},
-                          GeoBox{0, 2, 0, 2});
-              }),
-              HasSubstr("error: no data at 4 of 4 nodes of the region cut (2 x 2 nodes around "
-                        "the region, nodata value -9999), first at lon 0.5, lat 0.5: nothing to "
-                        "fill from"));
+  write_text(dir / "n.asc",
+             "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+             "NODATA_value -9999\n-9999 -9999\n-9999 -9999\n");
+  EXPECT_THAT(
+      input_error([&] {
+        read_grid({.path = dir / "n.asc", .nodata = NodataPolicy::kFill}, GeoBox{0, 2, 0, 2});
+      }),
+      HasSubstr("error: no data at 4 of 4 nodes of the region cut (2 x 2 nodes around "
+                "the region, nodata value -9999), first at lon 0.5, lat 0.5: nothing to "
+                "fill from"));
 }
 
 TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
@@ -332,8 +331,11 @@ TEST(GridFile, ErrorsNameTheFileAndSayWhatIsWrong) {
 
 // A global raster in 0–360°: 5° pixels, corners 0 … 360, values tell the longitude in 0–360.
 Raster global_0_360() {
-  return Raster{.width = 72, .height = 36, .gt = {0.0, 5.0, 0.0, 90.0, 0.0, -5.0},
-                .epsg = 4326, .value = probe};
+  return Raster{.width = 72,
+                .height = 36,
+                .gt = {0.0, 5.0, 0.0, 90.0, 0.0, -5.0},
+                .epsg = 4326,
+                .value = probe};
 }
 
 TEST(GridFileWrap, WesternBoxFromA0To360RasterEqualsTheSameBoxIn0To360) {
@@ -398,7 +400,9 @@ TEST(GridFileWrap, RasterInMinus180To180ServesA0To360Request) {
 TEST(GridFileWrap, NodeRegisteredRasterWithADuplicatedSeamColumnWraps) {
   TempDir dir;
   // Nodes at 0, 10, …, 360 (37 columns, the last repeats the first), corners −5 … 365.
-  Raster r{.width = 37, .height = 10, .gt = {-5.0, 10.0, 0.0, 50.0, 0.0, -10.0},
+  Raster r{.width = 37,
+           .height = 10,
+           .gt = {-5.0, 10.0, 0.0, 50.0, 0.0, -10.0},
            .value = [](double lon, double lat) { return probe(std::fmod(lon, 360.0), lat); }};
   write_raster(dir / "n.tif", r);
   const GeoGrid g = read_grid({.path = dir / "n.tif"}, GeoBox{-15, 15, 0, 20});
@@ -426,8 +430,12 @@ TEST(GridFileWrap, RegionalRasterAcceptsTheOtherConvention) {
 
 TEST(GridFile, FormatEsriAsciiRoundTripsThroughGdal) {
   TempDir dir;
-  GeoGrid g{.nx = 3, .ny = 2, .lon0_deg = 110.3343551751694, .lat0_deg = 15.416666666666671,
-            .dlon_deg = 0.083334105116925211, .dlat_deg = 1.0 / 12.0,
+  GeoGrid g{.nx = 3,
+            .ny = 2,
+            .lon0_deg = 110.3343551751694,
+            .lat0_deg = 15.416666666666671,
+            .dlon_deg = 0.083334105116925211,
+            .dlat_deg = 1.0 / 12.0,
             .z = {-1.5, -2.25, -3e3, 4.0, 5.0, -6.125}};
   write_text(dir / "g.asc", format_esri_ascii(g));
   write_text(dir / "g.prj", geographic_prj());
@@ -453,8 +461,10 @@ TEST(Fixture, MatchesTheIndependentReferenceCutUpToItsGeoreferencing) {
   double max_dz = 0.0, max_dlon = 0.0, max_dlat = 0.0;
   for (int j = 0; j < ref.ny; ++j) {
     for (int i = 0; i < ref.nx; ++i) {
-      const int oi = static_cast<int>(std::lround((ref.lon_deg(i) - ours.lon0_deg) / ours.dlon_deg));
-      const int oj = static_cast<int>(std::lround((ref.lat_deg(j) - ours.lat0_deg) / ours.dlat_deg));
+      const int oi =
+          static_cast<int>(std::lround((ref.lon_deg(i) - ours.lon0_deg) / ours.dlon_deg));
+      const int oj =
+          static_cast<int>(std::lround((ref.lat_deg(j) - ours.lat0_deg) / ours.dlat_deg));
       ASSERT_GE(oi, 1);  // ours has a node of margin beyond the reference on every side
       ASSERT_GE(oj, 1);
       ASSERT_LT(oi, ours.nx - 1);

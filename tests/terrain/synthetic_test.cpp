@@ -82,10 +82,20 @@ TEST(Synthetic, SeamountRidgeAndCanyonHaveTheirDocumentedProfiles) {
   using Kind = SyntheticFeature::Kind;
   SyntheticSource s{.base_depth_m = 2000.0, .roughness_m = 0.0, .resolution = 129};
   s.features = {{.kind = Kind::kSeamount, .u = 0.25, .v = 0.5, .height_m = 1500.0, .width = 0.05},
-                {.kind = Kind::kRidge, .u = 0.75, .v = 0.1, .u2 = 0.75, .v2 = 0.9,
-                 .height_m = 1000.0, .width = 0.03},
-                {.kind = Kind::kCanyon, .u = 0.1, .v = 0.9, .u2 = 0.5, .v2 = 0.9,
-                 .height_m = 500.0, .width = 0.02}};
+                {.kind = Kind::kRidge,
+                 .u = 0.75,
+                 .v = 0.1,
+                 .u2 = 0.75,
+                 .v2 = 0.9,
+                 .height_m = 1000.0,
+                 .width = 0.03},
+                {.kind = Kind::kCanyon,
+                 .u = 0.1,
+                 .v = 0.9,
+                 .u2 = 0.5,
+                 .v2 = 0.9,
+                 .height_m = 500.0,
+                 .width = 0.02}};
   const Terrain t = load_terrain(s, kBox, 1.0);
   auto z = [&](double u, double v) {
     const Eigen::Vector2d p = at_fraction(t, u, v);
@@ -94,8 +104,8 @@ TEST(Synthetic, SeamountRidgeAndCanyonHaveTheirDocumentedProfiles) {
   EXPECT_NEAR(z(0.25, 0.5), -500.0, 1.0);   // summit: base + height
   EXPECT_NEAR(z(0.75, 0.5), -1000.0, 1.0);  // ridge crest, anywhere along it
   EXPECT_NEAR(z(0.75, 0.3), -1000.0, 1.0);
-  EXPECT_NEAR(z(0.3, 0.9), -2500.0, 1.0);   // canyon floor
-  EXPECT_NEAR(z(0.5, 0.3), -2000.0, 1.0);   // far from everything
+  EXPECT_NEAR(z(0.3, 0.9), -2500.0, 1.0);  // canyon floor
+  EXPECT_NEAR(z(0.5, 0.3), -2000.0, 1.0);  // far from everything
   // Half height at the half-width: 0.05 of the diagonal, measured in true metres.
   const Rect r = t.region();
   const double diagonal = std::hypot(r.x_max - r.x_min, r.y_max - r.y_min);
@@ -116,8 +126,11 @@ TEST(Synthetic, SameSeabedAtAnyCompression) {
 }
 
 TEST(Synthetic, RandomSeamountsRiseAboveTheBase) {
-  const SyntheticSource s{.seed = 11, .base_depth_m = 3000.0, .roughness_m = 0.0,
-                          .random_seamounts = 5, .resolution = 65};
+  const SyntheticSource s{.seed = 11,
+                          .base_depth_m = 3000.0,
+                          .roughness_m = 0.0,
+                          .random_seamounts = 5,
+                          .resolution = 65};
   const Terrain t = load_terrain(s, kBox, 1.0);
   EXPECT_GT(t.max_elevation(), -3000.0 + 0.2 * 3000.0 - 1.0);
   EXPECT_GE(t.min_elevation(), -3000.0 - 1e-6);
@@ -126,10 +139,12 @@ TEST(Synthetic, RandomSeamountsRiseAboveTheBase) {
 TEST(Synthetic, ValidateNamesFieldRuleAndValue) {
   EXPECT_EQ(validate_message(SyntheticSource{}), "valid");
   EXPECT_EQ(validate_message({.base_depth_m = -3.0}), "synthetic.base_depth_m must be > 0, got -3");
-  EXPECT_EQ(validate_message({.roughness_m = -1.5}), "synthetic.roughness_m must be >= 0, got -1.5");
+  EXPECT_EQ(validate_message({.roughness_m = -1.5}),
+            "synthetic.roughness_m must be >= 0, got -1.5");
   EXPECT_EQ(validate_message({.random_seamounts = -2}),
             "synthetic.random_seamounts must be in [0, 10000], got -2");
-  EXPECT_EQ(validate_message({.resolution = 1}), "synthetic.resolution must be in [2, 8193], got 1");
+  EXPECT_EQ(validate_message({.resolution = 1}),
+            "synthetic.resolution must be in [2, 8193], got 1");
   SyntheticSource s;
   s.features.push_back({});
   s.features.push_back({.width = 0.0});

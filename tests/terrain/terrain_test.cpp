@@ -15,8 +15,7 @@ namespace {
 
 const LocalFrame kFrame(GeoBox{111.0, 113.0, 15.5, 17.5});
 
-ElevationGrid make_grid(int nx, int ny, double x0, double y0, double dx, double dy,
-                        auto&& value) {
+ElevationGrid make_grid(int nx, int ny, double x0, double y0, double dx, double dy, auto&& value) {
   ElevationGrid g{nx, ny, x0, y0, dx, dy, {}};
   g.z.resize(static_cast<std::size_t>(nx) * ny);
   for (int j = 0; j < ny; ++j) {
@@ -113,14 +112,16 @@ TEST(Terrain, ContinuousAndC1AcrossCellBorders) {
   for (int i = 1; i < g.nx - 1; ++i) {
     const double x = g.x0 + i * g.dx;
     for (double y = g.y0 + 0.1; y < g.y_max(); y += 0.37) {
-      worst_value = std::max(worst_value, std::fabs(t.elevation(x + eps, y) - t.elevation(x - eps, y)));
+      worst_value =
+          std::max(worst_value, std::fabs(t.elevation(x + eps, y) - t.elevation(x - eps, y)));
       worst_slope = std::max(worst_slope, (t.gradient(x + eps, y) - t.gradient(x - eps, y)).norm());
     }
   }
   for (int j = 1; j < g.ny - 1; ++j) {
     const double y = g.y0 + j * g.dy;
     for (double x = g.x0 + 0.1; x < g.x_max(); x += 0.41) {
-      worst_value = std::max(worst_value, std::fabs(t.elevation(x, y + eps) - t.elevation(x, y - eps)));
+      worst_value =
+          std::max(worst_value, std::fabs(t.elevation(x, y + eps) - t.elevation(x, y - eps)));
       worst_slope = std::max(worst_slope, (t.gradient(x, y + eps) - t.gradient(x, y - eps)).norm());
     }
   }
@@ -165,9 +166,9 @@ TEST(Terrain, RejectsMalformedGrids) {
     }
     return "no exception";
   };
-  EXPECT_EQ(msg({1, 3, 0, 0, 1, 1, {1, 2, 3}}), "terrain grid needs at least 2 x 2 nodes, got 1 x 3");
-  EXPECT_EQ(msg({2, 2, 0, 0, 1, 1, {1, 2, 3}}),
-            "terrain grid has 3 values, expected nx * ny = 4");
+  EXPECT_EQ(msg({1, 3, 0, 0, 1, 1, {1, 2, 3}}),
+            "terrain grid needs at least 2 x 2 nodes, got 1 x 3");
+  EXPECT_EQ(msg({2, 2, 0, 0, 1, 1, {1, 2, 3}}), "terrain grid has 3 values, expected nx * ny = 4");
   EXPECT_EQ(msg({2, 2, 0, 0, 0, 1, {1, 2, 3, 4}}),
             "terrain grid spacing must be positive and finite, origin finite");
   EXPECT_EQ(msg({2, 2, 0, 0, 1, 1, {1, 2, std::nan(""), 4}}),

@@ -101,7 +101,8 @@ void GlBackend::ensure_framebuffer(int width, int height) {
                             depth_rb_.id());
   check(fmt::format("allocating the {}x{} framebuffer", width * ss, height * ss));
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error(fmt::format("allocating the {}x{} framebuffer: incomplete", width * ss, height * ss));
+    throw std::runtime_error(
+        fmt::format("allocating the {}x{} framebuffer: incomplete", width * ss, height * ss));
   }
   if (samples > 0) {
     resolve_fbo_ = gl::make_framebuffer();
@@ -109,7 +110,8 @@ void GlBackend::ensure_framebuffer(int width, int height) {
     glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.id());
     glBindRenderbuffer(GL_RENDERBUFFER, resolve_rb_.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_rb_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolve_rb_.id());
     check("allocating the MSAA resolve framebuffer");
   } else {
     resolve_fbo_.reset();
@@ -244,7 +246,8 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
     for (int c = 0; c < 4; ++c) {
       for (int r = 0; r < 4; ++r) {
         float s = 0.0f;
-        for (int k = 0; k < 4; ++k) s += g.matrices.projection[k * 4 + r] * g.matrices.view[c * 4 + k];
+        for (int k = 0; k < 4; ++k)
+          s += g.matrices.projection[k * 4 + r] * g.matrices.view[c * 4 + k];
         view_proj[c * 4 + r] = s;
       }
     }
@@ -270,7 +273,8 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
     for (const MeshBatch& m : g.meshes) {
       if (m.on_top != on_top || m.indices.empty() || (m.opacity < 1.0f) != translucent) continue;
       glUniform1f(gl::uniform(mesh_program_, "u_opacity"), translucent ? m.opacity : 1.0f);
-      glUniform3fv(gl::uniform(mesh_program_, "u_light_dir"), 1, m.headlight ? g.headlight_dir : g.light_dir);
+      glUniform3fv(gl::uniform(mesh_program_, "u_light_dir"), 1,
+                   m.headlight ? g.headlight_dir : g.light_dir);
       glUniform1f(gl::uniform(mesh_program_, "u_specular"),
                   static_cast<float>(m.headlight ? l.marker_specular : l.specular));
       glUniform1f(gl::uniform(mesh_program_, "u_shininess"),
@@ -278,11 +282,13 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
       const ContourStyle& c = m.contours;
       glUniform1f(gl::uniform(mesh_program_, "u_contour_interval"), static_cast<float>(c.interval));
       glUniform1f(gl::uniform(mesh_program_, "u_contour_offset"), static_cast<float>(c.offset));
-      glUniform1f(gl::uniform(mesh_program_, "u_contour_width"), static_cast<float>(c.width_px * ss));
+      glUniform1f(gl::uniform(mesh_program_, "u_contour_width"),
+                  static_cast<float>(c.width_px * ss));
       glUniform1f(gl::uniform(mesh_program_, "u_contour_major_width"),
                   static_cast<float>(c.major_width_px * ss));
       glUniform1i(gl::uniform(mesh_program_, "u_contour_major_every"), c.major_every);
-      glUniform4f(gl::uniform(mesh_program_, "u_contour_color"), c.color.r, c.color.g, c.color.b, c.color.a);
+      glUniform4f(gl::uniform(mesh_program_, "u_contour_color"), c.color.r, c.color.g, c.color.b,
+                  c.color.a);
       glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
       glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(MeshVertex)),
                    m.vertices.data(), GL_STREAM_DRAW);
@@ -297,7 +303,8 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
       attrib(3, 1, stride, offsetof(MeshVertex, scalar));
       glDisableVertexAttribArray(4);
       check(fmt::format("uploading mesh vertex buffer ({} vertices)", m.vertices.size()));
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.indices.size()), GL_UNSIGNED_INT, nullptr);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.indices.size()), GL_UNSIGNED_INT,
+                     nullptr);
       check("drawing a mesh");
     }
   };
@@ -307,7 +314,8 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);  // the anti-aliased fringe must not hide what lies behind it
     glUniformMatrix4fv(gl::uniform(line_program_, "u_view_projection"), 1, GL_FALSE, view_proj);
-    glUniform2f(gl::uniform(line_program_, "u_viewport"), static_cast<float>(vw), static_cast<float>(vh));
+    glUniform2f(gl::uniform(line_program_, "u_viewport"), static_cast<float>(vw),
+                static_cast<float>(vh));
     for (const LineBatch& b : g.lines) {
       if (b.on_top != on_top) continue;
       const float hw = std::max(0.5f, 0.5f * b.width_px) * static_cast<float>(ss);
@@ -327,7 +335,8 @@ void GlBackend::draw_scene(const Scene& scene, const Rect& viewport, int height)
       attrib(3, 1, stride, offsetof(LineVertex, side));
       attrib(4, 4, stride, offsetof(LineVertex, r));
       check("uploading 3D line vertex buffer");
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(b.indices.size()), GL_UNSIGNED_INT, nullptr);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(b.indices.size()), GL_UNSIGNED_INT,
+                     nullptr);
       check("drawing a 3D line");
     }
   };
@@ -421,7 +430,8 @@ Image GlBackend::render(const Canvas& canvas) {
       for (const Scene::LabelItem& label : sc->scene->labels()) {
         const std::optional<Vec3> p = pose.project(label.position);
         if (!p || p->z < 0.0 || p->z > 1.0) continue;
-        tess.add_text({p->x + label.offset_px.x, p->y + label.offset_px.y}, label.text, label.style, list);
+        tess.add_text({p->x + label.offset_px.x, p->y + label.offset_px.y}, label.text, label.style,
+                      list);
       }
     } else {
       tess.add(cmd, list);

@@ -22,25 +22,34 @@ void GLAPIENTRY on_debug_message(GLenum /*source*/, GLenum type, GLuint /*id*/, 
 OsmesaContext::OsmesaContext(bool debug_output) {
   // Core profile 3.3: Mesa 22.3 then hands out 4.5 core on llvmpipe. No depth/stencil in the
   // dummy buffer: every render goes to the backend's own framebuffer object.
-  const int attribs[] = {OSMESA_FORMAT,         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,     0,
-                         OSMESA_STENCIL_BITS,   0,
-                         OSMESA_ACCUM_BITS,     0,
-                         OSMESA_PROFILE,        OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                         OSMESA_CONTEXT_MINOR_VERSION, 3,
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
                          0};
   context_ = OSMesaCreateContextAttribs(attribs, nullptr);
   if (context_ == nullptr) {
-    throw std::runtime_error("creating the OSMesa context: OSMesaCreateContextAttribs returned NULL "
-                             "(no GL 3.3 core profile)");
+    throw std::runtime_error(
+        "creating the OSMesa context: OSMesaCreateContextAttribs returned NULL "
+        "(no GL 3.3 core profile)");
   }
   make_current();
   const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   if (version == nullptr) {
     OSMesaDestroyContext(context_);
-    throw std::runtime_error("creating the OSMesa context: glGetString returned NULL (is libGL linked?)");
+    throw std::runtime_error(
+        "creating the OSMesa context: glGetString returned NULL (is libGL linked?)");
   }
   info_ = fmt::format("{}; {}", version, renderer != nullptr ? renderer : "?");
   if (debug_output) {
@@ -61,6 +70,8 @@ void OsmesaContext::make_current() {
   }
 }
 
-std::vector<std::string> OsmesaContext::take_debug_errors() { return std::exchange(debug_errors_, {}); }
+std::vector<std::string> OsmesaContext::take_debug_errors() {
+  return std::exchange(debug_errors_, {});
+}
 
 }  // namespace auvplan::render::gl

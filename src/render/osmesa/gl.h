@@ -4,5 +4,5 @@
 #pragma once
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>  // includes GL/gl.h
 #include <GL/glext.h>
+#include <GL/osmesa.h>  // includes GL/gl.h

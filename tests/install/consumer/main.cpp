@@ -29,7 +29,6 @@ int main(int argc, char** argv) {
   const terrain::Terrain seabed = app::load_plan_terrain(job);
   const results::PlanRecord record = app::run_plan(job, seabed, {.style = ProgressStyle::kSilent});
   std::printf("plan %s: %s, %.3f km\n", job.scenario.name.c_str(),
-              planning::to_string(record.result.status).data(),
-              record.result.runs.at(0).length_km);
+              planning::to_string(record.result.status).data(), record.result.runs.at(0).length_km);
   return run.best_value < 1.0 && record.result.status == planning::PlanStatus::kFeasible ? 0 : 1;
 }
