@@ -57,7 +57,9 @@ struct SeriesLook {
 struct Palette {
   // Okabe–Ito vermillion, blue, bluish green, reddish purple for our four optimizers; Okabe–Ito
   // orange and sky blue, Tol's wine and a brown for the OMPL peers. No black (the start marker
-  // is black); every pair is ΔE ≥ 10 apart under simulated protanopia and deuteranopia too.
+  // is black). Every pair is ΔE*ab (CIE76) ≥ 13.9 apart under normal vision and simulated
+  // protanopia and deuteranopia (closest: AMFA and BIT* under protanopia); style_test.cpp checks
+  // ΔE ≥ 10 or a different dash or marker (docs/figures.md).
   SeriesLook amfa{render::Color::hex(0xD55E00), {}, render::MarkerShape::kCircle};
   SeriesLook fa{render::Color::hex(0x0072B2), {8.0, 3.0}, render::MarkerShape::kSquare};
   SeriesLook pso{render::Color::hex(0x009E73), {2.0, 2.5}, render::MarkerShape::kDiamond};

@@ -21,7 +21,7 @@ add_custom_command(
   VERBATIM)
 
 auvplan_module(render
-  SOURCES axes3d.cpp canvas.cpp chart.cpp colormap.cpp font.cpp image.cpp scene.cpp stb_impl.cpp svg.cpp
+  SOURCES axes3d.cpp canvas.cpp chart.cpp color_space.cpp colormap.cpp font.cpp image.cpp scene.cpp stb_impl.cpp svg.cpp
           tessellate.cpp ticks.cpp osmesa/backend.cpp osmesa/context.cpp osmesa/gl_objects.cpp
           "${render_resources_cpp}"
   PRIVATE_HEADERS osmesa/context.h osmesa/gl.h osmesa/gl_objects.h resources.h stb_wrappers.h

@@ -13,6 +13,7 @@
 #include <fmt/ranges.h>
 
 #include "core/csv.h"
+#include "render/color_space.h"
 #include "render/resources.h"
 
 namespace auvplan::render {
@@ -22,37 +23,6 @@ constexpr std::array<std::string_view, 10> kEmbedded = {
     "deep", "topo", "viridis", "cividis", "batlow", "thermal", "haline", "ice", "okabe_ito", "tab10"};
 
 bool is_categorical(std::string_view id) { return id == "okabe_ito" || id == "tab10"; }
-
-// sRGB <-> CIELAB (D65), for building the diverging map.
-double srgb_to_linear(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-double linear_to_srgb(double c) {
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
-constexpr double kWhiteX = 0.95047, kWhiteY = 1.0, kWhiteZ = 1.08883;
-double lab_f(double t) { return t > 216.0 / 24389.0 ? std::cbrt(t) : (24389.0 / 27.0 * t + 16.0) / 116.0; }
-double lab_finv(double t) {
-  return t * t * t > 216.0 / 24389.0 ? t * t * t : (116.0 * t - 16.0) * 27.0 / 24389.0;
-}
-std::array<double, 3> to_lab(Color c) {
-  const double r = srgb_to_linear(c.r), g = srgb_to_linear(c.g), b = srgb_to_linear(c.b);
-  const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / kWhiteX;
-  const double y = (0.2126 * r + 0.7152 * g + 0.0722 * b) / kWhiteY;
-  const double z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / kWhiteZ;
-  return {116.0 * lab_f(y) - 16.0, 500.0 * (lab_f(x) - lab_f(y)), 200.0 * (lab_f(y) - lab_f(z))};
-}
-Color from_lab(const std::array<double, 3>& lab) {
-  const double fy = (lab[0] + 16.0) / 116.0;
-  const double x = kWhiteX * lab_finv(fy + lab[1] / 500.0);
-  const double y = kWhiteY * lab_finv(fy);
-  const double z = kWhiteZ * lab_finv(fy - lab[2] / 200.0);
-  const double r = 3.2406 * x - 1.5372 * y - 0.4986 * z;
-  const double g = -0.9689 * x + 1.8758 * y + 0.0415 * z;
-  const double b = 0.0557 * x - 0.2040 * y + 1.0570 * z;
-  auto enc = [](double v) { return static_cast<float>(std::clamp(linear_to_srgb(std::clamp(v, 0.0, 1.0)), 0.0, 1.0)); };
-  return {enc(r), enc(g), enc(b), 1.0f};
-}
 
 // Blue (59, 76, 192) – light grey (221, 221, 221) – red (180, 4, 38): the end and middle colours
 // of Moreland's "cool to warm" map, joined by straight lines in CIELAB (not his Msh path).
