@@ -469,13 +469,14 @@ class Builder {
   report::ReportModel gather() const {
     report::ReportModel m;
     m.paper = o_.paper;
-    m.title = o_.paper ? "Liu et al. 2015 reproduced: AMFA for 3D AUV path planning"
+    m.title = o_.paper ? "Liu et al. 2015 re-run with auvplan: AMFA for 3D AUV path planning"
               : suite_ && plan_jobs_.empty() ? "auvplan benchmark suite"
                                              : "auvplan report";
     if (suite_) m.suite = gather_suite();
     m.tool_version = std::string(version());
     m.git_commit = std::string(git_commit());
     m.command = o_.command;
+    m.results_doc_href = results_doc_href();
     for (const auto& job : bench_jobs_) {
       report::BenchReport b = report::load_bench_report(root_, job.folder, job.figures);
       b.inputs_key = job.inputs.key();
@@ -497,6 +498,28 @@ class Builder {
       m.scenarios.push_back(std::move(s));
     }
     return m;
+  }
+
+  // docs/results.md of the sources the scenarios come from (the folder above the paper's scenario
+  // folder or above a scenario file), relative to the report folder; "" when none is found, so
+  // the page names the file without a dead link.
+  std::string results_doc_href() const {
+    auto folder = [](const fs::path& p) {  // absolute, normal, without a trailing separator
+      std::error_code ec;
+      fs::path d = fs::absolute(p, ec).lexically_normal();
+      return d.has_filename() ? d : d.parent_path();
+    };
+    std::vector<fs::path> roots;
+    if (o_.paper) roots.push_back(o_.paper_scenario_dir);
+    for (const auto& f : o_.scenarios) roots.push_back(f.parent_path());
+    for (const auto& dir : roots) {
+      const fs::path doc = folder(dir).parent_path() / "docs" / "results.md";
+      std::error_code ec;
+      if (!fs::is_regular_file(doc, ec)) continue;
+      const fs::path rel = doc.lexically_relative(folder(o_.output_dir));
+      if (!rel.empty()) return rel.generic_string();
+    }
+    return {};
   }
 
   bool step_reused(const std::string& folder) const {

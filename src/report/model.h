@@ -76,6 +76,8 @@ struct ReportModel {
   std::string tool_version;  // auvplan version
   std::string git_commit;    // commit the binary was built from
   std::string command;       // the command that made the report, for the reader to re-run
+  std::string results_doc_href;  // docs/results.md relative to the report folder, when the
+                                 // sources were found beside the scenarios; empty = not linked
   std::optional<BenchReport> bench;     // paper: Tables 2 and 4, Figures 5–16
   std::optional<BenchReport> ablation;  // paper: the AMFA ablation
   std::optional<BenchReport> pagmo_bench;  // paper: our PSO and GA beside pagmo2's algorithms

@@ -3,9 +3,10 @@
 
 #include <fmt/format.h>
 
-#include "report/page_content.h"
-#include "report/suite_content.h"
 #include "core/html.h"
+#include "report/page_content.h"
+#include "report/reproduction.h"
+#include "report/suite_content.h"
 
 namespace auvplan::report {
 namespace {
@@ -265,6 +266,34 @@ void write_suite(Html& h, const SuiteReport& s) {
   h.raw("</section>\n\n");
 }
 
+// The "what reproduces and what does not" list, at the top of the page.
+void write_reproduction(Html& h, const ReportModel& m,
+                        const std::vector<ReproductionPoint>& points) {
+  h.raw("<section id=\"reproduction\">\n<h2>");
+  h.text(reproduction_heading(m));
+  h.raw("</h2>\n<ul>\n");
+  for (const auto& p : points) {
+    h.raw("<li><strong>");
+    h.text(p.topic);
+    h.raw("</strong>: ");
+    h.text(p.text);
+    h.raw("</li>\n");
+  }
+  h.raw("</ul>\n");
+  if (m.bench) {
+    h.raw("<p class=\"note\">");
+    if (m.results_doc_href.empty()) {
+      h.text(kReproductionDocText);
+    } else {
+      h.raw(fmt::format("<a href=\"{}\">docs/results.md</a>", url_path(m.results_doc_href)));
+      h.text(std::string_view(kReproductionDocText)
+                 .substr(std::string_view("docs/results.md").size()));
+    }
+    h.raw("</p>\n");
+  }
+  h.raw("</section>\n\n");
+}
+
 }  // namespace
 
 std::string render_html_page(const ReportModel& m) {
@@ -284,7 +313,7 @@ std::string render_html_page(const ReportModel& m) {
         "Liu, Zhao, Gao and Liu, “Three-Dimensional Path Planning Method for Autonomous Underwater "
         "Vehicle "
         "Based on Modified Firefly Algorithm”, Mathematical Problems in Engineering, 2015 — "
-        "reproduced with auvplan.");
+        "re-run with auvplan: what reproduces and what does not is listed first.");
   } else if (m.suite && m.scenarios.empty()) {
     h.text("A benchmark suite swept with auvplan: every scenario, algorithm and run.");
   } else {
@@ -301,6 +330,8 @@ std::string render_html_page(const ReportModel& m) {
     h.text(label);
     h.raw("</a></li>\n");
   };
+  const std::vector<ReproductionPoint> reproduction = reproduction_points(m);
+  if (!reproduction.empty()) toc("reproduction", reproduction_heading(m));
   toc("summary", "Summary");
   if (m.suite) toc("suite", "Benchmark suite");
   if (m.bench) {
@@ -315,6 +346,8 @@ std::string render_html_page(const ReportModel& m) {
   for (const auto& s : m.scenarios) toc(fmt::format("sc-{}", s.id), s.title);
   toc("provenance", "Provenance");
   h.raw("</ol>\n</nav>\n<main>\n");
+
+  if (!reproduction.empty()) write_reproduction(h, m, reproduction);
 
   // --- summary ---------------------------------------------------------------------------------
   h.raw("<section id=\"summary\">\n<h2>Summary</h2>\n");

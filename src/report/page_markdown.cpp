@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "report/reproduction.h"
 #include "report/suite_content.h"
 
 namespace auvplan::report {
@@ -133,6 +134,18 @@ std::string render_markdown_summary(const ReportModel& m) {
       "auvplan {} (commit {}), made with `{}`. The HTML page index.html beside this file shows the "
       "same content with the figures inline.\n\n",
       m.tool_version, m.git_commit, m.command);
+  if (const auto points = reproduction_points(m); !points.empty()) {
+    out += fmt::format("## {}\n\n", reproduction_heading(m));
+    for (const auto& p : points) out += fmt::format("- **{}**: {}\n", p.topic, p.text);
+    out += "\n";
+    const std::string_view doc = "docs/results.md";
+    if (m.bench)
+      out += fmt::format("{}{}\n\n",
+                         m.results_doc_href.empty()
+                             ? std::string(doc)
+                             : fmt::format("[{}]({})", doc, md_href(m.results_doc_href)),
+                         std::string_view(kReproductionDocText).substr(doc.size()));
+  }
   if (!m.scenarios.empty()) {
     out += "## Summary\n\n";
     out += markdown_table(summary_table(m));
