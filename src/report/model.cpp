@@ -90,7 +90,7 @@ ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
   for (const auto& stem : stems) {
     std::string t, caption;
     if (stem == "terrain3d") {
-      t = "Terrain and path in 3D" + paper;
+      t = "Terrain and path in 3D";
       caption = "Bathymetric surface with the best path; start black, goal red.";
     } else if (stem == "plan_view") {
       t = "Plan view";
@@ -109,8 +109,13 @@ ScenarioReport load_scenario_report(const std::filesystem::path& report_dir,
     }
     // Without runs (invalid start or goal) only the maps exist; the others are not expected.
     if (!ran && (stem == "depth_profile" || stem == "convergence")) continue;
+    // The alt text names the figure and its scenario as the section does ("Plan view of
+    // Experiment 2 (paper Figure 18)"), not only the kind of figure.
+    const std::string alt =
+        fmt::format("{} of {}", t, s.title.empty() ? s.record.provenance.scenario_name : s.title);
+    if (stem == "terrain3d") t += paper;
     FigureRef ref = make_figure_ref(report_dir, join_path(folder, stem + ".png"), t, caption);
-    ref.alt = fmt::format("{} of {}", t, s.record.provenance.scenario_name);
+    ref.alt = alt;
     s.figures.push_back(std::move(ref));
   }
   return s;

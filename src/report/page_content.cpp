@@ -62,9 +62,21 @@ std::string options_text(const results::BenchAlgorithmInfo& a) {
   std::string out;
   for (const auto& [k, v] : a.options) {
     if (!out.empty()) out += ", ";
-    out += k + " = " + v;
+    out += k + " = " + parameter_text(k, v);
   }
   return out;
+}
+
+// The run of `algorithm` numbered `run` (a summary's best_run), or nullptr.
+const planning::RunPlan* find_run(const ScenarioReport& s, const std::string& algorithm, int run) {
+  for (const auto& r : s.record.result.runs) {
+    if (r.algorithm == algorithm && r.run == run) return &r;
+  }
+  return nullptr;
+}
+
+double required_clearance(const ScenarioReport& s) {
+  return s.record.request.path.vehicle.min_clearance_m;
 }
 
 // Marks the best cells of one row: the smallest (or, for counts, the largest non-zero) values.
@@ -96,6 +108,34 @@ std::string thousands(std::uint64_t v) {
 std::string format_cost(double v) { return fmt::format("{:.6g}", v); }
 std::string format_km(double v) { return fmt::format("{:.3f}", v); }
 std::string format_m(double v) { return fmt::format("{:.1f}", v); }
+
+std::string format_clearance(double clearance_m, double required_m) {
+  for (int decimals = 1; decimals < 6; ++decimals) {
+    const std::string text = fmt::format("{:.{}f}", clearance_m, decimals);
+    if ((std::stod(text) < required_m) == (clearance_m < required_m)) return text;
+  }
+  // Closer than a micrometre: round away from the limit, so the side still shows.
+  const double scaled = clearance_m * 1e6;
+  return fmt::format("{:.6f}",
+                     (clearance_m < required_m ? std::floor(scaled) : std::ceil(scaled)) / 1e6);
+}
+
+std::string format_seconds(double seconds) {
+  if (seconds < 1e-3) return fmt::format("{:.0f} µs", seconds * 1e6);
+  if (seconds < 1.0) return fmt::format("{:.1f} ms", seconds * 1e3);
+  return fmt::format("{:.3f} s", seconds);
+}
+
+std::string parameter_text(const std::string& name, const std::string& value) {
+  if (name == "mutation_rate") {
+    try {
+      if (std::stod(value) == 0.0) return "1/n (n = the dimension)";
+    } catch (const std::exception&) {
+      // not a number: shown as written
+    }
+  }
+  return value;
+}
 
 std::pair<std::string, std::string> status_badge(planning::PlanStatus status) {
   switch (status) {
@@ -129,7 +169,7 @@ PageTable summary_table(const ReportModel& model) {
       row.push_back(num(format_cost(b->cost.total)));
       row.push_back(num(format_cost(b->length_planning)));
       row.push_back(num(format_km(b->length_km)));
-      row.push_back(num(format_m(b->check.min_clearance_m)));
+      row.push_back(num(format_clearance(b->check.min_clearance_m, required_clearance(s))));
       int feasible = 0;
       for (const auto& r : res.runs)
         feasible += r.status == planning::PlanStatus::kFeasible ? 1 : 0;
@@ -351,10 +391,10 @@ PageFacts scenario_result_facts(const ScenarioReport& s) {
                  fmt::format("{} m (horizontal compression {}×)", format_cost(b->length_planning),
                              res.horizontal_compression));
   f.emplace_back("Length, real", fmt::format("{} km", format_km(b->length_km)));
-  f.emplace_back(
-      "Minimum clearance",
-      fmt::format("{} m above the seabed (required {} m)", format_m(b->check.min_clearance_m),
-                  format_m(s.record.request.path.vehicle.min_clearance_m)));
+  f.emplace_back("Minimum clearance",
+                 fmt::format("{} m above the seabed (required {} m)",
+                             format_clearance(b->check.min_clearance_m, required_clearance(s)),
+                             format_m(s.record.request.path.vehicle.min_clearance_m)));
   f.emplace_back("Mean clearance", fmt::format("{} m", format_m(b->check.mean_clearance_m)));
   f.emplace_back("Depth along the path", fmt::format("{} to {} m", format_m(b->check.min_depth_m),
                                                      format_m(b->check.max_depth_m)));
@@ -415,24 +455,31 @@ PageFacts scenario_settings_facts(const ScenarioReport& s) {
 
 PageTable algorithm_statistics_table(const ScenarioReport& s) {
   PageTable t;
-  t.head = {{head("Algorithm"), head("Runs"), head("Feasible"), head("Best cost"),
-             head("Median cost"), head("Worst cost"), head("Mean cost"),
-             head("Best run length (km)"), head("Median length (km)"),
+  t.head = {{head("Algorithm"), head("Runs"), head("Feasible"), head("Best run"),
+             head("Best run cost"), head("Best run length (km)"), head("Median cost"),
+             head("Worst cost"), head("Mean cost"), head("Median length (km)"),
              head("Median min clearance (m)")}};
-  std::vector<std::size_t> cols = {3, 4, 6};
+  std::vector<std::size_t> cols = {4, 6, 8};
   std::vector<std::vector<double>> values(3);
   for (const auto& a : s.record.result.summaries) {
-    t.body.push_back({head(algorithm_display_name(a.algorithm)), num(std::to_string(a.runs)),
-                      num(fmt::format("{} ({:.0f}%)", a.feasible_runs, 100.0 * a.success_rate)),
-                      num(format_cost(a.best_cost)), num(format_cost(a.median_cost)),
-                      num(format_cost(a.worst_cost)), num(format_cost(a.mean_cost)),
-                      num(format_km(a.best_length_km)), num(format_km(a.median_length_km)),
-                      num(format_m(a.median_min_clearance_m))});
-    values[0].push_back(a.best_cost);
+    // Cost and length of one run, the algorithm's best (feasible first, then lowest cost), so
+    // the two cells never mix an infeasible run's lower cost with a feasible run's length.
+    const planning::RunPlan* best = find_run(s, a.algorithm, a.best_run);
+    const double best_cost = best ? best->cost.total : a.best_cost;
+    t.body.push_back(
+        {head(algorithm_display_name(a.algorithm)), num(std::to_string(a.runs)),
+         num(fmt::format("{} ({:.0f}%)", a.feasible_runs, 100.0 * a.success_rate)),
+         num(best ? fmt::format("{} ({})", a.best_run, status_badge(best->status).first)
+                  : std::to_string(a.best_run)),
+         num(format_cost(best_cost)), num(format_km(a.best_length_km)),
+         num(format_cost(a.median_cost)), num(format_cost(a.worst_cost)),
+         num(format_cost(a.mean_cost)), num(format_km(a.median_length_km)),
+         num(format_clearance(a.median_min_clearance_m, required_clearance(s)))});
+    values[0].push_back(best_cost);
     values[1].push_back(a.median_cost);
     values[2].push_back(a.mean_cost);
   }
-  // Column-wise best: the lowest best, median and mean cost over algorithms.
+  // Column-wise best: the lowest best-run, median and mean cost over algorithms.
   if (t.body.size() > 1) {
     for (std::size_t c = 0; c < cols.size(); ++c) {
       const double best = *std::min_element(values[c].begin(), values[c].end());
@@ -443,7 +490,9 @@ PageTable algorithm_statistics_table(const ScenarioReport& s) {
   }
   t.note =
       "Statistics over the runs of each algorithm; feasible = passed the final collision check. "
-      "Bold: lowest best, median and mean cost.";
+      "Best run: the algorithm's feasible run of lowest cost (the lowest-cost run when none is "
+      "feasible); its cost and length are of that one run. Bold: lowest best-run, median and mean "
+      "cost.";
   return t;
 }
 
@@ -452,7 +501,7 @@ PageTable shared_metrics_table(const ScenarioReport& s) {
   t.head = {{head("Algorithm"), head("Runs"), head("Feasible"), head("Shortest feasible (km)"),
              head("Median length (km)"), head("Median min clearance (m)"),
              head("Median mean clearance (m)"), head("Median turning (rad)"),
-             head("Median evaluations / states checked"), head("Median wall time (s)")}};
+             head("Median evaluations / states checked"), head("Median wall time")}};
   const auto summaries = peers::summarize_metrics(s.record.result);
   std::vector<double> shortest, median_km, turning;
   for (const auto& m : summaries) {
@@ -460,10 +509,11 @@ PageTable shared_metrics_table(const ScenarioReport& s) {
         {head(algorithm_display_name(m.algorithm)), num(std::to_string(m.runs)),
          num(std::to_string(m.feasible_runs)),
          num(m.feasible_runs > 0 ? format_km(m.best_feasible_length_km) : "–"),
-         num(format_km(m.median_length_km)), num(format_m(m.median_min_clearance_m)),
+         num(format_km(m.median_length_km)),
+         num(format_clearance(m.median_min_clearance_m, required_clearance(s))),
          num(format_m(m.median_mean_clearance_m)), num(fmt::format("{:.2f}", m.median_turning_rad)),
          num(thousands(static_cast<std::uint64_t>(std::llround(m.median_evaluations)))),
-         num(fmt::format("{:.3f}", m.median_seconds))});
+         num(format_seconds(m.median_seconds))});
     shortest.push_back(m.best_feasible_length_km);
     median_km.push_back(m.median_length_km);
     turning.push_back(m.median_turning_rad);
@@ -510,18 +560,18 @@ std::optional<PeerComparison> peer_comparison(const ScenarioReport& s) {
 
 PageTable peers_summary_table(const ReportModel& model) {
   PageTable t;
-  t.head = {{head("Scenario"), head("AMFA median length (km)"), head("AMFA median time (s)"),
-             head("Best OMPL planner"), head("Its median length (km)"), head("Its median time (s)"),
+  t.head = {{head("Scenario"), head("AMFA median length (km)"), head("AMFA median time"),
+             head("Best OMPL planner"), head("Its median length (km)"), head("Its median time"),
              head("AMFA / best OMPL length")}};
   for (const auto& s : model.scenarios) {
     const auto c = peer_comparison(s);
     if (!c) continue;
     t.body.push_back({{.text = s.title, .href = "#sc-" + s.id, .header = true},
                       num(format_km(c->amfa_median_km)),
-                      num(fmt::format("{:.3f}", c->amfa_median_seconds)),
+                      num(format_seconds(c->amfa_median_seconds)),
                       text(algorithm_display_name(c->peer)),
                       num(format_km(c->peer_median_km)),
-                      num(fmt::format("{:.3f}", c->peer_median_seconds)),
+                      num(format_seconds(c->peer_median_seconds)),
                       {.text = fmt::format("{:.3f}", c->ratio),
                        .numeric = true,
                        .css = c->ratio <= 1.0 ? "ok" : "bad"}});
@@ -546,7 +596,7 @@ PageTable runs_table(const ScenarioReport& s) {
                       {.text = status, .css = css},
                       num(format_cost(r.cost.total)),
                       num(format_km(r.length_km)),
-                      num(format_m(r.check.min_clearance_m)),
+                      num(format_clearance(r.check.min_clearance_m, required_clearance(s))),
                       num(thousands(r.evaluations)),
                       {.text = "path.csv", .href = folder + "/path.csv"}});
   }

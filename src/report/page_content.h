@@ -132,5 +132,15 @@ std::string format_cost(double v);
 std::string thousands(std::uint64_t v);
 std::string format_km(double v);
 std::string format_m(double v);
+/// A clearance in metres with 1 decimal, or as many more (up to 6) as it takes for the printed
+/// value to fall on the same side of `required_m` as the value: 19.993 against 20 prints
+/// "19.993", never "20.0" beside "infeasible".
+std::string format_clearance(double clearance_m, double required_m);
+/// A wall time with its unit: "12 µs" below a millisecond, "3.4 ms" below a second, else
+/// "2.345 s" (three decimals would print every sub-millisecond time as 0.000).
+std::string format_seconds(double seconds);
+/// An algorithm parameter as the page shows it: GA's mutation_rate = 0 means 1/n ("1/n (n = the
+/// dimension)"); every other value as written in result.json.
+std::string parameter_text(const std::string& name, const std::string& value);
 
 }  // namespace auvplan::report

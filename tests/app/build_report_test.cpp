@@ -432,6 +432,23 @@ TEST(ReportPaper, OneRunOfEverythingHasEverySection) {
         "AMFA / best OMPL length", "Path length against wall time"}) {
     EXPECT_NE(html.find(needle), std::string::npos) << "missing: " << needle;
   }
+  // What reproduces comes first, from the model, and links docs/results.md of these sources.
+  const auto reproduction = html.find("<h2>What reproduces and what does not</h2>");
+  ASSERT_NE(reproduction, std::string::npos);
+  EXPECT_LT(reproduction, html.find("<h2>Summary</h2>"));
+  for (const char* needle : {"<strong>Exact zeros</strong>: AMFA ended exactly at 0 in",
+                             "<strong>AMFA against PSO</strong>: AMFA&#39;s mean final value",
+                             "<strong>Path length against OMPL</strong>: Experiment 1"}) {
+    EXPECT_NE(html.find(needle), std::string::npos) << "missing: " << needle;
+  }
+  ASSERT_FALSE(outcome.model.results_doc_href.empty());
+  EXPECT_TRUE(fs::is_regular_file(out / outcome.model.results_doc_href))
+      << outcome.model.results_doc_href;
+  EXPECT_EQ(outcome.model.title.find("reproduced"), std::string::npos);
+  // Alt texts name the figure and its experiment.
+  EXPECT_NE(html.find("alt=\"Plan view of Experiment 2 (paper Figure 18)\""), std::string::npos);
+  EXPECT_NE(html.find("alt=\"Terrain and path in 3D of Experiment 1 (paper Figure 17)\""),
+            std::string::npos);
   ASSERT_TRUE(outcome.model.bench && outcome.model.ablation && outcome.model.pagmo_bench);
   EXPECT_EQ(outcome.model.bench->figures.size(), 12u);
   // Our PSO and GA, then pagmo2's four.
