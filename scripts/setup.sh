@@ -33,6 +33,7 @@ packages=(
   fonts-dejavu-core
   ferret-datasets
   python3 python3-yaml
+  chromium
   slurm-wlm munge
 )
 

@@ -1,4 +1,4 @@
-foreach(module core stats optim terrain planning scenario render peers results figures report compare app cli fuzz layering slurm)
+foreach(module core stats optim terrain planning scenario render peers results figures report compare app browser cli fuzz layering slurm)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()
