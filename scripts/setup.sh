@@ -35,6 +35,7 @@ packages=(
   fonts-dejavu-core
   ferret-datasets
   python3 python3-yaml
+  chromium
   slurm-wlm munge
 )
 
