@@ -4,7 +4,7 @@ name: charlie-gibbs-ridge
 description: >-
   Across the Mid-Atlantic Ridge at 2850 m for a deep vehicle that must stay deeper than 2700 m
   with 100 m clearance (max depth 4500 m), so the ridge crest shallower than 2800 m is an
-  obstacle. The 684 km straight line at about 54°N crosses the crest's massif north of the
+  obstacle. The 686 km straight line at about 54°N crosses the crest's massif north of the
   Charlie-Gibbs Fracture Zone (seabed to ~1200 m); the path drops south to the fracture zone's
   deep east-west trough near 52.7°N, follows it east across the ridge axis, and climbs back north-
   east: ETOPO5's crest is a field of small highs, so many nearby routes are almost as good.

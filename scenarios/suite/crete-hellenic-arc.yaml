@@ -3,7 +3,7 @@
 name: crete-hellenic-arc
 description: >-
   Cretan Sea (seabed ~1400 m) to the Libyan Sea (~2000 m), at 500 m with 50 m clearance. Crete —
-  in ETOPO5 an island from 23.6°E to 26.0°E, its relief smoothed to under 400 m — lies across the
+  in ETOPO5 an island from 23.6°E to 26.2°E, its relief smoothed to under 400 m — lies across the
   156 km straight line. The shortest way round passes the island's eastern tip near 26.3°E, over a
   ~250 m deep shelf (so the vehicle climbs from 500 m to 200 m or shallower), and nearly doubles
   the distance. A planner that improves the straight line locally must first find a way round one

@@ -4,9 +4,9 @@ name: denmark-strait
 description: >-
   South of Iceland (seabed ~770 m) to the Iceland Sea north-east of it (~890 m) at 400 m, for a
   vehicle that must stay deeper than 300 m with 50 m clearance, so the whole Iceland shelf
-  shallower than 350 m is an obstacle, and with a 15° pitch limit. The 652 km straight line
+  shallower than 350 m is an obstacle, and with a 15° pitch limit. The 654 km straight line
   crosses Iceland. The shortest way found goes west round the Iceland shelf and through the
-  Denmark Strait between it and the Greenland shelf (65-67°N, 25-28°W), some 1070 km: a long
+  Denmark Strait between it and the Greenland shelf (65-67°N, 25-28°W), about 1020 km: a long
   transit whose detour is most of the straight line's length again.
 region: {lon_min_deg: -32.0, lon_max_deg: -12.0, lat_min_deg: 62.0, lat_max_deg: 69.0}
 bathymetry: {source: etopo5}

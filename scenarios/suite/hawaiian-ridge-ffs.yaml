@@ -5,7 +5,7 @@ description: >-
   Deep water north of the Hawaiian Ridge (seabed ~4900 m) to the south side (~4700 m) at 1000 m,
   for a vehicle that must stay deeper than 900 m with 100 m clearance, so the ridge's banks
   shallower than 1000 m (the French Frigate Shoals bank, Gardner Pinnacles to its north-west,
-  Necker to the east) are obstacles. The 267 km straight line runs over the north-western end of
+  Necker to the east) are obstacles. The 266 km straight line runs over the north-western end of
   the French Frigate Shoals bank; the path swings west through the saddle between it and the
   Gardner bank (~167.4°W, 24.5°N).
 region: {lon_min_deg: -169.0, lon_max_deg: -163.0, lat_min_deg: 21.5, lat_max_deg: 26.5}

@@ -3,7 +3,7 @@
 name: lombok-strait
 description: >-
   Bali Sea (seabed ~500 m) to the top of the Java Trench slope south of Lombok (~2800 m), at 150
-  m. The 165 km straight line runs over Bali, which ETOPO5 shows as land up to ~2000 m; the short
+  m. The 164 km straight line runs over Bali, which ETOPO5 shows as land up to ~2000 m; the short
   way is east of Bali through the Lombok Strait (~115.6°E), so the path turns south there. On the
   5′ grid the way in over the Bali Sea shelf and the strait's southern exit are sills only ~100 m
   deep, so with 30 m clearance the vehicle must also climb from 150 m to 70 m or shallower twice;

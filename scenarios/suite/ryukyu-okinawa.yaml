@@ -4,7 +4,7 @@ name: ryukyu-okinawa
 description: >-
   Okinawa Trough (seabed ~1500 m) to the Ryukyu Trench slope (~6500 m) at 300 m, staying deeper
   than 200 m with 30 m clearance, so Okinawa and the arc's platform shallower than 230 m are
-  obstacles. The 275 km straight line crosses the platform at Okinawa (land in ETOPO5 near
+  obstacles. The 274 km straight line crosses the platform at Okinawa (land in ETOPO5 near
   127.6-128.0°E, 26.2-26.8°N); the path goes north-east first and crosses the arc through a deeper
   saddle near 128.1°E, 27.2°N before descending the trench slope, with a 20° pitch limit.
 region: {lon_min_deg: 126.0, lon_max_deg: 130.0, lat_min_deg: 24.5, lat_max_deg: 28.5}

@@ -3,10 +3,11 @@
 name: synthetic-seamount-field
 description: >-
   Nine seamounts in a diamond, rising from 3000 m to summits within ~300 m of the surface, for a
-  vehicle that must stay deeper than 1000 m with 50 m clearance: their flanks above 1050 m overlap
-  into a maze of gaps. The 100 km straight line east-west at 1200 m runs over three of them; the
-  shortest path threads a narrow gap north of the central seamount, and wider routes round the
-  whole field are longer.
+  vehicle that must stay deeper than 1500 m with 50 m clearance: their flanks shallower than 1550
+  m merge into one blocking massif, with only the southernmost seamount standing apart. The 100 km
+  straight line east-west at 1700 m runs over three of them; the shortest way found goes round the
+  field's southern side between the diamond and its southernmost seamount (near 5.3°N), and the
+  way round the north of the field is longer.
 region: {lon_min_deg: 160.0, lon_max_deg: 161.0, lat_min_deg: 5.0, lat_max_deg: 6.0}
 bathymetry:
   source: synthetic
@@ -24,7 +25,7 @@ bathymetry:
     - {kind: seamount, u: 0.64, v: 0.38, height_m: 2800, width: 0.05}
     - {kind: seamount, u: 0.64, v: 0.64, height_m: 2800, width: 0.05}
     - {kind: seamount, u: 0.78, v: 0.5, height_m: 2800, width: 0.05}
-start: {lon_deg: 160.05, lat_deg: 5.5, depth_m: 1200}
-goal: {lon_deg: 160.95, lat_deg: 5.5, depth_m: 1200}
-vehicle: {min_clearance_m: 50, min_depth_m: 1000, max_pitch_deg: 20, speed_m_s: 2.0}
+start: {lon_deg: 160.05, lat_deg: 5.5, depth_m: 1700}
+goal: {lon_deg: 160.95, lat_deg: 5.5, depth_m: 1700}
+vehicle: {min_clearance_m: 50, min_depth_m: 1500, max_pitch_deg: 20, speed_m_s: 2.0}
 planner: {algorithms: [amfa, fa, pso, ga], population: 40, evaluations: 40000}
