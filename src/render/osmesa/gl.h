@@ -4,5 +4,6 @@
 #pragma once
 
 #define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>  // includes GL/gl.h, which glext.h needs first
+
 #include <GL/glext.h>
-#include <GL/osmesa.h>  // includes GL/gl.h
