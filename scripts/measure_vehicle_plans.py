@@ -4,8 +4,11 @@
 import glob, json, os, subprocess, sys, yaml
 binary = sys.argv[1]; out = sys.argv[2]
 rows = []
-order = ['paper-exp1','paper-exp2','synthetic-canyon','synthetic-seamounts','tiny-ridge','pacific-transit']
-for f in [f'/work/main/scenarios/{n}.yaml' for n in order]:
+# usage: python3 scripts/measure_vehicle_plans.py AUVPLAN_BINARY OUT_DIR [SCENARIO...]
+here = os.path.dirname(os.path.abspath(__file__))
+files = sys.argv[3:] or sorted(glob.glob(os.path.join(here, '..', 'scenarios', '*.yaml')))
+os.makedirs(out, exist_ok=True)
+for f in files:
     d = yaml.safe_load(open(f))
     name = os.path.basename(f)[:-5]
     d.setdefault('planner', {})['profile'] = 'recommended'

@@ -63,7 +63,10 @@ BenchJob make_bench(const BenchSettings& s) {
       auto problem = std::make_shared<optim::BenchmarkFunction>(
           optim::BenchmarkFunction::paper(fn, range, s.dimension, s.shifted, s.seed));
       d.cases.push_back({fn, range, optim::paper_range(fn, range), problem->shift()});
-      d.spec.problems.push_back({f + "/" + r, std::move(problem)});
+      std::string name = f;
+      name += '/';
+      name += r;
+      d.spec.problems.push_back({std::move(name), std::move(problem)});
     }
   }
   d.spec.runs = s.runs;

@@ -176,7 +176,7 @@ void chunk_fill_to(const std::vector<double>& x, const std::vector<double>& y, d
 
 std::string format_clearance(double value_m, double required_m) {
   for (int decimals = 1; decimals < 4; ++decimals) {
-    const std::string text = fmt::format("{:.{}f}", value_m, decimals);
+    std::string text = fmt::format("{:.{}f}", value_m, decimals);
     if (!(value_m < required_m) || std::stod(text) < required_m) return text;
   }
   return fmt::format("{:.4f}", value_m);

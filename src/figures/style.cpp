@@ -107,6 +107,7 @@ render::LineStyle FigureStyle::legend_path_line(PathRole role, Color color,
 
 std::vector<double> FigureStyle::dash_px(const std::vector<double>& dash) const {
   std::vector<double> out;
+  out.reserve(dash.size());
   for (double d : dash) out.push_back(px(d));
   return out;
 }

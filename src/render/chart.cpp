@@ -734,7 +734,7 @@ Rect draw_scale_bar(Canvas& canvas, Vec2 origin, double px_per_unit, const std::
   double length = nice_step(max_length_px / px_per_unit);
   while (length * px_per_unit > max_length_px) {
     const double mant = length / std::pow(10.0, std::floor(std::log10(length) + 1e-12));
-    length = mant > 4.5 ? length * 0.4 : mant > 1.5 ? length * 0.5 : length * 0.5;
+    length *= mant > 4.5 ? 0.4 : 0.5;  // 5 → 2, 2 → 1 and 1 → 0.5: the 1-2-5 steps down
   }
   const double len_px = length * px_per_unit;
   const std::string label = format_number(length, length) + " " + unit;

@@ -257,10 +257,10 @@ std::vector<GlyphQuad> Font::layout(std::string_view utf8, const TextStyle& styl
         const Vec2 r = rotate(local[k].x, local[k].y);
         q.corners[k] = {origin.x + r.x, origin.y + r.y};
       }
-      q.s0 = gl.x0 * iw;
-      q.t0 = gl.y0 * ih;
-      q.s1 = gl.x1 * iw;
-      q.t1 = gl.y1 * ih;
+      q.s0 = static_cast<float>(gl.x0) * iw;
+      q.t0 = static_cast<float>(gl.y0) * ih;
+      q.s1 = static_cast<float>(gl.x1) * iw;
+      q.t1 = static_cast<float>(gl.y1) * ih;
       quads.push_back(q);
     }
     int advance = 0, lsb = 0;

@@ -232,14 +232,21 @@ std::string variant_description(const results::BenchSummaryInfo& summary,
   }
   const auto& base = summary.algorithms.front();
   std::string out;
-  for (const auto& [name, value] : variant.options) {
+  for (const auto& option : variant.options) {
+    const std::string& name = option.first;
     const auto it = std::find_if(base.options.begin(), base.options.end(),
-                                 [&](const auto& o) { return o.first == name; });
-    if (it != base.options.end() && it->second == value) continue;
+                                 [&name](const auto& o) { return o.first == name; });
+    if (it != base.options.end() && it->second == option.second) continue;
     if (!out.empty()) out += ", ";
-    out += name + " = " + value;
+    out += name;
+    out += " = ";
+    out += option.second;
   }
-  if (variant.id != base.id) out = (out.empty() ? "" : out + ", ") + "optimizer " + variant.id;
+  if (variant.id != base.id) {
+    if (!out.empty()) out += ", ";
+    out += "optimizer ";
+    out += variant.id;
+  }
   return out.empty() ? "same options as " + base.label : out;
 }
 

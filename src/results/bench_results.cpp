@@ -67,6 +67,7 @@ std::string case_range(const BenchCase& c) { return std::string(optim::range_set
 // Final values of (algorithm a, problem p) over all runs.
 std::vector<double> finals(const BenchData& d, std::size_t a, std::size_t p) {
   std::vector<double> v;
+  v.reserve(static_cast<std::size_t>(d.spec.runs));
   for (int r = 0; r < d.spec.runs; ++r)
     v.push_back(d.records[optim::record_index(d.spec, a, p, r)].best_value);
   return v;
@@ -319,6 +320,7 @@ std::vector<std::string> write_bench_outputs(const std::filesystem::path& dir, c
   }
   if (d.ablation) outputs.emplace_back("ablation.md", bench_ablation_markdown(d));
   std::vector<std::string> names;
+  names.reserve(outputs.size() + 1);
   for (const auto& o : outputs) names.push_back(o.first);
   names.emplace_back("summary.json");
   outputs.emplace_back("summary.json", bench_summary_json(d, names));

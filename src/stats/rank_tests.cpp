@@ -59,7 +59,8 @@ double mann_whitney_exact_sf(int n1, int n2, double u) {
   // Every partial product is itself a polynomial (a Gaussian binomial), and both steps below
   // read only lower coefficients, so cutting the array at degree m loses nothing.
   for (int i = 1; i <= n1; ++i) {
-    const auto up = static_cast<std::size_t>(n2 + i), down = static_cast<std::size_t>(i);
+    const auto up = static_cast<std::size_t>(n2) + static_cast<std::size_t>(i);
+    const auto down = static_cast<std::size_t>(i);
     // Multiply by (1 − q^up), highest coefficients first.
     for (std::size_t k = m; k >= up && k <= m; --k) c[k] -= c[k - up];
     // Divide by (1 − q^down): a running sum with stride `down`.

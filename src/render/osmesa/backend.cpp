@@ -23,8 +23,10 @@ int supersampling(Antialiasing aa) { return aa == Antialiasing::kSupersample2x ?
 
 void attrib(GLuint index, GLint size, GLsizei stride, std::size_t offset) {
   glEnableVertexAttribArray(index);
-  glVertexAttribPointer(index, size, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offset));
+  glVertexAttribPointer(
+      index, size, GL_FLOAT, GL_FALSE, stride,
+      // GL takes a buffer offset as a pointer.
+      reinterpret_cast<const void*>(offset));  // NOLINT(performance-no-int-to-ptr)
 }
 
 }  // namespace
