@@ -397,6 +397,7 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
     for (const auto& run : idx) {
       if (run.size() < 2) continue;
       std::vector<Vec2> poly;
+      poly.reserve(2 * run.size());
       for (std::size_t i : run) poly.push_back(l.to_px(s.x[i], s.upper[i]));
       for (auto it = run.rbegin(); it != run.rend(); ++it)
         poly.push_back(l.to_px(s.x[*it], s.lower[*it]));

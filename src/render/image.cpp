@@ -189,8 +189,9 @@ std::uint64_t png_decode_bytes(std::span<const std::uint8_t> bytes, const std::s
   // The inflated scanlines (a filter byte each), stb's image at the file's channels and depth, its
   // RGB conversion, and the two RGB copies on the way into an Image.
   const std::uint64_t row = (saturating_product(w, channels, depth) + 7) / 8 + 1;
-  return saturating_product(row, h) + saturating_product(w, h, channels * (depth > 8 ? 2 : 1)) +
-         saturating_product(w, h, 3 * 3);
+  const std::uint64_t bytes_per_pixel = std::uint64_t{channels} * (depth > 8 ? 2U : 1U);
+  return saturating_product(row, h) + saturating_product(w, h, bytes_per_pixel) +
+         saturating_product(w, h, std::uint64_t{9});
 }
 
 Image decode_png(std::span<const std::uint8_t> bytes, const std::string& label) {

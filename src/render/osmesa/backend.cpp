@@ -384,7 +384,7 @@ Image GlBackend::read_back(int width, int height) {
     std::uint8_t* dst = out + static_cast<std::size_t>(y) * width * 3;
     if (ss == 1) {
       const std::uint8_t* src = rgba + static_cast<std::size_t>(height - 1 - y) * row_bytes;
-      for (int x = 0; x < width; ++x) {
+      for (std::size_t x = 0; x < static_cast<std::size_t>(width); ++x) {
         dst[3 * x] = src[4 * x];
         dst[3 * x + 1] = src[4 * x + 1];
         dst[3 * x + 2] = src[4 * x + 2];
