@@ -189,7 +189,7 @@ std::vector<GeoPoint> LocalFrame::geo_from_local(std::span<const LocalPoint> poi
 
 GeoBox LocalFrame::geo_bounds(const PlaneRect& rect) const {
   std::vector<LocalPoint> edge;
-  edge.reserve(4 * kEdgeSamples);
+  edge.reserve(4 * static_cast<std::size_t>(kEdgeSamples));
   for (int k = 0; k < kEdgeSamples; ++k) {
     const double t = static_cast<double>(k) / (kEdgeSamples - 1);
     const double x = rect.x_min + t * (rect.x_max - rect.x_min);

@@ -264,6 +264,7 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
   if (series.empty()) throw std::invalid_argument("convergence figure: no series");
   const FigureStyle style = spec.scaled_style();
   std::vector<ConvergenceStatistics> stats;
+  stats.reserve(series.size());
   for (const auto& se : series) stats.push_back(convergence_statistics(se));
   if (content.ceiling) clamp_to_ceiling(stats, *content.ceiling);
   ValueRange range = value_range(stats);
@@ -311,6 +312,7 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
                         range.max_runs)
           : "; one run per algorithm";
   std::vector<std::string> names;
+  names.reserve(series.size());
   for (const auto& se : series) names.push_back(se.label);
   caption += fmt::format("; {} series ({}) in colour and dash pattern", series.size(),
                          fmt::join(names, ", "));

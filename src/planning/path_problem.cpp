@@ -63,8 +63,11 @@ std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain, int s) {
         for (int c = 0; c < 4; ++c) {
           // Sample positions strictly in the cell's own coordinates (a sub-patch's far corners
           // are the cell's nodes where they coincide).
-          const double x = g.x0 + (i / s + (i % s + r / 3.0) / s) * g.dx;
-          const double y = g.y0 + (j / s + (j % s + c / 3.0) / s) * g.dy;
+          // i / s is the grid cell (integer division meant), i % s the patch within it.
+          const double x =
+              g.x0 + (i / s + (i % s + r / 3.0) / s) * g.dx;  // NOLINT(bugprone-integer-division)
+          const double y =
+              g.y0 + (j / s + (j % s + c / 3.0) / s) * g.dy;  // NOLINT(bugprone-integer-division)
           v(r, c) = terrain.elevation(x, y);
           scale = std::max(scale, std::abs(v(r, c)));
         }
@@ -101,7 +104,7 @@ Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limit
   // maps it into its last cell.
   u_last_ = std::nextafter(static_cast<double>((g.nx - 1) * s), 0.0);
   v_last_ = std::nextafter(static_cast<double>((g.ny - 1) * s), 0.0);
-  cells_x_ = static_cast<std::size_t>((g.nx - 1) * s);
+  cells_x_ = static_cast<std::size_t>(g.nx - 1) * static_cast<std::size_t>(s);
 }
 
 LimitCounter::LimitCounter(const VehicleLimits& limits, double horizontal_compression)

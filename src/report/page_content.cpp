@@ -110,7 +110,7 @@ std::string format_m(double v) { return fmt::format("{:.1f}", v); }
 
 std::string format_clearance(double clearance_m, double required_m) {
   for (int decimals = 1; decimals < 6; ++decimals) {
-    const std::string text = fmt::format("{:.{}f}", clearance_m, decimals);
+    std::string text = fmt::format("{:.{}f}", clearance_m, decimals);
     if ((std::stod(text) < required_m) == (clearance_m < required_m)) return text;
   }
   // Closer than a micrometre: round away from the limit, so the side still shows.

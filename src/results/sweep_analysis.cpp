@@ -115,7 +115,7 @@ SweepAnalysis analyze_sweep(const SweepManifest& m, const std::vector<SweepJobRe
                  .straight_km = sc.straight_km,
                  .best_known_km = sc.best_known_km,
                  .best_known_by = sc.best_known_by,
-                 .reference_km = ref > 0.0 ? ref : kInf,
+                 .reference_km = ref > 0.0 ? ref : kInf,  // NOLINT(bugprone-narrowing-conversions)
                  .reference = sc.best_known_km > 0.0 ? "best_known" : "sweep_best",
                  .best_found_km = kInf};
     for (std::size_t al = 0; al < n_alg; ++al) {
@@ -181,6 +181,7 @@ SweepAnalysis analyze_sweep(const SweepManifest& m, const std::vector<SweepJobRe
       for (const auto& g :
            stats::critical_difference_groups(a.friedman->mean_ranks, *a.critical_difference)) {
         std::vector<std::string> ids;
+        ids.reserve(g.size());
         for (const int i : g) ids.push_back(m.algorithms[static_cast<std::size_t>(i)]);
         a.cd_groups.push_back(ids);
       }

@@ -1008,7 +1008,11 @@ void write_section(std::string& y, std::string_view key, const schema::Table<S>&
     const std::string shown = f.kind == schema::Kind::kString
                                   ? yaml_string(std::get<std::string>(value))
                                   : schema::format_value(value);
-    y += indent + name + ": " + shown + "\n";
+    y += indent;
+    y += name;
+    y += ": ";
+    y += shown;
+    y += '\n';
   }
 }
 

@@ -56,6 +56,7 @@ std::vector<std::vector<double>> performance_ratios(const std::vector<std::vecto
     }
     const double best = *std::min_element(row.begin(), row.end());
     std::vector<double> r;
+    r.reserve(row.size());
     for (const double c : row) r.push_back(std::isinf(best) ? kInf : c / best);
     ratios.push_back(std::move(r));
   }
@@ -68,6 +69,7 @@ std::vector<StepCurve> performance_profiles(const std::vector<std::vector<double
   std::vector<StepCurve> out;
   for (std::size_t s = 0; s < ratios.front().size(); ++s) {
     std::vector<double> column;
+    column.reserve(ratios.size());
     for (const auto& row : ratios) column.push_back(row[s]);
     out.push_back(cumulative_steps(std::move(column)));
   }

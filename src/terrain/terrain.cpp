@@ -64,7 +64,7 @@ std::vector<double> padded_grid(const ElevationGrid& g) {
 // Evaluates a cell's bicubic and its derivatives in cell coordinates (t, s).
 inline double eval_cell(const double* c, double t, double s, double* dz_dt, double* dz_ds) {
   double row[4], drow[4];
-  for (int q = 0; q < 4; ++q) {
+  for (std::size_t q = 0; q < 4; ++q) {
     const double* r = c + 4 * q;
     row[q] = ((r[3] * t + r[2]) * t + r[1]) * t + r[0];
     drow[q] = (3.0 * r[3] * t + 2.0 * r[2]) * t + r[1];
