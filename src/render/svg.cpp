@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "core/html.h"
+
 namespace auvplan::render {
 namespace {
 
@@ -49,29 +51,6 @@ std::string stroke_attr(Color c, double width, const std::vector<double>& dash =
   if (cap == LineCap::kRound) s += " stroke-linecap=\"round\"";
   if (cap == LineCap::kSquare) s += " stroke-linecap=\"square\"";
   return s;
-}
-
-std::string escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string points_attr(std::span<const Vec2> pts) {
@@ -159,7 +138,7 @@ class SvgWriter {
     out_ +=
         fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\" {}{}>{}</text>\n",
                     num(c.anchor.x), num(c.anchor.y + base), num(st.size_px), anchor,
-                    fill_attr(st.color), transform, escape(c.text));
+                    fill_attr(st.color), transform, html_escape(c.text));
   }
   void operator()(const Canvas::ClipCmd& c) {
     if (!c.push) {
@@ -268,8 +247,9 @@ std::string svg_document(const Canvas& canvas, const SceneRasterizer& rasterize,
       "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" {} viewBox=\"0 0 {} {}\" "
       "font-family=\"DejaVu Sans, Verdana, sans-serif\">\n",
       size, num(w), num(h));
-  if (!options.title.empty()) out += "<title>" + escape(options.title) + "</title>\n";
-  if (!options.description.empty()) out += "<desc>" + escape(options.description) + "</desc>\n";
+  if (!options.title.empty()) out += "<title>" + html_escape(options.title) + "</title>\n";
+  if (!options.description.empty())
+    out += "<desc>" + html_escape(options.description) + "</desc>\n";
   out += fmt::format("<rect width=\"{}\" height=\"{}\" {}/>\n", num(w), num(h),
                      fill_attr(canvas.background()));
   SvgWriter writer(canvas, rasterize);
