@@ -94,21 +94,7 @@ Rect Canvas::text_bounds(Vec2 anchor, std::string_view utf8, const TextStyle& st
   double x0 = 0.0;
   if (style.halign == HAlign::kCenter) x0 = -0.5 * m.width;
   if (style.halign == HAlign::kRight) x0 = -m.width;
-  double base = 0.0;
-  switch (style.valign) {
-    case VAlign::kTop:
-      base = m.ascent;
-      break;
-    case VAlign::kMiddle:
-      base = 0.5 * (m.ascent - m.descent);
-      break;
-    case VAlign::kBaseline:
-      base = 0.0;
-      break;
-    case VAlign::kBottom:
-      base = -m.descent;
-      break;
-  }
+  const double base = baseline_offset(style.valign, m);
   const double theta = style.rotation_deg * std::numbers::pi / 180.0;
   const double c = std::cos(theta), s = std::sin(theta);
   const Vec2 local[4] = {{x0, base - m.ascent},

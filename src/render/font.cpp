@@ -210,21 +210,7 @@ std::vector<GlyphQuad> Font::layout(std::string_view utf8, const TextStyle& styl
   double dx = 0.0;
   if (style.halign == HAlign::kCenter) dx = -0.5 * m.width;
   if (style.halign == HAlign::kRight) dx = -m.width;
-  double dy = 0.0;  // baseline offset, y down
-  switch (style.valign) {
-    case VAlign::kTop:
-      dy = m.ascent;
-      break;
-    case VAlign::kMiddle:
-      dy = 0.5 * (m.ascent - m.descent);
-      break;
-    case VAlign::kBaseline:
-      dy = 0.0;
-      break;
-    case VAlign::kBottom:
-      dy = -m.descent;
-      break;
-  }
+  const double dy = baseline_offset(style.valign, m);  // y down
   const double theta = style.rotation_deg * std::numbers::pi / 180.0;
   const double c = std::cos(theta), s = std::sin(theta);
   // Local (u right along the text, v down) -> screen (x right, y down), counter-clockwise.

@@ -37,6 +37,22 @@ struct TextMetrics {
   double height() const { return ascent + descent; }
 };
 
+/// How far below the anchor's y the baseline of text measured `m` sits for vertical anchor `v`
+/// (pixels, y down): the one rule the raster canvas and the SVG writer share.
+inline double baseline_offset(VAlign v, const TextMetrics& m) {
+  switch (v) {
+    case VAlign::kTop:
+      return m.ascent;
+    case VAlign::kMiddle:
+      return 0.5 * (m.ascent - m.descent);
+    case VAlign::kBaseline:
+      return 0.0;
+    case VAlign::kBottom:
+      return -m.descent;
+  }
+  return 0.0;
+}
+
 /// One glyph of a laid-out text run: its four corners in output pixels (counter-clockwise from the
 /// top-left of the unrotated glyph: top-left, bottom-left, bottom-right, top-right) and its
 /// texture rectangle in the atlas (normalised).

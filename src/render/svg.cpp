@@ -112,21 +112,7 @@ class SvgWriter {
     const TextStyle& st = c.style;
     const TextMetrics m = canvas_.measure_text(c.text, st.size_px);
     // The baseline where the canvas puts it; the horizontal anchor as SVG's text-anchor.
-    double base = 0.0;
-    switch (st.valign) {
-      case VAlign::kTop:
-        base = m.ascent;
-        break;
-      case VAlign::kMiddle:
-        base = 0.5 * (m.ascent - m.descent);
-        break;
-      case VAlign::kBaseline:
-        base = 0.0;
-        break;
-      case VAlign::kBottom:
-        base = -m.descent;
-        break;
-    }
+    const double base = baseline_offset(st.valign, m);
     const char* anchor = st.halign == HAlign::kCenter  ? "middle"
                          : st.halign == HAlign::kRight ? "end"
                                                        : "start";
