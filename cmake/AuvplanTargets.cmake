@@ -15,6 +15,11 @@ function(auvplan_target_defaults target)
     # magnitude slower, and -O1 keeps the reports exact (asserts stay on in a Debug build).
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                              -fno-sanitize-recover=undefined -O1)
+    # GCC 12 at -O1 with the sanitizers warns "may be used uninitialized" inside libstdc++'s
+    # <regex> and <functional> (GCC bug 105562), not in our code; the Release build keeps the warning.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
     # Under ASan Eigen switches to its hand-made aligned allocator while Debian's libpagmo (built
     # without ASan) uses plain malloc: objects crossing the boundary are freed by the wrong one
