@@ -20,7 +20,9 @@ function(auvplan_target_defaults target)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
     endif()
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    # PUBLIC: whatever links a sanitized static library needs the sanitizers' runtimes too (the
+    # installed package's consumers included, tests/install).
+    target_link_options(${target} PUBLIC -fsanitize=address,undefined)
     # Under ASan Eigen switches to its hand-made aligned allocator while Debian's libpagmo (built
     # without ASan) uses plain malloc: objects crossing the boundary are freed by the wrong one
     # ("heap-buffer-overflow in handmade_aligned_free"). Telling Eigen malloc is aligned makes

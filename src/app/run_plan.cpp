@@ -63,7 +63,7 @@ PlanJob prepare_plan(const fs::path& scenario_file, const PlanOverrides& overrid
                      unsigned threads) {
   PlanJob job;
   job.scenario_file = scenario_file.string();
-  job.scenario = scenario::load_scenario(scenario_file);
+  job.scenario = scenario::load_scenario(scenario_file, {.profile = overrides.profile});
   scenario::Scenario& sc = job.scenario;
   apply(overrides, sc.planner);
   // Whatever the overrides did, the scenario result.json records must pass `auvplan check`.

@@ -27,6 +27,8 @@ namespace auvplan::app {
 /// runs; unset fields keep the scenario's. The resolved scenario recorded in result.json holds what
 /// ran.
 struct PlanOverrides {
+  std::optional<planning::PlannerProfile> profile{};     // read the file as if planner.profile
+                                                         // said so (its keys still win)
   std::optional<std::vector<std::string>> algorithms{};  // planner.algorithms
   std::optional<scenario::OmplSettings> ompl{};          // the whole planner.ompl section
   std::optional<double> ompl_time_limit_s{};             // planner.ompl.time_limit_s

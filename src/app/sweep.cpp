@@ -16,6 +16,7 @@
 #include "app/run_plan.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_folder.h"
 #include "core/parallel.h"
 #include "core/sha256.h"
 #include "core/version.h"
@@ -168,6 +169,12 @@ void SweepOptions::validate() const {
       throw UsageError(fmt::format("--algorithms: '{}' is listed twice", a));
     }
   }
+  for (const auto& a : only) {
+    if (!seen.count(a)) {
+      throw UsageError(fmt::format("--only: '{}' is not one of the sweep's algorithms ({})", a,
+                                   fmt::join(algs, ", ")));
+    }
+  }
   if (!baseline.empty() && !seen.count(baseline)) {
     throw UsageError(fmt::format("--baseline: '{}' is not one of the sweep's algorithms ({})",
                                  baseline, fmt::join(algs, ", ")));
@@ -233,6 +240,7 @@ SweepOutcome run_sweep(const SweepOptions& options) {
   overrides.evaluations = options.evaluations;
   overrides.ompl_time_limit_s = options.ompl_time_limit_s;
   overrides.ompl_match_time_of = "";
+  overrides.profile = options.profile;
   std::vector<PreparedScenario> prepared;
   std::map<fs::path, std::map<std::string, results::ReferenceLength>> references;
   results::SweepManifest& m = outcome.manifest;
@@ -275,21 +283,29 @@ SweepOutcome run_sweep(const SweepOptions& options) {
     prepared.push_back({std::move(job), std::move(terrain)});
   }
   const std::string id = m.sweep_id();
+  const FolderLock folder_lock = FolderLock::acquire(
+      fs::absolute(options.output_dir).lexically_normal(),
+      fmt::format("auvplan sweep, shard {}/{}", options.shard_index, options.shard_count));
   existing_manifest(options.output_dir, id);
 
   // --- which jobs of the shard are still to run
   // ----------------------------------------------------
   const std::vector<results::SweepJobRef> shard =
       results::shard_jobs(m, options.shard_index, options.shard_count);
-  outcome.jobs_in_shard = shard.size();
   std::vector<results::SweepJobRef> pending;
+  const auto& only = options.only;
   for (const auto& ref : shard) {
+    if (!only.empty() &&
+        std::find(only.begin(), only.end(), m.algorithms[ref.algorithm]) == only.end()) {
+      continue;  // another invocation runs it
+    }
     if (finished_job(options.output_dir, m, ref)) {
       ++outcome.jobs_reused;
     } else {
       pending.push_back(ref);
     }
   }
+  outcome.jobs_in_shard = pending.size() + outcome.jobs_reused;
   outcome.setup_seconds = since(t_start);
 
   // The manifest first: a folder interrupted from here on is recognised and resumed.
@@ -373,6 +389,8 @@ MergeOutcome merge_sweeps(const MergeOptions& options) {
   }
   results::SweepManifest& m = outcome.manifest;
   m.shard_index = m.shard_count = 1;
+  const FolderLock folder_lock =
+      FolderLock::acquire(fs::absolute(options.output_dir).lexically_normal(), "auvplan merge");
   if (fs::exists(options.output_dir / "sweep.json")) {
     existing_manifest(options.output_dir, *id);
   }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/progress.h"
+#include "planning/profile.h"
 #include "results/sweep_analysis.h"
 #include "results/sweep_results.h"
 
@@ -32,7 +33,12 @@ struct SweepOptions {
   std::optional<std::uint64_t> seed{};         // every scenario's planner.seed; unset = its own
   std::optional<std::uint64_t> evaluations{};  // every scenario's planner.evaluations
   std::optional<double> ompl_time_limit_s{};   // every scenario's planner.ompl.time_limit_s
-  int shard_index = 1;                         // run shard K of N (1 <= K <= N)
+  std::optional<planning::PlannerProfile> profile{};  // every scenario read with this
+                                                      // planner.profile (its keys still win)
+  std::vector<std::string> only{};  // run only these algorithms' jobs now (e.g. the wall-time
+                                    // budgeted OMPL planners alone on a quiet machine); the sweep
+                                    // is still all of `algorithms`; empty = every algorithm
+  int shard_index = 1;              // run shard K of N (1 <= K <= N)
   int shard_count = 1;
   std::filesystem::path output_dir;  // the sweep folder; created if missing; non-empty
   unsigned threads = 0;              // jobs run at once, 0 = all cores; never changes results
@@ -58,15 +64,17 @@ struct SweepOutcome {
                                      // listed: "jobs/ (N files)")
 };
 
-/// Runs the jobs of options' shard that the folder does not hold yet, `threads` at a time, each
+/// Runs the jobs of options' shard (of options.only's algorithms, when given) that the folder does
+/// not hold yet, `threads` at a time, each
 /// through app::single_run_job() and app::run_plan() over its scenario's seabed (loaded once per
 /// scenario), writing each job's file as it finishes; then runs.csv and timings.csv over every
 /// job in the folder, and, when the folder holds the whole sweep, the statistics. Every scenario
 /// is loaded and every setting validated before anything is written. A sweep forces
 /// planner.ompl.match_time_of to "" (a job runs alone, so OMPL gets time_limit_s). Throws
 /// UsageError for bad options or a folder holding another sweep, InputError for a bad scenario or
-/// reference.csv (two scenarios with one name included), std::runtime_error when a job or a write
-/// fails (jobs finished before it are kept).
+/// reference.csv (two scenarios with one name included), WriteError when another process holds the
+/// folder's lock (FolderLock: a second sweep into one folder is turned away, not mixed in),
+/// std::runtime_error when a job or a write fails (jobs finished before it are kept).
 SweepOutcome run_sweep(const SweepOptions& options);
 
 /// Merging shard folders.

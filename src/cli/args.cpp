@@ -269,4 +269,23 @@ void apply_max_memory(const Args& args) {
   set_memory_budget_bytes(value << shift);
 }
 
+OptionSpec profile_option() {
+  return {.name = "profile",
+          .value_name = "NAME",
+          .help =
+              "read the scenario as if its planner.profile were NAME (its own keys still "
+              "win): paper or recommended (default: the scenario's)"};
+}
+
+std::optional<planning::PlannerProfile> get_profile(const Args& args) {
+  if (!args.has("profile")) return std::nullopt;
+  const std::string name = args.get("profile", "");
+  std::vector<std::string> names;
+  for (const auto& [spelling, profile] : planning::profile_spellings()) {
+    if (spelling == name) return profile;
+    names.push_back(spelling);
+  }
+  throw UsageError(fmt::format("--profile: expected one of {}, got '{}'", join(names), name));
+}
+
 }  // namespace auvplan::cli

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "planning/profile.h"
+
 namespace auvplan::cli {
 
 /// One option of a subcommand: `--name VALUE` (or `--name=VALUE`, `-s VALUE`), or a flag `--name`.
@@ -86,5 +88,12 @@ OptionSpec max_memory_option();
 /// Sets the memory budget from --max-memory when given: SIZE in bytes, or with a K, M, G or T
 /// suffix in binary units ("4G" = 4 GiB), at least 16M. Throws UsageError naming the option.
 void apply_max_memory(const Args& args);
+
+/// --profile NAME, for the commands that plan (plan, sweep): read every scenario as if its
+/// planner.profile were NAME (planning/profile.h); the scenario's own keys still win.
+OptionSpec profile_option();
+
+/// The profile --profile names, or nullopt without the option. Throws UsageError for another name.
+std::optional<planning::PlannerProfile> get_profile(const Args& args);
 
 }  // namespace auvplan::cli

@@ -127,6 +127,7 @@ int run_plan_command(std::span<const std::string> args) {
             .help = "apply OMPL's path simplifier to OMPL paths (planner.ompl.simplify: true)"},
            {.name = "no-figures",
             .help = "write results only; render later with 'auvplan render DIR'"},
+           profile_option(),
            max_memory_option()}));
   const Args parsed = spec.parse(args, 1, 1);
   if (parsed.help_requested()) {
@@ -140,6 +141,7 @@ int run_plan_command(std::span<const std::string> args) {
   // --- all input is read and validated before anything is written
   // ---------------------------------
   app::PlanOverrides overrides;
+  overrides.profile = get_profile(parsed);
   if (parsed.has("algorithm"))
     overrides.algorithms = parsed.get_list("algorithm", {}, scenario::algorithm_ids());
   if (parsed.has("ompl-time")) overrides.ompl_time_limit_s = parsed.get_double("ompl-time", 0.0);

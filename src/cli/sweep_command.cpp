@@ -43,7 +43,7 @@ int run_sweep_command(std::span<const std::string> args) {
       "sweep",
       "auvplan sweep SCENARIO_OR_DIR... [--algorithms ID[,ID...]] [--runs N] [--seed S] "
       "[--shard K/N] [-o DIR] [--threads T] [--evaluations N] [--ompl-time SECONDS] "
-      "[--baseline ID]",
+      "[--baseline ID] [--profile NAME] [--only ID[,ID...]]",
       "Runs every (scenario, algorithm, run) job of the scenarios named (a folder stands for\n"
       "every *.yaml file directly inside it, by name), or with --shard K/N the K-th of N\n"
       "deterministic slices of them, and saves each job as DIR/jobs/SCENARIO/ALGO-NNN.json as it\n"
@@ -92,7 +92,12 @@ int run_sweep_command(std::span<const std::string> args) {
                 "planner.ompl.time_limit_s)"},
        {.name = "baseline",
         .value_name = "ID",
-        .help = "algorithm the others are tested against (default: the first)"}});
+        .help = "algorithm the others are tested against (default: the first)"},
+       {.name = "only",
+        .value_name = "ID[,ID...]",
+        .help = "run only these algorithms' jobs now, the rest of the sweep later into the same "
+                "folder (e.g. the wall-time budgeted OMPL planners alone on a quiet machine)"},
+       profile_option()});
   const Args parsed = spec.parse(args, 1, 100000);
   if (parsed.help_requested()) {
     std::fputs(spec.help().c_str(), stdout);
@@ -112,6 +117,8 @@ int run_sweep_command(std::span<const std::string> args) {
   o.output_dir = parsed.get("output", "reports/sweep");
   o.threads = static_cast<unsigned>(parsed.get_int("threads", 0, 0, 1024));
   o.baseline = parsed.get("baseline", "");
+  o.profile = get_profile(parsed);
+  if (parsed.has("only")) o.only = parsed.get_list("only", {}, scenario::algorithm_ids());
   o.progress = {.style = ProgressStyle::kAuto, .out = stderr};
 
   const app::SweepOutcome out = app::run_sweep(o);

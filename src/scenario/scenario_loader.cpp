@@ -1019,7 +1019,7 @@ void write_section(std::string& y, std::string_view key, const schema::Table<S>&
 }  // namespace
 
 Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
-                        const std::filesystem::path& base_dir) {
+                        const std::filesystem::path& base_dir, const LoadOptions& options) {
   const Context ctx(display_path);
   const YAML::Node doc = parse_document(ctx, yaml);
   const MapReader root(ctx, Value{doc, doc.Mark(), ""});
@@ -1044,10 +1044,13 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   }
   // The profile sets defaults; the keys read after it override them.
   PlannerSettings planner;
-  planner.profile = read_profile(root);
-  planning::apply_profile(planner.profile, s.path, planner.options);
+  planner.profile = read_profile(root);  // read (and checked) even when options override it
+  if (options.profile) planner.profile = *options.profile;
+  const planning::PlannerProfile profile = planner.profile;
+  planning::apply_profile(profile, s.path, planner.options);
   read_path(root, s.path);
   s.planner = read_planner(root, std::move(planner));
+  s.planner.profile = profile;  // what read_planner() read of it again, or options' override
   s.render = read_render(root, s.planner.algorithms);
 
   check_inside(ctx, start, s.region);
@@ -1067,7 +1070,7 @@ Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& file) {
+Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options) {
   const std::string display = file.string();
   auto cannot_read = [&display](const std::string& why) {
     return InputError(fmt::format("{}: error: cannot read: {}", display, why));
@@ -1102,7 +1105,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
   }
   fs::path base = file.parent_path();
   if (base.empty()) base = ".";
-  return parse_scenario(text, display, base);
+  return parse_scenario(text, display, base, options);
 }
 
 std::string to_yaml(const Scenario& s) {

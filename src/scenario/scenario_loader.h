@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -10,17 +11,25 @@
 
 namespace auvplan::scenario {
 
+/// How a scenario is read, beyond its text.
+struct LoadOptions {
+  /// The planner profile to read the file with, as if its planner.profile said so (the command
+  /// line's --profile); the file's own keys still override the profile's defaults. Unset = the
+  /// file's planner.profile, or paper when it names none.
+  std::optional<planning::PlannerProfile> profile{};
+};
+
 /// Reads and validates a scenario file (docs/scenario-format.md). Relative bathymetry paths resolve
 /// against the file's folder and are returned absolute. Throws InputError with
 /// "PATH: error: cannot read: REASON" for a missing, unreadable or oversized file, and with
 /// "FILE:LINE:COL: error: KEY.PATH: …" (1-based) for every problem inside it.
-Scenario load_scenario(const std::filesystem::path& file);
+Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options = {});
 
 /// Parses and validates scenario text. `display_path` names the text in messages and is stored as
 /// the scenario's source_file (its stem is the default name); relative bathymetry paths resolve
 /// against `base_dir`. Throws InputError only, whatever the input.
 Scenario parse_scenario(std::string_view yaml, const std::string& display_path,
-                        const std::filesystem::path& base_dir);
+                        const std::filesystem::path& base_dir, const LoadOptions& options = {});
 
 /// The resolved scenario as YAML: every key with its value, defaults filled in, doubles printed
 /// with the shortest digits that read back to the same value. parse_scenario() of the result gives

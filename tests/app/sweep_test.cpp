@@ -15,6 +15,7 @@
 #include "app/run_plan.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_folder.h"
 
 namespace auvplan::app {
 namespace {
@@ -158,6 +159,73 @@ TEST(Sweep, ResumesWithoutRerunningFinishedJobs) {
   EXPECT_FALSE(run_sweep(s1).complete);
   EXPECT_TRUE(run_sweep(s2).complete);
   EXPECT_EQ(deterministic_files(root / "same"), before);
+  fs::remove_all(root);
+}
+
+TEST(Sweep, OnlyRunsTheNamedAlgorithmsAndLaterInvocationsCompleteTheSweep) {
+  const fs::path root = fresh_dir("only");
+  const fs::path suite = scenario_folder(root);
+  run_sweep(tiny_sweep(suite, root / "whole"));
+  SweepOptions o = tiny_sweep(suite, root / "parts");
+  o.only = {"ga"};
+  const SweepOutcome first = run_sweep(o);
+  EXPECT_EQ(first.jobs_run, 6u);  // 2 scenarios x 3 runs of ga
+  EXPECT_EQ(first.jobs_in_shard, 6u);
+  EXPECT_FALSE(first.complete);
+  EXPECT_FALSE(fs::exists(root / "parts/jobs/tiny-ridge/amfa-000.json"));
+  EXPECT_FALSE(fs::exists(root / "parts/stats.csv"));
+  o.only = {"pso", "amfa"};
+  const SweepOutcome second = run_sweep(o);
+  EXPECT_EQ(second.jobs_run, 12u);
+  EXPECT_TRUE(second.complete);
+  EXPECT_EQ(deterministic_files(root / "parts"), deterministic_files(root / "whole"));
+  o.only = {"fa"};  // not an algorithm of the sweep
+  EXPECT_THROW(run_sweep(o), UsageError);
+  fs::remove_all(root);
+}
+
+TEST(Sweep, AProfileReadsEveryScenarioWithItAndMakesAnotherSweep) {
+  const fs::path root = fresh_dir("profile");
+  const fs::path suite = scenario_folder(root);
+  SweepOptions o = tiny_sweep(suite, root / "out");
+  o.algorithms = {"amfa"};
+  o.runs = 1;
+  o.profile = planning::PlannerProfile::kRecommended;
+  const SweepOutcome rec = run_sweep(o);
+  ASSERT_EQ(rec.manifest.scenarios.size(), 2u);
+  for (const auto& sc : rec.manifest.scenarios) {
+    EXPECT_NE(sc.resolved_yaml.find("profile: recommended"), std::string::npos) << sc.name;
+  }
+  o.profile = planning::PlannerProfile::kPaper;  // tiny-ridge's own: another sweep
+  try {
+    run_sweep(o);
+    FAIL() << "a paper-profile sweep ran into the recommended sweep's folder";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds another sweep"), std::string::npos) << e.what();
+  }
+  fs::remove_all(root);
+}
+
+TEST(Sweep, ASecondWriterIsTurnedAwayWhileTheFolderIsLocked) {
+  const fs::path root = fresh_dir("lock");
+  const fs::path suite = scenario_folder(root);
+  const SweepOptions o = tiny_sweep(suite, root / "out");
+  {
+    const FolderLock held = FolderLock::acquire(root / "out", "another auvplan sweep");
+    try {
+      run_sweep(o);
+      FAIL() << "a sweep wrote into a locked folder";
+    } catch (const WriteError& e) {
+      EXPECT_NE(std::string(e.what()).find("another auvplan sweep"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(root / "out"));
+  }
+  EXPECT_TRUE(run_sweep(o).complete);  // the lock released, the sweep runs
+  fs::create_directories(root / "copy");
+  {
+    const FolderLock held = FolderLock::acquire(root / "copy", "another auvplan merge");
+    EXPECT_THROW(merge_sweeps({.inputs = {root / "out"}, .output_dir = root / "copy"}), WriteError);
+  }
   fs::remove_all(root);
 }
 

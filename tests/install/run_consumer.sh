@@ -11,7 +11,7 @@ test -x "$work/prefix/bin/auvplan"
 test -f "$work/prefix/include/auvplan/app/run_plan.h"
 test ! -e "$work/prefix/include/auvplan/render/osmesa"  # private headers stay private
 cmake -S "$source/tests/install/consumer" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
-cmake --build "$work/build" >/dev/null
+  -DCMAKE_PREFIX_PATH="$work/prefix"
+cmake --build "$work/build"
 "$work/build/consumer" "$scenario"
 "$work/prefix/bin/auvplan" --version

@@ -357,6 +357,30 @@ TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
   }
 }
 
+TEST(ScenarioLoader, AProfileGivenToTheLoaderActsAsIfTheFileNamedIt) {
+  const LoadOptions recommended{.profile = planning::PlannerProfile::kRecommended};
+  const Scenario told =
+      parse_scenario(kMinimal + "planner: {profile: paper}\n", "s.yaml", ".", recommended);
+  const Scenario named =
+      parse_scenario(kMinimal + "planner: {profile: recommended}\n", "s.yaml", ".");
+  EXPECT_EQ(told.planner.profile, planning::PlannerProfile::kRecommended);
+  EXPECT_EQ(to_yaml(told), to_yaml(named));
+  // The file's own keys still win over the profile it is read with.
+  const Scenario mixed = parse_scenario(kMinimal + "operators: {contracting_sweeps: 2}\n",
+                                        "mixed.yaml", ".", recommended);
+  EXPECT_EQ(mixed.path.operators.contracting_sweeps, 2);
+  EXPECT_EQ(mixed.planner.options.pso.max_velocity_fraction,
+            named.planner.options.pso.max_velocity_fraction);
+  // The file's planner.profile is still checked.
+  EXPECT_THROW(
+      parse_scenario(kMinimal + "planner: {profile: best}\n", "bad.yaml", ".", recommended),
+      InputError);
+  // And the paper's own experiments read with the paper profile are unchanged.
+  const fs::path exp1 = "scenarios/paper-exp1.yaml";
+  EXPECT_EQ(to_yaml(load_scenario(exp1, {.profile = planning::PlannerProfile::kPaper})),
+            to_yaml(load_scenario(exp1)));
+}
+
 TEST(ScenarioLoader, OneWeightFixesTheOtherAndScalarsAreLenient) {
   const Scenario s = load_scenario("tests/data/scenarios/valid/one-weight.yaml");
   EXPECT_EQ(s.path.cost.length_weight, 0.8);
