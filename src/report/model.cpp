@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "report/model.h"
-#include "peers/peer_ids.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -41,10 +41,26 @@ std::vector<results::BenchAlgorithmInfo> read_algorithm_parameters(
       results::BenchAlgorithmInfo a;
       a.label = a.id = id;
       a.name = optim::optimizer_display_name(id);
-      a.options.emplace_back("population", json_scalar_text(opts.at("population")));
-      if (opts.contains(id)) {
-        for (const auto& [k, v] : opts.at(id).items())
+      if (peers::is_peer_planner(id)) {
+        // An OMPL planner has no population: its settings are planner.ompl's, and its seed is
+        // OMPL's process-wide one (the first a process sets), as each of its runs records.
+        for (const auto& [k, v] : j.at("request").at("ompl").items())
           a.options.emplace_back(k, json_scalar_text(v));
+        std::vector<std::string> seeds;
+        for (const auto& r : j.at("runs")) {
+          if (r.at("algorithm").get<std::string>() != id) continue;
+          const std::string seed = json_scalar_text(r.at("seed"));
+          if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) seeds.push_back(seed);
+        }
+        if (!seeds.empty()) {
+          a.options.emplace_back("OMPL seed", fmt::format("{}", fmt::join(seeds, ", ")));
+        }
+      } else {
+        a.options.emplace_back("population", json_scalar_text(opts.at("population")));
+        if (opts.contains(id)) {
+          for (const auto& [k, v] : opts.at(id).items())
+            a.options.emplace_back(k, json_scalar_text(v));
+        }
       }
       out.push_back(std::move(a));
     }

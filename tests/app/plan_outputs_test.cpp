@@ -22,6 +22,7 @@
 #include "app/run_plan.h"
 #include "core/atomic_file.h"
 #include "core/geodesic.h"
+#include "report/model.h"
 #include "results/plan_results.h"
 
 namespace auvplan::app {
@@ -322,6 +323,44 @@ TEST(PlanOutputs, WithoutLimitsResultJsonIsWhatItWasAndTheTrajectoryIsTheRoute) 
   EXPECT_EQ(best.trajectory.samples.size(), best.check.samples);
   EXPECT_TRUE(fs::exists(dir / "trajectory.csv"));
   EXPECT_FALSE(fs::exists(dir / results::run_folder(best.algorithm, best.run) / "trajectory.csv"));
+  fs::remove_all(dir);
+}
+
+// The report's per-algorithm table: an OMPL planner has no population; its row shows
+// planner.ompl's settings and the seed its runs record (OMPL's process-wide one).
+TEST(ReportModel, OmplRowsShowTheirOwnSettingsAndSeed) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("auvplan-ompl-row-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  PlanOverrides o;
+  o.algorithms = std::vector<std::string>{"amfa", "ompl-rrtconnect"};
+  o.runs = 2;
+  o.ompl_time_limit_s = 0.05;
+  const PlanJob job = prepare_plan(AUVPLAN_SOURCE_DIR "/scenarios/tiny-ridge.yaml", o, 1);
+  const terrain::Terrain terrain = load_plan_terrain(job);
+  const results::PlanRecord record =
+      run_plan(job, terrain, {.style = ProgressStyle::kSilent, .out = nullptr});
+  write_plan_outputs(dir / "tiny", record, terrain, plan_figure_spec(job), false);
+  const report::ScenarioReport s = report::load_scenario_report(dir, "tiny", "Tiny", 0);
+  ASSERT_EQ(s.algorithm_parameters.size(), 2u);
+  auto value = [](const results::BenchAlgorithmInfo& a, const std::string& key) {
+    for (const auto& [k, v] : a.options) {
+      if (k == key) return v;
+    }
+    return std::string("(none)");
+  };
+  const auto& amfa = s.algorithm_parameters[0];
+  const auto& rrt = s.algorithm_parameters[1];
+  EXPECT_EQ(value(amfa, "population"), std::to_string(job.scenario.planner.options.population));
+  EXPECT_EQ(value(rrt, "population"), "(none)");
+  EXPECT_EQ(value(rrt, "time_limit_s"), "0.05");
+  EXPECT_EQ(value(rrt, "simplify"), "false");
+  std::uint64_t seed = 0;
+  for (const auto& r : record.result.runs) {
+    if (r.algorithm == "ompl-rrtconnect") seed = r.seed;
+  }
+  EXPECT_NE(seed, 0u);
+  EXPECT_EQ(value(rrt, "OMPL seed"), std::to_string(seed));
   fs::remove_all(dir);
 }
 
