@@ -102,15 +102,17 @@ bool early_drop(const std::vector<ConvergenceStatistics>& stats, double max_x) {
 // The legend goes in a row above the plot: the bands fill most of a convergence plot, and the
 // zero line runs along its floor.
 render::ChartOptions convergence_chart_options(const std::vector<ConvergenceStatistics>& stats,
-                                               const ValueRange& v, const std::string& y_label,
-                                               bool log_x, const FigureStyle& style) {
+                                               const ValueRange& v,
+                                               const ConvergenceContent& content, bool log_x,
+                                               const FigureStyle& style) {
   render::ChartOptions co = style.chart_options();
   co.x.label = log_x ? "Evaluations (log scale)" : "Evaluations";
   co.x.scale = log_x ? render::AxisScale::kLog10 : render::AxisScale::kLinear;
   co.x.min = log_x ? 1.0 : 0.0;
   co.x.max = std::max(v.max_x, 10.0);
   co.x.nice = false;
-  co.y.label = y_label;
+  co.y.label = content.y_label;
+  co.y.short_label = content.y_short_label;
   co.y.scale = render::AxisScale::kLog10;
   if (v.any_nonpositive) co.y.min = v.floor_value / std::pow(10.0, 0.5);
   // log_ticks labels every ceil(decades / (target − 1))-th decade, so the target is picked to
@@ -284,7 +286,7 @@ ConvergenceFigure convergence_figure(const std::vector<ConvergenceSeries>& serie
     subtitle = subtitle.empty() ? note : subtitle + "; " + note;
   }
   const double top = draw_header(canvas, content.title, subtitle, style);
-  render::Chart chart(convergence_chart_options(stats, range, content.y_label, log_x, style));
+  render::Chart chart(convergence_chart_options(stats, range, content, log_x, style));
   add_band_layers(chart, series, stats, range.floor_value, content.stairs, style);
   std::vector<LegendItem> legend =
       add_median_layers(chart, series, stats, range.floor_value, content.stairs, style);

@@ -48,6 +48,7 @@ struct ConvergenceContent {
   std::string title{};                // e.g. "Figure 5: Sphere, small range"
   std::string subtitle{};             // smaller second line, e.g. "D = 30, 30 runs; median and IQR"
   std::string y_label = "Best cost";  // with units where there are any
+  std::string y_short_label{};        // said instead on a plot too short for y_label; "" = none
   bool stairs = true;                 // traces list every improvement (exact step functions,
                                       // drawn as stairs); false: they are checkpoint samples,
                                       // joined by straight lines

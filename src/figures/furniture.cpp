@@ -3,43 +3,83 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tuple>
+#include <vector>
 
 namespace auvplan::figures {
 
 using render::Color;
 
+namespace {
+
+// `text` broken at spaces into lines no wider than `max_w` (a word wider than that keeps a line
+// of its own).
+std::vector<std::string> wrap_words(const render::Canvas& canvas, const std::string& text,
+                                    double font_px, double max_w) {
+  std::vector<std::string> lines{""};
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find(' ', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(pos, end - pos);
+    const std::string joined = lines.back().empty() ? word : lines.back() + " " + word;
+    if (!lines.back().empty() && canvas.measure_text(joined, font_px).width > max_w) {
+      lines.push_back(word);
+    } else {
+      lines.back() = joined;
+    }
+    pos = end + 1;
+  }
+  return lines;
+}
+
+// `line` shortened word by word until it and an ellipsis fit in `max_w`.
+std::string with_ellipsis(const render::Canvas& canvas, std::string line, double font_px,
+                          double max_w) {
+  const std::string kEllipsis = "\u2026";
+  while (!line.empty() && canvas.measure_text(line + kEllipsis, font_px).width > max_w) {
+    const std::size_t space = line.rfind(' ');
+    line.erase(space == std::string::npos ? 0 : space);
+  }
+  return line + kEllipsis;
+}
+
+}  // namespace
+
 double draw_header(render::Canvas& canvas, const std::string& title, const std::string& subtitle,
                    const FigureStyle& style) {
   const double margin = style.px(style.page.margin);
   const double max_w = canvas.width() - 2.0 * margin;
+  const double gap = style.px(style.page.header_line_gap);
   double y = margin;
-  // Title and subtitle wrap at spaces onto further lines rather than run off the image.
-  auto draw_wrapped = [&](const std::string& text, const render::TextStyle& ts) {
-    std::vector<std::string> lines{""};
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-      std::size_t end = text.find(' ', pos);
-      if (end == std::string::npos) end = text.size();
-      const std::string word = text.substr(pos, end - pos);
-      const std::string joined = lines.back().empty() ? word : lines.back() + " " + word;
-      if (!lines.back().empty() && canvas.measure_text(joined, ts.size_px).width > max_w) {
-        lines.push_back(word);
-      } else {
-        lines.back() = joined;
-      }
-      pos = end + 1;
+  // Title and subtitle wrap at spaces onto further lines rather than run off the image. On a
+  // small canvas the subtitle gets what is left of kMaxShare of the height after the title, its
+  // last line ending in an ellipsis, so the data area keeps most of the figure (the caption
+  // carries the full text).
+  constexpr double kMaxShare = 0.34;
+  const double budget = kMaxShare * canvas.height();
+  const auto title_style =
+      style.text(TextRole::kTitle, render::HAlign::kLeft, render::VAlign::kTop);
+  if (!title.empty()) {
+    for (const std::string& line : wrap_words(canvas, title, title_style.size_px, max_w)) {
+      canvas.text({margin, y}, line, title_style);
+      y += canvas.measure_text(line, title_style.size_px).height() + gap;
     }
-    for (const std::string& line : lines) {
-      canvas.text({margin, y}, line, ts);
-      y += canvas.measure_text(line, ts.size_px).height() + style.px(style.page.header_line_gap);
-    }
-  };
-  if (!title.empty())
-    draw_wrapped(title, style.text(TextRole::kTitle, render::HAlign::kLeft, render::VAlign::kTop));
+  }
   if (!subtitle.empty()) {
-    draw_wrapped(subtitle,
-                 style.text(TextRole::kSubtitle, render::HAlign::kLeft, render::VAlign::kTop));
+    const auto ts = style.text(TextRole::kSubtitle, render::HAlign::kLeft, render::VAlign::kTop);
+    const std::vector<std::string> lines = wrap_words(canvas, subtitle, ts.size_px, max_w);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const double h = canvas.measure_text(lines[i], ts.size_px).height() + gap;
+      const bool last_that_fits = i + 1 < lines.size() && y + 2.0 * h > budget;
+      if (i > 0 && y + h > budget) break;  // the first line always shows
+      const std::string line =
+          last_that_fits ? with_ellipsis(canvas, lines[i], ts.size_px, max_w) : lines[i];
+      canvas.text({margin, y}, line, ts);
+      y += h;
+      if (last_that_fits) break;
+    }
   }
   return y;
 }

@@ -113,6 +113,7 @@ render::ChartOptions length_time_chart_options(const RunRange& r, const FigureSt
   // Excess length over the straight line on a log axis: 0.5 % and PSO's 1,000 % runaways both
   // readable; exactly straight paths sit on the axis floor (0.01 %).
   co.y = {.label = "Excess length over the straight line (%, log scale)",
+          .short_label = "Excess length (%)",
           .scale = render::AxisScale::kLog10,
           .min = std::pow(10.0, std::floor(std::log10(excess_of(r.l_lo, r.straight)))),
           .max = std::pow(10.0, std::ceil(std::log10(excess_of(r.l_hi, r.straight)) + 1e-9)),

@@ -52,6 +52,7 @@ ConvergenceContent plan_convergence_content(const results::PlanRecord& record) {
   if (peers_left_out)
     c.subtitle += "; OMPL planners not shown (they count states checked, not evaluations)";
   c.y_label = "Excess length over the straight line (%)";
+  c.y_short_label = "Excess length (%)";
   c.what =
       "The best path's excess length over the straight start\u2013goal line (from its cost E, eq. "
       "6)";

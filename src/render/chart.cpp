@@ -468,17 +468,23 @@ ChartLayout Chart::draw(Canvas& canvas, const Rect& area) const {
     double ytick_w = 0.0;
     for (const Rect& b : l.y_label_boxes) ytick_w = std::max(ytick_w, b.width);
     // A label longer than the plot is tall would reach past it (into a legend or title above):
-    // it gets a smaller font instead, down to 60 %.
-    const double natural = canvas.measure_text(o.y.label, o.label_font_px).width;
-    const double fit = natural > p.height ? std::max(0.6, p.height / natural) : 1.0;
+    // it gets a smaller font instead, down to 60 %, then the short label when there is one.
+    constexpr double kMinFit = 0.6;
+    std::string label = o.y.label;
+    double natural = canvas.measure_text(label, o.label_font_px).width;
+    if (kMinFit * natural > p.height && !o.y.short_label.empty()) {
+      label = o.y.short_label;
+      natural = canvas.measure_text(label, o.label_font_px).width;
+    }
+    const double fit = natural > p.height ? std::max(kMinFit, p.height / natural) : 1.0;
     const TextStyle st{.size_px = o.label_font_px * fit,
                        .color = o.text_color,
                        .halign = HAlign::kCenter,
                        .valign = VAlign::kBottom,
                        .rotation_deg = 90.0};
     const Vec2 at{p.left() - kTickLen - kTickGap - ytick_w - 6.0, p.center().y};
-    canvas.text(at, o.y.label, st);
-    l.text_boxes.push_back(canvas.text_bounds(at, o.y.label, st));
+    canvas.text(at, label, st);
+    l.text_boxes.push_back(canvas.text_bounds(at, label, st));
   }
   if (!o.title.empty()) {
     const TextStyle st{.size_px = o.title_font_px,

@@ -16,6 +16,9 @@ namespace auvplan::render {
 /// One axis of a chart.
 struct AxisOptions {
   std::string label{};  ///< axis title with units, e.g. "Depth (m)"
+  /// Said instead of `label` along a y axis too short for it even at 60 % size (small renders);
+  /// empty = `label`, shrunk.
+  std::string short_label{};
   AxisScale scale = AxisScale::kLinear;
   std::optional<double> min{};  ///< data range; unset = from the data
   std::optional<double> max{};

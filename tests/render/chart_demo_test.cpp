@@ -2,6 +2,8 @@
 // Renders example figures into BUILD/render_test_output/ for visual review, and checks the
 // layout properties that must hold for any figure.
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +92,30 @@ TEST(ChartDemo, DepthProfileWithColorBar) {
   testing::save_output(testing::render(canvas), "demo_profile");
   expect_no_overlaps(l.x_label_boxes);
   expect_no_overlaps(l.y_label_boxes);
+}
+
+// A y label too long for a short plot even at 60 % size reaches past the plot (into what sits
+// above it) unless the axis has a short label, which is then said instead.
+TEST(ChartLayout, ALongYLabelGivesWayToItsShortLabelOnAShortPlot) {
+  auto y_label_box = [](const std::string& short_label) {
+    Canvas canvas(400, 170);
+    Chart chart(
+        {.x = {.label = "Evaluations"},
+         .y = {.label = "Excess length over the straight line (%)", .short_label = short_label}});
+    chart.add_line({.x = {0.0, 1.0}, .y = {0.0, 1.0}});
+    const ChartLayout l = chart.draw(canvas, canvas.bounds());
+    Rect label{};
+    for (const Rect& b : l.text_boxes) {
+      if (b.right() <= l.plot.left()) label = b;  // the only text left of the plot
+    }
+    return std::pair(label, l.plot);
+  };
+  const auto [long_box, plot] = y_label_box("");
+  EXPECT_GT(long_box.height, plot.height);  // the test's premise: 60 % is not enough
+  const auto [short_box, short_plot] = y_label_box("Excess length (%)");
+  EXPECT_GT(short_box.height, 0.0);
+  EXPECT_LE(short_box.height, short_plot.height + 1e-9);
+  EXPECT_GE(short_box.top(), short_plot.top() - 1e-9);
 }
 
 }  // namespace
