@@ -200,7 +200,16 @@ class Builder {
           {"paper-exp1.yaml", "Experiment 1"}, {"paper-exp2.yaml", "Experiment 2"}};
       int figure = 17;
       for (const auto& [file, title] : experiments) {
-        plan_jobs_.push_back(make_report_plan(o_.paper_scenario_dir / file,
+        const std::filesystem::path path = o_.paper_scenario_dir / file;
+        std::error_code ec;
+        if (!std::filesystem::exists(path, ec)) {
+          throw InputError(fmt::format(
+              "{}: error: cannot read: No such file or directory (report --paper reads the "
+              "paper's experiments from {}/ under the current folder: run it from the "
+              "repository root)",
+              path.string(), o_.paper_scenario_dir.string()));
+        }
+        plan_jobs_.push_back(make_report_plan(path,
                                               fmt::format("{} (paper Figure {})", title, figure),
                                               figure, &ps, plan_runs, o_.threads));
         ++figure;

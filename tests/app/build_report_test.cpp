@@ -468,5 +468,27 @@ TEST(ScenarioFolderName, KeepsSafeCharactersOnly) {
   EXPECT_EQ(results::scenario_folder_name(".."), "scenario");
 }
 
+// `report --paper` away from the repository root: the paper's scenarios are not there, and the
+// message says where they are looked for; nothing is written.
+TEST(ReportPaper, SaysWhereThePaperScenariosAreLookedFor) {
+  const fs::path out = fresh_dir("paper-elsewhere");
+  ReportOptions o = tiny_options(out, kSource / "scenarios/tiny-ridge.yaml");
+  o.scenarios.clear();
+  o.paper = true;
+  o.paper_scenario_dir = fresh_dir("no-scenarios");
+  try {
+    build_report(o);
+    FAIL() << "a paper report ran without the paper's scenarios";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(
+        what.find((o.paper_scenario_dir / "paper-exp1.yaml").string() + ": error: cannot read"),
+        std::string::npos)
+        << what;
+    EXPECT_NE(what.find("run it from the repository root"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace auvplan::app
