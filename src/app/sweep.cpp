@@ -284,7 +284,7 @@ SweepOutcome run_sweep(const SweepOptions& options) {
   }
   const std::string id = m.sweep_id();
   const FolderLock folder_lock = FolderLock::acquire(
-      fs::absolute(options.output_dir).lexically_normal(),
+      resolve_output_folder(options.output_dir),
       fmt::format("auvplan sweep, shard {}/{}", options.shard_index, options.shard_count));
   existing_manifest(options.output_dir, id);
 
@@ -390,7 +390,7 @@ MergeOutcome merge_sweeps(const MergeOptions& options) {
   results::SweepManifest& m = outcome.manifest;
   m.shard_index = m.shard_count = 1;
   const FolderLock folder_lock =
-      FolderLock::acquire(fs::absolute(options.output_dir).lexically_normal(), "auvplan merge");
+      FolderLock::acquire(resolve_output_folder(options.output_dir), "auvplan merge");
   if (fs::exists(options.output_dir / "sweep.json")) {
     existing_manifest(options.output_dir, *id);
   }

@@ -662,17 +662,23 @@ FolderTransaction::FolderTransaction(std::unique_ptr<State> state) : s_(std::mov
 FolderTransaction::FolderTransaction(FolderTransaction&&) noexcept = default;
 FolderTransaction& FolderTransaction::operator=(FolderTransaction&&) noexcept = default;
 
-FolderTransaction FolderTransaction::begin(const fs::path& folder,
-                                           FolderTransactionOptions options) {
+fs::path resolve_output_folder(const fs::path& folder) {
   if (folder.empty()) throw InputError("error: expected an output folder, got ''");
   std::error_code ec;
   fs::path target = fs::weakly_canonical(fs::absolute(folder), ec);
   if (ec) target = fs::absolute(folder).lexically_normal();
   if (!target.has_filename()) target = target.parent_path();
-  const std::string shown = folder.string();
   if (target == target.root_path() || !target.has_filename()) {
-    throw InputError(shown + ": error: cannot use the root folder as an output folder");
+    throw InputError(folder.string() + ": error: cannot use the root folder as an output folder");
   }
+  return target;
+}
+
+FolderTransaction FolderTransaction::begin(const fs::path& folder,
+                                           FolderTransactionOptions options) {
+  const fs::path target = resolve_output_folder(folder);
+  const std::string shown = folder.string();
+  std::error_code ec;
   const auto st = lstat_path(target);
   if (st && !S_ISDIR(st->st_mode)) {
     throw InputError(shown + ": error: the output path exists and is not a folder");

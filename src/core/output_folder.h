@@ -39,6 +39,11 @@ namespace auvplan {
 /// Name of the manifest file inside an output folder (one "file REL" or "dir REL" line each).
 inline constexpr const char* kManifestFileName = ".auvplan-manifest";
 
+/// The path an output folder is locked and written under: absolute, symbolic links resolved as far
+/// as they exist, no trailing slash ("out/" and "./out" are "out"), so every writer of one folder
+/// takes the same lock. Throws InputError for an empty path or the root folder.
+std::filesystem::path resolve_output_folder(const std::filesystem::path& folder);
+
 /// An exclusive, advisory lock on an output folder (which need not exist yet), held by this
 /// process until destroyed; the kernel releases it when the process dies, so a killed run never
 /// leaves a stale lock. Move-only.

@@ -219,6 +219,12 @@ TEST(Sweep, ASecondWriterIsTurnedAwayWhileTheFolderIsLocked) {
       EXPECT_NE(std::string(e.what()).find("another auvplan sweep"), std::string::npos) << e.what();
     }
     EXPECT_FALSE(fs::exists(root / "out"));
+    // The same folder spelt with a trailing slash or a "./" is the same lock.
+    SweepOptions spelt = o;
+    for (const fs::path& other : {fs::path((root / "out").string() + "/"), root / "." / "out"}) {
+      spelt.output_dir = other;
+      EXPECT_THROW(run_sweep(spelt), WriteError) << other;
+    }
   }
   EXPECT_TRUE(run_sweep(o).complete);  // the lock released, the sweep runs
   fs::create_directories(root / "copy");
