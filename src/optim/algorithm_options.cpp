@@ -52,7 +52,10 @@ const schema::Table<FaOptions>& fa_fields() {
        choice("distance", &O::distance, option_spellings<DistanceMetric>(),
               "distance in β = β0·exp(−γr²)"),
        choice("evaluation", &O::evaluation, option_spellings<FireflyEvaluation>(),
-              "when a move is evaluated")}};
+              "when a move is evaluated"),
+       // Added after result files that must stay as they were (see amfa.update).
+       choice("step", &O::step, option_spellings<FaStep>(), "what the random step α is measured in")
+           .written_when_set()}};
   return kTable;
 }
 

@@ -45,6 +45,13 @@ enum class FireflyEvaluation {
                // (Yang's reference code; m evaluations per generation)
 };
 
+/// Scale of basic FA's random step α·ε_d, ε_d uniform in [−0.5, 0.5] (eq. 1).
+enum class FaStep {
+  kFixed,  // α·ε_d: α in the coordinates' own units (the paper's FA; ±0.5 m at α = 1)
+  kRange,  // α·(upper_d − lower_d)·ε_d: α as a fraction of each coordinate's range, so the step
+           // means the same on a 5 km ridge and a 5,000 km transit (Yang 2010, "α·ε·L")
+};
+
 /// Which positions and costs a firefly is attracted to within one generation (the paper does not
 /// say; DESIGN item 16, measured in docs/algorithms.md).
 enum class AmfaUpdate {
@@ -89,6 +96,7 @@ struct FaOptions {
   double alpha = 1.0;  // random step α, >= 0; the step is α·(rand − 0.5) per dimension (eq. 1)
   DistanceMetric distance = DistanceMetric::kRaw;
   FireflyEvaluation evaluation = FireflyEvaluation::kEachMove;  // when a move is evaluated
+  FaStep step = FaStep::kFixed;                                 // what α is measured in
   void validate() const;
 };
 

@@ -27,6 +27,7 @@ struct FireflyParams {
   FireflyEvaluation evaluation;
   bool keep_repaired;  // RepairMemory::kLamarckian
   bool jacobi;         // AmfaUpdate::kJacobi: attract to the generation's snapshot
+  bool step_by_range;  // FaStep::kRange: the fixed step in fractions of each coordinate's range
 };
 
 class FireflyRun {
@@ -34,8 +35,10 @@ class FireflyRun {
   FireflyRun(const FireflyParams& p, const Problem& problem, Evaluator& ev, Rng& rng)
       : p_(p), bounds_(problem.bounds()), ev_(ev), rng_(rng), dim_(bounds_.dimension()) {
     inv_width2_.resize(dim_);
+    width_.resize(dim_);
     for (std::size_t d = 0; d < dim_; ++d) {
       const double w = bounds_.upper[d] - bounds_.lower[d];
+      width_[d] = w;
       // A zero-width dimension contributes nothing to the normalised distance.
       inv_width2_[d] = w > 0.0 ? 1.0 / (w * w) / static_cast<double>(dim_) : 0.0;
     }
@@ -114,6 +117,10 @@ class FireflyRun {
       for (std::size_t d = 0; d < dim_; ++d) {
         out[d] = xi[d] + beta * (sign * diff_[d]) + alpha_ * std::fabs(diff_[d]) * eps_[d];
       }
+    } else if (p_.step_by_range) {
+      for (std::size_t d = 0; d < dim_; ++d) {
+        out[d] = xi[d] + beta * (sign * diff_[d]) + alpha_ * width_[d] * eps_[d];
+      }
     } else {
       const double s = scalar_scale(std::sqrt(r2));
       for (std::size_t d = 0; d < dim_; ++d) {
@@ -151,6 +158,8 @@ class FireflyRun {
         for (std::size_t d = 0; d < dim_; ++d) scale_[d] += std::fabs(xk[d] - xi[d]);
       }
       for (std::size_t d = 0; d < dim_; ++d) scale_[d] *= inv_others;
+    } else if (p_.step_by_range) {
+      scale_ = width_;
     } else {
       double s = 1.0;
       if (p_.step != AmfaStep::kFixed) {
@@ -222,8 +231,8 @@ class FireflyRun {
   std::size_t dim_;
   Population pop_;
   double gamma_ = 0.0, alpha_ = 0.0;
-  std::vector<double> inv_width2_, diff_, eps_, cand_, start_, scale_, sorted_x_, sorted_value_,
-      scratch_, snapshot_x_, snapshot_value_;
+  std::vector<double> inv_width2_, width_, diff_, eps_, cand_, start_, scale_, sorted_x_,
+      sorted_value_, scratch_, snapshot_x_, snapshot_value_;
   std::vector<std::size_t> order_;
 };
 
@@ -252,7 +261,8 @@ RunResult FaOptimizer::minimize(const Problem& problem, const RunSettings& setti
                         .brightest = BrightestMove::kRandomWalk,
                         .evaluation = options_.evaluation,
                         .keep_repaired = true,
-                        .jacobi = false};
+                        .jacobi = false,
+                        .step_by_range = options_.step == FaStep::kRange};
   return run_firefly(p, population_, problem, settings, rng);
 }
 
@@ -270,7 +280,8 @@ RunResult AmfaOptimizer::minimize(const Problem& problem, const RunSettings& set
                         .brightest = options_.brightest,
                         .evaluation = options_.evaluation,
                         .keep_repaired = options_.repair == RepairMemory::kLamarckian,
-                        .jacobi = options_.update == AmfaUpdate::kJacobi};
+                        .jacobi = options_.update == AmfaUpdate::kJacobi,
+                        .step_by_range = false};
   return run_firefly(p, population_, problem, settings, rng);
 }
 

@@ -69,6 +69,12 @@ inline const OptionTable<RepairMemory>& option_spellings<RepairMemory>() {
 }
 
 template <>
+inline const OptionTable<FaStep>& option_spellings<FaStep>() {
+  static const OptionTable<FaStep> kTable = {{"fixed", FaStep::kFixed}, {"range", FaStep::kRange}};
+  return kTable;
+}
+
+template <>
 inline const OptionTable<AmfaUpdate>& option_spellings<AmfaUpdate>() {
   static const OptionTable<AmfaUpdate> kTable = {{"gauss_seidel", AmfaUpdate::kGaussSeidel},
                                                  {"jacobi", AmfaUpdate::kJacobi}};

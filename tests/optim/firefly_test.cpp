@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// AMFA-specific behaviour: the brightest firefly's move, AFS, and the step variants.
+// AMFA-specific behaviour: the brightest firefly's move, AFS, and the step variants; basic FA's
+// two step scales.
 #include "optim/firefly.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "core/rng.h"
@@ -21,7 +23,8 @@ namespace {
 // generation, in index order.
 class Flat : public Problem {
  public:
-  explicit Flat(std::size_t dim) : bounds_(Bounds::uniform(dim, 0.0, 100.0)) {}
+  explicit Flat(std::size_t dim) : Flat(Bounds::uniform(dim, 0.0, 100.0)) {}
+  explicit Flat(Bounds bounds) : bounds_(std::move(bounds)) {}
   std::string name() const override { return "flat"; }
   const Bounds& bounds() const override { return bounds_; }
   double evaluate(std::span<const double> x) const override {
@@ -184,6 +187,42 @@ TEST(Amfa, UpdateOrderDecidesWhichPositionsAttract) {
   // The seed is one where the two orders propose different candidates, so each check above could
   // have failed had the order been the other one.
   EXPECT_NE(generation[0], generation[1]);
+}
+
+// Largest |candidate − its firefly's initial point| per coordinate over FA's first generation on
+// the flat problem (nobody is brighter, so every firefly takes its random step from where it is).
+std::vector<double> first_generation_steps(const FaOptions& o, const Bounds& bounds) {
+  constexpr std::size_t m = 6;
+  Flat p(bounds);
+  Rng rng(5);
+  FaOptimizer(o, m).minimize(p, RunSettings{.max_evaluations = 2 * m}, rng);
+  std::vector<double> steps(bounds.dimension(), 0.0);
+  for (std::size_t k = m; k < 2 * m; ++k) {
+    for (std::size_t d = 0; d < steps.size(); ++d) {
+      steps[d] = std::max(steps[d], std::fabs(p.points_[k][d] - p.points_[k - m][d]));
+    }
+  }
+  return steps;
+}
+
+TEST(Fa, FixedStepIsInTheCoordinatesUnitsAndRangeStepInFractionsOfEachRange) {
+  // One coordinate 100 wide, one 100,000 wide (a route point's depth and its easting, say).
+  const Bounds bounds{{0.0, 0.0}, {100.0, 100000.0}};
+  FaOptions fixed;
+  fixed.alpha = 1.0;
+  const std::vector<double> f = first_generation_steps(fixed, bounds);
+  for (const double step : f) {
+    EXPECT_LE(step, 0.5);  // α·(rand − 0.5) with α = 1, whatever the range
+    EXPECT_GT(step, 0.1);
+  }
+  FaOptions range;
+  range.step = FaStep::kRange;
+  range.alpha = 0.04;
+  const std::vector<double> r = first_generation_steps(range, bounds);
+  EXPECT_LE(r[0], 0.02 * 100.0);
+  EXPECT_GT(r[0], 0.5);  // beyond any step the fixed scale could take
+  EXPECT_LE(r[1], 0.02 * 100000.0);
+  EXPECT_GT(r[1], 0.5 * 0.02 * 100000.0);
 }
 
 }  // namespace

@@ -329,6 +329,33 @@ TEST(ContractingOperator, NeverLengthensAndNeverMovesAPointIntoAnObstacle) {
   }
 }
 
+TEST(ContractingOperator, ManySweepsPerCallEqualOneSweepPerCallBitForBit) {
+  // operators.contracting_sweeps: S is S sequential sweeps, each starting from the route the last
+  // one left, bit for bit, including the moves an obstacle halves or refuses (a ridge across the
+  // line and random paths make both happen); any reordering of the sweeps must keep this.
+  const auto terrain = ridge_terrain(150.0);
+  Rng rng(29);
+  for (const int points : {1, 2, 3, 7, 30}) {
+    for (const int sweeps : {2, 3, 10, 41}) {
+      PathOptions many = small_options(points, 3, 20.0);
+      many.operators.contracting_sweeps = sweeps;
+      PathOptions one = many;
+      one.operators.contracting_sweeps = 1;
+      const PathProblem p_many(terrain, {-5000, -2000, -400}, {5000, 2500, -200}, many);
+      const PathProblem p_one(terrain, {-5000, -2000, -400}, {5000, 2500, -200}, one);
+      const auto& b = p_one.bounds();
+      for (int trial = 0; trial < 20; ++trial) {
+        std::vector<double> x(b.dimension());
+        for (std::size_t d = 0; d < x.size(); ++d) x[d] = rng.uniform(b.lower[d], b.upper[d]);
+        std::vector<double> y = x;
+        p_many.contract(x);
+        for (int s = 0; s < sweeps; ++s) p_one.contract(y);
+        ASSERT_EQ(x, y) << points << " points, " << sweeps << " sweeps, trial " << trial;
+      }
+    }
+  }
+}
+
 TEST(ContractingOperator, SequentialSweepStraightensAZigZag) {
   const auto terrain = flat_terrain(2000.0);
   PathOptions o = small_options(9, 3);

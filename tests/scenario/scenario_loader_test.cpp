@@ -330,6 +330,8 @@ TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
   // The recommended profile differs from the paper's defaults, or this test could not fail.
   ASSERT_NE(path.operators.contracting_sweeps, paper.path.operators.contracting_sweeps);
   ASSERT_NE(options.pso.max_velocity_fraction, paper.planner.options.pso.max_velocity_fraction);
+  ASSERT_NE(options.fa.step, paper.planner.options.fa.step);
+  ASSERT_NE(options.fa.alpha, paper.planner.options.fa.alpha);
 
   const Scenario rec =
       parse_scenario(kMinimal + "planner: {profile: recommended}\n", "rec.yaml", ".");
@@ -339,15 +341,19 @@ TEST(ScenarioLoader, AProfileSetsDefaultsAndTheScenariosKeysOverrideThem) {
   EXPECT_EQ(rec.planner.options.amfa.alpha_begin, options.amfa.alpha_begin);
   EXPECT_EQ(rec.planner.options.amfa.update, options.amfa.update);
   EXPECT_EQ(rec.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
+  EXPECT_EQ(rec.planner.options.fa.step, options.fa.step);
+  EXPECT_EQ(rec.planner.options.fa.alpha, options.fa.alpha);
   // Limits are the vehicle's, not the profile's.
   EXPECT_FALSE(rec.path.vehicle.shapes_trajectory());
 
   const Scenario mixed =
       parse_scenario(kMinimal +
                          "operators: {contracting_sweeps: 2}\n"
-                         "planner: {profile: recommended, pso: {inertia: 0.5}}\n",
+                         "planner: {profile: recommended, pso: {inertia: 0.5}, fa: {alpha: 0.1}}\n",
                      "mixed.yaml", ".");
   EXPECT_EQ(mixed.path.operators.contracting_sweeps, 2);
+  EXPECT_EQ(mixed.planner.options.fa.alpha, 0.1);
+  EXPECT_EQ(mixed.planner.options.fa.step, options.fa.step);
   EXPECT_EQ(mixed.planner.options.pso.inertia, 0.5);
   EXPECT_EQ(mixed.planner.options.pso.max_velocity_fraction, options.pso.max_velocity_fraction);
 
