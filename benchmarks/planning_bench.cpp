@@ -130,6 +130,17 @@ std::vector<std::vector<double>> near_line(const PathProblem& p, int count) {
   return xs;
 }
 
+// Setting up the obstacle test (seabed bounds per patch and their max-pyramid), once per plan.
+void BM_ObstaclesBuild(benchmark::State& state) {
+  const terrain::Terrain& terrain = paper_terrain(state.range(0) != 0);
+  const VehicleLimits limits;
+  for (auto _ : state) {
+    const Obstacles obstacles(terrain, limits);
+    benchmark::DoNotOptimize(obstacles.z_ceiling());
+  }
+}
+BENCHMARK(BM_ObstaclesBuild)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 void BM_PathCostRandom(benchmark::State& state) {
   const auto& p = paper_problem(state);
   const auto xs = candidates(p, 256);

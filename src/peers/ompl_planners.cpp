@@ -180,7 +180,9 @@ OmplRun run_ompl_planner(const planning::PathProblem& problem, std::string_view 
       std::max(0.0, std::min({options.safety_margin_m, spare_start - 1e-9, spare_goal - 1e-9}));
   planning::VehicleLimits checker_limits = limits;
   checker_limits.min_clearance_m += info.margin_m;
-  const planning::Obstacles obstacles(terrain, checker_limits);
+  // The problem's seabed with the margin added to the clearance: sharing its seabed bounds keeps
+  // the set-up out of the planner's budget.
+  const planning::Obstacles obstacles(problem.obstacles(), checker_limits);
 
   const planning::SearchBox box = planning::search_box(terrain, limits);
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);

@@ -25,14 +25,16 @@ double distance(double ax, double ay, double az, double bx, double by, double bz
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-// Subcells per grid cell along x and y for the seabed bounds: as many as keep the table at 16,384
-// entries or fewer (4 for the paper's 24 × 24 cells, 1 for a 129² synthetic grid), so building it
-// stays a millisecond or two while a small grid of large cells (ETOPO5's 9 km cells, where one
-// reef lifts the bound of the whole cell) gets bounds 16 times as local.
+// Subcells per grid cell along x and y for the seabed bounds: as many as keep the table at 65,536
+// entries or fewer (8 for the paper's 24 × 24 cells, 2 for a 129² synthetic grid), so building it
+// stays under ~20 ms while a small grid of large cells (ETOPO5's 9 km cells, where one reef lifts
+// the bound of the whole cell) gets bounds 64 times as local: fewer points then need the bicubic
+// lookup (BM_AmfaRecommendedRun 4–5 % faster than with 4, no faster with 16; docs/performance.md).
+// Obstacle tests of the same seabed with other limits share the table (the OMPL peers' margin).
 int subcells_per_cell(const terrain::ElevationGrid& g) {
   const double cells = static_cast<double>(g.nx - 1) * (g.ny - 1);
-  for (const int s : {4, 2}) {
-    if (cells * s * s <= 16384.0) return s;
+  for (const int s : {8, 4, 2}) {
+    if (cells * s * s <= 65536.0) return s;
   }
   return 1;
 }
@@ -84,18 +86,28 @@ std::vector<double> cell_upper_bounds(const terrain::Terrain& terrain, int s) {
 }  // namespace
 
 Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits)
+    : Obstacles(terrain, limits,
+                std::make_shared<const std::vector<double>>(
+                    cell_upper_bounds(terrain, subcells_per_cell(terrain.grid())))) {}
+
+Obstacles::Obstacles(const Obstacles& same_seabed, const VehicleLimits& limits)
+    : Obstacles(*same_seabed.terrain_, limits, same_seabed.seabed_upper_) {}
+
+Obstacles::Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits,
+                     std::shared_ptr<const std::vector<double>> seabed_upper)
     : terrain_(&terrain),
+      seabed_upper_(std::move(seabed_upper)),
       clearance_(limits.min_clearance_m),
       z_floor_(limits.max_depth_m > 0.0 ? -limits.max_depth_m
                                         : -std::numeric_limits<double>::infinity()),
       z_ceiling_(limits.min_depth_m > 0.0 ? -limits.min_depth_m : 0.0) {
   const auto& g = terrain.grid();
   const int s = subcells_per_cell(g);
-  cell_clear_z_ = cell_upper_bounds(terrain, s);
+  cell_clear_z_.reserve(seabed_upper_->size());
   double highest = -std::numeric_limits<double>::infinity();
-  for (double& b : cell_clear_z_) {
+  for (const double b : *seabed_upper_) {
     highest = std::max(highest, b);
-    b += clearance_;
+    cell_clear_z_.push_back(b + clearance_);
   }
   z_always_clear_ = highest + clearance_;
   x0_ = g.x0, y0_ = g.y0;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,11 +26,14 @@ namespace auvplan::planning {
 class Obstacles {
  public:
   Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits);
+  /// The same seabed with other limits (another clearance, say): shares the seabed bounds of
+  /// `same_seabed`, the costly part of the set-up, so this costs a fraction of a millisecond.
+  Obstacles(const Obstacles& same_seabed, const VehicleLimits& limits);
 
   /// Whether (x, y, z) is inside an obstacle. Inline because the cost calls it ~400 times per
   /// evaluation. The bicubic seabed lookup (the expensive part) is skipped when z is above an upper
-  /// bound of the seabed over the point's patch of grid cell (a cell, or a half or a quarter of
-  /// one each way on small grids) plus the clearance.
+  /// bound of the seabed over the point's patch of grid cell (a cell, or down to an eighth of one
+  /// each way on small grids) plus the clearance.
   bool inside(double x, double y, double z) const {
     if (z > z_ceiling_ || z < z_floor_) return true;
     if (z >= z_always_clear_) return false;
@@ -52,6 +56,8 @@ class Obstacles {
   }
 
  private:
+  Obstacles(const terrain::Terrain& terrain, const VehicleLimits& limits,
+            std::shared_ptr<const std::vector<double>> seabed_upper);
   std::size_t cell_index(double x, double y) const {
     double u = (x - x0_) * inv_dx_, v = (y - y0_) * inv_dy_;
     // Clamp as the terrain does (NaN goes to cell 0 too).
@@ -62,6 +68,9 @@ class Obstacles {
   }
 
   const terrain::Terrain* terrain_;
+  // Per patch of grid cell, row-major: an upper bound of the seabed (shared between obstacle tests
+  // of the same seabed).
+  std::shared_ptr<const std::vector<double>> seabed_upper_;
   double clearance_;
   double z_floor_;
   double z_ceiling_;

@@ -229,6 +229,36 @@ TEST(Obstacles, CellBoundIsAnUpperBoundOfTheSeabed) {
   }
 }
 
+// An obstacle test made from another one of the same seabed (what the OMPL peers do to add their
+// margin) shares its seabed bounds and answers exactly as one built from the terrain.
+TEST(Obstacles, SharingTheSeabedBoundsAnswersAsBuildingThem) {
+  const auto terrain = bumpy_terrain();
+  VehicleLimits base;
+  base.min_clearance_m = 10.0;
+  VehicleLimits other;
+  other.min_clearance_m = 31.0;
+  other.min_depth_m = 40.0;
+  other.max_depth_m = 1400.0;
+  const Obstacles first(terrain, base);
+  const Obstacles shared(first, other);
+  const Obstacles built(terrain, other);
+  const auto& g = terrain.grid();
+  Rng rng(41);
+  int inside = 0;
+  for (int k = 0; k < 100000; ++k) {
+    const double x = rng.uniform(g.x0 - 200.0, g.x_max() + 200.0);
+    const double y = rng.uniform(g.y0 - 200.0, g.y_max() + 200.0);
+    const double z = rng.uniform(-1600.0, 0.0);
+    ASSERT_EQ(shared.inside(x, y, z), built.inside(x, y, z)) << x << " " << y << " " << z;
+    inside += built.inside(x, y, z) ? 1 : 0;
+  }
+  // Both answers occur, so the comparison could have failed either way.
+  EXPECT_GT(inside, 10000);
+  EXPECT_LT(inside, 90000);
+  EXPECT_EQ(shared.clearance(), 31.0);
+  EXPECT_EQ(shared.z_ceiling(), -40.0);
+}
+
 // Excluding operator: randomised property test on a curved seabed, with the points drawn inside the
 // seabed or the clearance band, and some clear of it.
 TEST(ExcludingOperator, MovesEveryInsidePointOutAndLeavesOutsidePointsAlone) {
