@@ -74,16 +74,19 @@ pid_t spawn_auvplan(const std::vector<std::string>& args, const fs::path& dir) {
 }
 
 // Files in the staging folders beside `target` (what a running writer has written so far).
+// Counts while the writer works: the staging folder can be renamed away mid-walk, so every step
+// takes an error_code (a range-for's increment would throw) and a vanished folder ends the count.
 std::size_t staged_files(const fs::path& target) {
   std::size_t n = 0;
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(target.parent_path(), ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(fmt::format(".{}.auvplan-staging-", target.filename().string()), 0) != 0) {
-      continue;
-    }
-    for (const auto& f : fs::recursive_directory_iterator(e.path(), ec)) {
-      n += f.is_regular_file() && f.path().filename() != ".auvplan-manifest";
+  const std::string prefix = fmt::format(".{}.auvplan-staging-", target.filename().string());
+  for (fs::directory_iterator e(target.parent_path(), ec), end; !ec && e != end; e.increment(ec)) {
+    if (e->path().filename().string().rfind(prefix, 0) != 0) continue;
+    std::error_code walk;
+    for (fs::recursive_directory_iterator f(e->path(), walk), stop; !walk && f != stop;
+         f.increment(walk)) {
+      std::error_code type;
+      n += f->is_regular_file(type) && f->path().filename() != ".auvplan-manifest";
     }
   }
   return n;
