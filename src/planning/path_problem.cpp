@@ -29,7 +29,7 @@ double distance(double ax, double ay, double az, double bx, double by, double bz
 // entries or fewer (8 for the paper's 24 × 24 cells, 2 for a 129² synthetic grid), so building it
 // stays under ~20 ms while a small grid of large cells (ETOPO5's 9 km cells, where one reef lifts
 // the bound of the whole cell) gets bounds 64 times as local: fewer points then need the bicubic
-// lookup (BM_AmfaRecommendedRun 4–5 % faster than with 4, no faster with 16; docs/performance.md).
+// lookup (BM_AmfaRecommendedRun 6–10 % faster than with 4, no faster with 16; docs/performance.md).
 // Obstacle tests of the same seabed with other limits share the table (the OMPL peers' margin).
 int subcells_per_cell(const terrain::ElevationGrid& g) {
   const double cells = static_cast<double>(g.nx - 1) * (g.ny - 1);
