@@ -4,28 +4,23 @@
 # feasible runs and the median length of the feasible ones per scenario, then the total.
 # usage: python3 scripts/measure_fa_step.py AUVPLAN OUT_DIR FA_KEYS_JSON RUNS [SCENARIO...]
 #   e.g. ... build/src/cli/auvplan /tmp/fa '{"step": "fixed", "alpha": 1}' 10
-import glob, json, os, statistics, subprocess, sys, yaml
+import json, os, statistics, subprocess, sys, yaml
+from vehicle_protocol import apply_protocol, plannable, scenario_files
 
 binary, out, keys, runs = sys.argv[1], sys.argv[2], json.loads(sys.argv[3]), int(sys.argv[4])
-here = os.path.dirname(os.path.abspath(__file__))
-files = sys.argv[5:] or sorted(glob.glob(os.path.join(here, '..', 'scenarios', '*.yaml')))
+files = scenario_files(sys.argv[5:])
 os.makedirs(out, exist_ok=True)
 feasible_total = runs_total = 0
 for f in files:
     d = yaml.safe_load(open(f))
     name = os.path.basename(f)[:-5]
-    if d['bathymetry'].get('source') == 'file':
+    if not plannable(d):
         continue
-    planner = d.setdefault('planner', {})
-    planner['profile'] = 'recommended'
+    planner = apply_protocol(d)['planner']
     planner['algorithms'] = ['fa']
     planner['runs'] = runs
     planner['fa'] = dict(planner.get('fa', {}), **keys)
     d.get('render', {}).pop('featured', None)  # may name an algorithm not run here
-    v = d.setdefault('vehicle', {})
-    v['max_pitch_deg'] = 20
-    v['min_turn_radius_m'] = 1000
-    v['min_depth_m'] = max(30, v.get('min_depth_m', 0))
     sf = f'{out}/{name}.yaml'
     yaml.safe_dump(d, open(sf, 'w'), sort_keys=False)
     r = subprocess.run([binary, 'plan', sf, '-o', f'{out}/{name}', '--threads', '2', '--no-figures'],

@@ -1,24 +1,20 @@
 # Issue 12's done-when protocol: every shipped scenario with planner.profile: recommended and the
 # vehicle limits max_pitch_deg 20, min_turn_radius_m 1000, min_depth_m 30 (a scenario's own deeper
 # min depth kept); AMFA, FA, GA and the OMPL planners at AMFA's wall time, 5 runs, one thread.
-import glob, json, os, subprocess, sys, yaml
-binary = sys.argv[1]; out = sys.argv[2]
-rows = []
+import json, os, statistics, subprocess, sys, yaml
+from vehicle_protocol import apply_protocol, plannable, scenario_files
 # usage: python3 scripts/measure_vehicle_plans.py AUVPLAN_BINARY OUT_DIR [SCENARIO...]
-here = os.path.dirname(os.path.abspath(__file__))
-files = sys.argv[3:] or sorted(glob.glob(os.path.join(here, '..', 'scenarios', '*.yaml')))
+binary = sys.argv[1]; out = sys.argv[2]
+files = scenario_files(sys.argv[3:])
 os.makedirs(out, exist_ok=True)
 for f in files:
     d = yaml.safe_load(open(f))
     name = os.path.basename(f)[:-5]
-    d.setdefault('planner', {})['profile'] = 'recommended'
-    v = d.setdefault('vehicle', {})
-    v['max_pitch_deg'] = 20; v['min_turn_radius_m'] = 1000
-    v['min_depth_m'] = max(30, v.get('min_depth_m', 0))
+    if not plannable(d): continue
+    apply_protocol(d)
     d['planner']['algorithms'] = ['amfa', 'fa', 'ga', 'ompl-informedrrtstar', 'ompl-bitstar', 'ompl-rrtstar']
     d['planner']['runs'] = 5
     d['planner'].setdefault('ompl', {})['match_time_of'] = 'amfa'
-    if d['bathymetry'].get('source') == 'file': continue
     sf = f'{out}/{name}.yaml'; yaml.safe_dump(d, open(sf, 'w'), sort_keys=False)
     od = f'{out}/{name}'
     r = subprocess.run([binary, 'plan', sf, '-o', od, '--threads', '1', '--no-figures'], capture_output=True, text=True)
@@ -31,7 +27,6 @@ for f in files:
         p['n'] += 1
         if run['status'] == 'feasible': p['feasible'] += 1
         p['len'].append(run['length_km'])
-    import statistics
     line = [name]
     for a, p in per.items():
         line.append(f"{a} {p['feasible']}/{p['n']} med {statistics.median(p['len']):.2f}")
